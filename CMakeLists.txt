@@ -1,0 +1,111 @@
+cmake_minimum_required(VERSION 3.20)
+project(yieldtrack VERSION 0.1.0 LANGUAGES CXX)
+
+# yieldtrack: planning and certifying yield references for age-structured
+# chemostats. One library per source folder; data flows one way:
+#   model -> {tracker, planner} -> io -> report -> cli
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(YIELDTRACK_WERROR "Treat warnings as errors" OFF)
+option(YIELDTRACK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(YIELDTRACK_BUILD_TESTS "Build the tests" ON)
+option(YIELDTRACK_BUILD_BENCH "Build the benchmarks" ON)
+
+add_compile_options(-Wall -Wextra)
+if(YIELDTRACK_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(YIELDTRACK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(muparser REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
+
+include(GNUInstallDirs)
+
+# A library made of every .cpp in a source folder; headers are included as
+# "folder/name.h" from the project root (installed as yieldtrack/folder/name.h).
+function(yieldtrack_library name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  add_library(${name} ${sources})
+  add_library(yieldtrack::${name} ALIAS ${name})
+  target_include_directories(${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/yieldtrack>)
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+yieldtrack_library(yieldtrack_model model)
+target_link_libraries(yieldtrack_model PUBLIC Eigen3::Eigen PRIVATE muparser::muparser Boost::headers)
+
+yieldtrack_library(yieldtrack_tracker tracker)
+target_link_libraries(yieldtrack_tracker PUBLIC yieldtrack_model PRIVATE NLopt::nlopt Boost::headers)
+
+yieldtrack_library(yieldtrack_planner planner)
+target_link_libraries(yieldtrack_planner PUBLIC yieldtrack_model PRIVATE PkgConfig::IPOPT)
+
+yieldtrack_library(yieldtrack_io io)
+target_link_libraries(yieldtrack_io PUBLIC yieldtrack_model yieldtrack_tracker yieldtrack_planner
+                      nlohmann_json::nlohmann_json)
+
+yieldtrack_library(yieldtrack_report report)
+target_link_libraries(yieldtrack_report PUBLIC yieldtrack_io PRIVATE PkgConfig::PLPLOT)
+
+# The umbrella target users link: yieldtrack::yieldtrack.
+add_library(yieldtrack INTERFACE)
+add_library(yieldtrack::yieldtrack ALIAS yieldtrack)
+target_link_libraries(yieldtrack INTERFACE yieldtrack_model yieldtrack_tracker yieldtrack_planner
+                      yieldtrack_io yieldtrack_report)
+
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(yieldtrack_cli ${cli_sources})
+set_target_properties(yieldtrack_cli PROPERTIES OUTPUT_NAME yieldtrack)
+target_link_libraries(yieldtrack_cli PRIVATE yieldtrack CLI11::CLI11)
+
+if(YIELDTRACK_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  # One test program per source folder: tests/<folder>/*.cpp -> test_<folder>.
+  foreach(folder model tracker planner io report cli)
+    file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${folder}/*.cpp)
+    if(test_sources)
+      add_executable(test_${folder} ${test_sources})
+      target_link_libraries(test_${folder} PRIVATE yieldtrack GTest::gtest_main)
+      target_compile_definitions(test_${folder} PRIVATE
+        YIELDTRACK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+        YIELDTRACK_CLI="$<TARGET_FILE:yieldtrack_cli>")
+      gtest_discover_tests(test_${folder} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                           DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+    endif()
+  endforeach()
+endif()
+
+if(YIELDTRACK_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+  foreach(source ${bench_sources})
+    get_filename_component(bench_name ${source} NAME_WE)
+    add_executable(${bench_name} ${source})
+    target_link_libraries(${bench_name} PRIVATE yieldtrack benchmark::benchmark)
+    target_compile_definitions(${bench_name} PRIVATE
+      YIELDTRACK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+      YIELDTRACK_CLI="$<TARGET_FILE:yieldtrack_cli>")
+  endforeach()
+endif()

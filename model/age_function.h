@@ -1,0 +1,46 @@
+// A real function of one variable (age a, or time t) given by the user:
+// a muparser formula with named constants, a table interpolated piecewise
+// linearly, or a C++ callable. Used for mu(a), k(a), p(a), x0(a) and for
+// time-dependent weights w(t) and formula references.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace yieldtrack {
+
+using Constants = std::map<std::string, double>;
+
+class AgeFunction {
+ public:
+  AgeFunction();  // the zero function
+
+  // A formula in `variable` (default "a"); `pi` and the given constants are
+  // defined. Throws InputError(field, formula, "...") on a syntax error (with
+  // its position) or an undefined name. `field` names the JSON path.
+  static AgeFunction formula(const std::string& expression, const Constants& constants,
+                             const std::string& field, const std::string& variable = "a");
+  // A table: strictly increasing abscissae, same-length values, at least 2
+  // points; piecewise linear in between, constant extrapolation outside.
+  static AgeFunction table(std::vector<double> abscissae, std::vector<double> values,
+                           const std::string& field);
+  static AgeFunction constant(double value);
+  static AgeFunction callable(std::function<double(double)> f, std::string description,
+                              std::vector<double> breakpoints = {});
+
+  double operator()(double x) const;
+  // Abscissae where the function (or its derivative) may jump: table nodes.
+  // Quadratures put panel boundaries there.
+  const std::vector<double>& breakpoints() const;
+  bool is_table() const;
+  const std::string& description() const;  // the formula text, "table(n points)", ...
+
+ private:
+  struct Impl;
+  std::shared_ptr<const Impl> impl_;
+};
+
+}  // namespace yieldtrack
