@@ -83,11 +83,19 @@ if(YIELDTRACK_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   # One test program per source folder: tests/<folder>/*.cpp -> test_<folder>.
+  # Each links only its own folder's library (cli tests run the program).
+  set(test_library_model yieldtrack_model)
+  set(test_library_tracker yieldtrack_tracker)
+  set(test_library_planner yieldtrack_planner)
+  set(test_library_io yieldtrack_io)
+  set(test_library_report yieldtrack_report)
+  set(test_library_cli yieldtrack)
   foreach(folder model tracker planner io report cli)
     file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${folder}/*.cpp)
     if(test_sources)
       add_executable(test_${folder} ${test_sources})
-      target_link_libraries(test_${folder} PRIVATE yieldtrack GTest::gtest_main)
+      target_link_libraries(test_${folder} PRIVATE ${test_library_${folder}} GTest::gtest_main)
+      add_dependencies(test_${folder} yieldtrack_cli)
       target_compile_definitions(test_${folder} PRIVATE
         YIELDTRACK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
         YIELDTRACK_CLI="$<TARGET_FILE:yieldtrack_cli>")

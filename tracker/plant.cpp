@@ -1,0 +1,7 @@
+#include "tracker/plant.h"
+
+namespace yieldtrack {
+
+FactoredPlant::~FactoredPlant() = default;  // anchors the vtable here
+
+}  // namespace yieldtrack
