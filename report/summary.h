@@ -1,0 +1,78 @@
+// The pipeline's human summary (summary.md) and its machine twin (summary.json).
+//
+// summary.md states in a few lines what was planned, whether the reference is
+// in the validity class Y (ValidYref) with which margin, the certified rate
+// L(y_ref) of Theorem 1 (def_L(yref)) and which term limits it (observer beta1,
+// internal dynamics sigma, or the reference margin mu1 (mu1(yref))), and how
+// tracking went on each plant; it embeds the SVG figures with ![...](file.svg).
+// Inputs are plain typed data so the text can be produced (and tested)
+// without running the numerics.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace yieldtrack::report {
+
+struct PlanOutcome {
+  std::string kind;             // "transition" | "periodic"
+  std::string objective;        // "min_time", "margin", "harvest", ...
+  double horizon = 0.0;         // duration or period of the planned reference
+  double from = 0.0, to = 0.0;  // transitions
+  double objective_value = 0.0;
+  std::optional<double> objective_steady_state;
+  double margin = 0.0;                          // validity margin reached
+  double sup_ratio = 0.0, inf_ratio = 0.0;      // sup and inf of y_ref'/y_ref
+  double lower_limit = 0.0, upper_limit = 0.0;  // D* - D_max, D* - D_min
+  bool in_class = false;
+  std::string solver_status;
+  int iterations = 0;
+  double seconds = 0.0;
+  std::string message;
+};
+
+struct CertificateOutcome {
+  bool valid = false;
+  double rate = 0.0;                                       // L(y_ref)
+  double rate_supremum = 0.0;                              // min(beta1, sigma_max, mu1)
+  double decay_rate = 0.0;                                 // L/4, the state bound (thm:Linf)
+  std::string binding;                                     // "observer" | "internal" | "reference"
+  double observer = 0.0, internal = 0.0, reference = 0.0;  // beta1, sigma_max, mu1
+  double log10_overshoot = 0.0;
+  std::vector<std::string> reasons;  // why not valid
+};
+
+struct PlantOutcome {
+  std::string plant;  // "characteristics", "galerkin"
+  double horizon = 0.0;
+  double final_abs_error = 0.0;  // |ln(y/y_ref)| at the horizon
+  double max_abs_error = 0.0;
+  std::optional<double> settling_time;   // to 1 %
+  std::optional<double> observed_decay;  // fitted rate of |e|
+  double saturation_fraction = 0.0;
+  std::optional<double> mean_residual;  // Galerkin: time mean of r(t)
+  std::vector<std::string> warnings;
+};
+
+struct FigureLink {
+  std::string caption;
+  std::string file;  // relative to summary.md
+};
+
+struct SummaryInput {
+  std::string title = "yieldtrack pipeline";
+  std::string source;  // the pipeline file
+  std::optional<PlanOutcome> plan;
+  std::optional<CertificateOutcome> certificate;
+  std::vector<PlantOutcome> plants;
+  std::vector<FigureLink> figures;
+  std::vector<std::string> files;  // other outputs written alongside
+  std::vector<std::string> notes;
+};
+
+std::string summary_markdown(const SummaryInput& input);
+nlohmann::json summary_json(const SummaryInput& input);
+
+}  // namespace yieldtrack::report
