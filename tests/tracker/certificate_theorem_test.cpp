@@ -1,0 +1,238 @@
+// Theorem 1 certificate on the paper's trial system (A = 2, mu = 0.1,
+// k = k0 a (2 - a), p = 1, D in [0.5, 1.5], k0 calibrated for D* = 1),
+// gamma = 2, l = (4, 8), polynomial transition 1 -> 3 of duration 5.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "model/age_model.h"
+#include "model/assumptions.h"
+#include "model/equilibrium.h"
+#include "model/references.h"
+#include "model/validity.h"
+#include "tracker/certificate.h"
+
+namespace yieldtrack {
+namespace {
+
+AgeModel paper_model(double dmin = 0.5, double dmax = 1.5) {
+  ModelSpec spec;
+  spec.age_max = 2;
+  spec.mortality.formula = "0.1";
+  spec.birth_kernel.formula = "k0*a*(2-a)";
+  spec.output_weight.formula = "1";
+  spec.constants = {{"k0", 2.0}};
+  spec.dilution_min = dmin;
+  spec.dilution_max = dmax;
+  spec.calibrate = Calibration{"k0", 1.0};
+  return build_model(spec);
+}
+
+struct Paper {
+  Equilibrium eq = Equilibrium::compute(paper_model());
+  CertificateModel model = certificate_model(eq);
+};
+const Paper& paper() {
+  static const Paper p;
+  return p;
+}
+
+Certificate transition_certificate(const CertificateOptions& options = {}) {
+  PolynomialTransitionReference ref(1, 3, 5);
+  ValidityReport v = check_validity(ref, paper().eq.dilution(), 0.5, 1.5);
+  return compute_certificate(paper().model, certificate_reference(v), ControllerGains{2, 4, 8},
+                             options);
+}
+
+// Adaptive Simpson, an independent quadrature.
+double simpson(const std::function<double(double)>& f, double a, double b, double tol,
+               int depth = 0) {
+  double c = 0.5 * (a + b), fa = f(a), fb = f(b), fc = f(c);
+  double whole = (b - a) / 6 * (fa + 4 * fc + fb);
+  double left = (c - a) / 6 * (fa + 4 * f(0.5 * (a + c)) + fc);
+  double right = (b - c) / 6 * (fc + 4 * f(0.5 * (c + b)) + fb);
+  if (depth > 18 || std::abs(left + right - whole) < 15 * tol) {
+    return left + right + (left + right - whole) / 15;
+  }
+  return simpson(f, a, c, tol / 2, depth + 1) + simpson(f, c, b, tol / 2, depth + 1);
+}
+
+// The weighted B3 integral from scratch: k~ = k0 a (2-a) e^{-(D*+mu) a}, with
+// the tail int_a^2 k~ in closed form by a second adaptive quadrature.
+double b3_by_simpson(double lambda, double sigma) {
+  double k0 = paper().eq.model().constants.at("k0"), d = paper().eq.dilution();
+  auto kt = [&](double a) { return k0 * a * (2 - a) * std::exp(-(d + 0.1) * a); };
+  double mean = simpson([&](double s) { return s * kt(s); }, 0, 2, 1e-13);
+  auto tail = [&](double a) { return simpson(kt, a, 2, 1e-13); };
+  auto f = [&](double a) {
+    return std::exp(sigma * a) * std::abs(kt(a) - lambda * tail(a) / mean);
+  };
+  // split at the sign change of the integrand's inner function
+  double lo = 0, hi = 2;
+  std::vector<double> cuts{0};
+  for (int i = 1; i <= 400; ++i) {
+    double a0 = (i - 1) * 0.005, a1 = i * 0.005;
+    auto g = [&](double a) { return kt(a) - lambda * tail(a) / mean; };
+    if (g(a0) * g(a1) < 0) {
+      lo = a0, hi = a1;
+      for (int k = 0; k < 60; ++k) {
+        double m = 0.5 * (lo + hi);
+        (g(lo) * g(m) <= 0 ? hi : lo) = m;
+      }
+      cuts.push_back(0.5 * (lo + hi));
+    }
+  }
+  cuts.push_back(2);
+  double total = 0;
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i)
+    total += simpson(f, cuts[i], cuts[i + 1], 1e-11);
+  return total;
+}
+
+TEST(CertificateTheorem, PaperTransitionFigures) {
+  Certificate c = transition_certificate();
+  EXPECT_TRUE(c.valid) << (c.reasons.empty() ? "" : c.reasons.front());
+  EXPECT_NEAR(c.terms.internal, 0.7727, 5e-4);
+  EXPECT_NEAR(c.terms.observer, 0.1814, 5e-4);
+  EXPECT_NEAR(c.parameters.p1, 0.889, 5e-3);
+  EXPECT_NEAR(c.parameters.p2, 0.347, 5e-3);
+  EXPECT_NEAR(c.terms.reference, 0.1497, 5e-4);
+  EXPECT_EQ(c.binding, "reference");
+  EXPECT_DOUBLE_EQ(c.rate_supremum,
+                   std::min({c.terms.observer, c.terms.internal, c.terms.reference}));
+  EXPECT_DOUBLE_EQ(c.state_decay_rate, c.rate / 4);
+  // default: 90 % of the supremum, never above it
+  EXPECT_GE(c.rate, 0.9 * c.rate_supremum * (1 - 1e-6));
+  EXPECT_LT(c.rate, c.rate_supremum);
+}
+
+TEST(CertificateTheorem, ReferenceTermFromIndependentSampling) {
+  // sup of y'/y sampled densely here; inf is 0 (monotone transition).
+  PolynomialTransitionReference ref(1, 3, 5);
+  double sup = 0;
+  for (int i = 0; i <= 200000; ++i) sup = std::max(sup, ref.log_derivative(5.0 * i / 200000));
+  double mu1 = 2 * std::min({1.0, 1 - 0.5 - sup, 1.5 - 1 + 0.0});
+  EXPECT_NEAR(transition_certificate().terms.reference, mu1, 1e-6);
+  // the correct (mu1(yref)) form; the printed (def_L(yref)) would use inf in the
+  // first margin and give min(2,gamma) min{1, 0.5 - 0, 0.5 + sup} = 2 * 0.5 = 1.
+  EXPECT_LT(mu1, 0.5);
+}
+
+TEST(CertificateTheorem, RateMatchesTheoremFormula) {
+  Certificate c = transition_certificate();
+  double s = c.parameters.sigma, M = c.parameters.M, a1 = c.parameters.alpha1;
+  double beta = std::min(c.terms.observer, s - std::exp(2 * s * 2) * c.beta2 / M);
+  double L = std::min(
+      beta - 8 * (1.5 - 0.5) / a1 *
+                 (1 / (2 * std::sqrt(c.K1)) + std::sqrt(2.0) * std::exp(2 * s) / std::sqrt(M)),
+      c.terms.reference);
+  EXPECT_NEAR(c.rate, L, 1e-12);
+  EXPECT_NEAR(c.beta, beta, 1e-12);
+  // the lower bounds of the proof hold for the parameters used
+  EXPECT_GT(M * s, c.beta2 * std::exp(2 * s * 2));
+  EXPECT_LT(s, c.terms.internal);
+  EXPECT_LT(c.weighted_b3_integral, 1.0);
+}
+
+TEST(CertificateTheorem, B3BySecondQuadrature) {
+  const Paper& p = paper();
+  B3Check b3 = check_b3(p.eq);
+  ASSERT_TRUE(b3.ok);
+  EXPECT_NEAR(b3_integral(p.eq, b3.lambda, 0.0), b3_by_simpson(b3.lambda, 0.0), 1e-6);
+  EXPECT_NEAR(b3.value, b3_by_simpson(b3.lambda, 0.0), 1e-6);
+  Certificate c = transition_certificate();
+  EXPECT_NEAR(c.weighted_b3_integral, b3_by_simpson(c.parameters.lambda, c.parameters.sigma), 1e-6);
+  // At sigma_max the best lambda reaches 1 (to the tolerance of the search).
+  EXPECT_NEAR(b3_by_simpson(b3.lambda_at_sigma_max, b3.sigma_max), 1.0, 2e-4);
+  EXPECT_GT(b3_by_simpson(b3.lambda_at_sigma_max, b3.sigma_max + 0.01), 1.0);
+}
+
+TEST(CertificateTheorem, TradeoffIsMonotone) {
+  Certificate c = transition_certificate();
+  ASSERT_GE(c.tradeoff.size(), 3u);
+  for (std::size_t i = 1; i < c.tradeoff.size(); ++i) {
+    EXPECT_GT(c.tradeoff[i].rate, c.tradeoff[i - 1].rate);
+    EXPECT_GE(c.tradeoff[i].log10_overshoot, c.tradeoff[i - 1].log10_overshoot - 1e-9);
+    EXPECT_NEAR(c.tradeoff[i].rate, c.tradeoff[i].fraction * c.rate_supremum,
+                1e-6 * c.rate_supremum);
+  }
+}
+
+TEST(CertificateTheorem, OvershootCapIsRespected) {
+  Certificate base = transition_certificate();
+  double cap = base.tradeoff[1].log10_overshoot;  // what 50 % costs
+  CertificateOptions o;
+  o.log10_overshoot_cap = cap;
+  Certificate c = transition_certificate(o);
+  EXPECT_TRUE(c.valid);
+  EXPECT_LE(c.log10_overshoot, cap + 1e-6);
+  EXPECT_GE(c.rate, base.tradeoff[1].rate * (1 - 1e-6));  // at least the 50 % rate
+  o.log10_overshoot_cap = 0.0;                            // kappa <= 1: impossible
+  Certificate impossible = transition_certificate(o);
+  EXPECT_TRUE(impossible.valid);
+  EXPECT_FALSE(impossible.notes.empty());
+}
+
+TEST(CertificateTheorem, FixedParametersAreCheckedAgainstTheProof) {
+  CertificateOptions o;
+  o.sigma = 0.5;
+  o.M = 1e4;
+  o.alpha1 = 1e4;
+  Certificate c = transition_certificate(o);
+  EXPECT_TRUE(c.valid);
+  EXPECT_DOUBLE_EQ(c.parameters.sigma, 0.5);
+  EXPECT_NEAR(c.rate, certified_rate(c, 0.5, 1e4, 1e4), 1e-15);
+  o.M = 1.0;  // below e^{2 sigma A} beta2 / sigma
+  Certificate bad = transition_certificate(o);
+  EXPECT_FALSE(bad.valid);
+  ASSERT_FALSE(bad.reasons.empty());
+  EXPECT_NE(bad.reasons.front().find("M ="), std::string::npos);
+  o.M = 1e4;
+  o.sigma = 0.9;  // beyond sigma_max
+  EXPECT_FALSE(transition_certificate(o).valid);
+}
+
+TEST(CertificateTheorem, InvalidCasesGiveReasons) {
+  const Paper& p = paper();
+  RampReference ramp(0.3, 0.75);  // sup y'/y = 2.5 > 0.5: not in Y
+  ValidityReport v = check_validity(ramp, p.eq.dilution(), 0.5, 1.5);
+  Certificate c = compute_certificate(p.model, certificate_reference(v), ControllerGains{2, 4, 8});
+  EXPECT_FALSE(c.valid);
+  ASSERT_FALSE(c.reasons.empty());
+  EXPECT_NE(c.reasons.front().find("B2"), std::string::npos);
+
+  PolynomialTransitionReference ref(1, 3, 5);
+  ValidityReport ok = check_validity(ref, p.eq.dilution(), 0.5, 1.5);
+  Certificate no_observer =
+      compute_certificate(p.model, certificate_reference(ok), ControllerGains{2, 4, 0});
+  EXPECT_FALSE(no_observer.valid);
+  ASSERT_FALSE(no_observer.reasons.empty());
+  EXPECT_NE(no_observer.reasons.front().find("ineq_p12"), std::string::npos);
+
+  CertificateOptions bad_p;
+  bad_p.p1 = 1.0;
+  bad_p.p2 = 0.1;  // p1^2 > 4 p2
+  EXPECT_FALSE(transition_certificate(bad_p).valid);
+
+  CertificateModel b1 = p.model;
+  b1.dilution_min = 1.2;  // D* = 1 outside (1.2, 1.5)
+  b1.b1 = false;
+  Certificate c1 = compute_certificate(b1, certificate_reference(ok), ControllerGains{2, 4, 8});
+  EXPECT_FALSE(c1.valid);
+  EXPECT_NE(c1.reasons.front().find("B1"), std::string::npos);
+}
+
+TEST(CertificateTheorem, FastTransitionOutsideClass) {
+  // t_Delta = 4 < 4.25 (DESIGN §7.3): sup y'/y > 0.5, so B2 fails.
+  PolynomialTransitionReference ref(1, 3, 4);
+  ValidityReport v = check_validity(ref, paper().eq.dilution(), 0.5, 1.5);
+  Certificate c =
+      compute_certificate(paper().model, certificate_reference(v), ControllerGains{2, 4, 8});
+  EXPECT_FALSE(c.valid);
+  EXPECT_LT(c.terms.reference, 0);
+}
+
+}  // namespace
+}  // namespace yieldtrack

@@ -1,0 +1,413 @@
+#include "tracker/certificate.h"
+
+#include <algorithm>
+#include <array>
+#include <boost/math/tools/minima.hpp>
+#include <cmath>
+#include <cstdio>
+#include <nlopt.hpp>
+#include <numbers>
+#include <sstream>
+
+#include "model/assumptions.h"
+#include "model/errors.h"
+
+namespace yieldtrack {
+namespace {
+
+using std::numbers::sqrt2;
+
+double beta_of(const Certificate& c, double sigma, double M) {  // (estimate_Qdot)
+  return std::min(c.terms.observer, sigma - std::exp(2 * sigma * c.age_max) * c.beta2 / M);
+}
+
+// 8 (D_max - D_min) [1/(gamma sqrt K1) + sqrt2 e^{sigma A}/sqrt M], the alpha1 numerator.
+double feedback_constant(const Certificate& c, double sigma, double M) {
+  return 8 * (c.dilution_max - c.dilution_min) *
+         (1 / (c.gains.gamma * std::sqrt(c.K1)) +
+          sqrt2 * std::exp(sigma * c.age_max) / std::sqrt(M));
+}
+
+// The analysis parameters (sigma, M, alpha1) as a point; x = (sigma/sigma_max, ln M, ln alpha1).
+using Triple = std::array<double, 3>;
+
+struct Selection {
+  const Certificate* c;
+  const CertificateOptions* options;
+  double sigma_max;
+  std::array<std::optional<double>, 3> fixed;
+  double target = 0;  // fraction mode: the rate to reach; cap mode: log10 cap
+  std::vector<int> free;
+
+  Triple full(const std::vector<double>& x) const {
+    Triple y{};
+    for (int i = 0; i < 3; ++i) {
+      if (fixed[i]) y[i] = *fixed[i];
+    }
+    for (std::size_t k = 0; k < free.size(); ++k) {
+      int i = free[k];
+      y[i] = i == 0 ? x[k] * sigma_max : std::exp(x[k]);
+    }
+    return y;
+  }
+  double rate(const Triple& y) const { return certified_rate(*c, y[0], y[1], y[2]); }
+  double overshoot(const Triple& y) const {
+    return log10_overshoot(*c, y[0], y[1], y[2], options->alpha2, options->overshoot_deviation);
+  }
+};
+
+double fraction_objective(const std::vector<double>& x, std::vector<double>&, void* data) {
+  auto* s = static_cast<Selection*>(data);
+  double v = s->overshoot(s->full(x));
+  return std::isfinite(v) ? v : 1e300;
+}
+double fraction_constraint(const std::vector<double>& x, std::vector<double>&, void* data) {
+  auto* s = static_cast<Selection*>(data);
+  double r = s->rate(s->full(x));
+  return std::isfinite(r) ? s->target - r : 1e300;
+}
+double cap_objective(const std::vector<double>& x, std::vector<double>&, void* data) {
+  auto* s = static_cast<Selection*>(data);
+  double r = s->rate(s->full(x));
+  return std::isfinite(r) ? r : -1e300;
+}
+double cap_constraint(const std::vector<double>& x, std::vector<double>&, void* data) {
+  auto* s = static_cast<Selection*>(data);
+  double v = s->overshoot(s->full(x));
+  return std::isfinite(v) ? v - s->target : 1e300;
+}
+
+// A feasible point reaching L = f S exactly: beta = T' = (1 + f) S / 2 via M,
+// then alpha1 so that the first term of L equals T = f S.
+Triple recipe(const Certificate& c, double sigma_max, double f) {
+  double S = c.rate_supremum, T = f * S, Tp = 0.5 * (1 + f) * S;
+  double sigma = 0.5 * (Tp + sigma_max);
+  double M = std::exp(2 * sigma * c.age_max) * c.beta2 / (sigma - Tp);
+  double alpha1 = feedback_constant(c, sigma, M) / (Tp - T);
+  return {sigma, M, alpha1};
+}
+
+std::vector<double> to_free(const Selection& s, const Triple& y) {
+  std::vector<double> x;
+  for (int i : s.free) x.push_back(i == 0 ? y[0] / s.sigma_max : std::log(y[i]));
+  return x;
+}
+
+// Runs COBYLA from `start`; returns the optimum if it satisfies the constraint, else start.
+Triple run_selection(Selection& s, const Triple& start, bool cap_mode) {
+  if (s.free.empty()) return start;
+  int n = static_cast<int>(s.free.size());
+  nlopt::opt opt(nlopt::LN_COBYLA, n);
+  std::vector<double> lo, hi;
+  for (int i : s.free) {
+    lo.push_back(i == 0 ? 1e-6 : std::log(1e-8));
+    hi.push_back(i == 0 ? 1 - 1e-6 : std::log(1e15));
+  }
+  opt.set_lower_bounds(lo);
+  opt.set_upper_bounds(hi);
+  if (cap_mode) {
+    opt.set_max_objective(cap_objective, &s);
+    opt.add_inequality_constraint(cap_constraint, &s, 1e-10);
+  } else {
+    opt.set_min_objective(fraction_objective, &s);
+    opt.add_inequality_constraint(fraction_constraint, &s, 1e-12);
+  }
+  opt.set_xtol_rel(1e-9);
+  opt.set_maxeval(3000);
+  std::vector<double> x = to_free(s, start);
+  for (int k = 0; k < n; ++k) x[k] = std::clamp(x[k], lo[k], hi[k]);
+  double value = 0;
+  try {
+    opt.optimize(x, value);
+  } catch (const nlopt::roundoff_limited&) {
+  } catch (const std::invalid_argument&) {
+    return start;
+  }
+  Triple y = s.full(x);
+  bool ok = cap_mode ? s.overshoot(y) <= s.target + 1e-8 : s.rate(y) >= s.target * (1 - 1e-9);
+  bool better = cap_mode ? s.rate(y) >= s.rate(start) : s.overshoot(y) <= s.overshoot(start);
+  return ok && better ? y : start;
+}
+
+void check_assumptions(Certificate& c, const CertificateModel& model,
+                       const CertificateReference& reference, const ObserverOptimum& observer) {
+  if (!model.b1) {
+    c.reasons.push_back("B1 fails: D* = " + format_number(model.equilibrium_dilution) +
+                        " is not inside (D_min, D_max) = (" + format_number(model.dilution_min) +
+                        ", " + format_number(model.dilution_max) + ")");
+  }
+  if (!reference.in_class || c.margin_lower <= 0 || c.margin_upper <= 0) {
+    c.reasons.push_back(
+        "B2 fails: the reference is not in the class Y (sup y'/y = " +
+        format_number(reference.sup_ratio) + ", inf y'/y = " + format_number(reference.inf_ratio) +
+        ", margins " + format_number(c.margin_lower) + ", " + format_number(c.margin_upper) +
+        " must be > 0)" + (reference.message.empty() ? "" : ": " + reference.message));
+  }
+  if (!model.b3 || !(model.sigma_max > 0)) {
+    c.reasons.push_back("B3 fails: " + (model.b3_message.empty()
+                                            ? "no lambda makes the B3 integral < 1"
+                                            : model.b3_message));
+  }
+  if (!observer.feasible) c.reasons.push_back("(ineq_p12) fails: " + observer.message);
+  if (!(c.gains.gamma > 0)) {
+    c.reasons.push_back("the control gain gamma = " + format_number(c.gains.gamma) +
+                        " must be positive");
+  }
+}
+
+std::string binding_term(const Certificate& c) {
+  double m = std::min({c.terms.observer, c.terms.internal, c.terms.reference});
+  if (c.terms.reference == m) return "reference";
+  if (c.terms.observer == m) return "observer";
+  return "internal";
+}
+
+// Checks user-fixed parameters against the lower bounds of the proof.
+void check_parameters(Certificate& c, const Triple& y, double sigma_max) {
+  if (!(y[0] > 0 && y[0] < sigma_max)) {
+    c.reasons.push_back("sigma = " + format_number(y[0]) + " must be in (0, sigma_max) = (0, " +
+                        format_number(sigma_max) + ") to satisfy the weighted B3 inequality");
+    return;
+  }
+  double m_min = std::exp(2 * y[0] * c.age_max) * c.beta2 / y[0];
+  if (!(y[1] > m_min)) {
+    c.reasons.push_back("M = " + format_number(y[1]) +
+                        " must exceed e^{2 sigma A} beta2 / sigma = " + format_number(m_min));
+    return;
+  }
+  double a_min = feedback_constant(c, y[0], y[1]) / beta_of(c, y[0], y[1]);
+  if (!(y[2] > a_min)) {
+    c.reasons.push_back("alpha1 = " + format_number(y[2]) + " must exceed " + format_number(a_min) +
+                        " (8 (D_max - D_min)/beta [1/(gamma sqrt K1) + sqrt2 e^{sigma A}/sqrt M])");
+  }
+}
+
+// Chooses (sigma, M, alpha1) and fills the trade-off table.
+Triple choose_parameters(Certificate& c, const CertificateModel& model,
+                         const CertificateOptions& options) {
+  Selection s{&c, &options, model.sigma_max, {options.sigma, options.M, options.alpha1}, 0, {}};
+  for (int i = 0; i < 3; ++i) {
+    if (!s.fixed[i]) s.free.push_back(i);
+  }
+  auto with_fixed = [&](Triple y) {
+    for (int i = 0; i < 3; ++i) {
+      if (s.fixed[i]) y[i] = *s.fixed[i];
+    }
+    return y;
+  };
+  auto at_fraction = [&](double f) {
+    s.target = f * c.rate_supremum;
+    return run_selection(s, with_fixed(recipe(c, model.sigma_max, f)), false);
+  };
+  for (double f : options.tradeoff_fractions) {
+    if (!(f > 0 && f < 1)) continue;
+    Triple y = at_fraction(f);
+    c.tradeoff.push_back({f, s.rate(y), s.overshoot(y), y[0], y[1], y[2]});
+  }
+  Triple chosen = at_fraction(options.target_fraction);
+  if (options.log10_overshoot_cap) {
+    double cap = *options.log10_overshoot_cap;
+    const CertificateTradeoff* start = nullptr;
+    for (const auto& row : c.tradeoff) {
+      if (row.log10_overshoot <= cap && (!start || row.rate > start->rate)) start = &row;
+    }
+    if (start) {
+      s.target = cap;
+      chosen = run_selection(s, {start->sigma, start->M, start->alpha1}, true);
+    } else {
+      c.notes.push_back("the overshoot cap log10 kappa <= " + format_number(cap) +
+                        " is not attainable (smallest found: " +
+                        format_number(c.tradeoff.empty() ? s.overshoot(chosen)
+                                                         : c.tradeoff.front().log10_overshoot) +
+                        "); using target_fraction " + format_number(options.target_fraction));
+    }
+  }
+  return chosen;
+}
+
+}  // namespace
+
+double reference_rate(double gamma, double equilibrium_dilution, double dilution_min,
+                      double dilution_max, double sup_ratio, double inf_ratio) {
+  // (mu1(yref)) -- NOT (def_L(yref)), which swaps inf and sup (DESIGN §7.4).
+  double lower = equilibrium_dilution - dilution_min - sup_ratio;
+  double upper = dilution_max - equilibrium_dilution + inf_ratio;
+  return std::min(2.0, gamma) * std::min({1.0, lower, upper});
+}
+
+double certified_rate(const Certificate& c, double sigma, double M, double alpha1) {
+  double first = beta_of(c, sigma, M) - feedback_constant(c, sigma, M) / alpha1;
+  return std::min(first, c.terms.reference);
+}
+
+double log10_overshoot(const Certificate& c, double sigma, double M, double alpha1, double alpha2,
+                       double z) {
+  double kappa_psi = std::exp(2 * z) * std::expm1(2 * z);               // (kappa_psi)
+  double kappa_Q = (c.K2 + M / 2) * (z + kappa_psi) * (z + kappa_psi);  // (kappa_Q)
+  double V0 = z * z + alpha1 * std::sqrt(kappa_Q) + alpha2 * kappa_Q;   // (kappa_V)
+  double slope = sqrt2 * std::exp(sigma * c.age_max) / (alpha1 * std::sqrt(M)) +
+                 1 / (std::sqrt(c.K1) * alpha1);  // (Linf_estimate_V_0)
+  double log_kappa = std::log(std::sqrt(V0) + slope * V0) + std::max(0.0, V0 - 1);
+  return log_kappa / std::log(10.0);
+}
+
+double best_b3_lambda(const Equilibrium& equilibrium, double sigma) {
+  // The integral of |k~ - lambda tail/mean| is convex in lambda, and exceeds
+  // lambda - 1 >= 1 for lambda >= 2 (both functions integrate to 1 and lambda).
+  auto f = [&](double lambda) { return b3_integral(equilibrium, lambda, sigma); };
+  return boost::math::tools::brent_find_minima(f, 0.0, 2.0, 40).first;
+}
+
+CertificateModel certificate_model(const Equilibrium& equilibrium) {
+  CertificateModel m;
+  const AgeModel& model = equilibrium.model();
+  m.equilibrium_dilution = equilibrium.dilution();
+  m.dilution_min = model.dilution_min;
+  m.dilution_max = model.dilution_max;
+  m.age_max = model.age_max;
+  m.b1 = check_b1(model, equilibrium.dilution()).ok;
+  B3Check b3 = check_b3(equilibrium);
+  m.b3 = b3.ok;
+  m.b3_message = b3.message;
+  m.b3_value = b3.value;
+  m.sigma_max = b3.sigma_max;
+  m.lambda_at_sigma_max = b3.lambda_at_sigma_max;
+  m.equilibrium = &equilibrium;
+  return m;
+}
+
+CertificateReference certificate_reference(const ValidityReport& validity) {
+  return {validity.sup_ratio, validity.inf_ratio, validity.in_class, validity.message};
+}
+
+Certificate compute_certificate(const CertificateModel& model,
+                                const CertificateReference& reference, const ControllerGains& gains,
+                                const CertificateOptions& options) {
+  Certificate c;
+  c.gains = gains;
+  c.equilibrium_dilution = model.equilibrium_dilution;
+  c.dilution_min = model.dilution_min;
+  c.dilution_max = model.dilution_max;
+  c.age_max = model.age_max;
+  c.margin_lower = model.equilibrium_dilution - model.dilution_min - reference.sup_ratio;
+  c.margin_upper = model.dilution_max - model.equilibrium_dilution + reference.inf_ratio;
+  c.mu2 = 8 * (model.dilution_max - model.dilution_min) / gains.gamma;
+
+  ObserverOptimum observer;
+  if (options.p1 || options.p2) {
+    ObserverAnalysis a =
+        analyse_observer(gains.l1, gains.l2, options.p1.value_or(0), options.p2.value_or(0));
+    observer.feasible = a.feasible;
+    observer.best = a;
+    if (!a.feasible) {
+      observer.message = "the given (p1, p2) = (" + format_number(a.p1) + ", " +
+                         format_number(a.p2) + ") violate it for l = (" + format_number(gains.l1) +
+                         ", " + format_number(gains.l2) + ")";
+    }
+  } else {
+    observer = optimise_observer(gains.l1, gains.l2, options.observer);
+  }
+  const ObserverAnalysis& ob = observer.best;
+  if (observer.feasible) {
+    c.parameters.p1 = ob.p1;
+    c.parameters.p2 = ob.p2;
+    c.K1 = ob.K1;
+    c.K2 = ob.K2;
+    c.K1_tilde = ob.K1_tilde;
+    c.beta2 = ob.beta2;
+    c.terms.observer = ob.beta1;
+  }
+  c.terms.internal = model.b3 ? model.sigma_max : 0.0;
+  c.terms.reference = reference_rate(gains.gamma, model.equilibrium_dilution, model.dilution_min,
+                                     model.dilution_max, reference.sup_ratio, reference.inf_ratio);
+  c.rate_supremum = std::min({c.terms.observer, c.terms.internal, c.terms.reference});
+  c.binding = binding_term(c);
+  c.overshoot_deviation = options.overshoot_deviation;
+  c.parameters.alpha2 = options.alpha2;
+
+  check_assumptions(c, model, reference, observer);
+  if (!c.reasons.empty()) return c;  // the parameters cannot be chosen
+  if (!(options.alpha2 > 0)) c.reasons.push_back("alpha2 must be positive");
+
+  Triple y = choose_parameters(c, model, options);
+  check_parameters(c, y, model.sigma_max);
+  c.parameters.sigma = y[0];
+  c.parameters.M = y[1];
+  c.parameters.alpha1 = y[2];
+  c.beta = beta_of(c, y[0], y[1]);
+  c.rate = certified_rate(c, y[0], y[1], y[2]);
+  c.state_decay_rate = c.rate / 4;
+  c.log10_overshoot =
+      log10_overshoot(c, y[0], y[1], y[2], options.alpha2, options.overshoot_deviation);
+  if (model.equilibrium) {
+    c.parameters.lambda = best_b3_lambda(*model.equilibrium, y[0]);
+    c.weighted_b3_integral = b3_integral(*model.equilibrium, c.parameters.lambda, y[0]);
+    if (!(c.weighted_b3_integral < 1)) {
+      c.reasons.push_back("the weighted B3 integral at sigma = " + format_number(y[0]) + " is " +
+                          format_number(c.weighted_b3_integral) + " >= 1");
+    }
+  } else {
+    c.parameters.lambda = model.lambda_at_sigma_max;
+    c.notes.push_back("lambda is the one at sigma_max (no equilibrium given)");
+  }
+  if (!(c.rate > 0)) c.reasons.push_back("the certified rate is not positive");
+  c.valid = c.reasons.empty();
+  return c;
+}
+
+Certificate compute_certificate(const Equilibrium& equilibrium, const ValidityReport& validity,
+                                const ControllerGains& gains, const CertificateOptions& options) {
+  return compute_certificate(certificate_model(equilibrium), certificate_reference(validity), gains,
+                             options);
+}
+
+std::string certificate_summary(const Certificate& c) {
+  std::ostringstream out;
+  out << "certificate " << (c.valid ? "VALID" : "NOT VALID") << ": L = " << c.rate << " (supremum "
+      << c.rate_supremum << ", binding " << c.binding << ")";
+  return out.str();
+}
+
+std::string certificate_report(const Certificate& c) {
+  std::ostringstream out;
+  char line[256];
+  out << "Certificate of Theorem 1: " << (c.valid ? "VALID" : "NOT VALID") << "\n";
+  for (const auto& r : c.reasons) out << "  reason: " << r << "\n";
+  for (const auto& n : c.notes) out << "  note: " << n << "\n";
+  std::snprintf(line, sizeof line,
+                "  terms: observer beta1 = %.4f, internal sigma_max = %.4f, reference mu1 = %.4f"
+                " -> binding: %s\n",
+                c.terms.observer, c.terms.internal, c.terms.reference, c.binding.c_str());
+  out << line;
+  std::snprintf(line, sizeof line, "  supremum rate min(beta1, sigma_max, mu1) = %.4f\n",
+                c.rate_supremum);
+  out << line;
+  if (c.parameters.M > 0) {
+    std::snprintf(line, sizeof line,
+                  "  guaranteed rate L = %.4f: V <= e^{-L t/2} V0 e^{max(0,V0-1)}, state bound "
+                  "decays like e^{-%.4f t}\n",
+                  c.rate, c.state_decay_rate);
+    out << line;
+    std::snprintf(line, sizeof line,
+                  "  parameters: p1 = %.4f, p2 = %.4f, sigma = %.4f, lambda = %.4f, M = %.4g, "
+                  "alpha1 = %.4g, alpha2 = %.4g\n",
+                  c.parameters.p1, c.parameters.p2, c.parameters.sigma, c.parameters.lambda,
+                  c.parameters.M, c.parameters.alpha1, c.parameters.alpha2);
+    out << line;
+    std::snprintf(line, sizeof line, "  overshoot: log10 kappa(%.3g) = %.4g\n",
+                  c.overshoot_deviation, c.log10_overshoot);
+    out << line;
+  }
+  if (!c.tradeoff.empty()) {
+    out << "  rate vs overshoot (kappa at z0 = " << c.overshoot_deviation << "):\n";
+    out << "    fraction      rate  log10 kappa     sigma           M      alpha1\n";
+    for (const auto& row : c.tradeoff) {
+      std::snprintf(line, sizeof line, "    %8.2f  %8.4f  %11.4g  %8.4f  %10.4g  %10.4g\n",
+                    row.fraction, row.rate, row.log10_overshoot, row.sigma, row.M, row.alpha1);
+      out << line;
+    }
+  }
+  return out.str();
+}
+
+}  // namespace yieldtrack
