@@ -40,6 +40,7 @@ class AgeFunction {
 
  private:
   struct Impl;
+  explicit AgeFunction(std::shared_ptr<const Impl> impl);
   std::shared_ptr<const Impl> impl_;
 };
 

@@ -15,37 +15,38 @@ namespace yieldtrack {
 
 // A function as written by the user: a formula text, or a table.
 struct FunctionSpec {
-  std::string formula;             // used when table_a is empty
-  std::vector<double> table_a;     // table abscissae (ages)
+  std::string formula;          // used when table_a is empty
+  std::vector<double> table_a;  // table abscissae (ages)
   std::vector<double> table_value;
-  std::string field;               // JSON path for error messages, e.g. "model.mortality"
+  std::string field;  // JSON path for error messages, e.g. "model.mortality"
 };
 
 // Solve for one constant so that D* equals a target (the paper's k0).
 struct Calibration {
-  std::string constant;            // name in ModelSpec::constants
-  double equilibrium_dilution = 0; // target D*
+  std::string constant;             // name in ModelSpec::constants
+  double equilibrium_dilution = 0;  // target D*
 };
 
 struct ModelSpec {
-  double age_max = 0;              // A
-  FunctionSpec mortality;          // mu(a)
-  FunctionSpec birth_kernel;       // k(a)
-  FunctionSpec output_weight;      // p(a)
+  double age_max = 0;          // A
+  FunctionSpec mortality;      // mu(a)
+  FunctionSpec birth_kernel;   // k(a)
+  FunctionSpec output_weight;  // p(a)
   Constants constants;
-  double dilution_min = 0;         // D_min
-  double dilution_max = 0;         // D_max
+  double dilution_min = 0;  // D_min
+  double dilution_max = 0;  // D_max
   std::optional<Calibration> calibrate;
+  std::string path;  // JSON path of the model, prefixes non-function fields
 };
 
 struct AgeModel {
-  double age_max = 0;         // A
-  AgeFunction mortality;      // mu(a)
-  AgeFunction birth_kernel;   // k(a)
-  AgeFunction output_weight;  // p(a)
-  double dilution_min = 0;    // D_min
-  double dilution_max = 0;    // D_max
-  Constants constants;        // after calibration
+  double age_max = 0;                      // A
+  AgeFunction mortality;                   // mu(a)
+  AgeFunction birth_kernel;                // k(a)
+  AgeFunction output_weight;               // p(a)
+  double dilution_min = 0;                 // D_min
+  double dilution_max = 0;                 // D_max
+  Constants constants;                     // after calibration
   std::optional<Calibration> calibration;  // what was calibrated, if anything
 };
 

@@ -10,9 +10,8 @@
 // decreasing in D), to relative accuracy 1e-12.
 #pragma once
 
-#include <functional>
-
 #include <Eigen/Dense>
+#include <functional>
 
 #include "model/age_model.h"
 #include "model/quadrature.h"
@@ -20,9 +19,9 @@
 namespace yieldtrack {
 
 struct EquilibriumOptions {
-  int panels = 16;            // Gauss-Legendre panels on [0, A]
-  int points = 20;            // nodes per panel
-  double tolerance = 1e-13;   // relative tolerance on D*
+  int panels = 16;           // Gauss-Legendre panels on [0, A]
+  int points = 20;           // nodes per panel
+  double tolerance = 1e-13;  // relative tolerance on D*
 };
 
 class Equilibrium {
@@ -33,7 +32,7 @@ class Equilibrium {
   const AgeModel& model() const { return model_; }
   double dilution() const { return dilution_; }  // D*, (LotkaSharpe)
 
-  double cumulative_mortality(double a) const;   // int_0^a mu
+  double cumulative_mortality(double a) const;  // int_0^a mu
   double survival(double a) const;              // S(a) = exp(-D* a - int_0^a mu)
   double normalised_kernel(double a) const;     // k~(a)
   double kernel_tail(double a) const;           // int_a^A k~(s) ds
@@ -45,10 +44,16 @@ class Equilibrium {
 
   // The age quadrature used throughout, and the derived functions at its nodes.
   const QuadratureRule& rule() const { return rule_; }
-  const Eigen::VectorXd& kernel_at_nodes() const { return kernel_nodes_; }   // k~
-  const Eigen::VectorXd& profile_at_nodes() const { return profile_nodes_; } // x*
-  const Eigen::VectorXd& output_kernel_at_nodes() const { return g_nodes_; } // g
-  const Eigen::VectorXd& adjoint_at_nodes() const { return adjoint_nodes_; } // pi
+  const Eigen::VectorXd& kernel_at_nodes() const { return kernel_nodes_; }      // k~
+  const Eigen::VectorXd& profile_at_nodes() const { return profile_nodes_; }    // x*
+  const Eigen::VectorXd& output_kernel_at_nodes() const { return g_nodes_; }    // g
+  const Eigen::VectorXd& adjoint_at_nodes() const { return adjoint_nodes_; }    // pi
+  const Eigen::VectorXd& kernel_tail_at_nodes() const { return tail_nodes_; }   // int_a^A k~
+  const Eigen::VectorXd& survival_at_nodes() const { return survival_nodes_; }  // S
+  const Eigen::VectorXd& cumulative_mortality_at_nodes() const {
+    return mortality_cumulative_nodes_;
+  }
+  double output_normaliser() const { return output_normaliser_; }  // <p, S>
 
  private:
   AgeModel model_;
@@ -58,7 +63,15 @@ class Equilibrium {
   QuadratureRule rule_;
   Eigen::VectorXd mortality_cumulative_nodes_, kernel_nodes_, profile_nodes_, g_nodes_,
       adjoint_nodes_;
+  Eigen::VectorXd tail_nodes_, survival_nodes_;
+  std::vector<double> mortality_before_edge_;  // int_0^{edge_j} mu
+  std::vector<double> tail_after_edge_;        // int_{edge_{j+1}}^A k~
+  double pi_xstar_ = 1;                        // <pi, x*>
 };
+
+// int_0^A k(a) exp(-D a - int_0^a mu) da on the equilibrium's quadrature (LotkaSharpe).
+double lotka_sharpe_integral(const AgeModel& model, double dilution,
+                             const EquilibriumOptions& options = {});
 
 // D* for a model, without the rest (used by calibration and robust planning).
 double equilibrium_dilution(const AgeModel& model, const EquilibriumOptions& options = {});

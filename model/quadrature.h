@@ -1,6 +1,10 @@
 // Composite Gauss-Legendre quadrature on an interval, with panel boundaries
 // at given breakpoints (table nodes), so that piecewise-smooth data are
 // integrated to near machine precision. Nodes and weights come from Boost.Math.
+//
+// Within a panel the node values define the interpolating polynomial of
+// degree points-1; its Legendre expansion gives spectrally accurate running
+// integrals (cumulative(), tail()) and values between nodes (PanelInterpolant).
 #pragma once
 
 #include <Eigen/Dense>
@@ -12,11 +16,40 @@ struct QuadratureRule {
   Eigen::VectorXd nodes;
   Eigen::VectorXd weights;
   double integrate(const Eigen::VectorXd& values) const { return weights.dot(values); }
+
+  // Panel structure (filled by gauss_legendre_rule): panel j spans
+  // [edges[j], edges[j+1]] and holds nodes j*points .. j*points+points-1.
+  std::vector<double> edges;
+  int points = 0;
+
+  int panel_count() const { return static_cast<int>(edges.size()) - 1; }
+  int panel_of(double x) const;  // the panel containing x (clamped to the ends)
+  // int_lo^{node_i} f and int_{node_i}^hi f from the node values of f.
+  Eigen::VectorXd cumulative(const Eigen::VectorXd& values) const;
+  Eigen::VectorXd tail(const Eigen::VectorXd& values) const;
 };
 
 // `panels` equal panels on [lo, hi], further split at `breakpoints` inside
 // (lo, hi), with `points` Gauss-Legendre nodes per panel.
 QuadratureRule gauss_legendre_rule(double lo, double hi, int panels, int points = 20,
                                    const std::vector<double>& breakpoints = {});
+
+// Points per panel supported by gauss_legendre_rule.
+bool gauss_legendre_supported(int points);
+
+// The polynomial interpolant of node values on each panel, in Legendre form:
+// its value and its integral from the rule's lower end at any x.
+class PanelInterpolant {
+ public:
+  PanelInterpolant(const QuadratureRule& rule, const Eigen::VectorXd& values);
+  double operator()(double x) const;
+  double integral(double x) const;                   // int_lo^x of the interpolant
+  double panel_integral(int panel, double x) const;  // int_{edges[panel]}^x, x in the panel
+
+ private:
+  QuadratureRule rule_;           // panel structure only (nodes and weights left empty)
+  Eigen::MatrixXd coefficients_;  // points x panels
+  Eigen::VectorXd before_;        // int_lo^{edges[j]}
+};
 
 }  // namespace yieldtrack

@@ -1,0 +1,123 @@
+// Building the resolved model from the user's specification, with the
+// optional calibration of one constant so that D* hits a target:
+//   R(c) = int_0^A k_c(a) exp(-D_target a - int_0^a mu_c) da - 1 = 0   (LotkaSharpe)
+// R is bracketed by geometric steps from the written value and solved with
+// TOMS 748. D* = D_target exactly when R = 0, because the integral is
+// strictly decreasing in D.
+#include "model/age_model.h"
+
+#include <boost/math/tools/roots.hpp>
+#include <cmath>
+#include <cstdint>
+
+#include "model/equilibrium.h"
+#include "model/errors.h"
+
+namespace yieldtrack {
+
+namespace {
+
+std::string join(const std::string& prefix, const std::string& key) {
+  return prefix.empty() ? key : prefix + "." + key;
+}
+
+AgeModel resolve(const ModelSpec& spec, const Constants& constants) {
+  AgeModel model;
+  model.age_max = spec.age_max;
+  model.mortality = make_function(spec.mortality, constants);
+  model.birth_kernel = make_function(spec.birth_kernel, constants);
+  model.output_weight = make_function(spec.output_weight, constants);
+  model.dilution_min = spec.dilution_min;
+  model.dilution_max = spec.dilution_max;
+  model.constants = constants;
+  return model;
+}
+
+void check_buildable(const ModelSpec& spec) {
+  if (!std::isfinite(spec.age_max) || !(spec.age_max > 0))
+    throw InputError(join(spec.path, "age_max"), format_number(spec.age_max),
+                     "the maximum age A must be a finite number > 0");
+  if (!std::isfinite(spec.dilution_min) || !std::isfinite(spec.dilution_max))
+    throw InputError(
+        join(spec.path, "dilution_bounds"),
+        "[" + format_number(spec.dilution_min) + ", " + format_number(spec.dilution_max) + "]",
+        "dilution bounds must be finite numbers");
+  for (const auto& [name, value] : spec.constants)
+    if (!std::isfinite(value))
+      throw InputError(join(spec.path, "constants." + name), format_number(value),
+                       "constants must be finite numbers");
+}
+
+// Solves for the calibrated constant; returns the constants with its value.
+Constants calibrate(const ModelSpec& spec, const Calibration& calibration) {
+  const std::string field = join(spec.path, "calibrate");
+  auto it = spec.constants.find(calibration.constant);
+  if (it == spec.constants.end())
+    throw InputError(field + ".constant", "\"" + calibration.constant + "\"",
+                     "the calibrated constant must be defined in \"constants\"");
+  const double target = calibration.equilibrium_dilution;
+  if (!std::isfinite(target))
+    throw InputError(field + ".equilibrium_dilution", format_number(target),
+                     "must be a finite number");
+  Constants constants = spec.constants;
+  auto residual = [&](double value) {
+    constants[calibration.constant] = value;
+    double r = lotka_sharpe_integral(resolve(spec, constants), target) - 1.0;
+    if (!std::isfinite(r))
+      throw InputError(field, calibration.constant + " = " + format_number(value),
+                       "the Lotka-Sharpe integral is not finite for this value");
+    return r;
+  };
+  const double start = it->second != 0.0 ? it->second : 1.0;
+  double lo = start, r_lo = residual(lo);
+  if (r_lo == 0.0) return constants;
+  double hi = lo, r_hi = r_lo;
+  // Geometric search on both sides of the written value for a sign change.
+  bool found = false;
+  for (int step = 1; step <= 60 && !found; ++step) {
+    for (double factor : {std::pow(2.0, step), std::pow(2.0, -step)}) {
+      double value = start * factor, r = residual(value);
+      if ((r < 0) != (r_lo < 0) || r == 0.0) {
+        hi = value, r_hi = r, found = true;
+        break;
+      }
+    }
+  }
+  if (!found)
+    throw InputError(field, calibration.constant + " near " + format_number(start),
+                     "no value of " + calibration.constant + " between " +
+                         format_number(start * std::pow(2.0, -60)) + " and " +
+                         format_number(start * std::pow(2.0, 60)) +
+                         " gives D* = " + format_number(target));
+  if (r_hi == 0.0) {
+    constants[calibration.constant] = hi;
+    return constants;
+  }
+  if (hi < lo) std::swap(lo, hi), std::swap(r_lo, r_hi);
+  std::uintmax_t iterations = 200;
+  auto [a, b] = boost::math::tools::toms748_solve(
+      residual, lo, hi, r_lo, r_hi, boost::math::tools::eps_tolerance<double>(52), iterations);
+  // Keep the endpoint with the smaller residual.
+  double ra = residual(a), rb = residual(b);
+  constants[calibration.constant] = std::abs(ra) <= std::abs(rb) ? a : b;
+  return constants;
+}
+
+}  // namespace
+
+AgeFunction make_function(const FunctionSpec& spec, const Constants& constants,
+                          const std::string& variable) {
+  if (!spec.table_a.empty() || !spec.table_value.empty())
+    return AgeFunction::table(spec.table_a, spec.table_value, spec.field);
+  return AgeFunction::formula(spec.formula, constants, spec.field, variable);
+}
+
+AgeModel build_model(const ModelSpec& spec) {
+  check_buildable(spec);
+  if (!spec.calibrate) return resolve(spec, spec.constants);
+  AgeModel model = resolve(spec, calibrate(spec, *spec.calibrate));
+  model.calibration = spec.calibrate;
+  return model;
+}
+
+}  // namespace yieldtrack

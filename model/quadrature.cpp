@@ -1,0 +1,253 @@
+// Composite Gauss-Legendre rules and the Legendre-form panel interpolant.
+#include "model/quadrature.h"
+
+#include <algorithm>
+#include <boost/math/quadrature/gauss.hpp>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <utility>
+
+#include "model/errors.h"
+
+namespace yieldtrack {
+
+namespace {
+
+// Nodes and weights on [-1, 1] (ascending), Legendre polynomials at the
+// nodes and the cumulative integration matrix C(i, j) = int_{-1}^{x_i} l_j.
+struct Reference {
+  Eigen::VectorXd nodes, weights;
+  Eigen::MatrixXd legendre;    // legendre(n, k) = P_n(x_k)
+  Eigen::MatrixXd cumulative;  // C as above
+};
+
+template <unsigned N>
+std::pair<Eigen::VectorXd, Eigen::VectorXd> boost_nodes() {
+  using Rule = boost::math::quadrature::gauss<double, N>;
+  const auto& x = Rule::abscissa();  // non-negative half, x[0] = 0 for odd N
+  const auto& w = Rule::weights();
+  Eigen::VectorXd nodes(N), weights(N);
+  const int half = static_cast<int>(x.size());
+  const bool odd = N % 2 == 1;
+  int k = 0;
+  for (int i = half - 1; i >= (odd ? 1 : 0); --i, ++k) nodes[k] = -x[i], weights[k] = w[i];
+  if (odd) nodes[k] = 0.0, weights[k] = w[0], ++k;
+  for (int i = odd ? 1 : 0; i < half; ++i, ++k) nodes[k] = x[i], weights[k] = w[i];
+  return {nodes, weights};
+}
+
+std::pair<Eigen::VectorXd, Eigen::VectorXd> nodes_for(int points) {
+  switch (points) {
+    case 2:
+      return boost_nodes<2>();
+    case 3:
+      return boost_nodes<3>();
+    case 4:
+      return boost_nodes<4>();
+    case 5:
+      return boost_nodes<5>();
+    case 6:
+      return boost_nodes<6>();
+    case 7:
+      return boost_nodes<7>();
+    case 8:
+      return boost_nodes<8>();
+    case 10:
+      return boost_nodes<10>();
+    case 12:
+      return boost_nodes<12>();
+    case 15:
+      return boost_nodes<15>();
+    case 16:
+      return boost_nodes<16>();
+    case 20:
+      return boost_nodes<20>();
+    case 24:
+      return boost_nodes<24>();
+    case 25:
+      return boost_nodes<25>();
+    case 30:
+      return boost_nodes<30>();
+    case 32:
+      return boost_nodes<32>();
+    case 40:
+      return boost_nodes<40>();
+    default:
+      throw InputError("quadrature.points", std::to_string(points),
+                       "must be one of 2-8, 10, 12, 15, 16, 20, 24, 25, 30, 32, 40");
+  }
+}
+
+// P_0..P_{n-1} at x, and the integrals int_{-1}^x P_0..P_{n-1}.
+void legendre_values(double x, int n, Eigen::Ref<Eigen::VectorXd> p,
+                     Eigen::Ref<Eigen::VectorXd> integral) {
+  Eigen::VectorXd q(n + 1);
+  q[0] = 1.0;
+  if (n >= 1) q[1] = x;
+  for (int m = 1; m < n; ++m) q[m + 1] = ((2 * m + 1) * x * q[m] - m * q[m - 1]) / (m + 1);
+  for (int m = 0; m < n; ++m) {
+    p[m] = q[m];
+    integral[m] = m == 0 ? x + 1.0 : (q[m + 1] - q[m - 1]) / (2 * m + 1);
+  }
+}
+
+Reference make_reference(int points) {
+  Reference r;
+  std::tie(r.nodes, r.weights) = nodes_for(points);
+  r.legendre.resize(points, points);
+  Eigen::MatrixXd integrals(points, points);  // integrals(n, i) = int_{-1}^{x_i} P_n
+  for (int i = 0; i < points; ++i)
+    legendre_values(r.nodes[i], points, r.legendre.col(i), integrals.col(i));
+  // Interpolant coefficients c = T f with T(n, j) = (2n+1)/2 w_j P_n(x_j)
+  // (discrete orthogonality is exact up to degree 2N-1).
+  Eigen::MatrixXd transform(points, points);
+  for (int n = 0; n < points; ++n)
+    for (int j = 0; j < points; ++j)
+      transform(n, j) = 0.5 * (2 * n + 1) * r.weights[j] * r.legendre(n, j);
+  r.cumulative = integrals.transpose() * transform;
+  return r;
+}
+
+const Reference& reference(int points) {
+  static std::mutex mutex;
+  static std::map<int, Reference> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = cache.find(points);
+  if (it == cache.end()) it = cache.emplace(points, make_reference(points)).first;
+  return it->second;
+}
+
+}  // namespace
+
+bool gauss_legendre_supported(int points) {
+  try {
+    nodes_for(points);
+    return true;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+QuadratureRule gauss_legendre_rule(double lo, double hi, int panels, int points,
+                                   const std::vector<double>& breakpoints) {
+  if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi))
+    throw InputError("quadrature.interval",
+                     "[" + format_number(lo) + ", " + format_number(hi) + "]",
+                     "must be a finite interval with lo < hi");
+  if (panels < 1)
+    throw InputError("quadrature.panels", std::to_string(panels), "must be at least 1");
+  const Reference& ref = reference(points);
+  std::vector<double> edges;
+  for (int j = 0; j <= panels; ++j) edges.push_back(lo + (hi - lo) * j / panels);
+  edges.back() = hi;
+  const double merge = 1e-12 * (hi - lo);
+  for (double b : breakpoints)
+    if (b > lo + merge && b < hi - merge) edges.push_back(b);
+  std::sort(edges.begin(), edges.end());
+  std::vector<double> unique{edges.front()};
+  for (std::size_t i = 1; i < edges.size(); ++i)
+    if (edges[i] - unique.back() > merge) unique.push_back(edges[i]);
+  unique.back() = hi;
+
+  QuadratureRule rule;
+  rule.edges = unique;
+  rule.points = points;
+  const int count = rule.panel_count();
+  rule.nodes.resize(count * points);
+  rule.weights.resize(count * points);
+  for (int j = 0; j < count; ++j) {
+    const double half = 0.5 * (unique[j + 1] - unique[j]);
+    const double mid = 0.5 * (unique[j + 1] + unique[j]);
+    rule.nodes.segment(j * points, points) = (mid + half * ref.nodes.array()).matrix();
+    rule.weights.segment(j * points, points) = half * ref.weights;
+  }
+  return rule;
+}
+
+int QuadratureRule::panel_of(double x) const {
+  auto upper = std::upper_bound(edges.begin(), edges.end(), x);
+  int panel = static_cast<int>(upper - edges.begin()) - 1;
+  return std::clamp(panel, 0, panel_count() - 1);
+}
+
+Eigen::VectorXd QuadratureRule::cumulative(const Eigen::VectorXd& values) const {
+  const Reference& ref = reference(points);
+  Eigen::VectorXd result(values.size());
+  double before = 0.0;
+  for (int j = 0; j < panel_count(); ++j) {
+    const double half = 0.5 * (edges[j + 1] - edges[j]);
+    const auto f = values.segment(j * points, points);
+    result.segment(j * points, points) = (before + (half * (ref.cumulative * f)).array()).matrix();
+    before += weights.segment(j * points, points).dot(f);
+  }
+  return result;
+}
+
+Eigen::VectorXd QuadratureRule::tail(const Eigen::VectorXd& values) const {
+  const Reference& ref = reference(points);
+  Eigen::VectorXd result(values.size());
+  double after = 0.0;
+  for (int j = panel_count() - 1; j >= 0; --j) {
+    const double half = 0.5 * (edges[j + 1] - edges[j]);
+    const auto f = values.segment(j * points, points);
+    const double panel = weights.segment(j * points, points).dot(f);
+    // int_{x_i}^{hi} = panel - int_{lo}^{x_i}
+    result.segment(j * points, points) =
+        ((after + panel) - (half * (ref.cumulative * f)).array()).matrix();
+    after += panel;
+  }
+  return result;
+}
+
+PanelInterpolant::PanelInterpolant(const QuadratureRule& rule, const Eigen::VectorXd& values) {
+  rule_.edges = rule.edges;
+  rule_.points = rule.points;
+  const Reference& ref = reference(rule.points);
+  const int n = rule.points;
+  coefficients_.resize(n, rule.panel_count());
+  before_.resize(rule.panel_count());
+  double before = 0.0;
+  for (int j = 0; j < rule.panel_count(); ++j) {
+    const auto f = values.segment(j * n, n);
+    for (int m = 0; m < n; ++m)
+      coefficients_(m, j) =
+          0.5 * (2 * m + 1) *
+          (ref.weights.array() * ref.legendre.row(m).transpose().array() * f.array()).sum();
+    before_[j] = before;
+    before += rule.weights.segment(j * n, n).dot(f);
+  }
+}
+
+double PanelInterpolant::operator()(double x) const {
+  const int j = rule_.panel_of(x);
+  const double lo = rule_.edges[j], hi = rule_.edges[j + 1];
+  const double xi = std::clamp((2 * x - lo - hi) / (hi - lo), -1.0, 1.0);
+  // Clenshaw-free: the three-term recurrence summed on the fly.
+  double p0 = 1.0, p1 = xi, sum = coefficients_(0, j);
+  const int n = rule_.points;
+  if (n > 1) sum += coefficients_(1, j) * p1;
+  for (int m = 1; m + 1 < n; ++m) {
+    const double p2 = ((2 * m + 1) * xi * p1 - m * p0) / (m + 1);
+    sum += coefficients_(m + 1, j) * p2;
+    p0 = p1;
+    p1 = p2;
+  }
+  return sum;
+}
+
+double PanelInterpolant::panel_integral(int panel, double x) const {
+  const double lo = rule_.edges[panel], hi = rule_.edges[panel + 1];
+  const double xi = std::clamp((2 * x - lo - hi) / (hi - lo), -1.0, 1.0);
+  const int n = rule_.points;
+  Eigen::VectorXd p(n), integral(n);
+  legendre_values(xi, n, p, integral);
+  return 0.5 * (hi - lo) * coefficients_.col(panel).dot(integral);
+}
+
+double PanelInterpolant::integral(double x) const {
+  const int j = rule_.panel_of(x);
+  return before_[j] + panel_integral(j, x);
+}
+
+}  // namespace yieldtrack
