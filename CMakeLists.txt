@@ -117,3 +117,11 @@ if(YIELDTRACK_BUILD_BENCH)
       YIELDTRACK_CLI="$<TARGET_FILE:yieldtrack_cli>")
   endforeach()
 endif()
+
+# --- install ---
+# (owned by the report/library helper) Test-only: the report tests decode the
+# PNG that rsvg-convert renders, with zlib.
+find_package(ZLIB)
+if(YIELDTRACK_BUILD_TESTS AND TARGET test_report AND ZLIB_FOUND)
+  target_link_libraries(test_report PRIVATE ZLIB::ZLIB)
+endif()
