@@ -119,9 +119,74 @@ if(YIELDTRACK_BUILD_BENCH)
 endif()
 
 # --- install ---
-# (owned by the report/library helper) Test-only: the report tests decode the
-# PNG that rsvg-convert renders, with zlib.
+# (owned by the report/library helper; additive block only.)
+# `cmake --install` puts the libraries, the headers of model/ tracker/
+# planner/ io/ report/ under include/yieldtrack/<folder>/, the umbrella header
+# include/yieldtrack/yieldtrack.h, the yieldtrack program and an exported CMake
+# package, so that a consumer writes
+#   find_package(yieldtrack REQUIRED)
+#   target_link_libraries(app PRIVATE yieldtrack::yieldtrack)
+# The libraries are static by default; their private dependencies (muparser,
+# NLopt, Boost headers, Ipopt and PLplot via pkg-config) are found again by
+# yieldtrackConfig.cmake because a static library's consumer links them.
+include(CMakePackageConfigHelpers)
+target_include_directories(yieldtrack INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set(yieldtrack_package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/yieldtrack)
+install(TARGETS yieldtrack_model yieldtrack_tracker yieldtrack_planner yieldtrack_io
+                yieldtrack_report yieldtrack
+        EXPORT yieldtrackTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS yieldtrack_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(folder model tracker planner io report)
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/yieldtrack/${folder}
+          FILES_MATCHING PATTERN "*.h")
+endforeach()
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/include/yieldtrack/yieldtrack.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/yieldtrack)
+install(EXPORT yieldtrackTargets NAMESPACE yieldtrack:: DESTINATION ${yieldtrack_package_dir})
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/yieldtrackConfig.cmake.in [=[
+@PACKAGE_INIT@
+include(CMakeFindDependencyMacro)
+find_dependency(Eigen3 3.4 NO_MODULE)
+find_dependency(nlohmann_json 3.10)
+find_dependency(muparser)
+find_dependency(NLopt)
+find_dependency(Boost 1.74)
+find_dependency(PkgConfig)
+if(NOT TARGET PkgConfig::IPOPT)
+  pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+endif()
+if(NOT TARGET PkgConfig::PLPLOT)
+  pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
+endif()
+include(${CMAKE_CURRENT_LIST_DIR}/yieldtrackTargets.cmake)
+check_required_components(yieldtrack)
+]=])
+configure_package_config_file(${CMAKE_CURRENT_BINARY_DIR}/yieldtrackConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/yieldtrackConfig.cmake INSTALL_DESTINATION ${yieldtrack_package_dir})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/yieldtrackConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/yieldtrackConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/yieldtrackConfigVersion.cmake
+        DESTINATION ${yieldtrack_package_dir})
+
+# Test-only: the report tests decode the PNG that rsvg-convert renders, with zlib.
 find_package(ZLIB)
 if(YIELDTRACK_BUILD_TESTS AND TARGET test_report AND ZLIB_FOUND)
   target_link_libraries(test_report PRIVATE ZLIB::ZLIB)
+endif()
+# Installs into a temporary prefix, builds examples/library against it, runs it.
+if(YIELDTRACK_BUILD_TESTS)
+  add_test(NAME install_package
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_CURRENT_BINARY_DIR}
+                   -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-test
+                   -DSANITIZE=${YIELDTRACK_SANITIZE}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/examples/library/install_test.cmake)
+  set_tests_properties(install_package PROPERTIES TIMEOUT 300)
 endif()

@@ -210,12 +210,12 @@ struct LegendEntry {
 
 class PanelDrawer {
  public:
-  PanelDrawer(plstream& pls, const PreparedPanel& prepared)
-      : pls_(pls), prepared_(prepared), panel_(prepared.panel) {}
+  PanelDrawer(plstream& pls, const PreparedPanel& prepared, double right_edge)
+      : pls_(pls), prepared_(prepared), panel_(prepared.panel), right_edge_(right_edge) {}
 
   void draw() {
     pls_.adv(0);
-    pls_.vpor(0.08, 0.70, 0.15, 0.88);
+    pls_.vpor(0.08, right_edge_, 0.15, 0.88);
     pls_.wind(prepared_.x_min, prepared_.x_max, prepared_.y_min, prepared_.y_max);
     draw_bands();
     draw_axes();
@@ -321,10 +321,24 @@ class PanelDrawer {
   plstream& pls_;
   const PreparedPanel& prepared_;
   const Panel& panel_;
+  double right_edge_;
   PLINT next_index_ = kFirstItem;
   int palette_next_ = 0;
   std::vector<LegendEntry> legend_;
 };
+
+// The right edge of every plot: room for the longest legend line (a
+// character-count estimate), the same in all panels so the axes align.
+double plot_right_edge(const std::vector<PreparedPanel>& panels) {
+  std::size_t longest = 0;
+  for (const PreparedPanel& p : panels) {
+    for (const Series& s : p.panel.series) longest = std::max(longest, s.label.size());
+    for (const Band& b : p.panel.bands) longest = std::max(longest, b.label.size());
+    for (const HLine& h : p.panel.hlines) longest = std::max(longest, h.label.size());
+    for (const std::string& n : p.panel.notes) longest = std::max(longest, n.size());
+  }
+  return std::clamp(0.86 - 0.0075 * static_cast<double>(longest), 0.45, 0.68);
+}
 
 int items_in(const Panel& panel) {
   return static_cast<int>(panel.series.size() + panel.bands.size() + panel.hlines.size());
@@ -344,7 +358,8 @@ void render(const std::vector<PreparedPanel>& panels, const Figure& figure, cons
   pls.scol0(kBlack, 0, 0, 0);
   pls.scol0(kGrid, 225, 225, 225);
   pls.schr(0.0, 0.9);
-  for (const PreparedPanel& p : panels) PanelDrawer(pls, p).draw();
+  const double right_edge = plot_right_edge(panels);
+  for (const PreparedPanel& p : panels) PanelDrawer(pls, p, right_edge).draw();
 }
 
 void check_figure_size(const Figure& figure) {

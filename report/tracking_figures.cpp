@@ -125,11 +125,11 @@ void add_bound(Panel& panel, const std::vector<TrackingRun>& runs, const DecayBo
         std::pow(10.0, anchor_log10 - bound.decay_rate * (t[k] - t.front()) / std::log(10.0));
   }
   if (full) {
-    curve.label = "bound kappa e^{-Lt/4} (thm:Linf), " + rate_text;
+    curve.label = "bound kappa e^{-Lt/4}, " + rate_text;
   } else {
-    curve.label = "certified decay e^{-Lt/4} through |e(0)|, " + rate_text;
+    curve.label = "certified slope, " + rate_text;
     panel.notes.push_back("kappa(z0=" + format_number(bound.deviation) + ") = 1e" +
-                          fixed(bound.log10_kappa, 1) + ": full bound off scale");
+                          fixed(bound.log10_kappa, 1) + " (bound off scale)");
   }
   panel.notes.push_back("L = " + fixed(bound.rate, 4) + ", limited by " + bound.binding);
   panel.series.push_back(curve);
@@ -180,9 +180,8 @@ Figure reference_figure(const ReferencePlot& reference) {
   const double low = reference.limits.min + reference.margin;
   const double high = reference.limits.max - reference.margin;
   if (low <= high) {
-    dilution.bands.push_back(Band{
-        "allowed: [D_min + margin, D_max - margin], margin = " + format_number(reference.margin),
-        low, high, Color{199, 233, 192}});
+    dilution.bands.push_back(Band{"D_min+m <= D <= D_max-m, m = " + format_number(reference.margin),
+                                  low, high, Color{199, 233, 192}});
   }
   dilution.hlines = dilution_lines(reference.limits);
   dilution.hlines.push_back(HLine{"D* = " + format_number(reference.equilibrium_dilution),

@@ -82,11 +82,11 @@ TEST(TrackingFigure, DrawsTheFullBoundWhenKappaIsOnScale) {
 TEST(TrackingFigure, AnAstronomicalKappaGivesTheCertifiedSlopeAndSaysSo) {
   const DecayBound bound{0.4, 0.1, 57.3, 0.1, "internal"};
   const Figure figure = tracking_figure({synthetic_run("characteristics", 0.5)}, {0.5, 1.5}, bound);
-  const Series& slope = series_labelled(figure.panels[2], "certified decay");
+  const Series& slope = series_labelled(figure.panels[2], "certified slope");
   EXPECT_NEAR(slope.y.front(), 0.5, 1e-12);  // through |e(0)|
   const auto& notes = figure.panels[2].notes;
   EXPECT_TRUE(std::any_of(notes.begin(), notes.end(), [](const std::string& n) {
-    return n.find("1e57.3") != std::string::npos && n.find("off scale") != std::string::npos;
+    return n.find("1e57.3") != std::string::npos && n.find("bound off scale") != std::string::npos;
   }));
 }
 
@@ -134,7 +134,7 @@ TEST(ReferenceFigure, DilutionIsDStarMinusLogDerivativeInsideTheMarginBand) {
   write_svg(figure, dir.path / "reference.svg");
   const auto texts = testing::svg_texts(testing::read_text_file(dir.path / "reference.svg"));
   for (const char* piece : {"y_ref(t)", "D_ref(t) [1/time]", "capacity [y_min, y_max]",
-                            "D_ref = D* - y_ref'/y_ref", "margin = 0.05", "D* = 1"}) {
+                            "D_ref = D* - y_ref'/y_ref", "m = 0.05", "D* = 1"}) {
     EXPECT_TRUE(contains_text(texts, piece)) << piece;
   }
 }
