@@ -1,0 +1,101 @@
+// tune_gains: the guaranteed rate and the simulated ISE improve, and the tuned
+// gains keep a valid certificate.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "model/age_model.h"
+#include "model/equilibrium.h"
+#include "model/errors.h"
+#include "model/references.h"
+#include "model/validity.h"
+#include "tracker/tuning.h"
+
+namespace yieldtrack {
+namespace {
+
+const Equilibrium& equilibrium() {
+  static const Equilibrium eq = [] {
+    ModelSpec spec;
+    spec.age_max = 2;
+    spec.mortality.formula = "0.1";
+    spec.birth_kernel.formula = "k0*a*(2-a)";
+    spec.output_weight.formula = "1";
+    spec.constants = {{"k0", 2.0}};
+    spec.dilution_min = 0.5;
+    spec.dilution_max = 1.5;
+    spec.calibrate = Calibration{"k0", 1.0};
+    return Equilibrium::compute(build_model(spec));
+  }();
+  return eq;
+}
+
+CertificateReference reference_data(const YieldReference& ref) {
+  return certificate_reference(check_validity(ref, equilibrium().dilution(), 0.5, 1.5));
+}
+
+TEST(CertificateTuning, GuaranteedRateImprovesWhenTheObserverBinds) {
+  ConstantReference ref(1.0);  // mu1 = min(2, gamma) * min{1, 0.5, 0.5} = 1: beta1 binds
+  CertificateModel model = certificate_model(equilibrium());
+  TuningOptions options;
+  options.max_evaluations = 150;
+  int lines = 0;
+  options.progress = [&lines](const std::string&) { ++lines; };
+  TuningResult r = tune_gains(model, reference_data(ref), ControllerGains{2, 4, 8}, options);
+  EXPECT_EQ(r.initial_certificate.binding, "observer");
+  EXPECT_GT(r.best_objective, 1.2 * r.initial_objective);
+  EXPECT_TRUE(r.best_certificate.valid);
+  EXPECT_NEAR(r.best_certificate.rate, r.best_objective, 1e-12);
+  EXPECT_GE(r.best.l1, options.l1.min);
+  EXPECT_LE(r.best.l2, options.l2.max);
+  EXPECT_GT(lines, 0);
+  // never above the gain-independent internal term
+  EXPECT_LE(r.best_certificate.rate_supremum, r.best_certificate.terms.internal + 1e-12);
+}
+
+TEST(CertificateTuning, GuaranteedRateCappedByTheReferenceMargin) {
+  PolynomialTransitionReference ref(1, 3, 5);
+  CertificateModel model = certificate_model(equilibrium());
+  TuningOptions options;
+  options.use_supremum = true;
+  options.max_evaluations = 80;
+  TuningResult r = tune_gains(model, reference_data(ref), ControllerGains{2, 4, 8}, options);
+  // mu1 <= 2 * margin_lower whatever the gains: the initial gains are already optimal
+  double cap = 2 * r.initial_certificate.margin_lower;
+  EXPECT_NEAR(r.initial_objective, cap, 1e-9);
+  EXPECT_LE(r.best_objective, cap + 1e-12);
+  EXPECT_TRUE(r.best_certificate.valid);
+}
+
+TEST(CertificateTuning, SimulatedIseImprovesWithValidCertificate) {
+  auto ref = std::make_shared<PolynomialTransitionReference>(1, 3, 5);
+  CertificateModel model = certificate_model(equilibrium());
+  ClosedLoopOptions loop;
+  loop.horizon = 12;
+  loop.output_step = 0.05;
+  loop.tolerance = 1e-8;
+  AgeFunction x0 = AgeFunction::callable([](double a) { return equilibrium().profile(a); }, "x*");
+  GainObjective ise = exact_plant_objective(equilibrium(), x0, ref, ControllerOptions{},
+                                            DilutionBounds{0.5, 1.5}, loop);
+  TuningOptions options;
+  options.objective = TuningOptions::Objective::kSimulated;
+  options.max_evaluations = 60;
+
+  TuningResult r = tune_gains(model, reference_data(*ref), ControllerGains{2, 4, 8}, options, ise);
+  EXPECT_FALSE(r.maximise);
+  EXPECT_LT(r.best_objective, 0.95 * r.initial_objective);
+  EXPECT_NEAR(ise(r.best), r.best_objective, 1e-12 * r.initial_objective);
+  EXPECT_TRUE(r.best_certificate.valid);
+}
+
+TEST(CertificateTuning, BadRangesAreInputErrors) {
+  TuningOptions options;
+  options.l1 = {5, 1};
+  EXPECT_THROW(validate_tuning(options), InputError);
+  options.l1 = {0, 1};
+  EXPECT_THROW(validate_tuning(options), InputError);
+}
+
+}  // namespace
+}  // namespace yieldtrack
