@@ -251,3 +251,16 @@ double PanelInterpolant::integral(double x) const {
 }
 
 }  // namespace yieldtrack
+
+namespace yieldtrack {
+
+PanelInterpolant PanelInterpolant::linear_combination(double alpha, const PanelInterpolant& x,
+                                                      double beta, const PanelInterpolant& y) {
+  PanelInterpolant result;
+  result.rule_ = x.rule_;
+  result.coefficients_ = alpha * x.coefficients_ + beta * y.coefficients_;
+  result.before_ = alpha * x.before_ + beta * y.before_;
+  return result;
+}
+
+}  // namespace yieldtrack

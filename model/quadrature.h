@@ -45,8 +45,12 @@ class PanelInterpolant {
   double operator()(double x) const;
   double integral(double x) const;                   // int_lo^x of the interpolant
   double panel_integral(int panel, double x) const;  // int_{edges[panel]}^x, x in the panel
+  // alpha x + beta y for two interpolants on the same rule.
+  static PanelInterpolant linear_combination(double alpha, const PanelInterpolant& x, double beta,
+                                             const PanelInterpolant& y);
 
  private:
+  PanelInterpolant() = default;
   QuadratureRule rule_;           // panel structure only (nodes and weights left empty)
   Eigen::MatrixXd coefficients_;  // points x panels
   Eigen::VectorXd before_;        // int_lo^{edges[j]}

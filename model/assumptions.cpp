@@ -1,0 +1,237 @@
+// The standing assumptions A1, A2, B1 and B3, checked with numbers.
+//
+// B3: f(sigma, lambda) = int_0^A e^{sigma a} |k~(a) - lambda T(a)/m| da with
+// T(a) = int_a^A k~ and m = int_0^A a k~. f is convex in lambda (|affine|)
+// and increasing in sigma, so min_lambda f is found by Brent's method and
+// sigma_max, the root of min_lambda f(sigma, .) = 1, by TOMS 748 after
+// bracketing. |h| has kinks where h = k~ - lambda T/m changes sign: on every
+// panel the sign changes of h's Legendre interpolant are located and the
+// integral is split there, so f is accurate to near machine precision.
+#include "model/assumptions.h"
+
+#include <algorithm>
+#include <boost/math/tools/minima.hpp>
+#include <boost/math/tools/roots.hpp>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "model/errors.h"
+
+namespace yieldtrack {
+
+namespace {
+
+std::string num(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", value);
+  return buffer;
+}
+
+// int over one panel of |h| where h is the interpolant.
+double absolute_panel_integral(const PanelInterpolant& h, const QuadratureRule& rule, int panel,
+                               const Eigen::VectorXd& node_values) {
+  const int n = rule.points;
+  const double lo = rule.edges[panel], hi = rule.edges[panel + 1];
+  std::vector<double> x{lo}, v{h(lo)};
+  for (int i = 0; i < n; ++i) {
+    x.push_back(rule.nodes[panel * n + i]);
+    v.push_back(node_values[panel * n + i]);
+  }
+  x.push_back(hi);
+  v.push_back(h(std::nextafter(hi, lo)));
+  std::vector<double> cuts{lo};
+  for (std::size_t i = 0; i + 1 < x.size(); ++i) {
+    if ((v[i] < 0 && v[i + 1] > 0) || (v[i] > 0 && v[i + 1] < 0)) {
+      std::uintmax_t iterations = 100;
+      auto [r0, r1] = boost::math::tools::toms748_solve(
+          [&](double a) { return h(a); }, x[i], x[i + 1], v[i], v[i + 1],
+          boost::math::tools::eps_tolerance<double>(50), iterations);
+      cuts.push_back(0.5 * (r0 + r1));
+    }
+  }
+  if (cuts.size() == 1)
+    return std::abs(rule.weights.segment(panel * n, n).dot(node_values.segment(panel * n, n)));
+  cuts.push_back(hi);
+  double total = 0.0, previous = 0.0;
+  for (std::size_t k = 1; k < cuts.size(); ++k) {
+    const double current = h.panel_integral(panel, cuts[k]);
+    total += std::abs(current - previous);
+    previous = current;
+  }
+  return total;
+}
+
+// The weighted B3 integrand pieces e^{sigma a} k~ and e^{sigma a} T/m.
+class B3Integral {
+ public:
+  B3Integral(const Equilibrium& e, double sigma)
+      : rule_(e.rule()),
+        weight_((sigma * e.rule().nodes.array()).exp()),
+        kernel_(weight_ * e.kernel_at_nodes().array()),
+        tail_(weight_ * e.kernel_tail_at_nodes().array() / e.mean_age()),
+        kernel_interpolant_(rule_, kernel_.matrix()),
+        tail_interpolant_(rule_, tail_.matrix()) {}
+
+  double operator()(double lambda) const {
+    const Eigen::VectorXd h = (kernel_ - lambda * tail_).matrix();
+    const PanelInterpolant hi =
+        PanelInterpolant::linear_combination(1.0, kernel_interpolant_, -lambda, tail_interpolant_);
+    double total = 0.0;
+    for (int j = 0; j < rule_.panel_count(); ++j) total += absolute_panel_integral(hi, rule_, j, h);
+    return total;
+  }
+
+  // f(0) = int e^{sigma a} k~ and the slope int e^{sigma a} T/m bound the minimiser.
+  double upper_lambda() const {
+    return 2.0 * rule_.integrate(kernel_.matrix()) / rule_.integrate(tail_.matrix()) + 1e-12;
+  }
+
+ private:
+  const QuadratureRule& rule_;
+  Eigen::ArrayXd weight_, kernel_, tail_;
+  PanelInterpolant kernel_interpolant_, tail_interpolant_;
+};
+
+struct Minimum {
+  double lambda, value;
+};
+
+Minimum minimise_over_lambda(const Equilibrium& e, double sigma) {
+  const B3Integral f(e, sigma);
+  std::uintmax_t iterations = 200;
+  auto [lambda, value] =
+      boost::math::tools::brent_find_minima([&](double l) { return f(l); }, 0.0, f.upper_lambda(),
+                                            std::numeric_limits<double>::digits / 2, iterations);
+  return {lambda, value};
+}
+
+std::string where_negative(const AgeFunction& f, double age_max, const std::string& name,
+                           double& minimum, double& argmin) {
+  minimum = std::numeric_limits<double>::infinity(), argmin = 0;
+  std::vector<double> grid = f.breakpoints();
+  for (int i = 0; i <= 2000; ++i) grid.push_back(age_max * i / 2000.0);
+  for (double a : grid) {
+    if (a < 0 || a > age_max) continue;
+    const double value = f(a);
+    if (!(value >= minimum)) minimum = value, argmin = a;
+  }
+  if (minimum >= 0) return "";
+  return name + " = " + num(minimum) + " < 0 at a = " + num(argmin);
+}
+
+}  // namespace
+
+double b3_integral(const Equilibrium& equilibrium, double lambda, double sigma) {
+  return B3Integral(equilibrium, sigma)(lambda);
+}
+
+AssumptionCheck check_a1(const AgeModel& model) {
+  const double A = model.age_max;
+  std::vector<std::string> problems, facts;
+  const QuadratureRule rule = gauss_legendre_rule(0.0, A, 16, 20, [&] {
+    std::vector<double> b = model.mortality.breakpoints();
+    for (const auto* f : {&model.birth_kernel, &model.output_weight})
+      b.insert(b.end(), f->breakpoints().begin(), f->breakpoints().end());
+    return b;
+  }());
+  struct Item {
+    const AgeFunction* f;
+    const char* name;
+    bool needs_integral;
+  };
+  for (const Item& item :
+       {Item{&model.mortality, "mu(a)", false}, Item{&model.birth_kernel, "k(a)", true},
+        Item{&model.output_weight, "p(a)", true}}) {
+    double minimum, argmin;
+    std::string negative = where_negative(*item.f, A, item.name, minimum, argmin);
+    if (!std::isfinite(minimum)) {
+      problems.push_back(std::string(item.name) + " is not finite on [0, A]");
+      continue;
+    }
+    if (!negative.empty()) problems.push_back(negative);
+    if (item.needs_integral) {
+      double integral = 0.0;
+      for (Eigen::Index i = 0; i < rule.nodes.size(); ++i)
+        integral += rule.weights[i] * (*item.f)(rule.nodes[i]);
+      facts.push_back(std::string("int ") + item.name + " = " + num(integral));
+      if (!(integral > 0))
+        problems.push_back(std::string("int ") + item.name + " da = " + num(integral) +
+                           " is not > 0");
+    }
+    facts.push_back(std::string("min ") + item.name + " = " + num(minimum));
+  }
+  AssumptionCheck check;
+  check.ok = problems.empty();
+  std::string list;
+  for (const auto& s : (check.ok ? facts : problems)) list += (list.empty() ? "" : "; ") + s;
+  check.message = check.ok ? "A1 holds: k, p >= 0 with positive integral, mu >= 0 (" + list + ")"
+                           : "A1 fails: " + list +
+                                 " (needs k, p >= 0 with positive integral and mu >= 0 on [0, A])";
+  return check;
+}
+
+AssumptionCheck check_a2(const AgeModel& model) {
+  AssumptionCheck check;
+  const std::string bounds =
+      "[D_min, D_max] = [" + num(model.dilution_min) + ", " + num(model.dilution_max) + "]";
+  check.ok = model.dilution_min >= 0 && model.dilution_min < model.dilution_max;
+  check.message = check.ok ? "A2 holds: " + bounds + " with 0 <= D_min < D_max"
+                           : "A2 fails: " + bounds + " (needs 0 <= D_min < D_max)";
+  return check;
+}
+
+AssumptionCheck check_b1(const AgeModel& model, double equilibrium_dilution) {
+  AssumptionCheck check;
+  check.ok = model.dilution_min < equilibrium_dilution && equilibrium_dilution < model.dilution_max;
+  const std::string where = "D* = " + num(equilibrium_dilution) + (check.ok ? " is" : " is not") +
+                            " inside (D_min, D_max) = (" + num(model.dilution_min) + ", " +
+                            num(model.dilution_max) + ")";
+  check.message = check.ok ? "B1 holds: " + where
+                           : "B1 fails: " + where +
+                                 "; widen dilution_bounds or change the model (the equilibrium "
+                                 "must be reachable by the input)";
+  return check;
+}
+
+B3Check check_b3(const Equilibrium& equilibrium) {
+  B3Check check;
+  const Minimum at_zero = minimise_over_lambda(equilibrium, 0.0);
+  check.lambda = at_zero.lambda;
+  check.value = at_zero.value;
+  check.ok = at_zero.value < 1.0;
+  // sigma_max: root of g(sigma) = min_lambda f(sigma, lambda) - 1, g increasing.
+  auto g = [&](double sigma) { return minimise_over_lambda(equilibrium, sigma).value - 1.0; };
+  const double cap = 600.0 / equilibrium.model().age_max;
+  double lo = 0.0, hi = 0.0, g_lo = at_zero.value - 1.0, g_hi = g_lo;
+  if (g_lo < 0) {
+    for (hi = 0.25; (g_hi = g(hi)) < 0; lo = hi, g_lo = g_hi, hi *= 2)
+      if (hi > cap)
+        throw NumericalError("B3: the weighted integral stays below 1 up to sigma = " + num(hi));
+  } else {
+    for (lo = -0.25; (g_lo = g(lo)) >= 0; hi = lo, g_hi = g_lo, lo *= 2)
+      if (lo < -cap)
+        throw NumericalError("B3: the weighted integral stays above 1 down to sigma = " + num(lo));
+  }
+  if (g_hi == 0.0) {
+    check.sigma_max = hi;
+  } else {
+    std::uintmax_t iterations = 100;
+    auto [a, b] = boost::math::tools::toms748_solve(
+        g, lo, hi, g_lo, g_hi, boost::math::tools::eps_tolerance<double>(40), iterations);
+    check.sigma_max = 0.5 * (a + b);
+  }
+  check.lambda_at_sigma_max = minimise_over_lambda(equilibrium, check.sigma_max).lambda;
+  const std::string found = "min over lambda of int |k~ - lambda tail/mean| = " + num(check.value) +
+                            " at lambda = " + num(check.lambda);
+  const std::string weighted = "the weighted form int e^{sigma a}|...| < 1 holds for sigma < " +
+                               num(check.sigma_max) +
+                               " (lambda = " + num(check.lambda_at_sigma_max) + " at sigma_max)";
+  check.message = check.ok ? "B3 holds: " + found + " < 1; " + weighted
+                           : "B3 fails: " + found + " >= 1; " + weighted +
+                                 "; the certificate of Theorem 1 needs sigma > 0";
+  return check;
+}
+
+}  // namespace yieldtrack

@@ -1,0 +1,367 @@
+// Roots of F(s) = int_0^A k~(a) e^{-s a} da - 1 in a box (IDE_psi).
+//
+// F is entire, so the number of roots inside a closed contour is the winding
+// number of F along it (argument principle). The winding along each edge is
+// accumulated adaptively: a segment is accepted when its two halves each turn
+// the argument by less than pi/4 and agree with the whole, otherwise it is
+// halved. A contour that passes (numerically) through a root is rejected and
+// the caller moves it. Boxes are halved until each holds at most one root;
+// that root is found by Newton's method (F' = -int a k~ e^{-s a}) from the
+// box centre and accepted only if it lies in its box. F is a weighted sum of
+// exponentials over the equilibrium's quadrature nodes, so each evaluation is
+// one pass over the nodes.
+#include "model/spectrum.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <optional>
+
+#include "model/errors.h"
+
+namespace yieldtrack {
+
+namespace {
+
+using Complex = std::complex<double>;
+
+struct Box {
+  double re0, re1, im0, im1;
+  Complex centre() const { return {0.5 * (re0 + re1), 0.5 * (im0 + im1)}; }
+  bool contains(Complex s, double margin) const {
+    return s.real() > re0 - margin && s.real() < re1 + margin && s.imag() > im0 - margin &&
+           s.imag() < im1 + margin;
+  }
+};
+
+// F(s) and F'(s) from nodes a_i and weights c_i = w_i k~(a_i).
+class Characteristic {
+ public:
+  Characteristic(Eigen::ArrayXd nodes, Eigen::ArrayXd weights)
+      : a_(std::move(nodes)), c_(std::move(weights)) {}
+
+  Complex value(Complex s) const {
+    Complex sum = 0.0;
+    for (Eigen::Index i = 0; i < a_.size(); ++i) sum += c_[i] * std::exp(-s * a_[i]);
+    return sum - 1.0;
+  }
+  // F(s), F'(s) and the size of the terms sum |c_i e^{-s a_i}| in one pass.
+  std::pair<Complex, Complex> value_and_slope(Complex s, double* size = nullptr) const {
+    double re = 0.0, im = 0.0, dre = 0.0, dim = 0.0, total = 0.0;
+    for (Eigen::Index i = 0; i < a_.size(); ++i) {
+      const double magnitude = c_[i] * std::exp(-s.real() * a_[i]);
+      const double angle = s.imag() * a_[i];
+      const double tr = magnitude * std::cos(angle), ti = -magnitude * std::sin(angle);
+      re += tr, im += ti;
+      dre -= a_[i] * tr, dim -= a_[i] * ti;
+      total += std::abs(magnitude);
+    }
+    if (size) *size = 1.0 + total;
+    return {Complex(re - 1.0, im), Complex(dre, dim)};
+  }
+
+ private:
+  Eigen::ArrayXd a_, c_;
+};
+
+struct Sample {
+  Complex z, f, df;
+};
+// Samples along a line, endpoints included; between consecutive samples the
+// argument of F turns by less than 1 rad (checked), so the principal values
+// of arg(F_{i+1}/F_i) add up to the true change.
+using Path = std::vector<Sample>;
+
+struct NearRoot {};  // a path passed (numerically) through a root
+
+class Sampler {
+ public:
+  Sampler(const Characteristic& f, double max_step) : f_(f), max_step_(max_step) {}
+
+  Sample at(Complex z) {
+    ++evaluations_;
+    double size = 0.0;
+    auto [value, slope] = f_.value_and_slope(z, &size);
+    if (!std::isfinite(value.real()) || !std::isfinite(value.imag()))
+      throw NumericalError("spectrum: F(s) is not finite at s = " + format_number(z.real()) +
+                           (z.imag() < 0 ? " - " : " + ") + format_number(std::abs(z.imag())) +
+                           "j");
+    if (std::abs(value) < 1e-9 * size) throw NearRoot{};
+    return {z, value, slope};
+  }
+
+  // From `start` to z1 (both included); the step follows |F'/F|.
+  Path path(const Sample& start, Complex z1) {
+    Path samples{start};
+    const Complex direction = z1 - start.z;
+    const double length = std::abs(direction);
+    double t = 0.0;
+    while (t < length) {
+      const Sample& here = samples.back();
+      const double rate = std::abs(here.df / here.f);
+      double h = std::min({max_step_, 1.0 / std::max(rate, 1e-300), length - t});
+      for (;;) {
+        const double next_t = t + h >= length * (1 - 1e-14) ? length : t + h;
+        const Complex z = next_t == length ? z1 : start.z + direction * (next_t / length);
+        Sample next = at(z);
+        const double turn = std::abs(std::arg(next.f / here.f));
+        const double predicted = std::abs(next.df / next.f) * (next_t - t);
+        if (turn < 1.2 && predicted < 2.0) {
+          samples.push_back(next);
+          t = next_t;
+          break;
+        }
+        h /= 3;
+        if (h < 1e-12 * std::max(1.0, length)) throw NearRoot{};
+      }
+    }
+    return samples;
+  }
+
+  long evaluations() const { return evaluations_; }
+
+ private:
+  const Characteristic& f_;
+  double max_step_;
+  long evaluations_ = 0;
+};
+
+double turning(const Path& path) {
+  double total = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) total += std::arg(path[i].f / path[i - 1].f);
+  return total;
+}
+
+Path reversed(Path path) {
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+// Splits a path at `cut` (on its line): the part up to cut, the part from cut.
+std::pair<Path, Path> split(const Path& path, const Sample& cut, Sampler& sampler) {
+  const Complex z0 = path.front().z, direction = path.back().z - z0;
+  auto position = [&](Complex z) { return std::real((z - z0) / direction); };
+  const double t = position(cut.z);
+  std::size_t i = 0;
+  while (i + 2 < path.size() && position(path[i + 1].z) <= t) ++i;
+  Path first(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(i) + 1);
+  Path gap = sampler.path(first.back(), cut.z);
+  gap.back() = cut;
+  first.insert(first.end(), gap.begin() + 1, gap.end());
+  Path second = sampler.path(cut, path[i + 1].z);
+  second.back() = path[i + 1];
+  second.insert(second.end(), path.begin() + static_cast<std::ptrdiff_t>(i) + 2, path.end());
+  return {first, second};
+}
+
+// A box with its sampled boundary: bottom, right, top, left, counterclockwise.
+struct Region {
+  Box box;
+  std::array<Path, 4> edges;
+  int count() const {
+    double total = 0.0;
+    for (const auto& edge : edges) total += turning(edge);
+    const double turns = total / (2 * std::numbers::pi);
+    const double rounded = std::round(turns);
+    if (std::abs(turns - rounded) > 1e-6 || rounded < 0)
+      throw NumericalError("spectrum: winding number " + format_number(turns) +
+                           " is not a non-negative integer");
+    return static_cast<int>(rounded);
+  }
+};
+
+Region outer_region(const Box& box, Sampler& sampler) {
+  const Sample c00 = sampler.at({box.re0, box.im0}), c10 = sampler.at({box.re1, box.im0}),
+               c11 = sampler.at({box.re1, box.im1}), c01 = sampler.at({box.re0, box.im1});
+  Region region{box, {}};
+  region.edges[0] = sampler.path(c00, c10.z);
+  region.edges[1] = sampler.path(c10, c11.z);
+  region.edges[2] = sampler.path(c11, c01.z);
+  region.edges[3] = sampler.path(c01, c00.z);
+  return region;
+}
+
+// Cuts a region at `fraction` of its longer side (horizontal cut when taller).
+std::pair<Region, Region> cut_region(const Region& r, double fraction, Sampler& sampler) {
+  const Box& b = r.box;
+  Region first = r, second = r;
+  if (b.im1 - b.im0 >= b.re1 - b.re0) {
+    const double y = b.im0 + fraction * (b.im1 - b.im0);
+    const Sample right = sampler.at({b.re1, y}), left = sampler.at({b.re0, y});
+    auto [right_low, right_high] = split(r.edges[1], right, sampler);
+    auto [left_high, left_low] = split(r.edges[3], left, sampler);
+    Path line = sampler.path(right, left.z);
+    line.back() = left;
+    first.box.im1 = y, second.box.im0 = y;
+    first.edges = {r.edges[0], right_low, line, left_low};
+    second.edges = {reversed(line), right_high, r.edges[2], left_high};
+  } else {
+    const double x = b.re0 + fraction * (b.re1 - b.re0);
+    const Sample bottom = sampler.at({x, b.im0}), top = sampler.at({x, b.im1});
+    auto [bottom_left, bottom_right] = split(r.edges[0], bottom, sampler);
+    auto [top_right, top_left] = split(r.edges[2], top, sampler);
+    Path line = sampler.path(bottom, top.z);
+    line.back() = top;
+    first.box.re1 = x, second.box.re0 = x;
+    first.edges = {bottom_left, line, top_left, r.edges[3]};
+    second.edges = {bottom_right, r.edges[1], top_right, reversed(line)};
+  }
+  return {first, second};
+}
+
+std::optional<Complex> newton(const Characteristic& f, Complex s, double tolerance) {
+  for (int iteration = 0; iteration < 60; ++iteration) {
+    auto [value, slope] = f.value_and_slope(s);
+    if (slope == 0.0) return std::nullopt;
+    const Complex step = value / slope;
+    s -= step;
+    if (!std::isfinite(s.real()) || !std::isfinite(s.imag())) return std::nullopt;
+    if (std::abs(step) <= tolerance * std::max(1.0, std::abs(s))) return s;
+  }
+  return std::nullopt;
+}
+
+class Finder {
+ public:
+  Finder(const Characteristic& f, Sampler& sampler, double tolerance)
+      : f_(f), sampler_(sampler), tolerance_(tolerance) {}
+
+  void solve(const Region& region, int count, int depth) {
+    if (count <= 0) return;
+    const Box& box = region.box;
+    const double width = box.re1 - box.re0, height = box.im1 - box.im0;
+    if (count == 1) {
+      if (auto s = newton(f_, box.centre(), tolerance_);
+          s && box.contains(*s, 1e-9 * std::max(width, height))) {
+        roots_.push_back(*s);
+        return;
+      }
+    }
+    if (depth > 60 || std::max(width, height) < 1e-9) {
+      // A cluster (or multiple root) too tight to separate: keep one estimate.
+      if (auto s = newton(f_, box.centre(), tolerance_)) roots_.push_back(*s);
+      return;
+    }
+    for (double fraction : {0.5 + 0.0317, 0.5 - 0.0583, 0.5 + 0.1129, 0.5 - 0.1371, 0.5}) {
+      std::optional<std::pair<Region, Region>> parts;
+      try {
+        parts = cut_region(region, fraction, sampler_);
+      } catch (const NearRoot&) {
+        continue;  // the cut passes through a root: cut elsewhere
+      }
+      const int first = parts->first.count(), second = parts->second.count();
+      if (first + second != count) continue;
+      solve(parts->first, first, depth + 1);
+      solve(parts->second, second, depth + 1);
+      return;
+    }
+    throw NumericalError("spectrum: could not split a box around a root cluster near " +
+                         format_number(box.centre().real()) + " + " +
+                         format_number(box.centre().imag()) + "j");
+  }
+
+  std::vector<Complex>& roots() { return roots_; }
+
+ private:
+  const Characteristic& f_;
+  Sampler& sampler_;
+  double tolerance_;
+  std::vector<Complex> roots_;
+};
+
+// Real roots exactly real, conjugate pairs exactly conjugate, duplicates merged.
+std::vector<Complex> tidy(std::vector<Complex> roots) {
+  for (auto& s : roots)
+    if (std::abs(s.imag()) < 1e-10 * std::max(1.0, std::abs(s))) s = {s.real(), 0.0};
+  std::vector<Complex> unique;
+  for (const auto& s : roots) {
+    bool seen = false;
+    for (const auto& t : unique) seen = seen || std::abs(s - t) < 1e-8 * std::max(1.0, std::abs(s));
+    if (!seen) unique.push_back(s);
+  }
+  for (auto& s : unique)
+    if (s.imag() < 0)
+      for (const auto& t : unique)
+        if (t.imag() > 0 && std::abs(s - std::conj(t)) < 1e-8 * std::max(1.0, std::abs(s)))
+          s = std::conj(t);
+  std::sort(unique.begin(), unique.end(), [](Complex x, Complex y) {
+    if (x.real() != y.real()) return x.real() > y.real();
+    return x.imag() > y.imag();
+  });
+  // s = 0 (up to the accuracy of D*) first.
+  auto zero =
+      std::find_if(unique.begin(), unique.end(), [](Complex s) { return std::abs(s) < 1e-8; });
+  if (zero != unique.end()) std::rotate(unique.begin(), zero, zero + 1);
+  return unique;
+}
+
+// The quadrature for F: e^{-s a} over a panel of width h is integrated to
+// near machine precision by 20 Gauss nodes when |s| h / 2 <= 8. The
+// equilibrium's own nodes are used when they are no more than needed.
+Characteristic characteristic(const Equilibrium& equilibrium, const SpectrumOptions& options) {
+  const QuadratureRule& rule = equilibrium.rule();
+  const AgeModel& model = equilibrium.model();
+  const double size =
+      std::hypot(std::max(std::abs(options.re_min), std::abs(options.re_max)), options.im_max);
+  const int panels = std::max(1, static_cast<int>(std::ceil(size * model.age_max / 16.0)));
+  std::vector<double> breakpoints = model.mortality.breakpoints();
+  for (const auto* g : {&model.birth_kernel, &model.output_weight})
+    breakpoints.insert(breakpoints.end(), g->breakpoints().begin(), g->breakpoints().end());
+  QuadratureRule own = gauss_legendre_rule(0.0, model.age_max, panels, 20, breakpoints);
+  if (own.nodes.size() >= rule.nodes.size() && rule.points >= 20)
+    return Characteristic(rule.nodes.array(),
+                          rule.weights.array() * equilibrium.kernel_at_nodes().array());
+  Eigen::ArrayXd weights(own.nodes.size());
+  for (Eigen::Index i = 0; i < own.nodes.size(); ++i)
+    weights[i] = own.weights[i] * equilibrium.normalised_kernel(own.nodes[i]);
+  return Characteristic(own.nodes.array(), weights);
+}
+
+}  // namespace
+
+std::complex<double> characteristic_integral(const Equilibrium& equilibrium,
+                                             std::complex<double> s) {
+  const QuadratureRule& rule = equilibrium.rule();
+  return Characteristic(rule.nodes.array(),
+                        rule.weights.array() * equilibrium.kernel_at_nodes().array())
+             .value(s) +
+         1.0;
+}
+
+Spectrum compute_spectrum(const Equilibrium& equilibrium, const SpectrumOptions& options) {
+  const double age_max = equilibrium.model().age_max;
+  if (!(options.re_min < options.re_max) || !(options.im_max > 0) ||
+      !std::isfinite(options.re_min) || !std::isfinite(options.re_max) ||
+      !std::isfinite(options.im_max))
+    throw InputError("spectrum_box",
+                     format_number(options.re_min) + "," + format_number(options.re_max) + "," +
+                         format_number(options.im_max),
+                     "needs RE_MIN < RE_MAX and IM_MAX > 0, all finite");
+  if (-options.re_min * age_max > 600)
+    throw InputError("spectrum_box", format_number(options.re_min),
+                     "RE_MIN * A must be > -600 (e^{-s a} would overflow)");
+  const Characteristic f = characteristic(equilibrium, options);
+  Sampler sampler(f, 2.5 / age_max);  // each term e^{-s a} turns by at most 2.5 rad per step
+  Box box{options.re_min, options.re_max, -options.im_max, options.im_max};
+  std::optional<Region> region;
+  for (int attempt = 0; attempt < 8 && !region; ++attempt) {
+    try {
+      region = outer_region(box, sampler);
+    } catch (const NearRoot&) {  // the box edge meets a root: move it outwards a little
+      const double nudge = 1e-6 * (1 << attempt) * (options.re_max - options.re_min);
+      box.re0 -= nudge, box.re1 += nudge, box.im0 -= nudge, box.im1 += nudge;
+    }
+  }
+  if (!region) throw NumericalError("spectrum: the box boundary keeps meeting roots");
+  const int counted = region->count();
+  Finder finder(f, sampler, options.tolerance);
+  finder.solve(*region, counted, 0);
+  Spectrum spectrum;
+  spectrum.roots = tidy(std::move(finder.roots()));
+  spectrum.counted = counted;
+  spectrum.complete = static_cast<int>(spectrum.roots.size()) == spectrum.counted;
+  return spectrum;
+}
+
+}  // namespace yieldtrack
