@@ -59,13 +59,19 @@ double simpson(const std::function<double(double)>& f, double a, double b, doubl
   return simpson(f, a, c, tol / 2, depth + 1) + simpson(f, c, b, tol / 2, depth + 1);
 }
 
-// The weighted B3 integral from scratch: k~ = k0 a (2-a) e^{-(D*+mu) a}, with
-// the tail int_a^2 k~ in closed form by a second adaptive quadrature.
+// The weighted B3 integral from scratch: k~ = k0 a (2-a) e^{-c a}, c = D* + mu,
+// with the tail int_a^2 k~ in closed form (antiderivative of (2a - a^2) e^{-c a})
+// and adaptive Simpson for the rest.
 double b3_by_simpson(double lambda, double sigma) {
-  double k0 = paper().eq.model().constants.at("k0"), d = paper().eq.dilution();
-  auto kt = [&](double a) { return k0 * a * (2 - a) * std::exp(-(d + 0.1) * a); };
+  double k0 = paper().eq.model().constants.at("k0"), c = paper().eq.dilution() + 0.1;
+  auto kt = [&](double a) { return k0 * a * (2 - a) * std::exp(-c * a); };
+  auto F = [&](double a) {  // d/da F = (2a - a^2) e^{-c a}
+    double i1 = -std::exp(-c * a) * (a / c + 1 / (c * c));
+    double i2 = -std::exp(-c * a) * (a * a / c + 2 * a / (c * c) + 2 / (c * c * c));
+    return 2 * i1 - i2;
+  };
   double mean = simpson([&](double s) { return s * kt(s); }, 0, 2, 1e-13);
-  auto tail = [&](double a) { return simpson(kt, a, 2, 1e-13); };
+  auto tail = [&](double a) { return k0 * (F(2) - F(a)); };
   auto f = [&](double a) {
     return std::exp(sigma * a) * std::abs(kt(a) - lambda * tail(a) / mean);
   };
