@@ -8,8 +8,11 @@
 #include <vector>
 
 #include "model/errors.h"
+#include "tracker/certificate_scenario.h"
 #include "tracker/characteristics_plant.h"
 #include "tracker/metrics.h"
+#include "tracker/scenario.h"
+#include "tracker/verification.h"
 
 namespace yieldtrack {
 namespace {
@@ -159,6 +162,25 @@ GainObjective exact_plant_objective(const Equilibrium& plant_equilibrium, const 
     ClosedLoopResult run = simulate_closed_loop(*plant, *reference, controller, bounds, loop);
     return compute_metrics(run, bounds).integral_squared_log_error;
   };
+}
+
+TuningResult tune_scenario(const Scenario& scenario, const TuningOptions& options) {
+  if (!scenario.reference) throw InputError("reference", "", "is required");
+  validate_tuning(options);
+  Equilibrium plant = Equilibrium::compute(scenario.simulated_model());
+  CertificateModel model = scenario_certificate_model(scenario, plant);
+  ValidityReport validity =
+      check_validity(*scenario.reference, plant.dilution(), model.dilution_min, model.dilution_max,
+                     scenario.validity);
+  GainObjective ise;
+  if (options.objective == TuningOptions::Objective::kSimulated) {
+    ise = exact_plant_objective(plant, resolve_initial_profile(scenario.initial_profile, plant),
+                                scenario.reference, scenario.controller,
+                                {scenario.model.dilution_min, scenario.model.dilution_max},
+                                scenario.simulation);
+  }
+  return tune_gains(model, certificate_reference(validity), scenario.controller.gains, options,
+                    ise);
 }
 
 }  // namespace yieldtrack

@@ -25,6 +25,8 @@
 
 namespace yieldtrack {
 
+struct Scenario;
+
 struct GainRange {
   double min = 0, max = 0;
 };
@@ -69,5 +71,10 @@ TuningResult tune_gains(const CertificateModel& model, const CertificateReferenc
 GainObjective exact_plant_objective(const Equilibrium& plant_equilibrium, const AgeFunction& x0,
                                     ReferencePtr reference, const ControllerOptions& base,
                                     const DilutionBounds& bounds, const ClosedLoopOptions& loop);
+
+// A scenario's tuning: certificate for the simulated model with the planning
+// bounds (tracker/certificate_scenario.h), the ISE on the exact plant from the
+// scenario's x0 over its simulation horizon, starting from its gains.
+TuningResult tune_scenario(const Scenario& scenario, const TuningOptions& options);
 
 }  // namespace yieldtrack
