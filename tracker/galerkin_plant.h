@@ -16,11 +16,11 @@
 // coefficient is exactly Pi(x0) and no spurious eigenvalue appears.
 #pragma once
 
+#include <Eigen/Dense>
 #include <complex>
+#include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "model/age_function.h"
 #include "model/equilibrium.h"
@@ -32,18 +32,25 @@ namespace yieldtrack {
 struct GalerkinOptions {
   std::string basis = "paper";  // "paper" or "modal"
   int pairs = 2;                // number of cos/sin pairs (N = 2 + 2*pairs for "paper")
+  int quadrature_panels = 16;   // Gauss-Legendre panels on [0, A] (split at breakpoints)
+  int quadrature_points = 20;   // nodes per panel
 };
 
 struct GalerkinEigenvalue {
-  std::complex<double> value;   // eigenvalue of M^{-1}N (unscaled frame, D = 0)
-  bool spurious = false;        // matches no characteristic root (comes from phi1 = x0)
+  std::complex<double> value;  // eigenvalue of M^{-1}N (unscaled frame, D = 0)
+  bool spurious = false;       // matches no characteristic root (comes from phi1 = x0)
 };
 
 class GalerkinPlant : public FactoredPlant {
  public:
-  // `equilibrium` and `spectrum` belong to the plant model; x0 must satisfy A3.
+  // `equilibrium` and `spectrum` belong to the plant model; x0 must satisfy A3
+  // (a violated boundary condition x0(0) = <k, x0> is reported in warnings()).
   // Throws InputError if there are fewer non-zero roots than `pairs`, or the basis
   // is unknown, or M is singular (x0 linearly dependent on the other trial functions).
+  // Exception: for basis "paper", an x0 that lies in the span of x* and the pairs
+  // (to 1e-8 relative in L2, e.g. x0 = c x*) is represented exactly by them;
+  // phi1 is then dropped and a warning says so. An x0 only close to that span
+  // (M ill-conditioned) is an InputError suggesting basis "modal".
   GalerkinPlant(const Equilibrium& equilibrium, const Spectrum& spectrum, const AgeFunction& x0,
                 double horizon, const GalerkinOptions& options = {});
 
@@ -62,6 +69,21 @@ class GalerkinPlant : public FactoredPlant {
   // (other than s = 0), or unstable in the frame scaled by e^{-D* t}.
   const std::vector<std::string>& warnings() const;
   const GalerkinOptions& options() const;
+
+  // Diagnostics and the discrete system (trial functions in the order of the
+  // header comment; for "paper" with phi1 dropped, as for "modal").
+  int dimension() const;                           // N
+  const Eigen::MatrixXd& mass() const;             // M
+  const Eigen::MatrixXd& stiffness() const;        // N (the matrix)
+  const Eigen::VectorXd& initial_weights() const;  // lambda0
+  const Eigen::VectorXd& output_weights() const;   // p_i = <p, phi_i>
+  Eigen::VectorXd weights(double t) const;         // e^{-D* t} lambda_free(t)
+  // ||x0 - phi^T lambda0||_2 / ||x0||_2: 0 for "paper", the truncation of the
+  // modal series at t = 0 for "modal".
+  double initial_representation_error() const;
+  // max_j |(M^{-1}N)_{1j}| / max |M^{-1}N| over the columns of x* and the pairs
+  // ("paper" basis only, else 0): their span is invariant, so this is ~1e-14.
+  double invariance_defect() const;
 
  private:
   struct Impl;

@@ -1,0 +1,390 @@
+// GalerkinPlant: the paper's section 6 (PDE_weak, lambda_dot) with closed-form
+// propagation. All integrals use a PanelRule on [0, A] (Gauss-Legendre panels
+// split at the breakpoints of mu, k, p and x0); x0' comes from the panel's
+// spectral differentiation, x*' = -(D* + mu) x* and the pair derivatives are
+// analytic:
+//   C = cos(w a) e^{sig a} x*:  C' = (sig - D* - mu) C - w S
+//   S = sin(w a) e^{sig a} x*:  S' = (sig - D* - mu) S + w C.
+// K = M^{-1} N is diagonalised once, K = V diag(nu) V^{-1}, so that in the
+// frame scaled by e^{-D* t}
+//   lambda_s(t) = Re sum_i V_i (V^{-1} lambda0)_i e^{(nu_i - D*) t},
+//   h(t) = p^T lambda_s(t),   r_free(t)^2 = lambda_s^T G lambda_s,
+// with G the Gram matrix of the residual columns phi_j' + mu phi_j + (phi^T K)_j.
+// An ill-conditioned V falls back to the matrix exponential.
+#include "tracker/galerkin_plant.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "model/errors.h"
+#include "tracker/galerkin_panels.h"
+
+namespace yieldtrack {
+
+namespace {
+
+using Complex = std::complex<double>;
+
+constexpr double kSpanTolerance = 1e-8;        // x0 this close to the span: drop phi1
+constexpr double kDependenceTolerance = 1e-5;  // closer than this (not in it): M ill-conditioned
+constexpr double kMassConditionLimit = 1e12;   // trial functions numerically dependent
+constexpr double kMatchTolerance = 1e-6;       // eigenvalue = D* + s, relative
+constexpr double kEigenvectorConditionLimit = 1e8;
+constexpr double kCompatibilityTolerance = 1e-6;
+
+std::string describe(Complex z) {
+  std::string text = format_number(z.real());
+  if (z.imag() != 0.0)
+    text += (z.imag() < 0 ? " - " : " + ") + format_number(std::abs(z.imag())) + "j";
+  return text;
+}
+
+// The roots with Im s > 0, by decreasing real part.
+std::vector<Complex> upper_roots(const Spectrum& spectrum) {
+  std::vector<Complex> roots;
+  for (Complex s : spectrum.roots)
+    if (s.imag() > 1e-10 * std::max(1.0, std::abs(s))) roots.push_back(s);
+  std::stable_sort(roots.begin(), roots.end(),
+                   [](Complex a, Complex b) { return a.real() > b.real(); });
+  return roots;
+}
+
+void validate(const GalerkinOptions& options, double horizon, std::size_t available) {
+  if (options.basis != "paper" && options.basis != "modal")
+    throw InputError("simulation.basis", "\"" + options.basis + "\"",
+                     "must be \"paper\" (x0, x*, cos/sin pairs) or \"modal\" (x*, pairs)");
+  if (options.pairs < 0)
+    throw InputError("simulation.pairs", std::to_string(options.pairs), "must be >= 0");
+  if (static_cast<std::size_t>(options.pairs) > available)
+    throw InputError("simulation.pairs", std::to_string(options.pairs),
+                     "needs that many complex characteristic roots with Im s > 0, but the "
+                     "spectrum has only " +
+                         std::to_string(available) + "; use at most " + std::to_string(available) +
+                         " pairs or widen the spectrum search box");
+  if (!(horizon > 0.0) || !std::isfinite(horizon))
+    throw InputError("simulation.horizon", format_number(horizon), "must be positive and finite");
+  if (options.quadrature_panels < 1 || options.quadrature_points < 2)
+    throw InputError("simulation.quadrature",
+                     std::to_string(options.quadrature_panels) + " x " +
+                         std::to_string(options.quadrature_points),
+                     "needs at least 1 panel and 2 points per panel");
+}
+
+Eigen::VectorXd sample(const AgeFunction& f, const Eigen::VectorXd& nodes) {
+  return nodes.unaryExpr([&](double a) { return f(a); });
+}
+
+// Trial functions and their derivatives at the nodes, one column each.
+struct TrialFunctions {
+  Eigen::MatrixXd value, slope;
+};
+
+// x*, then cos/sin pairs for the given roots (sigma + j omega = -s).
+TrialFunctions equilibrium_modes(const Equilibrium& equilibrium, const PanelRule& panels,
+                                 const Eigen::VectorXd& mortality,
+                                 const std::vector<Complex>& roots) {
+  const Eigen::VectorXd& a = panels.nodes();
+  const Eigen::VectorXd xstar = a.unaryExpr([&](double x) { return equilibrium.profile(x); });
+  const Eigen::ArrayXd decay = equilibrium.dilution() + mortality.array();  // -x*'/x*
+  const Eigen::Index m = 1 + 2 * static_cast<Eigen::Index>(roots.size());
+  TrialFunctions basis{Eigen::MatrixXd(a.size(), m), Eigen::MatrixXd(a.size(), m)};
+  basis.value.col(0) = xstar;
+  basis.slope.col(0) = -(decay * xstar.array()).matrix();
+  for (std::size_t k = 0; k < roots.size(); ++k) {
+    const double sigma = -roots[k].real(), omega = -roots[k].imag();
+    const Eigen::ArrayXd envelope = (sigma * a.array()).exp() * xstar.array();
+    const Eigen::ArrayXd c = (omega * a.array()).cos() * envelope;
+    const Eigen::ArrayXd s = (omega * a.array()).sin() * envelope;
+    basis.value.col(1 + 2 * k) = c.matrix();
+    basis.value.col(2 + 2 * k) = s.matrix();
+    basis.slope.col(1 + 2 * k) = ((sigma - decay) * c - omega * s).matrix();
+    basis.slope.col(2 + 2 * k) = ((sigma - decay) * s + omega * c).matrix();
+  }
+  return basis;
+}
+
+double weighted_norm(const PanelRule& panels, const Eigen::VectorXd& f) {
+  return std::sqrt(panels.weights().dot(f.cwiseAbs2()));
+}
+
+// Biorthogonal coefficients c_s = <pi_s, x0> / <pi_s, phi_s>, phi_s = e^{-s a} x*,
+// pi_s(a) = int_a^A k~(r) e^{-s r} dr * e^{s a} / S(a); as real weights on
+// [x*, C_k, S_k]: c_0, 2 Re c_k, -2 Im c_k.
+Eigen::VectorXd modal_coefficients(const Equilibrium& equilibrium, const PanelRule& panels,
+                                   const Eigen::VectorXd& x0, const std::vector<Complex>& roots) {
+  const Eigen::VectorXd& a = panels.nodes();
+  const Eigen::VectorXd kernel =
+      a.unaryExpr([&](double x) { return equilibrium.normalised_kernel(x); });
+  const Eigen::VectorXd survival = a.unaryExpr([&](double x) { return equilibrium.survival(x); });
+  const Eigen::VectorXd xstar = a.unaryExpr([&](double x) { return equilibrium.profile(x); });
+  const Eigen::VectorXcd w = panels.weights().cast<Complex>();
+  auto coefficient = [&](Complex s) {
+    const Eigen::ArrayXcd shift = (-s * a.cast<Complex>().array()).exp();  // e^{-s a}
+    const Eigen::VectorXcd tail =
+        panels.tail_integral((kernel.cast<Complex>().array() * shift).matrix());
+    const Eigen::ArrayXcd adjoint = tail.array() / (shift * survival.cast<Complex>().array());
+    const Complex numerator = w.dot((adjoint * x0.cast<Complex>().array()).matrix());
+    const Complex normaliser = w.dot((adjoint * shift * xstar.cast<Complex>().array()).matrix());
+    return numerator / normaliser;
+  };
+  Eigen::VectorXd lambda0(1 + 2 * roots.size());
+  lambda0(0) = coefficient(0.0).real();
+  for (std::size_t k = 0; k < roots.size(); ++k) {
+    const Complex c = coefficient(roots[k]);
+    lambda0(1 + 2 * k) = 2.0 * c.real();
+    lambda0(2 + 2 * k) = -2.0 * c.imag();
+  }
+  return lambda0;
+}
+
+double scaled_condition(const Eigen::MatrixXd& mass) {
+  const Eigen::VectorXd scale = mass.diagonal().cwiseSqrt().cwiseInverse();
+  const Eigen::MatrixXd scaled = scale.asDiagonal() * mass * scale.asDiagonal();
+  const Eigen::VectorXd values =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(scaled).eigenvalues();
+  return values(0) > 0.0 ? values(values.size() - 1) / values(0)
+                         : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+struct GalerkinPlant::Impl {
+  GalerkinOptions options;
+  double dilution = 0, horizon = 0;
+  Eigen::MatrixXd mass, stiffness, dynamics, residual_gram;
+  Eigen::VectorXd lambda0, output;
+  bool diagonal = true;                // else matrix exponential per call
+  Eigen::VectorXcd rates;              // nu_i - D*
+  Eigen::MatrixXcd weight_modes;       // V diag(V^{-1} lambda0)
+  Eigen::VectorXcd output_amplitudes;  // p^T weight_modes
+  std::vector<GalerkinEigenvalue> eigenvalues;
+  std::vector<std::string> warnings;
+  double representation_error = 0, invariance_defect = 0;
+
+  Eigen::VectorXd weights(double t) const {
+    if (!diagonal) return std::exp(-dilution * t) * ((dynamics * t).exp() * lambda0);
+    return (weight_modes * (rates * t).array().exp().matrix()).real();
+  }
+  double output_at(double t) const {
+    if (!diagonal) return output.dot(weights(t));
+    return (output_amplitudes.array() * (rates * t).array().exp()).sum().real();
+  }
+
+  void build_paper(const PanelRule& panels, const TrialFunctions& modes, const Eigen::VectorXd& x0,
+                   const Eigen::VectorXd& x0_slope, const std::string& x0_text,
+                   TrialFunctions& basis);
+  void assemble(const PanelRule& panels, const TrialFunctions& basis,
+                const Eigen::VectorXd& mortality, const Eigen::VectorXd& weight);
+  void diagonalise();
+  void classify(const std::vector<Complex>& used, const std::vector<Complex>& all, bool with_x0);
+};
+
+void GalerkinPlant::Impl::build_paper(const PanelRule& panels, const TrialFunctions& modes,
+                                      const Eigen::VectorXd& x0, const Eigen::VectorXd& x0_slope,
+                                      const std::string& x0_text, TrialFunctions& basis) {
+  // Distance of x0 from span{x*, pairs} in L2, by weighted least squares.
+  const Eigen::VectorXd root_w = panels.weights().cwiseSqrt();
+  const Eigen::MatrixXd design = root_w.asDiagonal() * modes.value;
+  const Eigen::VectorXd target = root_w.asDiagonal() * x0;
+  const Eigen::VectorXd c = design.colPivHouseholderQr().solve(target);
+  const double distance = (target - design * c).norm() / target.norm();
+  if (distance < kSpanTolerance) {
+    basis = modes;
+    lambda0 = c;
+    warnings.push_back(
+        "initial profile lies in the span of x* and the cos/sin pairs (relative "
+        "L2 distance " +
+        format_number(distance) +
+        "); phi1 = x0 would make M singular, so it is dropped and x0 is represented "
+        "exactly by the other trial functions (N = " +
+        std::to_string(c.size()) + ")");
+    return;
+  }
+  if (distance < kDependenceTolerance)
+    throw InputError("initial_profile", x0_text,
+                     "is nearly a linear combination of x* and the cos/sin trial functions "
+                     "(relative L2 distance " +
+                         format_number(distance) +
+                         "), so the paper basis (phi1 = x0) has an ill-conditioned M; use "
+                         "\"simulation.basis\": \"modal\"");
+  const Eigen::Index m = modes.value.cols();
+  basis.value.resize(x0.size(), m + 1);
+  basis.slope.resize(x0.size(), m + 1);
+  basis.value << x0, modes.value;
+  basis.slope << x0_slope, modes.slope;
+  lambda0 = Eigen::VectorXd::Unit(m + 1, 0);
+}
+
+void GalerkinPlant::Impl::assemble(const PanelRule& panels, const TrialFunctions& basis,
+                                   const Eigen::VectorXd& mortality,
+                                   const Eigen::VectorXd& weight) {
+  const auto w = panels.weights().asDiagonal();
+  mass = basis.value.transpose() * w * basis.value;
+  const Eigen::MatrixXd generator = basis.slope + mortality.asDiagonal() * basis.value;
+  stiffness = -basis.value.transpose() * w * generator;
+  const double condition = scaled_condition(mass);
+  if (!(condition < kMassConditionLimit))
+    throw InputError("simulation.pairs", std::to_string(options.pairs),
+                     "gives numerically dependent trial functions (condition number of the "
+                     "diagonally scaled M: " +
+                         format_number(condition) + "); use fewer pairs");
+  dynamics = mass.llt().solve(stiffness);
+  output = basis.value.transpose() * w * weight;
+  const Eigen::MatrixXd residual = generator + basis.value * dynamics;
+  residual_gram = residual.transpose() * w * residual;
+}
+
+void GalerkinPlant::Impl::diagonalise() {
+  const Eigen::EigenSolver<Eigen::MatrixXd> solver(dynamics);
+  if (solver.info() != Eigen::Success)
+    throw NumericalError("galerkin: eigen-decomposition of M^{-1}N failed");
+  const Eigen::MatrixXcd vectors = solver.eigenvectors();
+  rates = solver.eigenvalues().array() - dilution;
+  const Eigen::VectorXd singular = vectors.jacobiSvd().singularValues();
+  const double condition = singular(0) / singular(singular.size() - 1);
+  diagonal = std::isfinite(condition) && condition < kEigenvectorConditionLimit;
+  const Eigen::VectorXcd modal = vectors.fullPivLu().solve(lambda0.cast<Complex>());
+  weight_modes = vectors * modal.asDiagonal();
+  output_amplitudes = weight_modes.transpose() * output.cast<Complex>();
+  eigenvalues.clear();
+  for (Complex nu : solver.eigenvalues()) eigenvalues.push_back({nu, false});
+  std::sort(eigenvalues.begin(), eigenvalues.end(), [](const auto& x, const auto& y) {
+    return x.value.real() != y.value.real() ? x.value.real() > y.value.real()
+                                            : x.value.imag() > y.value.imag();
+  });
+}
+
+// Marks every eigenvalue that matches no D* + s (s = 0, the used roots and their
+// conjugates) as spurious; warns about a slow or unstable spurious mode.
+void GalerkinPlant::Impl::classify(const std::vector<Complex>& used,
+                                   const std::vector<Complex>& all, bool with_x0) {
+  std::vector<Complex> targets{dilution};
+  for (Complex s : used) {
+    targets.push_back(dilution + s);
+    targets.push_back(dilution + std::conj(s));
+  }
+  std::vector<bool> claimed(eigenvalues.size(), false);
+  for (Complex target : targets) {
+    std::size_t best = 0;
+    double distance = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < eigenvalues.size(); ++i)
+      if (!claimed[i] && std::abs(eigenvalues[i].value - target) < distance) {
+        best = i;
+        distance = std::abs(eigenvalues[i].value - target);
+      }
+    if (!(distance < std::numeric_limits<double>::infinity())) continue;
+    claimed[best] = true;
+    if (distance > kMatchTolerance * (1.0 + std::abs(target)))
+      warnings.push_back("eigenvalue " + describe(eigenvalues[best].value) +
+                         " of M^{-1}N differs from D* + s = " + describe(target) + " by " +
+                         format_number(distance) +
+                         ": the quadrature does not resolve the trial functions; raise "
+                         "simulation.quadrature");
+  }
+  for (std::size_t i = 0; i < eigenvalues.size(); ++i) {
+    eigenvalues[i].spurious = !claimed[i];
+    if (claimed[i]) continue;
+    const double rate = eigenvalues[i].value.real() - dilution;
+    const std::string what = "spurious eigenvalue " + describe(eigenvalues[i].value) +
+                             " of M^{-1}N (from phi1 = x0; rate " + format_number(rate) +
+                             " in the frame scaled by e^{-D* t})";
+    if (rate > 0.0)
+      warnings.push_back(what +
+                         " is unstable: the Galerkin output grows away from the true "
+                         "solution; use \"basis\": \"modal\" or the characteristics plant");
+    else if (!all.empty() && rate > all.front().real())
+      warnings.push_back(what +
+                         " decays slower than the slowest true mode s = " + describe(all.front()) +
+                         ": the Galerkin transient is dominated by an artefact; use \"basis\": "
+                         "\"modal\" or the characteristics plant");
+  }
+  if (with_x0) {
+    const Eigen::Index m = dynamics.cols();
+    const double scale = dynamics.cwiseAbs().maxCoeff();
+    invariance_defect = m > 1 ? dynamics.row(0).tail(m - 1).cwiseAbs().maxCoeff() / scale : 0.0;
+  }
+}
+
+GalerkinPlant::GalerkinPlant(const Equilibrium& equilibrium, const Spectrum& spectrum,
+                             const AgeFunction& x0, double horizon,
+                             const GalerkinOptions& options) {
+  const std::vector<Complex> all = upper_roots(spectrum);
+  validate(options, horizon, all.size());
+  auto impl = std::make_shared<Impl>();
+  impl->options = options;
+  impl->dilution = equilibrium.dilution();
+  impl->horizon = horizon;
+  const std::vector<Complex> used(all.begin(), all.begin() + options.pairs);
+
+  const AgeModel& model = equilibrium.model();
+  std::vector<double> breakpoints = x0.breakpoints();
+  for (const AgeFunction* f : {&model.mortality, &model.birth_kernel, &model.output_weight})
+    breakpoints.insert(breakpoints.end(), f->breakpoints().begin(), f->breakpoints().end());
+  const PanelRule panels(0.0, model.age_max, options.quadrature_panels, options.quadrature_points,
+                         breakpoints);
+  const Eigen::VectorXd mortality = sample(model.mortality, panels.nodes());
+  const Eigen::VectorXd weight = sample(model.output_weight, panels.nodes());
+  const Eigen::VectorXd initial = sample(x0, panels.nodes());
+  if (!initial.allFinite())
+    throw InputError("initial_profile", x0.description(), "is not finite on [0, A]");
+  if (!(weighted_norm(panels, initial) > 0.0))
+    throw InputError("initial_profile", x0.description(), "is zero on [0, A]; A3 needs x0 > 0");
+
+  const double boundary = x0(0.0);
+  const double births = panels.weights().dot(
+      (initial.array() * sample(model.birth_kernel, panels.nodes()).array()).matrix());
+  if (std::abs(boundary - births) >
+      kCompatibilityTolerance * std::max(std::abs(boundary), std::abs(births)))
+    impl->warnings.push_back("initial profile violates the boundary condition (A3): x0(0) = " +
+                             format_number(boundary) + " but <k, x0> = " + format_number(births));
+
+  const TrialFunctions modes = equilibrium_modes(equilibrium, panels, mortality, used);
+  TrialFunctions basis;
+  if (options.basis == "paper") {
+    impl->build_paper(panels, modes, initial, panels.derivative(initial), x0.description(), basis);
+  } else {
+    basis = modes;
+    impl->lambda0 = modal_coefficients(equilibrium, panels, initial, used);
+  }
+  impl->representation_error =
+      weighted_norm(panels, initial - basis.value * impl->lambda0) / weighted_norm(panels, initial);
+  impl->assemble(panels, basis, mortality, weight);
+  impl->diagonalise();
+  impl->classify(used, all, basis.value.cols() == modes.value.cols() + 1);
+  if (!std::isfinite(impl->output_at(horizon)))
+    throw NumericalError("galerkin: the free output is not finite at the horizon t = " +
+                         format_number(horizon));
+  impl_ = std::move(impl);
+}
+
+double GalerkinPlant::scaling_dilution() const { return impl_->dilution; }
+double GalerkinPlant::free_output(double t) const { return impl_->output_at(t); }
+double GalerkinPlant::horizon() const { return impl_->horizon; }
+
+double GalerkinPlant::free_residual(double t) const {
+  const Eigen::VectorXd lambda = impl_->weights(t);
+  return std::sqrt(std::max(0.0, lambda.dot(impl_->residual_gram * lambda)));
+}
+
+double GalerkinPlant::free_residual_relative(double t) const {
+  const Eigen::VectorXd lambda = impl_->weights(t);
+  const double norm = std::sqrt(std::max(0.0, lambda.dot(impl_->mass * lambda)));
+  return std::sqrt(std::max(0.0, lambda.dot(impl_->residual_gram * lambda))) / norm;
+}
+
+const std::vector<GalerkinEigenvalue>& GalerkinPlant::eigenvalues() const {
+  return impl_->eigenvalues;
+}
+const std::vector<std::string>& GalerkinPlant::warnings() const { return impl_->warnings; }
+const GalerkinOptions& GalerkinPlant::options() const { return impl_->options; }
+int GalerkinPlant::dimension() const { return static_cast<int>(impl_->lambda0.size()); }
+const Eigen::MatrixXd& GalerkinPlant::mass() const { return impl_->mass; }
+const Eigen::MatrixXd& GalerkinPlant::stiffness() const { return impl_->stiffness; }
+const Eigen::VectorXd& GalerkinPlant::initial_weights() const { return impl_->lambda0; }
+const Eigen::VectorXd& GalerkinPlant::output_weights() const { return impl_->output; }
+Eigen::VectorXd GalerkinPlant::weights(double t) const { return impl_->weights(t); }
+double GalerkinPlant::initial_representation_error() const { return impl_->representation_error; }
+double GalerkinPlant::invariance_defect() const { return impl_->invariance_defect; }
+
+}  // namespace yieldtrack
