@@ -1,0 +1,34 @@
+// The thin bridge from an NlpProblem (planner/nlp_problem.h) to Ipopt's TNLP:
+// it copies bounds, values and derivatives, sets the options and reports the
+// solver's status. All the mathematics lives in the NlpProblem.
+#pragma once
+
+#include <string>
+
+#include "planner/nlp_problem.h"
+
+namespace yieldtrack {
+
+struct IpoptSettings {
+  double tolerance = 1e-9;               // Ipopt "tol"
+  double constraint_tolerance = 1e-10;   // "constr_viol_tol"
+  int max_iterations = 500;              // "max_iter"
+  int print_level = 0;                   // 0: silent
+  std::string derivative_test = "none";  // "none", "first-order", "second-order"
+  std::string output_file;               // Ipopt "output_file" (empty: none)
+  int file_print_level = 5;
+};
+
+struct IpoptOutcome {
+  bool converged = false;   // Solve_Succeeded or Solved_To_Acceptable_Level
+  bool infeasible = false;  // Infeasible_Problem_Detected
+  std::string status;       // Ipopt's ApplicationReturnStatus, by name
+  int iterations = 0;
+  double seconds = 0;  // wall time of the solve
+  double objective = 0;
+  Eigen::VectorXd x;  // the final iterate (also when not converged)
+};
+
+IpoptOutcome solve_with_ipopt(const NlpProblem& problem, const IpoptSettings& settings = {});
+
+}  // namespace yieldtrack
