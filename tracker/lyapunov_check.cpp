@@ -20,22 +20,23 @@ void record(InequalityCheck& check, double lhs, double rhs, double scale, double
   if (lhs - rhs > tolerance * scale + 1e-14) ++check.violations;
 }
 
-// Least-squares slope of ln V as a decay rate, on [fraction t_last, t_last]
-// where t_last is the last time V is above the floor: fit_floor V0, and 100
-// times the smallest V (the plateau left by the plant's accuracy).
-std::optional<double> fit_decay(const LyapunovCheck& c, const LyapunovCheckOptions& options) {
+// Least-squares slope of ln v as a decay rate, on [fraction t_last, t_last]
+// where t_last is the last time v is above the floor: fit_floor v(0), and 100
+// times the smallest v (the plateau left by the plant's accuracy).
+std::optional<double> fit_decay(const std::vector<double>& t, const std::vector<double>& v,
+                                const LyapunovCheckOptions& options) {
   double floor =
-      std::max(options.fit_floor * c.V0, 100 * *std::min_element(c.V.begin(), c.V.end()));
+      std::max(options.fit_floor * v.front(), 100 * *std::min_element(v.begin(), v.end()));
   double last = 0;
-  for (std::size_t i = 0; i < c.t.size(); ++i) {
-    if (c.V[i] > floor) last = c.t[i];
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (v[i] > floor) last = t[i];
   }
   double start = last * options.fit_start_fraction;
   double n = 0, st = 0, sy = 0, stt = 0, sty = 0;
-  for (std::size_t i = 0; i < c.t.size(); ++i) {
-    if (c.t[i] < start || c.t[i] > last || !(c.V[i] > floor)) continue;
-    double y = std::log(c.V[i]);
-    n += 1, st += c.t[i], sy += y, stt += c.t[i] * c.t[i], sty += c.t[i] * y;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < start || t[i] > last || !(v[i] > floor)) continue;
+    double y = std::log(v[i]);
+    n += 1, st += t[i], sy += y, stt += t[i] * t[i], sty += t[i] * y;
   }
   double denominator = n * stt - st * st;
   if (n < 3 || !(denominator > 0)) return std::nullopt;
@@ -43,19 +44,22 @@ std::optional<double> fit_decay(const LyapunovCheck& c, const LyapunovCheckOptio
 }
 
 struct Profile {
-  double W, C;  // ||e^{-sigma a} psi(t-a)||_inf and min{1, 1 + min_a psi(t-a)}
+  double W, C;             // ||e^{-sigma a} psi(t-a)||_inf and min{1, 1 + min_a psi(t-a)}
+  double lowest, highest;  // min and max of psi(t - a) over a
 };
 
 Profile psi_profile(const CharacteristicsPlant& plant, double t, double A, double sigma,
                     int samples) {
-  double W = 0, lowest = 0;
+  double W = 0, lowest = 0, low = 1e300, high = -1e300;
   for (int j = 0; j <= samples; ++j) {
     double a = A * j / samples;
     double psi = plant.psi(t - a);
     W = std::max(W, std::exp(-sigma * a) * std::abs(psi));
     lowest = std::min(lowest, psi);
+    low = std::min(low, psi);
+    high = std::max(high, psi);
   }
-  return {W, 1 + lowest};
+  return {W, 1 + lowest, low, high};
 }
 
 void evaluate_functionals(LyapunovCheck& out, const CharacteristicsPlant& plant,
@@ -83,6 +87,10 @@ void evaluate_functionals(LyapunovCheck& out, const CharacteristicsPlant& plant,
     out.J.push_back(J);
     out.Q.push_back(Q);
     out.V.push_back(eta * eta + c.parameters.alpha1 * std::sqrt(Q) + c.parameters.alpha2 * Q);
+    // ln(x/x_ref) = eta + ln(1 + psi(t - a)) is monotone in psi: extremes at min/max psi
+    double deviation =
+        std::max(std::abs(eta + std::log1p(p.lowest)), std::abs(eta + std::log1p(p.highest)));
+    out.state.push_back(deviation + e.norm());
   }
 }
 
@@ -167,19 +175,22 @@ LyapunovCheck check_lyapunov(const CharacteristicsPlant& plant, const ClosedLoop
   evaluate_functionals(out, plant, run, certificate, options);
   check_bounds(out, certificate, options);
   check_lemmas(out, certificate, options);
-  out.observed_V_decay = fit_decay(out, options);
+  out.observed_V_decay = fit_decay(out.t, out.V, options);
+  out.observed_state_decay = fit_decay(out.t, out.state, options);
+  out.guaranteed_state_decay = certificate.rate / 4;
   out.ok = out.ges.violations + out.comparison.violations + out.observer.violations +
                out.scalar.violations + out.internal.violations ==
            0;
-  char line[400];
+  char line[512];
   std::snprintf(line, sizeof line,
                 "V0 = %.4g; V <= bound (V_GES): %d violations (max log10 V/bound = %.3g); "
                 "comparison (thm:dotV): %d (max V/w = %.3g); dJ/dt: %d; d eta^2/dt: %d; W: %d; "
-                "observed V decay %.4g vs guaranteed L/2 = %.4g",
+                "observed V decay %.4g vs guaranteed L/2 = %.4g; state decay %.4g vs L/4 = %.4g",
                 out.V0, out.ges.violations, out.max_log10_ratio_ges, out.comparison.violations,
                 out.max_ratio_comparison, out.observer.violations, out.scalar.violations,
                 out.internal.violations, out.observed_V_decay.value_or(std::nan("")),
-                out.guaranteed_V_decay);
+                out.guaranteed_V_decay, out.observed_state_decay.value_or(std::nan("")),
+                out.guaranteed_state_decay);
   out.message = line;
   return out;
 }

@@ -18,7 +18,9 @@
 //   delta|); (W(psi))     W(t) <= W(0) e^{-sigma t}.
 // The increments are compared with a tolerance for the discretisation:
 // tolerance * h * (sum of the absolute values of the integrand terms) + 1e-14.
-// The observed decay rate of V is a least-squares fit of ln V on the last part.
+// The observed decay rates of V and of the state deviation of (thm:Linf)
+//   s(t) = ||ln x/x_ref||_inf + |e| = max_a |eta + ln(1 + psi(t - a))| + |e|
+// are least-squares fits of their logarithms on the last part above the noise floor.
 #pragma once
 
 #include <optional>
@@ -47,16 +49,19 @@ struct InequalityCheck {
 
 struct LyapunovCheck {
   std::vector<double> t, V, Q, J, eta, delta, e1, e2, W, C;
+  std::vector<double> state;  // ||ln x/x_ref||_inf + |e|  (thm:Linf)
   double V0 = 0;
   double log10_ges_offset = 0;      // log10(V0 e^{max(0, V0 - 1)})
   double max_log10_ratio_ges = 0;   // max_t log10(V / bound_GES)
   double max_ratio_comparison = 0;  // max_t V / w
   InequalityCheck ges, comparison, observer, scalar, internal;
-  std::optional<double> observed_V_decay;  // fitted r in V ~ e^{-r t}
-  double guaranteed_V_decay = 0;           // L / 2
-  double rate = 0;                         // L used
-  bool ok = false;                         // no violations anywhere
-  std::string message;                     // one line with the figures
+  std::optional<double> observed_V_decay;      // fitted r in V ~ e^{-r t}
+  double guaranteed_V_decay = 0;               // L / 2
+  std::optional<double> observed_state_decay;  // fitted r in s(t) ~ e^{-r t}
+  double guaranteed_state_decay = 0;           // L / 4
+  double rate = 0;                             // L used
+  bool ok = false;                             // no violations anywhere
+  std::string message;                         // one line with the figures
 };
 
 // `plant` must be the plant the run used (horizon >= the run's); `certificate`

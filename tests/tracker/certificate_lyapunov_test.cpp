@@ -118,6 +118,10 @@ TEST(CertificateLyapunov, ObservedDecayIsFasterThanGuaranteed) {
   expect_all_bounds(check);
   ASSERT_TRUE(check.observed_V_decay.has_value());
   EXPECT_GT(*check.observed_V_decay, check.guaranteed_V_decay);
+  ASSERT_TRUE(check.observed_state_decay.has_value());
+  EXPECT_GT(*check.observed_state_decay, check.guaranteed_state_decay);
+  // the slowest closed-loop modes decay at about 2 (observer poles -2 +- 2j, Re s = -2.017)
+  EXPECT_NEAR(*check.observed_state_decay, 2.0, 0.3);
 }
 
 TEST(CertificateLyapunov, EquilibriumStartOnlyObserverError) {
