@@ -1,18 +1,175 @@
-// PLACEHOLDER until the 'analyze-model' command lands: it refuses to run (exit 1).
+// yieldtrack analyze-model MODEL.json [--initial-profile FORMULA] [--make-compatible]
+//     [--spectrum-box RE_MIN,RE_MAX,IM_MAX] [--output FILE]
+// Loads (and calibrates) a model, computes D*, the spectrum and the
+// assumption checks, optionally checks an initial profile (A3) and its
+// projection Pi(x0); prints a summary and writes a JSON report.
+#include <cstdio>
 #include <iostream>
+#include <sstream>
+#include <string>
 
 #include "cli/commands.h"
+#include "io/json_util.h"
+#include "io/model_json.h"
+#include "model/assumptions.h"
+#include "model/errors.h"
+#include "model/initial_profile.h"
+#include "model/spectrum.h"
 
 namespace yieldtrack::cli {
 
+namespace {
+
+struct Options {
+  std::string model;
+  std::string profile;
+  bool make_compatible = false;
+  std::string box;
+  std::string output;
+};
+
+std::string num(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", value);
+  return buffer;
+}
+
+SpectrumOptions parse_box(const std::string& text) {
+  SpectrumOptions options;
+  if (text.empty()) return options;
+  std::stringstream in(text);
+  std::string part;
+  std::vector<double> values;
+  while (std::getline(in, part, ',')) {
+    try {
+      std::size_t used = 0;
+      values.push_back(std::stod(part, &used));
+      if (used != part.size()) throw std::invalid_argument(part);
+    } catch (const std::exception&) {
+      throw InputError("--spectrum-box", text, "must be three numbers RE_MIN,RE_MAX,IM_MAX");
+    }
+  }
+  if (values.size() != 3)
+    throw InputError("--spectrum-box", text, "must be three numbers RE_MIN,RE_MAX,IM_MAX");
+  options.re_min = values[0], options.re_max = values[1], options.im_max = values[2];
+  return options;
+}
+
+io::Json check_json(const AssumptionCheck& check) {
+  return {{"ok", check.ok}, {"message", check.message}};
+}
+
+std::string root_text(std::complex<double> s) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.5f", s.real());
+  std::string text = std::string(buffer) == "-0.00000" ? "0.00000" : buffer;
+  if (s.imag() == 0) return text;
+  std::snprintf(buffer, sizeof buffer, "%.5f", std::abs(s.imag()));
+  return text + (s.imag() > 0 ? " + " : " - ") + buffer + "j";
+}
+
+int run(const Options& options) {
+  const AgeModel model = io::load_model_file(options.model);
+  const AssumptionCheck a1 = check_a1(model), a2 = check_a2(model);
+  if (!a1.ok) throw InputError(options.model, "", a1.message);
+  if (!a2.ok) throw InputError(options.model + ": dilution_bounds", "", a2.message);
+  const Equilibrium equilibrium = Equilibrium::compute(model);
+  const double d = equilibrium.dilution();
+  const AssumptionCheck b1 = check_b1(model, d);
+  if (!b1.ok) throw InputError(options.model + ": dilution_bounds", "", b1.message);
+  const SpectrumOptions box = parse_box(options.box);
+  const Spectrum spectrum = compute_spectrum(equilibrium, box);
+  const B3Check b3 = check_b3(equilibrium);
+
+  io::Json report;
+  report["model"] = options.model;
+  report["equilibrium_dilution"] = d;
+  std::cout << "yieldtrack analyze-model " << options.model << "\n";
+  if (model.calibration) {
+    const std::string& name = model.calibration->constant;
+    report["calibrated_constants"] = {{name, model.constants.at(name)}};
+    std::cout << "  calibrated " << name << " = " << num(model.constants.at(name))
+              << " so that D* = " << num(model.calibration->equilibrium_dilution) << "\n";
+  }
+  std::cout << "  D* = " << num(d) << "   mean age of k~ = " << num(equilibrium.mean_age()) << "\n";
+  io::Json roots = io::Json::array();
+  for (const auto& s : spectrum.roots) roots.push_back({s.real(), s.imag()});
+  report["spectrum"] = roots;
+  report["spectrum_count"] = spectrum.counted;
+  report["spectrum_complete"] = spectrum.complete;
+  report["spectrum_box"] = {{"re_min", box.re_min}, {"re_max", box.re_max}, {"im_max", box.im_max}};
+  std::cout << "  spectrum: " << spectrum.counted << " roots counted, " << spectrum.roots.size()
+            << " found in " << num(box.re_min) << " < Re s < " << num(box.re_max) << ", |Im s| < "
+            << num(box.im_max) << (spectrum.complete ? "" : "  (INCOMPLETE)") << "\n   ";
+  for (std::size_t i = 0; i < spectrum.roots.size() && i < 7; ++i)
+    std::cout << " " << root_text(spectrum.roots[i]) << (i + 1 < spectrum.roots.size() ? "," : "");
+  std::cout << (spectrum.roots.size() > 7 ? " ...\n" : "\n");
+  io::Json assumptions = {{"A1", check_json(a1)}, {"A2", check_json(a2)}, {"B1", check_json(b1)}};
+  assumptions["B3"] = {{"ok", b3.ok},
+                       {"message", b3.message},
+                       {"lambda", b3.lambda},
+                       {"value", b3.value},
+                       {"sigma_max", b3.sigma_max},
+                       {"lambda_at_sigma_max", b3.lambda_at_sigma_max}};
+  for (const auto* check : {&a1, &a2, &b1}) std::cout << "  " << check->message << "\n";
+  std::cout << "  " << b3.message << "\n";
+
+  std::optional<A3Check> a3;
+  if (!options.profile.empty()) {
+    AgeFunction x0 = AgeFunction::formula(options.profile, model.constants, "--initial-profile");
+    if (options.make_compatible) x0 = make_compatible(equilibrium, x0);
+    a3 = check_a3(equilibrium, x0);
+    const double projection = equilibrium.projection([&](double a) { return x0(a); });
+    assumptions["A3"] = {{"ok", a3->ok},
+                         {"message", a3->message},
+                         {"minimum", a3->minimum},
+                         {"argmin", a3->argmin},
+                         {"boundary_value", a3->boundary_value},
+                         {"birth_integral", a3->birth_integral},
+                         {"output", a3->output}};
+    report["initial_profile"] = x0.description();
+    report["projection"] = projection;
+    std::cout << "  initial profile x0 = " << x0.description() << "\n  " << a3->message
+              << "\n  Pi(x0) = " << num(projection)
+              << "  (y(t) e^{-D* t} -> Pi(x0) <p, x*> under D = D*)\n";
+  }
+  report["assumptions"] = assumptions;
+  if (!options.output.empty()) {
+    io::write_json_atomically(options.output, report);
+    std::cout << "  wrote " << options.output << "\n";
+  }
+  if (a3 && !a3->ok) throw InputError("--initial-profile", options.profile, a3->message);
+  return 0;
+}
+
+}  // namespace
+
 void add_analyze_model_command(CLI::App& app, Action& action) {
-  auto* command = app.add_subcommand("analyze-model", "(not built yet)");
-  command->callback([&action] {
-    action = [] {
-      std::cerr << "yieldtrack: 'analyze-model' is not implemented in this build\n";
-      return 1;
-    };
-  });
+  auto options = std::make_shared<Options>();
+  auto* command = app.add_subcommand(
+      "analyze-model",
+      "Analyse a model: D* (calibrating a constant if asked), the spectrum, the\n"
+      "assumption checks A1, A2, B1, B3 and, with a profile, A3 and Pi(x0).\n\n"
+      "Example:\n  yieldtrack analyze-model examples/paper/model.json --initial-profile "
+      "\"exp(-a)\" "
+      "--make-compatible --output analysis.json\n"
+      "Exit codes: 0 ok (B3 may fail: see the report), 2 bad input or a failed A1/A2/B1/A3, "
+      "1 numerical failure.");
+  command->add_option("model", options->model, "model JSON file (see docs/model.md)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_option("--initial-profile", options->profile,
+                      "initial age profile x0(a) as a formula in a; the model's constants and pi "
+                      "may be used, e.g. --initial-profile \"exp(-a)\"");
+  command->add_flag("--make-compatible", options->make_compatible,
+                    "replace x0 by make_compatible(x0): a positive profile with x0(0) = <k, x0> "
+                    "and the same <p, x0>");
+  command->add_option("--spectrum-box", options->box,
+                      "box for the spectrum, RE_MIN,RE_MAX,IM_MAX (default -10,1,40), e.g. "
+                      "--spectrum-box=-5,1,20");
+  command->add_option("--output", options->output,
+                      "JSON report to write (atomically), e.g. --output analysis.json");
+  command->callback([&action, options] { action = [options] { return run(*options); }; });
 }
 
 }  // namespace yieldtrack::cli

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "model/errors.h"
 #include "paper_model.h"
 
 namespace yieldtrack {
@@ -78,6 +79,79 @@ TEST(Equilibrium, CumulativeMortalityOfAgeDependentRate) {
     const double a = e.rule().nodes[i];
     EXPECT_NEAR(m[i], 0.1 * a + 0.5 * a * a * a / 3, 1e-14);
   }
+}
+
+}  // namespace
+}  // namespace yieldtrack
+
+namespace yieldtrack {
+namespace {
+
+// k(a) = a on [0, 1], 2 - a on [1, 2]: as a formula and as a 3-point table.
+TEST(Equilibrium, TablesAndFormulasAgree) {
+  ModelSpec formula = testing::paper_spec(false);
+  formula.birth_kernel = testing::formula_spec("3*(a < 1 ? a : 2 - a)", "birth_kernel");
+  ModelSpec table = formula;
+  table.birth_kernel = FunctionSpec{"", {0.0, 1.0, 2.0}, {0.0, 3.0, 0.0}, "birth_kernel"};
+  table.mortality = FunctionSpec{"", {0.0, 2.0}, {0.1, 0.1}, "mortality"};
+  const Equilibrium ef = Equilibrium::compute(build_model(formula));
+  const Equilibrium et = Equilibrium::compute(build_model(table));
+  EXPECT_NEAR(ef.dilution(), et.dilution(), 1e-13);
+  EXPECT_NEAR(ef.mean_age(), et.mean_age(), 1e-13);
+  EXPECT_NEAR(ef.adjoint(0.77), et.adjoint(0.77), 1e-13);
+}
+
+// The paper's kernel sampled on n nodes: D* converges like h^2 to the formula's.
+TEST(Equilibrium, SampledTableConvergesQuadratically) {
+  const Equilibrium exact = Equilibrium::compute(build_model(testing::paper_spec(false)));
+  double previous = 0;
+  for (int n : {11, 21, 41}) {
+    ModelSpec spec = testing::paper_spec(false);
+    FunctionSpec k{"", {}, {}, "birth_kernel"};
+    for (int i = 0; i < n; ++i) {
+      const double a = 2.0 * i / (n - 1);
+      k.table_a.push_back(a);
+      k.table_value.push_back(2.0 * a * (2 - a));
+    }
+    spec.birth_kernel = k;
+    const double error =
+        std::abs(Equilibrium::compute(build_model(spec)).dilution() - exact.dilution());
+    if (previous > 0) {
+      EXPECT_NEAR(previous / error, 4.0, 0.3) << n;
+    }
+    previous = error;
+  }
+}
+
+TEST(Equilibrium, DerivedObjectsAreConsistent) {
+  const Equilibrium e = Equilibrium::compute(build_model(testing::paper_spec()));
+  const QuadratureRule& rule = e.rule();
+  EXPECT_NEAR(rule.integrate(e.kernel_at_nodes()), 1.0, 1e-13);         // k~ is a density
+  EXPECT_NEAR(rule.integrate(e.output_kernel_at_nodes()), 1.0, 1e-13);  // <p, x*> = 1
+  for (Eigen::Index i = 0; i < rule.nodes.size(); i += 41) {
+    const double a = rule.nodes[i];
+    EXPECT_NEAR(e.kernel_tail(a), e.kernel_tail_at_nodes()[i], 1e-14);
+    EXPECT_NEAR(e.adjoint(a), e.adjoint_at_nodes()[i], 1e-13);
+    EXPECT_NEAR(e.profile(a), e.profile_at_nodes()[i], 1e-14);
+  }
+  EXPECT_NEAR(e.adjoint(0.0), 1.0, 1e-13);  // pi(0) = int k~ = 1
+  EXPECT_NEAR(e.adjoint(2.0), 0.0, 1e-15);
+  EXPECT_NEAR(e.projection([&](double a) { return 3.0 * e.profile(a); }), 3.0, 1e-12);
+}
+
+TEST(Equilibrium, NoDilutionForZeroKernel) {
+  ModelSpec spec = testing::paper_spec(false);
+  spec.birth_kernel = testing::formula_spec("0*a", "birth_kernel");
+  EXPECT_THROW(Equilibrium::compute(build_model(spec)), InputError);
+}
+
+TEST(Equilibrium, CalibrationErrors) {
+  ModelSpec spec = testing::paper_spec();
+  spec.calibrate = Calibration{"k9", 1.0};
+  EXPECT_THROW(build_model(spec), InputError);
+  spec.calibrate = Calibration{"mu", 1.0};  // D* = 1 needs mu = ... reachable? k0 = 2: yes
+  const AgeModel model = build_model(spec);
+  EXPECT_NEAR(Equilibrium::compute(model).dilution(), 1.0, 1e-12);
 }
 
 }  // namespace

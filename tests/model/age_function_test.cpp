@@ -1,0 +1,90 @@
+// Formulas (muparser), tables and their errors.
+#include "model/age_function.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "model/errors.h"
+
+namespace yieldtrack {
+namespace {
+
+TEST(AgeFunction, FormulaWithConstantsAndPi) {
+  const AgeFunction f = AgeFunction::formula("k0*a*(2-a) + sin(pi*a)", {{"k0", 3.0}}, "k");
+  for (double a : {0.0, 0.3, 1.7})
+    EXPECT_NEAR(f(a), 3.0 * a * (2 - a) + std::sin(std::numbers::pi * a), 1e-15);
+  EXPECT_EQ(f.description(), "k0*a*(2-a) + sin(pi*a)");
+  EXPECT_FALSE(f.is_table());
+  const AgeFunction g = AgeFunction::formula("2*t", {}, "w", "t");
+  EXPECT_DOUBLE_EQ(g(1.5), 3.0);
+}
+
+TEST(AgeFunction, SyntaxErrorNamesFieldFormulaAndPosition) {
+  try {
+    AgeFunction::formula("k0*a*(2-a", {{"k0", 1.0}}, "model.birth_kernel");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "model.birth_kernel");
+    EXPECT_NE(e.value().find("k0*a*(2-a"), std::string::npos);
+    EXPECT_NE(e.rule().find("position"), std::string::npos) << e.rule();
+  }
+  try {
+    AgeFunction::formula("a**2", {}, "mortality");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("position"), std::string::npos) << e.what();
+  }
+}
+
+TEST(AgeFunction, UndefinedNamesAreListed) {
+  try {
+    AgeFunction::formula("k1*a + b*exp(-a)", {{"k0", 1.0}}, "birth_kernel");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string rule = e.rule();
+    EXPECT_NE(rule.find("'k1'"), std::string::npos) << rule;
+    EXPECT_NE(rule.find("'b'"), std::string::npos) << rule;
+    EXPECT_NE(rule.find("k0"), std::string::npos) << rule;  // the known names
+  }
+}
+
+TEST(AgeFunction, EmptyFormulaIsAnError) {
+  EXPECT_THROW(AgeFunction::formula("  ", {}, "mortality"), InputError);
+}
+
+TEST(AgeFunction, TableIsPiecewiseLinearAndConstantOutside) {
+  const AgeFunction t = AgeFunction::table({0.0, 1.0, 3.0}, {1.0, 3.0, 2.0}, "k");
+  EXPECT_DOUBLE_EQ(t(-1.0), 1.0);
+  EXPECT_DOUBLE_EQ(t(0.5), 2.0);
+  EXPECT_DOUBLE_EQ(t(2.0), 2.5);
+  EXPECT_DOUBLE_EQ(t(5.0), 2.0);
+  EXPECT_TRUE(t.is_table());
+  EXPECT_EQ(t.breakpoints().size(), 3u);
+}
+
+TEST(AgeFunction, BadTablesAreRejectedWithTheField) {
+  try {
+    AgeFunction::table({0.0, 1.0, 1.0}, {1.0, 2.0, 3.0}, "model.mortality");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "model.mortality.a[2]");
+  }
+  EXPECT_THROW(AgeFunction::table({0.0}, {1.0}, "k"), InputError);
+  EXPECT_THROW(AgeFunction::table({0.0, 1.0}, {1.0}, "k"), InputError);
+  EXPECT_THROW(AgeFunction::table({0.0, NAN}, {1.0, 2.0}, "k"), InputError);
+}
+
+TEST(AgeFunction, CallableAndConstant) {
+  const AgeFunction c = AgeFunction::constant(2.5);
+  EXPECT_DOUBLE_EQ(c(7.0), 2.5);
+  const AgeFunction zero;
+  EXPECT_DOUBLE_EQ(zero(1.0), 0.0);
+  const AgeFunction f = AgeFunction::callable([](double a) { return a * a; }, "a^2", {0.5, 0.2});
+  EXPECT_DOUBLE_EQ(f(3.0), 9.0);
+  EXPECT_EQ(f.breakpoints().front(), 0.2);
+}
+
+}  // namespace
+}  // namespace yieldtrack

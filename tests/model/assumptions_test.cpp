@@ -1,0 +1,102 @@
+// A1, A2, B1, B3 on the paper's system and on broken variants.
+#include "model/assumptions.h"
+
+#include <gtest/gtest.h>
+
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <cmath>
+
+#include "paper_model.h"
+
+namespace yieldtrack {
+namespace {
+
+// The B3 integral by adaptive Gauss-Kronrod on the pointwise functions
+// (a second quadrature, independent of the kink splitting).
+double b3_by_kronrod(const Equilibrium& e, double lambda, double sigma) {
+  auto f = [&](double a) {
+    return std::exp(sigma * a) *
+           std::abs(e.normalised_kernel(a) - lambda * e.kernel_tail(a) / e.mean_age());
+  };
+  return boost::math::quadrature::gauss_kronrod<double, 31>::integrate(f, 0.0, e.model().age_max,
+                                                                       20, 1e-13);
+}
+
+TEST(Assumptions, PaperSystemHoldsB3WithSigmaMax) {
+  const Equilibrium e = Equilibrium::compute(build_model(testing::paper_spec()));
+  const B3Check b3 = check_b3(e);
+  EXPECT_TRUE(b3.ok) << b3.message;
+  EXPECT_LT(b3.value, 1.0);
+  EXPECT_GT(b3.lambda, 0.0);
+  EXPECT_NEAR(b3.value, b3_by_kronrod(e, b3.lambda, 0.0), 1e-10);
+  // lambda minimises: nearby lambdas are not better.
+  EXPECT_GE(b3_integral(e, b3.lambda * 1.01), b3.value);
+  EXPECT_GE(b3_integral(e, b3.lambda * 0.99), b3.value);
+  EXPECT_NEAR(b3.sigma_max, 0.7727, 1e-4);
+  EXPECT_NEAR(b3_by_kronrod(e, b3.lambda_at_sigma_max, b3.sigma_max), 1.0, 1e-8);
+  // Just below sigma_max the weighted form holds, just above it fails for all lambda.
+  EXPECT_LT(b3_integral(e, b3.lambda_at_sigma_max, b3.sigma_max - 1e-3), 1.0);
+  for (double lambda : {0.5, 0.9, 1.0, b3.lambda_at_sigma_max, 1.2, 2.0})
+    EXPECT_GT(b3_integral(e, lambda, b3.sigma_max + 1e-3), 1.0) << lambda;
+  EXPECT_NE(b3.message.find("B3 holds"), std::string::npos);
+  EXPECT_NE(b3.message.find("0.7726"), std::string::npos) << b3.message;
+}
+
+TEST(Assumptions, B3IntegralMatchesKronrodAcrossLambdaAndSigma) {
+  const Equilibrium e = Equilibrium::compute(build_model(testing::paper_spec()));
+  for (double sigma : {-1.0, 0.5})
+    for (double lambda : {0.2, 0.87, 3.0})
+      EXPECT_NEAR(b3_integral(e, lambda, sigma), b3_by_kronrod(e, lambda, sigma), 1e-10)
+          << sigma << " " << lambda;
+}
+
+TEST(Assumptions, PaperSystemPassesA1A2B1) {
+  const AgeModel model = build_model(testing::paper_spec());
+  EXPECT_TRUE(check_a1(model).ok);
+  EXPECT_TRUE(check_a2(model).ok);
+  const AssumptionCheck b1 = check_b1(model, 1.0);
+  EXPECT_TRUE(b1.ok);
+  EXPECT_NE(b1.message.find("D* = 1"), std::string::npos) << b1.message;
+}
+
+TEST(Assumptions, NegativeKernelFailsA1WithWhereAndValue) {
+  ModelSpec spec = testing::paper_spec(false);
+  spec.birth_kernel = testing::formula_spec("2*a*(2-a) - 0.5", "birth_kernel");
+  const AssumptionCheck a1 = check_a1(build_model(spec));
+  EXPECT_FALSE(a1.ok);
+  EXPECT_NE(a1.message.find("k(a) = -0.5 < 0 at a = 0"), std::string::npos) << a1.message;
+  spec = testing::paper_spec(false);
+  spec.mortality = testing::formula_spec("a - 1", "mortality");
+  EXPECT_FALSE(check_a1(build_model(spec)).ok);
+}
+
+TEST(Assumptions, BoundsFailA2AndB1) {
+  ModelSpec spec = testing::paper_spec();
+  spec.dilution_min = 1.5;
+  spec.dilution_max = 0.5;
+  EXPECT_FALSE(check_a2(build_model(spec)).ok);
+  spec.dilution_min = 1.2;
+  spec.dilution_max = 2.0;
+  const AgeModel model = build_model(spec);
+  const AssumptionCheck b1 = check_b1(model, Equilibrium::compute(model).dilution());
+  EXPECT_FALSE(b1.ok);
+  EXPECT_NE(b1.message.find("(1.2, 2)"), std::string::npos) << b1.message;
+}
+
+// A kernel concentrated near one age makes k~ far from lambda tail/mean: B3 fails,
+// and sigma_max is then negative.
+TEST(Assumptions, ConcentratedKernelFailsB3) {
+  ModelSpec spec = testing::paper_spec(false);
+  spec.birth_kernel = testing::formula_spec("50*exp(-200*(a-1.5)^2)", "birth_kernel");
+  spec.dilution_min = -5;
+  spec.dilution_max = 5;
+  const Equilibrium e = Equilibrium::compute(build_model(spec));
+  const B3Check b3 = check_b3(e);
+  EXPECT_FALSE(b3.ok) << b3.message;
+  EXPECT_GE(b3.value, 1.0);
+  EXPECT_LT(b3.sigma_max, 0.0);
+  EXPECT_NEAR(b3.value, b3_by_kronrod(e, b3.lambda, 0.0), 1e-9);
+}
+
+}  // namespace
+}  // namespace yieldtrack
