@@ -48,18 +48,42 @@ struct Profile {
   double lowest, highest;  // min and max of psi(t - a) over a
 };
 
+// Max of f over [a - h, a + h] ∩ [0, A] by golden section (f unimodal near a sample maximum).
+template <class F>
+double refine_max(const F& f, double a, double h, double A, double sampled) {
+  double lo = std::max(0.0, a - h), hi = std::min(A, a + h);
+  const double g = 0.5 * (std::sqrt(5.0) - 1);
+  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = f(x1), f2 = f(x2);
+  for (int k = 0; k < 30; ++k) {
+    if (f1 < f2) {
+      lo = x1, x1 = x2, f1 = f2, x2 = lo + g * (hi - lo), f2 = f(x2);
+    } else {
+      hi = x2, x2 = x1, f2 = f1, x1 = hi - g * (hi - lo), f1 = f(x1);
+    }
+  }
+  return std::max({sampled, f1, f2});
+}
+
+// Sup and inf over a in [0, A] of functions of psi(t - a): sampled, then the
+// best sample refined (the sampling alone would misplace the extremes by O(h^2)).
 Profile psi_profile(const CharacteristicsPlant& plant, double t, double A, double sigma,
                     int samples) {
-  double W = 0, lowest = 0, low = 1e300, high = -1e300;
+  auto weighted = [&](double a) { return std::exp(-sigma * a) * std::abs(plant.psi(t - a)); };
+  auto value = [&](double a) { return plant.psi(t - a); };
+  auto negated = [&](double a) { return -plant.psi(t - a); };
+  double h = A / samples;
+  int jw = 0, jhi = 0, jlo = 0;
+  double W = -1, high = -1e300, low = 1e300;
   for (int j = 0; j <= samples; ++j) {
-    double a = A * j / samples;
-    double psi = plant.psi(t - a);
-    W = std::max(W, std::exp(-sigma * a) * std::abs(psi));
-    lowest = std::min(lowest, psi);
-    low = std::min(low, psi);
-    high = std::max(high, psi);
+    double a = A * j / samples, psi = plant.psi(t - a), w = std::exp(-sigma * a) * std::abs(psi);
+    if (w > W) W = w, jw = j;
+    if (psi > high) high = psi, jhi = j;
+    if (psi < low) low = psi, jlo = j;
   }
-  return {W, 1 + lowest, low, high};
+  W = refine_max(weighted, jw * h, h, A, W);
+  high = refine_max(value, jhi * h, h, A, high);
+  low = -refine_max(negated, jlo * h, h, A, -low);
+  return {W, 1 + std::min(0.0, low), low, high};
 }
 
 void evaluate_functionals(LyapunovCheck& out, const CharacteristicsPlant& plant,

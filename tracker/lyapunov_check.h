@@ -34,7 +34,7 @@
 namespace yieldtrack {
 
 struct LyapunovCheckOptions {
-  int age_samples_per_unit = 64;      // ages where the sup and min over [0, A] are taken
+  int age_samples_per_unit = 32;      // age samples for the sup and min over [0, A], then refined
   double bound_tolerance = 1e-9;      // relative slack for V <= bound
   double increment_tolerance = 0.05;  // relative slack for the integrated lemma inequalities
   double fit_start_fraction = 0.5;    // fit ln V on t >= this fraction of the horizon

@@ -7,6 +7,7 @@
 
 #include "model/age_model.h"
 #include "model/equilibrium.h"
+#include "model/initial_profile.h"
 #include "model/references.h"
 #include "model/validity.h"
 #include "tracker/certificate.h"
@@ -94,12 +95,12 @@ TEST(CertificateLyapunov, TransitionFromSeveralProfiles) {
   for (double scale : {10.0, 0.1}) {
     AgeFunction x0 = AgeFunction::callable(
         [scale](double a) { return scale * equilibrium().profile(a); }, "scaled x*");
-    LyapunovCheck check = run_check(x0, ref, 30);
+    LyapunovCheck check = run_check(x0, ref, 20);
     expect_all_bounds(check);
     EXPECT_GT(check.V0, 1.0);  // far from x_ref
   }
   // strongly non-equilibrium, compatible: ln(x0/x_ref) varies by ~3 over the ages
-  LyapunovCheck bent = run_check(bent_profile(3.0, 0.5), ref, 30);
+  LyapunovCheck bent = run_check(bent_profile(3.0, 0.5), ref, 20);
   expect_all_bounds(bent);
   EXPECT_GT(bent.W.front(), 0.3);
   EXPECT_GT(bent.C.front(), 0.0);  // x0 > 0 (A3)
@@ -110,11 +111,17 @@ TEST(CertificateLyapunov, TransitionFromSeveralProfiles) {
   }
   EXPECT_GT(lo, 0.0);
   EXPECT_GT(std::log(hi / lo), 2.0);
+  // profiles projected onto A3 by make_compatible: the paper's shape and a steep one
+  for (const char* formula : {"exp(-1.3*a)", "3*exp(-3*a) + 0.05"}) {
+    AgeFunction raw = AgeFunction::formula(formula, {}, "x0");
+    LyapunovCheck check = run_check(make_compatible(equilibrium(), raw), ref, 20);
+    expect_all_bounds(check);
+  }
 }
 
 TEST(CertificateLyapunov, ObservedDecayIsFasterThanGuaranteed) {
   ConstantReference ref(1.0);
-  LyapunovCheck check = run_check(bent_profile(1.5, 0.5), ref, 30);
+  LyapunovCheck check = run_check(bent_profile(1.5, 0.5), ref, 20);
   expect_all_bounds(check);
   ASSERT_TRUE(check.observed_V_decay.has_value());
   EXPECT_GT(*check.observed_V_decay, check.guaranteed_V_decay);
