@@ -1,0 +1,93 @@
+#include "model/references.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "model/errors.h"
+
+namespace yieldtrack {
+namespace {
+
+double require_positive_parameter(double value, const std::string& field) {
+  if (!std::isfinite(value) || value <= 0) {
+    throw InputError(field, format_number(value), "must be a positive number");
+  }
+  return value;
+}
+
+}  // namespace
+
+ConstantReference::ConstantReference(double value)
+    : value_(require_positive_parameter(value, "value")) {}
+double ConstantReference::value(double) const { return value_; }
+double ConstantReference::derivative(double) const { return 0.0; }
+std::optional<std::pair<double, double>> ConstantReference::exact_log_derivative_range() const {
+  return std::make_pair(0.0, 0.0);
+}
+
+RampReference::RampReference(double offset, double slope)
+    : offset_(require_positive_parameter(offset, "offset")), slope_(slope) {
+  if (!std::isfinite(slope) || slope < 0) {
+    throw InputError("slope", format_number(slope),
+                     "must be >= 0 (a falling ramp becomes non-positive)");
+  }
+}
+double RampReference::value(double t) const { return offset_ + slope_ * t; }
+double RampReference::derivative(double) const { return slope_; }
+std::optional<std::pair<double, double>> RampReference::exact_log_derivative_range() const {
+  return std::make_pair(0.0, slope_ / offset_);
+}
+
+PaperPeriodicReference::PaperPeriodicReference(double mean, double amplitude, double omega)
+    : mean_(mean), amplitude_(amplitude), omega_(require_positive_parameter(omega, "omega")) {
+  if (!std::isfinite(mean) || !std::isfinite(amplitude) || mean <= std::abs(amplitude)) {
+    throw InputError("mean", format_number(mean),
+                     "must exceed |amplitude| = " + format_number(std::abs(amplitude)) +
+                         " so that the reference stays positive");
+  }
+}
+double PaperPeriodicReference::value(double t) const {
+  double w = omega_ * t;
+  return mean_ + amplitude_ * std::sin(w + std::sin(w));
+}
+double PaperPeriodicReference::derivative(double t) const {
+  double w = omega_ * t;
+  return amplitude_ * std::cos(w + std::sin(w)) * omega_ * (1.0 + std::cos(w));
+}
+ReferenceTail PaperPeriodicReference::tail() const {
+  return {ReferenceTail::Kind::kPeriodic, 2.0 * std::numbers::pi / omega_};
+}
+
+PolynomialTransitionReference::PolynomialTransitionReference(double from, double to,
+                                                             double duration)
+    : from_(require_positive_parameter(from, "from")),
+      to_(require_positive_parameter(to, "to")),
+      duration_(require_positive_parameter(duration, "duration")) {}
+double PolynomialTransitionReference::value(double t) const {
+  double s = std::clamp(t / duration_, 0.0, 1.0);
+  double s3 = s * s * s;
+  return from_ + (to_ - from_) * s3 * (10.0 - 15.0 * s + 6.0 * s * s);
+}
+double PolynomialTransitionReference::derivative(double t) const {
+  if (t <= 0 || t >= duration_) return 0.0;
+  double s = t / duration_;
+  return (to_ - from_) * 30.0 * s * s * (1.0 - s) * (1.0 - s) / duration_;
+}
+
+FormulaReference::FormulaReference(AgeFunction value, AgeFunction derivative, ReferenceTail tail,
+                                   std::vector<double> breakpoints)
+    : value_(std::move(value)),
+      derivative_(std::move(derivative)),
+      tail_(tail),
+      breakpoints_(std::move(breakpoints)) {}
+
+ReferencePtr make_formula_reference(const std::string& value, const std::string& derivative,
+                                    const Constants& constants, ReferenceTail tail,
+                                    const std::string& field) {
+  AgeFunction y = AgeFunction::formula(value, constants, field + ".y", "t");
+  AgeFunction dy = AgeFunction::formula(derivative, constants, field + ".derivative", "t");
+  return std::make_shared<FormulaReference>(std::move(y), std::move(dy), tail);
+}
+
+}  // namespace yieldtrack

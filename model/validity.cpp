@@ -1,0 +1,185 @@
+#include "model/validity.h"
+
+#include <algorithm>
+#include <boost/math/tools/minima.hpp>
+#include <cmath>
+#include <functional>
+#include <sstream>
+
+#include "model/errors.h"
+
+namespace yieldtrack {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+struct Sampled {
+  std::vector<double> t, ratio;
+};
+
+// v'(t), after checking y_ref(t) > 0 and both values finite.
+double checked_ratio(const YieldReference& reference, double t) {
+  double y = reference.value(t), dy = reference.derivative(t);
+  if (!std::isfinite(y) || y <= 0) {
+    throw InputError("reference", "y_ref(" + format_number(t) + ") = " + format_number(y),
+                     "the reference must be positive and finite for all t >= 0");
+  }
+  if (!std::isfinite(dy)) {
+    throw InputError("reference", "y_ref'(" + format_number(t) + ") = " + format_number(dy),
+                     "the derivative of the reference must be finite");
+  }
+  return dy / y;
+}
+
+Sampled sample(const YieldReference& reference, double end, int samples) {
+  Sampled s;
+  int n = std::max(samples, 16);
+  for (int i = 0; i <= n; ++i) s.t.push_back(end * i / n);
+  for (double b : reference.breakpoints()) {
+    if (b > 0 && b < end) s.t.push_back(b);
+  }
+  std::sort(s.t.begin(), s.t.end());
+  s.t.erase(std::unique(s.t.begin(), s.t.end()), s.t.end());
+  for (double t : s.t) s.ratio.push_back(checked_ratio(reference, t));
+  return s;
+}
+
+// Largest value of sign * v' near each sampled local maximum, refined by Brent.
+std::pair<double, double> refined_extremum(const YieldReference& reference, const Sampled& s,
+                                           double sign) {
+  std::size_t n = s.t.size();
+  double best_t = s.t[0], best = sign * s.ratio[0];
+  for (std::size_t i = 0; i < n; ++i) {
+    double here = sign * s.ratio[i];
+    bool left_ok = i == 0 || here >= sign * s.ratio[i - 1];
+    bool right_ok = i + 1 == n || here >= sign * s.ratio[i + 1];
+    if (!left_ok || !right_ok) continue;
+    double lo = s.t[i > 0 ? i - 1 : 0], hi = s.t[std::min(i + 1, n - 1)];
+    double t = s.t[i];
+    if (hi > lo) {
+      auto f = [&](double x) { return -sign * checked_ratio(reference, x); };
+      auto [x, fx] = boost::math::tools::brent_find_minima(f, lo, hi, 50);
+      if (-fx > here) {
+        here = -fx;
+        t = x;
+      }
+    }
+    if (here > best) {
+      best = here;
+      best_t = t;
+    }
+  }
+  return {best_t, sign * best};
+}
+
+// Bisection for the boundary between a point inside (`in`) and outside (`out`).
+double boundary(const std::function<bool(double)>& violates, double in, double out) {
+  for (int k = 0; k < 60 && std::abs(out - in) > 1e-14 * (1 + std::abs(in)); ++k) {
+    double mid = 0.5 * (in + out);
+    (violates(mid) ? out : in) = mid;
+  }
+  return out;
+}
+
+std::vector<std::pair<double, double>> violation_intervals(
+    const Sampled& s, const std::function<bool(double)>& violates,
+    const std::vector<double>& extra_violating_points) {
+  std::vector<std::pair<double, double>> intervals;
+  std::vector<double> t = s.t;
+  for (double x : extra_violating_points) t.push_back(x);
+  std::sort(t.begin(), t.end());
+  std::vector<bool> bad;
+  for (double x : t) bad.push_back(violates(x));
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (!bad[i]) continue;
+    double start = i == 0 ? t[0] : boundary(violates, t[i - 1], t[i]);
+    std::size_t j = i;
+    while (j + 1 < t.size() && bad[j + 1]) ++j;
+    double end = j + 1 == t.size() ? t[j] : boundary(violates, t[j + 1], t[j]);
+    intervals.emplace_back(start, end);
+    i = j;
+  }
+  return intervals;
+}
+
+std::string describe(const ValidityReport& r) {
+  std::ostringstream out;
+  out << (r.in_class ? "in class Y" : "NOT in class Y") << ": y_ref'/y_ref in ["
+      << format_number(r.inf_ratio) << ", " << format_number(r.sup_ratio) << "], limits ("
+      << format_number(r.limit_lower) << ", " << format_number(r.limit_upper) << "), margins "
+      << format_number(r.margin_lower) << " (upper limit) and " << format_number(r.margin_upper)
+      << " (lower limit)";
+  if (!r.violations.empty()) {
+    out << "; violated on";
+    for (auto [a, b] : r.violations) {
+      out << " [" << format_number(a) << ", " << (std::isinf(b) ? "inf" : format_number(b)) << "]";
+    }
+    out << "; t_crit = " << (std::isinf(r.t_crit) ? "never" : format_number(r.t_crit));
+  }
+  if (!r.exhaustive) out << "; checked on [0, " << format_number(r.checked_until) << "] only";
+  return out.str();
+}
+
+}  // namespace
+
+ValidityReport check_validity(const YieldReference& reference, double equilibrium_dilution,
+                              double dilution_min, double dilution_max,
+                              const ValidityOptions& options) {
+  ValidityReport r;
+  r.limit_lower = equilibrium_dilution - dilution_max;
+  r.limit_upper = equilibrium_dilution - dilution_min;
+  ReferenceTail tail = reference.tail();
+  double end = tail.kind == ReferenceTail::Kind::kUnbounded
+                   ? std::max(tail.time, options.horizon_for_unbounded)
+                   : tail.time;
+  if (tail.kind == ReferenceTail::Kind::kPeriodic && !(end > 0)) {
+    throw InputError("reference", format_number(end), "a periodic reference needs a period > 0");
+  }
+  r.checked_until = end;
+  Sampled s = sample(reference, end, end > 0 ? options.samples : 0);
+  auto [t_max, sup] = refined_extremum(reference, s, 1.0);
+  auto [t_min, inf] = refined_extremum(reference, s, -1.0);
+  bool constant_tail = tail.kind == ReferenceTail::Kind::kConstantAfter;
+  if (constant_tail) {
+    sup = std::max(sup, 0.0);
+    inf = std::min(inf, 0.0);
+  }
+  auto exact = reference.exact_log_derivative_range();
+  r.exhaustive = exact.has_value() || tail.kind != ReferenceTail::Kind::kUnbounded;
+  if (exact) std::tie(inf, sup) = *exact;
+  r.sup_ratio = sup;
+  r.inf_ratio = inf;
+  r.margin_lower = r.limit_upper - sup;
+  r.margin_upper = inf - r.limit_lower;
+
+  auto violates = [&](double t) {
+    double v = checked_ratio(reference, t);
+    return v >= r.limit_upper || v <= r.limit_lower;
+  };
+  std::vector<double> extra;
+  for (double t : {t_max, t_min}) {
+    if (violates(t)) extra.push_back(t);
+  }
+  r.violations =
+      end > 0 ? violation_intervals(s, violates, extra) : std::vector<std::pair<double, double>>{};
+  bool tail_violates = constant_tail && (0.0 >= r.limit_upper || 0.0 <= r.limit_lower);
+  if (tail_violates) r.violations.emplace_back(end, kInfinity);
+  bool periodic = tail.kind == ReferenceTail::Kind::kPeriodic;
+  bool open_end = tail.kind == ReferenceTail::Kind::kUnbounded && !r.violations.empty() &&
+                  r.violations.back().second >= end;
+  if (open_end) r.violations.back().second = kInfinity;
+  if (r.violations.empty()) {
+    r.t_crit = 0;
+  } else if (periodic) {
+    r.t_crit = kInfinity;
+  } else {
+    r.t_crit = r.violations.back().second;
+  }
+  r.in_class = r.violations.empty() && sup < r.limit_upper && inf > r.limit_lower;
+  r.message = describe(r);
+  if (open_end) r.message += " (still violated at the end of the checked interval)";
+  if (periodic && !r.violations.empty()) r.message += " (repeats every period)";
+  return r;
+}
+
+}  // namespace yieldtrack

@@ -1,0 +1,195 @@
+// Closed loop of the controller with the exact plant: integrator accuracy,
+// the delay-model identities, convergence (z2 -> D*, ln(y/y_ref) -> 0), a
+// wrong planning model, saturation, sampled data and the upwind baseline.
+#include "tracker/closed_loop.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "model/errors.h"
+#include "model/quadrature.h"
+#include "model/references.h"
+#include "tests/tracker/paper_example.h"
+#include "tracker/characteristics_plant.h"
+
+namespace yieldtrack {
+namespace {
+
+const DilutionBounds kBounds{0.5, 1.5};
+
+ControllerOptions paper_controller() {
+  ControllerOptions c;
+  c.gains = {2.0, 4.0, 8.0};
+  c.observer_initial = {0.0, 0.5};
+  return c;
+}
+
+struct Loop {
+  AgeModel model = testing::paper_model();
+  Equilibrium eq = Equilibrium::compute(model);
+  AgeFunction x0 = testing::perturbed_profile(eq);
+};
+
+double max_relative(const std::vector<double>& a, const std::vector<double>& b) {
+  double worst = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] / b[i] - 1));
+  return worst;
+}
+
+TEST(ClosedLoop, IntegratorAndPlantReachTheAccuracyTarget) {
+  Loop l;
+  PolynomialTransitionReference ref(1, 3, 5);
+  ClosedLoopOptions options{20, 0.01, 1e-11};
+  CharacteristicsPlant plant(l.eq, l.x0, 20);
+  ClosedLoopResult run = simulate_closed_loop(plant, ref, paper_controller(), kBounds, options);
+  CharacteristicsPlant fine_plant(l.eq, l.x0, 20, {48, 7, 8});
+  ClosedLoopOptions fine = options;
+  fine.tolerance = 1e-13;
+  ClosedLoopResult truth = simulate_closed_loop(fine_plant, ref, paper_controller(), kBounds, fine);
+  ASSERT_EQ(run.t.size(), 2001u);
+  double error = max_relative(run.y, truth.y);
+  std::printf("closed loop: max rel difference in y vs much finer run %.2e (%ld steps)\n", error,
+              run.steps);
+  EXPECT_LT(error, 1e-8);
+  EXPECT_GT(error, 0.0);
+}
+
+TEST(ClosedLoop, DelayModelIdentities) {
+  Loop l;
+  PolynomialTransitionReference ref(1, 3, 5);
+  CharacteristicsPlant plant(l.eq, l.x0, 12);
+  ClosedLoopResult run =
+      simulate_closed_loop(plant, ref, paper_controller(), kBounds, {12, 0.005, 1e-11});
+  double pi0 = plant.initial_projection();
+  // eta from (ODE_eta) integrated independently (Simpson on the output grid).
+  double eta = std::log(pi0 / ref.value(0));
+  auto eta_rate = [&](std::size_t i) {
+    return l.eq.dilution() - ref.log_derivative(run.t[i]) - run.dilution[i];
+  };
+  for (std::size_t i = 0; i + 2 < run.t.size(); i += 2) {
+    double h = run.t[i + 2] - run.t[i];
+    eta += h / 6 * (eta_rate(i) + 4 * eta_rate(i + 1) + eta_rate(i + 2));
+    std::size_t k = i + 2;
+    if (k % 20 != 0) continue;
+    double t = run.t[k];
+    // delta from psi by quadrature (def_delta); x(a,t) from (x_psieta).
+    double conv = 0, output = 0, weighted = 0, norm = 0;
+    QuadratureRule rule = testing::age_rule_at(t);
+    double scale = pi0 * std::exp(l.eq.dilution() * t - run.theta[k]);
+    for (Eigen::Index j = 0; j < rule.nodes.size(); ++j) {
+      double a = rule.nodes(j), w = rule.weights(j);
+      double x = l.eq.profile(a) * scale * (1 + plant.psi(t - a));
+      conv += w * l.eq.output_kernel(a) * plant.psi(t - a);
+      output += w * x;  // p = 1
+      weighted += w * l.eq.adjoint(a) * x;
+      norm += w * l.eq.adjoint(a) * l.eq.profile(a);
+    }
+    // eta in closed form from theta = int D, and from (ODE_eta) by Simpson.
+    double eta_exact = std::log(pi0 / ref.value(t)) + l.eq.dilution() * t - run.theta[k];
+    EXPECT_NEAR(eta, eta_exact, 1e-5) << "t = " << t;
+    EXPECT_NEAR(eta_exact + std::log(1 + conv), run.log_error[k], 5e-9)
+        << "t = " << t;                                              // (Y_psidelta)
+    EXPECT_NEAR(output / run.y[k], 1.0, 5e-9) << "t = " << t;        // (y_psieta)
+    EXPECT_NEAR(weighted / norm / scale, 1.0, 1e-9) << "t = " << t;  // Pi(x[t])
+  }
+}
+
+TEST(ClosedLoop, ValidReferencesAreTrackedAndTheObserverFindsDStar) {
+  Loop l;
+  PolynomialTransitionReference transition(1, 3, 5);
+  PaperPeriodicReference periodic(1.0, 0.05, std::numbers::pi / 3);
+  for (const YieldReference* ref : {static_cast<const YieldReference*>(&transition),
+                                    static_cast<const YieldReference*>(&periodic)}) {
+    CharacteristicsPlant plant(l.eq, l.x0, 30);
+    ClosedLoopResult run =
+        simulate_closed_loop(plant, *ref, paper_controller(), kBounds, {30, 0.01, 1e-10});
+    EXPECT_GT(std::abs(run.log_error.front()), 0.1) << ref->type();
+    EXPECT_LT(std::abs(run.log_error.back()), 1e-4) << ref->type();
+    EXPECT_NEAR(run.z2.back(), l.eq.dilution(), 1e-3) << ref->type();
+  }
+}
+
+TEST(ClosedLoop, PlantModelDifferentFromThePlanningModelStillConverges) {
+  // The controller knows only [D_min, D_max]; the plant has mortality 0.15.
+  AgeModel plant_model = testing::paper_model(0.15, false);
+  Equilibrium plant_eq = Equilibrium::compute(plant_model);
+  ASSERT_LT(plant_eq.dilution(), 0.99);
+  CharacteristicsPlant plant(plant_eq, testing::perturbed_profile(plant_eq), 40);
+  PolynomialTransitionReference ref(1, 3, 5);
+  ClosedLoopResult run =
+      simulate_closed_loop(plant, ref, paper_controller(), kBounds, {40, 0.01, 1e-10});
+  EXPECT_LT(std::abs(run.log_error.back()), 1e-4);
+  EXPECT_NEAR(run.z2.back(), plant_eq.dilution(), 1e-3);
+}
+
+TEST(ClosedLoop, RampSaturatesAtDMinThenTracks) {
+  Loop l;
+  RampReference ramp(0.3, 0.75);
+  AgeFunction x0 = AgeFunction::callable([&](double a) { return 0.3 * l.eq.profile(a); }, "x*");
+  CharacteristicsPlant plant(l.eq, x0, 20);
+  ClosedLoopResult run =
+      simulate_closed_loop(plant, ramp, paper_controller(), kBounds, {20, 0.01, 1e-10});
+  // Early on the reference grows faster than e^{(D* - D_min) t}: D sits at D_min,
+  // and then y grows exactly like y(0) e^{(D* - D_min) t} (paper, section 6).
+  std::size_t at_half = 50;
+  EXPECT_DOUBLE_EQ(run.dilution[at_half], 0.5);
+  EXPECT_NEAR(run.y[at_half], run.y[0] * std::exp(0.5 * 0.5), 1e-9);
+  EXPECT_LT(std::abs(run.log_error.back()), 1e-3);
+}
+
+TEST(ClosedLoop, SampledDataConvergesToContinuousAsThePeriodShrinks) {
+  Loop l;
+  PolynomialTransitionReference ref(1, 3, 5);
+  CharacteristicsPlant plant(l.eq, l.x0, 20);
+  ClosedLoopOptions options{20, 0.01, 1e-11};
+  ControllerOptions c = paper_controller();
+  ClosedLoopResult continuous = simulate_closed_loop(plant, ref, c, kBounds, options);
+  std::vector<double> errors;
+  for (double period : {0.04, 0.02, 0.01}) {
+    c.sample_period = period;
+    ClosedLoopResult sampled = simulate_closed_loop(plant, ref, c, kBounds, options);
+    ASSERT_EQ(sampled.t.size(), continuous.t.size());
+    errors.push_back(max_relative(sampled.y, continuous.y));
+    EXPECT_LT(std::abs(sampled.log_error.back()), 1e-4);
+  }
+  // Zero-order hold: error first order in the period.
+  EXPECT_NEAR(std::log2(errors[0] / errors[1]), 1.0, 0.3);
+  EXPECT_NEAR(std::log2(errors[1] / errors[2]), 1.0, 0.3);
+}
+
+TEST(ClosedLoop, UpwindBaselineApproachesTheExactLoopAtFirstOrder) {
+  Loop l;
+  PolynomialTransitionReference ref(1, 3, 5);
+  ClosedLoopOptions options{10, 0.01, 1e-11};
+  CharacteristicsPlant exact(l.eq, l.x0, 10);
+  ClosedLoopResult truth = simulate_closed_loop(exact, ref, paper_controller(), kBounds, options);
+  std::vector<double> errors;
+  for (int cells : {200, 400, 800}) {  // dt = da: exact transport, lagged birth
+    UpwindPlant plant(l.model, l.x0, {cells, 1.0});
+    ClosedLoopResult run = simulate_closed_loop(plant, ref, paper_controller(), kBounds, options);
+    ASSERT_EQ(run.t.size(), truth.t.size());
+    errors.push_back(max_relative(run.y, truth.y));
+    std::printf("closed loop, upwind %d cells: max rel error in y %.3e\n", cells, errors.back());
+  }
+  EXPECT_NEAR(std::log2(errors[0] / errors[1]), 1.0, 0.3);
+  EXPECT_NEAR(std::log2(errors[1] / errors[2]), 1.0, 0.3);
+}
+
+TEST(ClosedLoop, RejectsBadSettings) {
+  Loop l;
+  ConstantReference ref(1.0);
+  CharacteristicsPlant plant(l.eq, l.x0, 5);
+  EXPECT_THROW(simulate_closed_loop(plant, ref, paper_controller(), kBounds, {-1, 0.01, 1e-10}),
+               InputError);
+  EXPECT_THROW(simulate_closed_loop(plant, ref, paper_controller(), kBounds, {5, 6, 1e-10}),
+               InputError);
+  ControllerOptions bad = paper_controller();
+  bad.gains.l2 = -1;
+  EXPECT_THROW(simulate_closed_loop(plant, ref, bad, kBounds, {5, 0.01, 1e-10}), InputError);
+}
+
+}  // namespace
+}  // namespace yieldtrack
