@@ -1,18 +1,66 @@
-// PLACEHOLDER until the 'pipeline' command lands: it refuses to run (exit 1).
+// yieldtrack pipeline PIPELINE.json --out-dir DIR: plan, verify on the
+// Galerkin and exact plants, certify, and write the outputs and summary.
+#include "report/pipeline.h"
+
+#include <filesystem>
 #include <iostream>
+#include <string>
 
 #include "cli/commands.h"
+#include "io/pipeline_json.h"
 
 namespace yieldtrack::cli {
+namespace {
+
+struct PipelineArguments {
+  std::string pipeline_file;
+  std::string out_dir;
+  bool quiet = false;
+  bool csv = false;
+};
+
+int run(const PipelineArguments& args) {
+  namespace fs = std::filesystem;
+  const io::PipelineSpec spec = io::load_pipeline_file(args.pipeline_file);
+  std::error_code ec;
+  fs::create_directories(args.out_dir, ec);
+  report::PipelineOptions options;
+  options.out_dir = args.out_dir;
+  options.csv = args.csv;
+  if (!args.quiet) {
+    options.progress = [](const std::string& line) { std::cerr << "pipeline: " << line << "\n"; };
+  }
+  const report::PipelineResult result = report::run_pipeline(spec, options);
+  std::cout << result.plan.summary.one_line() << "\n";
+  std::cout << certificate_summary(result.certificate) << "\n";
+  for (const report::PlantOutcome& p : result.summary.plants) {
+    std::cout << p.plant << ": final |ln(y/y_ref)| = " << p.final_abs_error << "\n";
+  }
+  const fs::path dir = fs::path(args.out_dir);
+  std::cout << "summary: " << (dir / "summary.md").string() << "\n";
+  std::cout << "figures:";
+  for (const report::FigureLink& f : result.summary.figures)
+    std::cout << " " << (dir / f.file).string();
+  std::cout << "\n";
+  return 0;
+}
+
+}  // namespace
 
 void add_pipeline_command(CLI::App& app, Action& action) {
-  auto* command = app.add_subcommand("pipeline", "(not built yet)");
-  command->callback([&action] {
-    action = [] {
-      std::cerr << "yieldtrack: 'pipeline' is not implemented in this build\n";
-      return 1;
-    };
-  });
+  auto args = std::make_shared<PipelineArguments>();
+  auto* command = app.add_subcommand(
+      "pipeline",
+      "Plan a yield reference (Ipopt), verify it in closed loop on the Galerkin model and the\n"
+      "exact plant, certify the rate L(y_ref) of Theorem 1, and write reference.json,\n"
+      "result.json, certificate.json, summary.md, summary.json and SVG figures.\n\n"
+      "Example:\n  yieldtrack pipeline examples/pipeline/paper_startup.json --out-dir "
+      "out/startup\n");
+  command->add_option("PIPELINE", args->pipeline_file, "pipeline JSON file")->required();
+  command->add_option("--out-dir", args->out_dir, "output folder (created if missing)")->required();
+  command->add_flag("--quiet", args->quiet, "no progress messages on stderr");
+  command->add_flag("--csv", args->csv, "also write every series as CSV (tracking_<plant>.csv)");
+  command->callback([&action, args] { action = [args] { return run(*args); }; });
 }
 
 }  // namespace yieldtrack::cli

@@ -234,10 +234,14 @@ class PanelDrawer {
   void draw_axes() {
     pls_.width(0.6);
     pls_.col0(kGrid);
-    pls_.box(panel_.log_y ? "g" : "g", 0.0, 0, panel_.log_y ? "gl" : "g", 0.0, 0);
+    // Log axes (PLplot labels every decade) spanning many decades: no minor ticks.
+    const bool y_minor = !(panel_.log_y && prepared_.y_max - prepared_.y_min > 8.0);
+    pls_.box("g", 0.0, 0, panel_.log_y ? "gl" : "g", 0.0, 0);
     pls_.width(1.2);
     pls_.col0(kBlack);
-    pls_.box("bcnst", 0.0, 0, panel_.log_y ? "bcnstlv" : "bcnstv", 0.0, 0);
+    const std::string y_options =
+        std::string(y_minor ? "bcnst" : "bcnt") + (panel_.log_y ? "lv" : "v");
+    pls_.box("bcnst", 0.0, 0, y_options.c_str(), 0.0, 0);
     pls_.lab(escape_text(panel_.x_label).c_str(), escape_text(panel_.y_label).c_str(),
              escape_text(panel_.title).c_str());
   }
@@ -311,11 +315,11 @@ class PanelDrawer {
     pls_.width(1.0);
     pls_.lsty(1);
     pls_.legend(&legend_width, &legend_height, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-                PL_POSITION_OUTSIDE | PL_POSITION_RIGHT, 0.02, 0.0, 0.07, kBackground, kBlack, 1, 0,
-                0, static_cast<PLINT>(n), options.data(), 0.6, 0.75, 1.8, 0.0, text_colors.data(),
-                text_pointers.data(), colors.data(), patterns.data(), box_scales.data(),
-                box_widths.data(), colors.data(), styles.data(), widths.data(), nullptr, nullptr,
-                nullptr, nullptr);
+                PL_POSITION_SUBPAGE | PL_POSITION_INSIDE | PL_POSITION_RIGHT, 0.01, 0.0, 0.07,
+                kBackground, kBlack, 1, 0, 0, static_cast<PLINT>(n), options.data(), 0.6, 0.75, 1.8,
+                0.0, text_colors.data(), text_pointers.data(), colors.data(), patterns.data(),
+                box_scales.data(), box_widths.data(), colors.data(), styles.data(), widths.data(),
+                nullptr, nullptr, nullptr, nullptr);
   }
 
   plstream& pls_;
@@ -337,7 +341,7 @@ double plot_right_edge(const std::vector<PreparedPanel>& panels) {
     for (const HLine& h : p.panel.hlines) longest = std::max(longest, h.label.size());
     for (const std::string& n : p.panel.notes) longest = std::max(longest, n.size());
   }
-  return std::clamp(0.86 - 0.0075 * static_cast<double>(longest), 0.45, 0.68);
+  return std::clamp(0.85 - 0.0085 * static_cast<double>(longest), 0.45, 0.68);
 }
 
 int items_in(const Panel& panel) {
@@ -357,7 +361,7 @@ void render(const std::vector<PreparedPanel>& panels, const Figure& figure, cons
   pls.init();
   pls.scol0(kBlack, 0, 0, 0);
   pls.scol0(kGrid, 225, 225, 225);
-  pls.schr(0.0, 0.9);
+  pls.schr(3.9, 1.0);  // mm; fixed, so text does not grow when there are fewer panels
   const double right_edge = plot_right_edge(panels);
   for (const PreparedPanel& p : panels) PanelDrawer(pls, p, right_edge).draw();
 }

@@ -59,7 +59,7 @@ std::string certificate_sentence(const CertificateOutcome& c) {
       << "; the state bound decays like e^{-" << num(c.decay_rate) << " t}), limited by "
       << binding_words(c.binding) << ": beta1 = " << num(c.observer)
       << ", sigma_max = " << num(c.internal) << ", mu1 = " << num(c.reference)
-      << "; overshoot kappa = 1e" << num(c.log10_overshoot, 3) << ".";
+      << "; overshoot kappa(z0) = 10^" << std::lround(c.log10_overshoot) << ".";
   return out.str();
 }
 

@@ -62,6 +62,10 @@ Series make_series(std::string label, std::vector<double> x, std::vector<double>
 }
 
 Color plant_color(std::size_t index) { return palette_color(static_cast<int>(index)); }
+// Later plants dashed, so that curves lying on top of each other stay visible.
+LineStyle plant_style(std::size_t index) {
+  return index == 0 ? LineStyle::kSolid : LineStyle::kDashed;
+}
 
 std::vector<double> absolute(const std::vector<double>& v) {
   std::vector<double> out(v.size());
@@ -80,7 +84,7 @@ Panel output_panel(const std::vector<TrackingRun>& runs) {
   Panel panel = make_panel("(a) Output tracking", "t", "y(t)", false);
   for (std::size_t i = 0; i < runs.size(); ++i) {
     panel.series.push_back(
-        make_series("y, " + runs[i].plant, runs[i].t, runs[i].y, plant_color(i)));
+        make_series("y, " + runs[i].plant, runs[i].t, runs[i].y, plant_color(i), plant_style(i)));
   }
   panel.series.push_back(make_series("y_ref", runs.front().t, runs.front().y_ref, kReferenceColor,
                                      LineStyle::kDashed, 1.5));
@@ -91,8 +95,8 @@ Panel dilution_panel(const std::vector<TrackingRun>& runs, const DilutionLimits&
   Panel panel = make_panel("(b) Dilution rate (input)", "t", "D(t) [1/time]", false);
   panel.hlines = dilution_lines(limits);
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    panel.series.push_back(
-        make_series("D, " + runs[i].plant, runs[i].t, runs[i].dilution, plant_color(i)));
+    panel.series.push_back(make_series("D, " + runs[i].plant, runs[i].t, runs[i].dilution,
+                                       plant_color(i), plant_style(i)));
   }
   if (!runs.front().feedforward.empty()) {
     panel.series.push_back(make_series("D_FF = -y_ref'/y_ref", runs.front().t,
@@ -140,7 +144,8 @@ Panel error_panel(const std::vector<TrackingRun>& runs, const std::optional<Deca
   panel.log_floor = kErrorFloor;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     panel.series.push_back(make_series("|ln(y/y_ref)|, " + runs[i].plant, runs[i].t,
-                                       absolute(runs[i].log_error), plant_color(i)));
+                                       absolute(runs[i].log_error), plant_color(i),
+                                       plant_style(i)));
   }
   if (bound) {
     add_bound(panel, runs, *bound);
@@ -185,8 +190,8 @@ Figure reference_figure(const ReferencePlot& reference) {
   }
   dilution.hlines = dilution_lines(reference.limits);
   dilution.hlines.push_back(HLine{"D* = " + format_number(reference.equilibrium_dilution),
-                                  reference.equilibrium_dilution, Color{0, 0, 0},
-                                  LineStyle::kDotted, 1.0});
+                                  reference.equilibrium_dilution, Color{0, 0, 0}, LineStyle::kSolid,
+                                  0.8});
   std::vector<double> d_ref(reference.t.size());
   std::transform(reference.log_derivative.begin(), reference.log_derivative.end(), d_ref.begin(),
                  [&](double v) { return reference.equilibrium_dilution - v; });
@@ -210,8 +215,10 @@ Figure residual_figure(const ResidualRun& residual) {
     panel.series.push_back(make_series("r(t) / ||x~[t]||_2", residual.t, residual.relative,
                                        palette_color(1), LineStyle::kDashed));
   }
+  panel.log_floor = 1e-15;  // below: rounding noise of the residual quadrature
   Figure figure;
   figure.panels = {panel};
+  figure.panel_height = 520;  // room for the many decades of a log axis
   return figure;
 }
 

@@ -11,11 +11,16 @@
 //   AgeModel model = io::load_model_file("model.json");          // model/age_model.h
 //   Equilibrium eq(model);  ...                                    // D*, x*, k~, pi (LotkaSharpe)
 //   PlannedReference plan = plan_reference(request, D*, Dmin, Dmax); // planner/planner.h
-//   ClosedLoopResult run = simulate_closed_loop(plant, *plan.reference, ...); // tracker/closed_loop.h
-//   Certificate c = compute_certificate(eq, validity, gains);      // tracker/certificate.h (def_L(yref))
+//   ClosedLoopResult run = simulate_closed_loop(plant, *plan.reference, ...); //
+//   tracker/closed_loop.h Certificate c = compute_certificate(eq, validity, gains);      //
+//   tracker/certificate.h (def_L(yref))
 // Errors: InputError (names the JSON path, value and rule) and NumericalError (model/errors.h).
 #pragma once
 
+#include "io/json_util.h"
+#include "io/model_json.h"
+#include "io/pipeline_json.h"
+#include "io/reference_json.h"
 #include "model/age_function.h"
 #include "model/age_model.h"
 #include "model/assumptions.h"
@@ -24,12 +29,17 @@
 #include "model/initial_profile.h"
 #include "model/reference.h"
 #include "model/spectrum.h"
-#include "tracker/certificate.h"
-#include "tracker/galerkin_plant.h"
-#include "tracker/plant.h"
-#include "io/json_util.h"
-#include "io/model_json.h"
-#include "io/reference_json.h"
+#include "model/validity.h"
+#include "planner/planner.h"
+#include "report/csv.h"
+#include "report/pipeline.h"
 #include "report/plot.h"
 #include "report/summary.h"
 #include "report/tracking_figures.h"
+#include "tracker/certificate.h"
+#include "tracker/characteristics_plant.h"
+#include "tracker/closed_loop.h"
+#include "tracker/controller.h"
+#include "tracker/galerkin_plant.h"
+#include "tracker/metrics.h"
+#include "tracker/plant.h"

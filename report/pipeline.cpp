@@ -1,0 +1,304 @@
+#include "report/pipeline.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "io/certificate_json.h"
+#include "io/json_util.h"
+#include "io/plan_json.h"
+#include "io/reference_json.h"
+#include "model/equilibrium.h"
+#include "model/errors.h"
+#include "model/initial_profile.h"
+#include "model/spectrum.h"
+#include "report/csv.h"
+#include "report/plot.h"
+#include "report/tracking_figures.h"
+#include "tracker/characteristics_plant.h"
+#include "tracker/galerkin_plant.h"
+
+namespace yieldtrack::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Progress {
+ public:
+  explicit Progress(const PipelineOptions& options) : options_(options) {}
+  void step(const std::string& what) {
+    if (!options_.progress) return;
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    std::ostringstream line;
+    line.precision(2);
+    line << std::fixed << "[" << seconds << " s] " << what;
+    options_.progress(line.str());
+  }
+
+ private:
+  const PipelineOptions& options_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+AgeFunction checked_initial_profile(const PipelineSpec& spec, const Equilibrium& equilibrium,
+                                    std::string& note) {
+  const A3Check a3 = check_a3(equilibrium, spec.initial_profile);
+  if (a3.ok) {
+    note = "x0 satisfies A3";
+    return spec.initial_profile;
+  }
+  if (!spec.project_initial_profile) {
+    throw InputError("initial_profile", spec.initial_profile.description(),
+                     "violates A3: " + a3.message +
+                         " (set \"project_initial_profile\": true to use the compatible "
+                         "projection)");
+  }
+  note = "x0 violated A3 (" + a3.message + "); the compatible projection was used";
+  return make_compatible(equilibrium, spec.initial_profile);
+}
+
+// The plants of the spec, built on the model's own equilibrium.
+struct Plants {
+  std::vector<std::unique_ptr<FactoredPlant>> plants;
+  const GalerkinPlant* galerkin = nullptr;
+};
+
+Plants build_plants(const PipelineSpec& spec, const Equilibrium& equilibrium, const AgeFunction& x0,
+                    std::vector<std::string>& warnings) {
+  Plants out;
+  const double horizon = spec.simulation.horizon;
+  for (std::size_t i = 0; i < spec.plants.size(); ++i) {
+    const std::string& name = spec.plants[i];
+    if (name == "galerkin") {
+      const Spectrum spectrum = compute_spectrum(equilibrium);
+      auto plant =
+          std::make_unique<GalerkinPlant>(equilibrium, spectrum, x0, horizon, spec.galerkin);
+      for (const std::string& w : plant->warnings()) warnings.push_back("galerkin: " + w);
+      out.galerkin = plant.get();
+      out.plants.push_back(std::move(plant));
+    } else if (name == "characteristics") {
+      out.plants.push_back(
+          std::make_unique<CharacteristicsPlant>(equilibrium, x0, horizon, spec.characteristics));
+    } else {
+      throw InputError("plants[" + std::to_string(i) + "]", name,
+                       "must be \"galerkin\" or \"characteristics\"");
+    }
+  }
+  if (out.plants.empty()) throw InputError("plants", "[]", "needs at least one plant");
+  return out;
+}
+
+// r(t) = exp(-int_0^t (D - D*)) r_free(t) along the Galerkin closed loop.
+std::vector<double> galerkin_residual(const GalerkinPlant& plant, const ClosedLoopResult& run) {
+  std::vector<double> r(run.t.size());
+  for (std::size_t k = 0; k < run.t.size(); ++k) {
+    const double shift = run.theta[k] - plant.scaling_dilution() * run.t[k];
+    r[k] = std::exp(-shift) * plant.free_residual(run.t[k]);
+  }
+  return r;
+}
+
+ReferencePlot reference_plot(const PipelineSpec& spec, const PipelineResult& result) {
+  ReferencePlot plot;
+  const YieldReference& reference = *result.plan.reference;
+  const double horizon = std::max(spec.simulation.horizon, reference.tail().time);
+  const int n = 800;
+  for (int k = 0; k <= n; ++k) {
+    const double t = horizon * k / n;
+    plot.t.push_back(t);
+    plot.y_ref.push_back(reference.value(t));
+    plot.log_derivative.push_back(reference.log_derivative(t));
+  }
+  plot.equilibrium_dilution = result.plan.dilution;
+  plot.limits = {spec.plan.model.dilution_min, spec.plan.model.dilution_max};
+  plot.margin = result.plan.summary.required_margin;
+  plot.y_min = spec.plan.request.y_min;
+  plot.y_max = spec.plan.request.y_max;
+  if (spec.plan.request.kind == PlanKind::kTransition) {
+    if (!plot.y_min) plot.y_min = std::min(spec.plan.request.from, spec.plan.request.to);
+    if (!plot.y_max) plot.y_max = std::max(spec.plan.request.from, spec.plan.request.to);
+  }
+  return plot;
+}
+
+PlanOutcome plan_outcome(const PipelineSpec& spec, const PipelineResult& result) {
+  const PlanSummary& s = result.plan.summary;
+  PlanOutcome p;
+  p.kind = spec.plan.request.kind == PlanKind::kTransition ? "transition" : "periodic";
+  p.objective = s.objective_name;
+  p.horizon = result.plan.reference->tail().time;
+  p.from = spec.plan.request.from;
+  p.to = spec.plan.request.to;
+  p.objective_value = s.objective;
+  p.objective_steady_state = s.objective_steady_state;
+  p.margin = s.margin;
+  p.sup_ratio = result.validity.sup_ratio;
+  p.inf_ratio = result.validity.inf_ratio;
+  p.lower_limit = result.validity.limit_lower;
+  p.upper_limit = result.validity.limit_upper;
+  p.in_class = result.validity.in_class;
+  p.solver_status = s.status;
+  p.iterations = s.iterations;
+  p.seconds = s.seconds;
+  p.message = s.message;
+  return p;
+}
+
+CertificateOutcome certificate_outcome(const Certificate& c) {
+  CertificateOutcome out;
+  out.valid = c.valid;
+  out.rate = c.rate;
+  out.rate_supremum = c.rate_supremum;
+  out.decay_rate = c.state_decay_rate;
+  out.binding = c.binding;
+  out.observer = c.terms.observer;
+  out.internal = c.terms.internal;
+  out.reference = c.terms.reference;
+  out.log10_overshoot = c.log10_overshoot;
+  out.reasons = c.reasons;
+  return out;
+}
+
+double time_mean(const std::vector<double>& t, const std::vector<double>& v) {
+  double integral = 0.0;
+  for (std::size_t k = 1; k < t.size(); ++k)
+    integral += 0.5 * (v[k] + v[k - 1]) * (t[k] - t[k - 1]);
+  return integral / (t.back() - t.front());
+}
+
+PlantOutcome plant_outcome(const ClosedLoopResult& run, const TrackingMetrics& metrics) {
+  PlantOutcome p;
+  p.plant = run.plant;
+  p.horizon = run.t.back();
+  p.final_abs_error = std::abs(run.log_error.back());
+  for (double e : run.log_error) p.max_abs_error = std::max(p.max_abs_error, std::abs(e));
+  p.settling_time = metrics.settling_time;
+  p.observed_decay = metrics.decay_rate;
+  p.saturation_fraction = metrics.saturation_fraction;
+  return p;
+}
+
+void write_figures(const PipelineSpec& spec, PipelineResult& result, const fs::path& out_dir) {
+  std::vector<TrackingRun> runs;
+  for (const ClosedLoopResult& run : result.runs) runs.push_back(tracking_run(run));
+  std::optional<DecayBound> bound;
+  if (result.certificate.valid) bound = decay_bound(result.certificate);
+  const DilutionLimits limits{spec.plan.model.dilution_min, spec.plan.model.dilution_max};
+  write_svg(tracking_figure(runs, limits, bound), out_dir / "tracking.svg");
+  result.summary.figures.push_back({"Closed-loop tracking on each plant", "tracking.svg"});
+  write_svg(reference_figure(reference_plot(spec, result)), out_dir / "reference.svg");
+  result.summary.figures.push_back({"Planned reference and its dilution", "reference.svg"});
+  if (result.galerkin_residual) {
+    const auto found =
+        std::find_if(result.runs.begin(), result.runs.end(),
+                     [](const ClosedLoopResult& r) { return r.plant == "galerkin"; });
+    ResidualRun residual;
+    residual.t = found->t;
+    residual.residual = *result.galerkin_residual;
+    write_svg(residual_figure(residual), out_dir / "residual.svg");
+    result.summary.figures.push_back({"Galerkin residual r(t)", "residual.svg"});
+  }
+  for (const FigureLink& f : result.summary.figures) result.files.push_back(f.file);
+}
+
+void write_csv_files(const PipelineSpec& spec, PipelineResult& result, const fs::path& out_dir) {
+  for (const ClosedLoopResult& run : result.runs) {
+    const std::string file = "tracking_" + run.plant + ".csv";
+    io::write_file_atomically(out_dir / file, csv_table({{"t", &run.t},
+                                                         {"y", &run.y},
+                                                         {"y_ref", &run.y_ref},
+                                                         {"dilution", &run.dilution},
+                                                         {"feedforward", &run.feedforward},
+                                                         {"z1", &run.z1},
+                                                         {"z2", &run.z2},
+                                                         {"log_error", &run.log_error}}));
+    result.files.push_back(file);
+  }
+  const ReferencePlot plot = reference_plot(spec, result);
+  std::vector<double> d_ref(plot.t.size());
+  for (std::size_t k = 0; k < plot.t.size(); ++k) {
+    d_ref[k] = plot.equilibrium_dilution - plot.log_derivative[k];
+  }
+  io::write_file_atomically(out_dir / "reference.csv",
+                            csv_table({{"t", &plot.t},
+                                       {"y_ref", &plot.y_ref},
+                                       {"log_derivative", &plot.log_derivative},
+                                       {"dilution_ref", &d_ref}}));
+  result.files.push_back("reference.csv");
+}
+
+}  // namespace
+
+void write_summary(const SummaryInput& input, const fs::path& out_dir) {
+  io::write_file_atomically(out_dir / "summary.md", summary_markdown(input));
+  io::write_json_atomically(out_dir / "summary.json", summary_json(input));
+}
+
+PipelineResult run_pipeline(const PipelineSpec& spec, const PipelineOptions& options) {
+  if (!fs::is_directory(options.out_dir)) {
+    throw InputError("--out-dir", options.out_dir.string(), "must be an existing folder");
+  }
+  validate_closed_loop(spec.simulation);
+  validate_controller(spec.controller);
+  Progress progress(options);
+  PipelineResult result;
+
+  progress.step("equilibrium of the model");
+  const Equilibrium equilibrium = Equilibrium::compute(spec.plan.model);
+  const double d_star = equilibrium.dilution();
+  progress.step("planning (" + objective_name(spec.plan.request.objective) + ") with Ipopt");
+  result.plan = io::plan_from_spec(spec.plan, spec.plan_options, "plan");
+  result.plan.summary.require_usable();  // a failed plan is never passed on
+  io::write_reference_file(options.out_dir / "reference.json", result.plan);
+  result.files.push_back("reference.json");
+  progress.step("planned: " + result.plan.summary.one_line());
+  result.validity = check_validity(*result.plan.reference, d_star, spec.plan.model.dilution_min,
+                                   spec.plan.model.dilution_max);
+
+  const AgeFunction x0 = checked_initial_profile(spec, equilibrium, result.initial_profile_note);
+  progress.step("building the plants");
+  const Plants plants = build_plants(spec, equilibrium, x0, result.plant_warnings);
+  const DilutionBounds bounds{spec.plan.model.dilution_min, spec.plan.model.dilution_max};
+  for (const auto& plant : plants.plants) {
+    progress.step("closed loop on the " + plant->name() + " plant");
+    result.runs.push_back(simulate_closed_loop(*plant, *result.plan.reference, spec.controller,
+                                               bounds, spec.simulation));
+    result.metrics.push_back(compute_metrics(result.runs.back(), bounds));
+    if (plant.get() == plants.galerkin) {
+      result.galerkin_residual = galerkin_residual(*plants.galerkin, result.runs.back());
+    }
+  }
+  progress.step("certificate (Theorem 1)");
+  result.certificate =
+      compute_certificate(equilibrium, result.validity, spec.controller.gains, spec.certificate);
+  io::write_json_atomically(options.out_dir / "certificate.json",
+                            io::certificate_to_json(result.certificate));
+  result.files.push_back("certificate.json");
+
+  result.summary.source = spec.source;
+  result.summary.plan = plan_outcome(spec, result);
+  result.summary.certificate = certificate_outcome(result.certificate);
+  for (std::size_t i = 0; i < result.runs.size(); ++i) {
+    PlantOutcome p = plant_outcome(result.runs[i], result.metrics[i]);
+    if (result.runs[i].plant == "galerkin") {
+      if (result.galerkin_residual)
+        p.mean_residual = time_mean(result.runs[i].t, *result.galerkin_residual);
+      for (const std::string& w : result.plant_warnings) p.warnings.push_back(w);
+    }
+    result.summary.plants.push_back(p);
+  }
+  result.summary.notes.push_back(result.initial_profile_note);
+  progress.step("figures and summary");
+  write_figures(spec, result, options.out_dir);
+  if (options.csv) write_csv_files(spec, result, options.out_dir);
+  result.summary.files = result.files;
+  write_summary(result.summary, options.out_dir);
+  result.files.push_back("summary.md");
+  result.files.push_back("summary.json");
+  return result;
+}
+
+}  // namespace yieldtrack::report
