@@ -131,7 +131,7 @@ int run(const Options& options) {
     report["projection"] = projection;
     std::cout << "  initial profile x0 = " << x0.description() << "\n  " << a3->message
               << "\n  Pi(x0) = " << num(projection)
-              << "  (y(t) e^{-D* t} -> Pi(x0) <p, x*> under D = D*)\n";
+              << "  (under D = D*, y(t) -> Pi(x0) because <p, x*> = 1)\n";
   }
   report["assumptions"] = assumptions;
   if (!options.output.empty()) {

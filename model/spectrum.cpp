@@ -182,6 +182,29 @@ Region outer_region(const Box& box, Sampler& sampler) {
   return region;
 }
 
+Path conjugated(Path path) {
+  for (auto& sample : path)
+    sample = {std::conj(sample.z), std::conj(sample.f), std::conj(sample.df)};
+  return path;
+}
+
+// F(conj s) = conj F(s): the roots below the real axis mirror those above.
+// The box splits into the upper part U = [re0, re1] x [delta, im1] and the
+// strip |Im s| <= delta around the real axis; the strip's lower edge is the
+// mirror image of U's lower edge, so the lower half is never sampled.
+std::pair<Region, Region> symmetric_regions(const Box& box, double delta, Sampler& sampler) {
+  Region upper = outer_region({box.re0, box.re1, delta, box.im1}, sampler);
+  const Path& cut = upper.edges[0];  // (re0, delta) -> (re1, delta)
+  Region strip{{box.re0, box.re1, -delta, delta}, {}};
+  strip.edges[0] = conjugated(cut);
+  strip.edges[1] = sampler.path(strip.edges[0].back(), cut.back().z);
+  strip.edges[1].back() = cut.back();
+  strip.edges[2] = reversed(cut);
+  strip.edges[3] = sampler.path(cut.front(), std::conj(cut.front().z));
+  strip.edges[3].back() = strip.edges[0].front();
+  return {upper, strip};
+}
+
 // Cuts a region at `fraction` of its longer side (horizontal cut when taller).
 std::pair<Region, Region> cut_region(const Region& r, double fraction, Sampler& sampler) {
   const Box& b = r.box;
@@ -297,14 +320,14 @@ std::vector<Complex> tidy(std::vector<Complex> roots) {
 }
 
 // The quadrature for F: e^{-s a} over a panel of width h is integrated to
-// near machine precision by 20 Gauss nodes when |s| h / 2 <= 8. The
-// equilibrium's own nodes are used when they are no more than needed.
+// near machine precision (error about (w/2)^40/40! < 1e-16) by 20 Gauss nodes when w = |s| h / 2
+// <= 11. The equilibrium's own nodes are used when they are no more than needed.
 Characteristic characteristic(const Equilibrium& equilibrium, const SpectrumOptions& options) {
   const QuadratureRule& rule = equilibrium.rule();
   const AgeModel& model = equilibrium.model();
   const double size =
       std::hypot(std::max(std::abs(options.re_min), std::abs(options.re_max)), options.im_max);
-  const int panels = std::max(1, static_cast<int>(std::ceil(size * model.age_max / 16.0)));
+  const int panels = std::max(1, static_cast<int>(std::ceil(size * model.age_max / 22.0)));
   std::vector<double> breakpoints = model.mortality.breakpoints();
   for (const auto* g : {&model.birth_kernel, &model.output_weight})
     breakpoints.insert(breakpoints.end(), g->breakpoints().begin(), g->breakpoints().end());
@@ -344,19 +367,26 @@ Spectrum compute_spectrum(const Equilibrium& equilibrium, const SpectrumOptions&
   const Characteristic f = characteristic(equilibrium, options);
   Sampler sampler(f, 2.5 / age_max);  // each term e^{-s a} turns by at most 2.5 rad per step
   Box box{options.re_min, options.re_max, -options.im_max, options.im_max};
-  std::optional<Region> region;
-  for (int attempt = 0; attempt < 8 && !region; ++attempt) {
+  std::optional<std::pair<Region, Region>> regions;
+  for (int attempt = 0; attempt < 8 && !regions; ++attempt) {
+    const double delta = std::min(1e-3 * (1 + attempt), 0.25 * options.im_max);
     try {
-      region = outer_region(box, sampler);
-    } catch (const NearRoot&) {  // the box edge meets a root: move it outwards a little
+      regions = symmetric_regions(box, delta, sampler);
+    } catch (const NearRoot&) {  // an edge meets a root: move the box outwards a little
       const double nudge = 1e-6 * (1 << attempt) * (options.re_max - options.re_min);
-      box.re0 -= nudge, box.re1 += nudge, box.im0 -= nudge, box.im1 += nudge;
+      box.re0 -= nudge, box.re1 += nudge, box.im1 += nudge;
     }
   }
-  if (!region) throw NumericalError("spectrum: the box boundary keeps meeting roots");
-  const int counted = region->count();
+  if (!regions) throw NumericalError("spectrum: the box boundary keeps meeting roots");
+  const auto& [upper, strip] = *regions;
+  const int in_upper = upper.count(), in_strip = strip.count();
+  const int counted = 2 * in_upper + in_strip;
   Finder finder(f, sampler, options.tolerance);
-  finder.solve(*region, counted, 0);
+  finder.solve(upper, in_upper, 0);
+  const std::size_t upper_found = finder.roots().size();
+  for (std::size_t i = 0; i < upper_found; ++i)
+    finder.roots().push_back(std::conj(finder.roots()[i]));
+  finder.solve(strip, in_strip, 0);
   Spectrum spectrum;
   spectrum.roots = tidy(std::move(finder.roots()));
   spectrum.counted = counted;
