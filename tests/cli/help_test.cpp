@@ -8,14 +8,14 @@
 
 namespace {
 
-struct Run {
+struct CommandRun {
   int exit_code = -1;
   std::string output;
 };
 
-Run run(const std::string& arguments) {
+CommandRun run(const std::string& arguments) {
   const std::string command = std::string(YIELDTRACK_CLI) + " " + arguments + " 2>&1";
-  Run result;
+  CommandRun result;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (pipe == nullptr) return result;
   std::array<char, 4096> buffer{};
@@ -30,7 +30,7 @@ Run run(const std::string& arguments) {
 class CommandHelp : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(CommandHelp, RunsAndShowsAnExample) {
-  const Run help = run(std::string(GetParam()) + " --help");
+  const CommandRun help = run(std::string(GetParam()) + " --help");
   EXPECT_EQ(help.exit_code, 0) << help.output;
   EXPECT_NE(help.output.find(GetParam()), std::string::npos) << help.output;
   EXPECT_NE(help.output.find("xample"), std::string::npos) << "no example line:\n" << help.output;
@@ -42,7 +42,7 @@ INSTANTIATE_TEST_SUITE_P(AllCommands, CommandHelp,
                                            "plan-reference", "pipeline"));
 
 TEST(ProgramHelp, ListsEveryCommand) {
-  const Run help = run("--help");
+  const CommandRun help = run("--help");
   EXPECT_EQ(help.exit_code, 0) << help.output;
   for (const char* command :
        {"analyze-model", "verify-tracking", "certify", "tune", "plan-reference", "pipeline"}) {
