@@ -1,18 +1,73 @@
-// PLACEHOLDER until the 'plan-reference' command lands: it refuses to run (exit 1).
+// yieldtrack plan-reference PLAN.json --output REF.json [--samples N]
+//     [--max-iterations N] [--tolerance TOL] [--ipopt-print-level L]
+// Plans an optimal yield reference (docs/planner.md), prints the summary and
+// writes the reference JSON atomically. A request that cannot be met (exit 2)
+// or a plan Ipopt cannot solve (exit 1) is reported and nothing is written.
 #include <iostream>
+#include <memory>
+#include <string>
 
 #include "cli/commands.h"
+#include "io/plan_json.h"
+#include "io/reference_json.h"
 
 namespace yieldtrack::cli {
 
+namespace {
+
+struct Options {
+  std::string plan;
+  std::string output;
+  int samples = 201;
+  PlanOptions solver;
+};
+
+int run(const Options& options) {
+  const io::PlanSpec spec = io::load_plan_file(options.plan);
+  const PlannedReference planned = io::plan_from_spec(spec, options.solver);
+  std::cout << "yieldtrack plan-reference " << options.plan << "\n"
+            << planned.summary.full_report();
+  planned.summary.require_usable();  // throws: nothing is written
+  io::write_reference_file(options.output, planned, options.samples);
+  std::cout << "  wrote " << options.output << "\n";
+  return 0;
+}
+
+}  // namespace
+
 void add_plan_reference_command(CLI::App& app, Action& action) {
-  auto* command = app.add_subcommand("plan-reference", "(not built yet)");
-  command->callback([&action] {
-    action = [] {
-      std::cerr << "yieldtrack: 'plan-reference' is not implemented in this build\n";
-      return 1;
-    };
-  });
+  auto options = std::make_shared<Options>();
+  auto* command = app.add_subcommand(
+      "plan-reference",
+      "Plan an optimal yield reference y_ref (ln y_ref a B-spline) with Ipopt: a transition\n"
+      "(min_time, margin, yield, harvest, demand) or periodic operation (yield, harvest,\n"
+      "demand), certified inside the validity class (ValidYref) for every t >= 0.\n\n"
+      "Example:\n  yieldtrack plan-reference examples/planner/startup_min_time.json "
+      "--output startup.json\n"
+      "Exit codes: 0 planned and written, 2 bad or infeasible request (the message names\n"
+      "the nearest feasible one, e.g. \"needs duration >= X\"), 1 Ipopt failure.");
+  command->add_option("plan", options->plan, "plan JSON file (see docs/planner.md)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command
+      ->add_option("--output,-o", options->output,
+                   "reference JSON to write (atomically), e.g. --output ref.json")
+      ->required();
+  command
+      ->add_option("--samples", options->samples,
+                   "number of samples of t, y, ydot, dilution in the output (default 201)")
+      ->check(CLI::Range(2, 1000000));
+  command
+      ->add_option("--max-iterations", options->solver.max_iterations,
+                   "Ipopt max_iter (default 500)")
+      ->check(CLI::Range(1, 100000));
+  command->add_option("--tolerance", options->solver.tolerance, "Ipopt tol (default 1e-9)")
+      ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--ipopt-print-level", options->solver.print_level,
+                   "Ipopt print_level 0..12 (default 0: silent)")
+      ->check(CLI::Range(0, 12));
+  command->callback([&action, options] { action = [options] { return run(*options); }; });
 }
 
 }  // namespace yieldtrack::cli

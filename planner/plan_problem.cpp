@@ -141,7 +141,7 @@ void PlanProblem::set_up_bounds() {
     for (int j = 0; j <= i; ++j) hessian_pattern_.emplace_back(i, j);
 }
 
-PlanProblem::Integrals PlanProblem::integrate(const Eigen::VectorXd& p) const {
+PlanProblem::Integrals PlanProblem::integrate(const Eigen::VectorXd& p, int order) const {
   const Eigen::VectorXd v = b0_ * p, v1 = b1_ * p;
   const int q = static_cast<int>(v.size());
   Eigen::VectorXd dv(q), dv1(q), dvv(q), dvv1(q), dv1v1(q);
@@ -163,7 +163,9 @@ PlanProblem::Integrals PlanProblem::integrate(const Eigen::VectorXd& p) const {
     dv[i] = w * f.dv, dv1[i] = w * f.dv1;
     dvv[i] = w * f.dvv, dvv1[i] = w * f.dvv1, dv1v1[i] = w * f.dv1v1;
   }
+  if (order < 1) return result;
   result.gradient = b0_.transpose() * dv + b1_.transpose() * dv1;
+  if (order < 2) return result;
   const Eigen::MatrixXd cross = b0_.transpose() * dvv1.asDiagonal() * b1_;
   result.hessian = b0_.transpose() * dvv.asDiagonal() * b0_ + cross + cross.transpose() +
                    b1_.transpose() * dv1v1.asDiagonal() * b1_;
@@ -179,7 +181,7 @@ double PlanProblem::objective(const Eigen::VectorXd& x) const {
     case PlanObjectiveType::kMinTime:
       return x[extra_] + roughness / std::pow(x[extra_], 3);
     default:
-      return integrate(p).value + roughness;
+      return integrate(p, 0).value + roughness;
   }
 }
 
@@ -189,9 +191,9 @@ double PlanProblem::objective_value(const Eigen::VectorXd& x) const {
     case PlanObjectiveType::kMinTime:
       return x[extra_];
     case PlanObjectiveType::kDemand:
-      return integrate(parameters(x)).value;
+      return integrate(parameters(x), 0).value;
     default:
-      return -integrate(parameters(x)).value;
+      return -integrate(parameters(x), 0).value;
   }
 }
 
@@ -211,7 +213,7 @@ Eigen::VectorXd PlanProblem::gradient(const Eigen::VectorXd& x) const {
       break;
     }
     default:
-      g.head(p_) = integrate(p).gradient + rough;
+      g.head(p_) = integrate(p, 1).gradient + rough;
   }
   return g;
 }
@@ -251,7 +253,7 @@ Eigen::MatrixXd PlanProblem::lagrangian_hessian(const Eigen::VectorXd& x, double
       break;
     }
     default:
-      h.topLeftCorner(p_, p_) = sigma * (integrate(p).hessian + rough);
+      h.topLeftCorner(p_, p_) = sigma * (integrate(p, 2).hessian + rough);
   }
   return h;
 }

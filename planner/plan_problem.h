@@ -86,7 +86,7 @@ class PlanProblem : public NlpProblem {
   void set_up_bounds();
   void add_rows(const Eigen::SparseMatrix<double>& map, double extra_coefficient, double lower,
                 double upper, double quadratic = 0.0);
-  Integrals integrate(const Eigen::VectorXd& p) const;
+  Integrals integrate(const Eigen::VectorXd& p, int order) const;  // order 0, 1, 2
   Eigen::VectorXd parameters(const Eigen::VectorXd& x) const { return x.head(p_); }
 
   BsplineBasis basis_;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "model/equilibrium.h"
 #include "model/errors.h"
 #include "model/quadrature.h"
 #include "planner/ipopt_adapter.h"
@@ -134,11 +135,15 @@ Eigen::VectorXd transition_start(const BsplineBasis& basis, double a, double b) 
   return p;
 }
 
+// Ipopt may relax constraint bounds by ~1e-8 (bound_relax_factor); planning
+// inside a box shrunk by this much keeps the certified margin >= the request.
+constexpr double kSafety = 1e-7;
+
 PlanProblemSpec base_spec(const PlanRequest& r, const Resolved& s, double d_star) {
   PlanProblemSpec spec;
   spec.objective = r.objective;
   spec.dilution = d_star;
-  spec.slope_lower = s.slope_lo, spec.slope_upper = s.slope_hi;
+  spec.slope_lower = s.slope_lo + kSafety, spec.slope_upper = s.slope_hi - kSafety;
   spec.slew = r.slew;
   spec.log_lower = std::log(s.y_min), spec.log_upper = std::log(s.y_max);
   if (s.transition) spec.log_ends = std::make_pair(std::log(r.from), std::log(r.to));
@@ -256,7 +261,7 @@ PlannedReference plan_reference(const PlanRequest& r, double d_star, double d_mi
                                       : BsplineBasis::periodic(r.degree, r.knots, r.horizon);
   if (s.transition) spec.start = transition_start(basis, std::log(r.from), std::log(r.to));
   if (r.objective == PlanObjectiveType::kMargin)
-    spec.slope_lower = s.slope_lo0, spec.slope_upper = s.slope_hi0;
+    spec.slope_lower = s.slope_lo0 + kSafety, spec.slope_upper = s.slope_hi0 - kSafety;
   spec.start_extra = r.horizon;
   const PlanProblem problem(basis, spec);
   const IpoptOutcome outcome = solve_with_ipopt(problem, settings);
@@ -292,6 +297,12 @@ PlannedReference plan_reference(const PlanRequest& r, double d_star, double d_mi
                     interval_text(summary.inf_ratio, summary.sup_ratio) + " for every t >= 0";
   planned.reference = std::move(reference);
   return planned;
+}
+
+PlannedReference plan_reference(const PlanRequest& request, const AgeModel& model,
+                                const PlanOptions& options) {
+  return plan_reference(request, equilibrium_dilution(model), model.dilution_min,
+                        model.dilution_max, options);
 }
 
 std::string PlanSummary::one_line() const {

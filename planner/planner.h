@@ -20,6 +20,7 @@
 #include <utility>
 
 #include "model/age_function.h"
+#include "model/age_model.h"
 #include "model/bspline_reference.h"
 #include "planner/plan_problem.h"
 
@@ -93,6 +94,10 @@ struct PlannedReference {
 // plan-JSON field; solver trouble is reported in the summary (never thrown).
 PlannedReference plan_reference(const PlanRequest& request, double dilution_nominal,
                                 double dilution_min, double dilution_max,
+                                const PlanOptions& options = {});
+
+// The same for a model: D* from (LotkaSharpe), [D_min, D_max] its dilution bounds.
+PlannedReference plan_reference(const PlanRequest& request, const AgeModel& model,
                                 const PlanOptions& options = {});
 
 // The best constant operation y = const in [y_min, y_max] for the request's
