@@ -22,7 +22,7 @@ AgeModel paper_model(double dmin = 0.5, double dmax = 1.5) {
   spec.age_max = 2;
   spec.mortality.formula = "0.1";
   spec.birth_kernel.formula = "k0*a*(2-a)";
-  spec.output_weight.formula = "1";
+  spec.output_weight.formula = "1.0";
   spec.constants = {{"k0", 2.0}};
   spec.dilution_min = dmin;
   spec.dilution_max = dmax;

@@ -21,7 +21,7 @@ const Equilibrium& equilibrium() {
     spec.age_max = 2;
     spec.mortality.formula = "0.1";
     spec.birth_kernel.formula = "k0*a*(2-a)";
-    spec.output_weight.formula = "1";
+    spec.output_weight.formula = "1.0";
     spec.constants = {{"k0", 2.0}};
     spec.dilution_min = 0.5;
     spec.dilution_max = 1.5;
