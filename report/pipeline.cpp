@@ -10,9 +10,9 @@
 #include "io/json_util.h"
 #include "io/plan_json.h"
 #include "io/reference_json.h"
+#include "io/result_json.h"
 #include "model/equilibrium.h"
 #include "model/errors.h"
-#include "model/initial_profile.h"
 #include "model/spectrum.h"
 #include "report/csv.h"
 #include "report/plot.h"
@@ -24,6 +24,7 @@ namespace yieldtrack::report {
 namespace {
 
 namespace fs = std::filesystem;
+using io::Json;
 
 class Progress {
  public:
@@ -43,62 +44,20 @@ class Progress {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-AgeFunction checked_initial_profile(const PipelineSpec& spec, const Equilibrium& equilibrium,
-                                    std::string& note) {
-  const A3Check a3 = check_a3(equilibrium, spec.initial_profile);
-  if (a3.ok) {
-    note = "x0 satisfies A3";
-    return spec.initial_profile;
-  }
-  if (!spec.project_initial_profile) {
-    throw InputError("initial_profile", spec.initial_profile.description(),
-                     "violates A3: " + a3.message +
-                         " (set \"project_initial_profile\": true to use the compatible "
-                         "projection)");
-  }
-  note = "x0 violated A3 (" + a3.message + "); the compatible projection was used";
-  return make_compatible(equilibrium, spec.initial_profile);
-}
-
-// The plants of the spec, built on the model's own equilibrium.
-struct Plants {
-  std::vector<std::unique_ptr<FactoredPlant>> plants;
-  const GalerkinPlant* galerkin = nullptr;
-};
-
-Plants build_plants(const PipelineSpec& spec, const Equilibrium& equilibrium, const AgeFunction& x0,
-                    std::vector<std::string>& warnings) {
-  Plants out;
-  const double horizon = spec.simulation.horizon;
-  for (std::size_t i = 0; i < spec.plants.size(); ++i) {
-    const std::string& name = spec.plants[i];
-    if (name == "galerkin") {
-      const Spectrum spectrum = compute_spectrum(equilibrium);
-      auto plant =
-          std::make_unique<GalerkinPlant>(equilibrium, spectrum, x0, horizon, spec.galerkin);
-      for (const std::string& w : plant->warnings()) warnings.push_back("galerkin: " + w);
-      out.galerkin = plant.get();
-      out.plants.push_back(std::move(plant));
-    } else if (name == "characteristics") {
-      out.plants.push_back(
-          std::make_unique<CharacteristicsPlant>(equilibrium, x0, horizon, spec.characteristics));
-    } else {
-      throw InputError("plants[" + std::to_string(i) + "]", name,
-                       "must be \"galerkin\" or \"characteristics\"");
-    }
-  }
-  if (out.plants.empty()) throw InputError("plants", "[]", "needs at least one plant");
-  return out;
-}
-
-// r(t) = exp(-int_0^t (D - D*)) r_free(t) along the Galerkin closed loop.
-std::vector<double> galerkin_residual(const GalerkinPlant& plant, const ClosedLoopResult& run) {
-  std::vector<double> r(run.t.size());
-  for (std::size_t k = 0; k < run.t.size(); ++k) {
-    const double shift = run.theta[k] - plant.scaling_dilution() * run.t[k];
-    r[k] = std::exp(-shift) * plant.free_residual(run.t[k]);
-  }
-  return r;
+// The verify-tracking scenario of one plant: the plan's model and reference.
+Scenario plant_scenario(const PipelineSpec& spec, const PipelineResult& result,
+                        const std::string& plant) {
+  Scenario scenario;
+  scenario.model = spec.plan.model;
+  scenario.initial_profile.function = spec.initial_profile;
+  scenario.initial_profile.make_compatible = spec.project_initial_profile;
+  scenario.reference = result.plan.reference;
+  scenario.controller = spec.controller;
+  scenario.simulation = spec.simulation;
+  scenario.plant.plant = plant;
+  scenario.plant.galerkin = spec.galerkin;
+  scenario.plant.characteristics = spec.characteristics;
+  return scenario;
 }
 
 ReferencePlot reference_plot(const PipelineSpec& spec, const PipelineResult& result) {
@@ -204,6 +163,23 @@ void write_figures(const PipelineSpec& spec, PipelineResult& result, const fs::p
   for (const FigureLink& f : result.summary.figures) result.files.push_back(f.file);
 }
 
+// result.json: the exact plant's run (verify-tracking's format, with the
+// certificate) or the first plant's; result_<plant>.json for the others.
+void write_results(const std::vector<Scenario>& scenarios, PipelineResult& result,
+                   const Json& certificate, const fs::path& out_dir) {
+  std::size_t main = 0;
+  for (std::size_t i = 0; i < result.runs.size(); ++i) {
+    if (result.runs[i].plant == "characteristics") main = i;
+  }
+  for (std::size_t i = 0; i < result.runs.size(); ++i) {
+    Json json = io::verification_to_json(result.verifications[i], scenarios[i]);
+    io::add_certificate(json, certificate);
+    const std::string file = i == main ? "result.json" : "result_" + result.runs[i].plant + ".json";
+    io::write_json_atomically(out_dir / file, json);
+    result.files.push_back(file);
+  }
+}
+
 void write_csv_files(const PipelineSpec& spec, PipelineResult& result, const fs::path& out_dir) {
   for (const ClosedLoopResult& run : result.runs) {
     const std::string file = "tracking_" + run.plant + ".csv";
@@ -258,39 +234,41 @@ PipelineResult run_pipeline(const PipelineSpec& spec, const PipelineOptions& opt
   result.validity = check_validity(*result.plan.reference, d_star, spec.plan.model.dilution_min,
                                    spec.plan.model.dilution_max);
 
-  const AgeFunction x0 = checked_initial_profile(spec, equilibrium, result.initial_profile_note);
-  progress.step("building the plants");
-  const Plants plants = build_plants(spec, equilibrium, x0, result.plant_warnings);
-  const DilutionBounds bounds{spec.plan.model.dilution_min, spec.plan.model.dilution_max};
-  for (const auto& plant : plants.plants) {
-    progress.step("closed loop on the " + plant->name() + " plant");
-    result.runs.push_back(simulate_closed_loop(*plant, *result.plan.reference, spec.controller,
-                                               bounds, spec.simulation));
-    result.metrics.push_back(compute_metrics(result.runs.back(), bounds));
-    if (plant.get() == plants.galerkin) {
-      result.galerkin_residual = galerkin_residual(*plants.galerkin, result.runs.back());
-    }
+  std::vector<Scenario> scenarios;
+  for (const std::string& plant : spec.plants) {
+    progress.step("closed loop on the " + plant + " plant");
+    scenarios.push_back(plant_scenario(spec, result, plant));
+    result.verifications.push_back(verify_tracking(scenarios.back()));
+    const VerificationResult& v = result.verifications.back();
+    result.runs.push_back(v.run);
+    result.metrics.push_back(v.metrics);
+    for (const std::string& w : v.warnings) result.plant_warnings.push_back(w);
+    if (v.galerkin) result.galerkin_residual = v.galerkin->residual;
   }
   progress.step("certificate (Theorem 1)");
   result.certificate =
       compute_certificate(equilibrium, result.validity, spec.controller.gains, spec.certificate);
-  io::write_json_atomically(options.out_dir / "certificate.json",
-                            io::certificate_to_json(result.certificate));
+  const Json certificate_json = io::certificate_to_json(result.certificate);
+  io::write_json_atomically(options.out_dir / "certificate.json", certificate_json);
   result.files.push_back("certificate.json");
+  write_results(scenarios, result, certificate_json, options.out_dir);
 
   result.summary.source = spec.source;
   result.summary.plan = plan_outcome(spec, result);
   result.summary.certificate = certificate_outcome(result.certificate);
   for (std::size_t i = 0; i < result.runs.size(); ++i) {
     PlantOutcome p = plant_outcome(result.runs[i], result.metrics[i]);
+    p.warnings = result.verifications[i].warnings;
     if (result.runs[i].plant == "galerkin") {
       if (result.galerkin_residual)
         p.mean_residual = time_mean(result.runs[i].t, *result.galerkin_residual);
-      for (const std::string& w : result.plant_warnings) p.warnings.push_back(w);
     }
     result.summary.plants.push_back(p);
   }
-  result.summary.notes.push_back(result.initial_profile_note);
+  if (spec.project_initial_profile) {
+    result.summary.notes.push_back("x0 = " + spec.initial_profile.description() +
+                                   " was projected onto the A3-compatible set (same <p, x0>)");
+  }
   progress.step("figures and summary");
   write_figures(spec, result, options.out_dir);
   if (options.csv) write_csv_files(spec, result, options.out_dir);

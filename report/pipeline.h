@@ -23,6 +23,7 @@
 #include "tracker/certificate.h"
 #include "tracker/closed_loop.h"
 #include "tracker/metrics.h"
+#include "tracker/verification.h"
 
 namespace yieldtrack::report {
 
@@ -38,8 +39,9 @@ struct PipelineOptions {
 struct PipelineResult {
   PlannedReference plan;
   ValidityReport validity;
-  std::string initial_profile_note;    // A3 outcome (projected or not)
-  std::vector<ClosedLoopResult> runs;  // one per plant, in spec order
+  std::string initial_profile_note;               // A3 outcome (projected or not)
+  std::vector<VerificationResult> verifications;  // one per plant, in spec order
+  std::vector<ClosedLoopResult> runs;             // their closed loops
   std::vector<TrackingMetrics> metrics;
   std::vector<std::string> plant_warnings;               // e.g. the Galerkin spurious eigenvalue
   std::optional<std::vector<double>> galerkin_residual;  // r(t) on the Galerkin run's grid

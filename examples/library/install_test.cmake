@@ -32,7 +32,7 @@ run("configure examples/library" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/libr
     -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF ${flags})
 run("build examples/library" ${CMAKE_COMMAND} --build ${WORK_DIR}/build -j 2)
 run("run the example" ${WORK_DIR}/build/yieldtrack_library_example
-    ${SOURCE_DIR}/examples/pipeline/paper_model.json)
+    ${SOURCE_DIR}/examples/paper/model.json)
 message(STATUS "example output:\n${run_output}")
 if(NOT run_output MATCHES "certified rate L\\(y_ref\\) = [0-9]")
   message(FATAL_ERROR "the example did not print a certified rate")

@@ -123,7 +123,7 @@ void write(const fs::path& file, const std::string& text) { std::ofstream(file) 
 TEST(PipelineCli, BadInputNamesTheFieldAndExitsWith2) {
   TempDir dir;
   const std::string model =
-      std::string(YIELDTRACK_SOURCE_DIR) + "/examples/pipeline/paper_model.json";
+      std::string(YIELDTRACK_SOURCE_DIR) + "/examples/paper/model.json";
   const std::string plan =
       R"({"model": ")" + model +
       R"(", "kind": "transition", "from": 1, "to": 3, "objective": "min_time", "margin": 0.05})";
