@@ -78,7 +78,14 @@ int run(const Options& options) {
   const AssumptionCheck b1 = check_b1(model, d);
   if (!b1.ok) throw InputError(options.model + ": dilution_bounds", "", b1.message);
   const SpectrumOptions box = parse_box(options.box);
-  const Spectrum spectrum = compute_spectrum(equilibrium, box);
+  const Spectrum spectrum = [&] {
+    try {
+      return compute_spectrum(equilibrium, box);
+    } catch (const InputError& e) {  // name the option the user typed
+      if (e.field() != "spectrum_box") throw;
+      throw InputError("--spectrum-box", e.value(), e.rule());
+    }
+  }();
   const B3Check b3 = check_b3(equilibrium);
 
   io::Json report;
