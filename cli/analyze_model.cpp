@@ -14,6 +14,7 @@
 #include "model/assumptions.h"
 #include "model/errors.h"
 #include "model/initial_profile.h"
+#include "model/number_text.h"
 #include "model/spectrum.h"
 
 namespace yieldtrack::cli {
@@ -27,12 +28,6 @@ struct Options {
   std::string box;
   std::string output;
 };
-
-std::string num(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value);
-  return buffer;
-}
 
 SpectrumOptions parse_box(const std::string& text) {
   SpectrumOptions options;
@@ -95,10 +90,11 @@ int run(const Options& options) {
   if (model.calibration) {
     const std::string& name = model.calibration->constant;
     report["calibrated_constants"] = {{name, model.constants.at(name)}};
-    std::cout << "  calibrated " << name << " = " << num(model.constants.at(name))
-              << " so that D* = " << num(model.calibration->equilibrium_dilution) << "\n";
+    std::cout << "  calibrated " << name << " = " << significant(model.constants.at(name))
+              << " so that D* = " << significant(model.calibration->equilibrium_dilution) << "\n";
   }
-  std::cout << "  D* = " << num(d) << "   mean age of k~ = " << num(equilibrium.mean_age()) << "\n";
+  std::cout << "  D* = " << significant(d)
+            << "   mean age of k~ = " << significant(equilibrium.mean_age()) << "\n";
   io::Json roots = io::Json::array();
   for (const auto& s : spectrum.roots) roots.push_back({s.real(), s.imag()});
   report["spectrum"] = roots;
@@ -106,8 +102,9 @@ int run(const Options& options) {
   report["spectrum_complete"] = spectrum.complete;
   report["spectrum_box"] = {{"re_min", box.re_min}, {"re_max", box.re_max}, {"im_max", box.im_max}};
   std::cout << "  spectrum: " << spectrum.counted << " roots counted, " << spectrum.roots.size()
-            << " found in " << num(box.re_min) << " < Re s < " << num(box.re_max) << ", |Im s| < "
-            << num(box.im_max) << (spectrum.complete ? "" : "  (INCOMPLETE)") << "\n   ";
+            << " found in " << significant(box.re_min) << " < Re s < " << significant(box.re_max)
+            << ", |Im s| < " << significant(box.im_max)
+            << (spectrum.complete ? "" : "  (INCOMPLETE)") << "\n   ";
   for (std::size_t i = 0; i < spectrum.roots.size() && i < 7; ++i)
     std::cout << " " << root_text(spectrum.roots[i]) << (i + 1 < spectrum.roots.size() ? "," : "");
   std::cout << (spectrum.roots.size() > 7 ? " ...\n" : "\n");
@@ -137,7 +134,7 @@ int run(const Options& options) {
     report["initial_profile"] = x0.description();
     report["projection"] = projection;
     std::cout << "  initial profile x0 = " << x0.description() << "\n  " << a3->message
-              << "\n  Pi(x0) = " << num(projection)
+              << "\n  Pi(x0) = " << significant(projection)
               << "  (under D = D*, y(t) -> Pi(x0) because <p, x*> = 1)\n";
   }
   report["assumptions"] = assumptions;

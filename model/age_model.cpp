@@ -112,6 +112,13 @@ AgeFunction make_function(const FunctionSpec& spec, const Constants& constants,
   return AgeFunction::formula(spec.formula, constants, spec.field, variable);
 }
 
+std::vector<double> breakpoints(const AgeModel& model) {
+  std::vector<double> points = model.mortality.breakpoints();
+  for (const auto* f : {&model.birth_kernel, &model.output_weight})
+    points.insert(points.end(), f->breakpoints().begin(), f->breakpoints().end());
+  return points;
+}
+
 AgeModel build_model(const ModelSpec& spec) {
   check_buildable(spec);
   if (!spec.calibrate) return resolve(spec, spec.constants);

@@ -56,6 +56,9 @@ struct AgeModel {
 // A1, A2, B1, B3 are reported by check_assumptions().
 AgeModel build_model(const ModelSpec& spec);
 
+// All table nodes of mu, k and p: the panel boundaries of every age quadrature.
+std::vector<double> breakpoints(const AgeModel& model);
+
 // A formula or table function from its spec (variable "a" for ages, "t" for times).
 AgeFunction make_function(const FunctionSpec& spec, const Constants& constants,
                           const std::string& variable = "a");

@@ -18,16 +18,11 @@
 #include <vector>
 
 #include "model/errors.h"
+#include "model/number_text.h"
 
 namespace yieldtrack {
 
 namespace {
-
-std::string num(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value);
-  return buffer;
-}
 
 // int over one panel of |h| where h is the interpolant.
 double absolute_panel_integral(const PanelInterpolant& h, const QuadratureRule& rule, int panel,
@@ -118,7 +113,7 @@ std::string where_negative(const AgeFunction& f, double age_max, const std::stri
     if (!(value >= minimum)) minimum = value, argmin = a;
   }
   if (minimum >= 0) return "";
-  return name + " = " + num(minimum) + " < 0 at a = " + num(argmin);
+  return name + " = " + significant(minimum) + " < 0 at a = " + significant(argmin);
 }
 
 }  // namespace
@@ -130,12 +125,7 @@ double b3_integral(const Equilibrium& equilibrium, double lambda, double sigma) 
 AssumptionCheck check_a1(const AgeModel& model) {
   const double A = model.age_max;
   std::vector<std::string> problems, facts;
-  const QuadratureRule rule = gauss_legendre_rule(0.0, A, 16, 20, [&] {
-    std::vector<double> b = model.mortality.breakpoints();
-    for (const auto* f : {&model.birth_kernel, &model.output_weight})
-      b.insert(b.end(), f->breakpoints().begin(), f->breakpoints().end());
-    return b;
-  }());
+  const QuadratureRule rule = gauss_legendre_rule(0.0, A, 16, 20, breakpoints(model));
   struct Item {
     const AgeFunction* f;
     const char* name;
@@ -155,12 +145,12 @@ AssumptionCheck check_a1(const AgeModel& model) {
       double integral = 0.0;
       for (Eigen::Index i = 0; i < rule.nodes.size(); ++i)
         integral += rule.weights[i] * (*item.f)(rule.nodes[i]);
-      facts.push_back(std::string("int ") + item.name + " = " + num(integral));
+      facts.push_back(std::string("int ") + item.name + " = " + significant(integral));
       if (!(integral > 0))
-        problems.push_back(std::string("int ") + item.name + " da = " + num(integral) +
+        problems.push_back(std::string("int ") + item.name + " da = " + significant(integral) +
                            " is not > 0");
     }
-    facts.push_back(std::string("min ") + item.name + " = " + num(minimum));
+    facts.push_back(std::string("min ") + item.name + " = " + significant(minimum));
   }
   AssumptionCheck check;
   check.ok = problems.empty();
@@ -174,8 +164,8 @@ AssumptionCheck check_a1(const AgeModel& model) {
 
 AssumptionCheck check_a2(const AgeModel& model) {
   AssumptionCheck check;
-  const std::string bounds =
-      "[D_min, D_max] = [" + num(model.dilution_min) + ", " + num(model.dilution_max) + "]";
+  const std::string bounds = "[D_min, D_max] = [" + significant(model.dilution_min) + ", " +
+                             significant(model.dilution_max) + "]";
   check.ok = model.dilution_min >= 0 && model.dilution_min < model.dilution_max;
   check.message = check.ok ? "A2 holds: " + bounds + " with 0 <= D_min < D_max"
                            : "A2 fails: " + bounds + " (needs 0 <= D_min < D_max)";
@@ -185,9 +175,10 @@ AssumptionCheck check_a2(const AgeModel& model) {
 AssumptionCheck check_b1(const AgeModel& model, double equilibrium_dilution) {
   AssumptionCheck check;
   check.ok = model.dilution_min < equilibrium_dilution && equilibrium_dilution < model.dilution_max;
-  const std::string where = "D* = " + num(equilibrium_dilution) + (check.ok ? " is" : " is not") +
-                            " inside (D_min, D_max) = (" + num(model.dilution_min) + ", " +
-                            num(model.dilution_max) + ")";
+  const std::string where = "D* = " + significant(equilibrium_dilution) +
+                            (check.ok ? " is" : " is not") + " inside (D_min, D_max) = (" +
+                            significant(model.dilution_min) + ", " +
+                            significant(model.dilution_max) + ")";
   check.message = check.ok ? "B1 holds: " + where
                            : "B1 fails: " + where +
                                  "; widen dilution_bounds or change the model (the equilibrium "
@@ -208,11 +199,13 @@ B3Check check_b3(const Equilibrium& equilibrium) {
   if (g_lo < 0) {
     for (hi = 0.25; (g_hi = g(hi)) < 0; lo = hi, g_lo = g_hi, hi *= 2)
       if (hi > cap)
-        throw NumericalError("B3: the weighted integral stays below 1 up to sigma = " + num(hi));
+        throw NumericalError("B3: the weighted integral stays below 1 up to sigma = " +
+                             significant(hi));
   } else {
     for (lo = -0.25; (g_lo = g(lo)) >= 0; hi = lo, g_hi = g_lo, lo *= 2)
       if (lo < -cap)
-        throw NumericalError("B3: the weighted integral stays above 1 down to sigma = " + num(lo));
+        throw NumericalError("B3: the weighted integral stays above 1 down to sigma = " +
+                             significant(lo));
   }
   if (g_hi == 0.0) {
     check.sigma_max = hi;
@@ -223,11 +216,13 @@ B3Check check_b3(const Equilibrium& equilibrium) {
     check.sigma_max = 0.5 * (a + b);
   }
   check.lambda_at_sigma_max = minimise_over_lambda(equilibrium, check.sigma_max).lambda;
-  const std::string found = "min over lambda of int |k~ - lambda tail/mean| = " + num(check.value) +
-                            " at lambda = " + num(check.lambda);
+  const std::string found =
+      "min over lambda of int |k~ - lambda tail/mean| = " + significant(check.value) +
+      " at lambda = " + significant(check.lambda);
   const std::string weighted = "the weighted form int e^{sigma a}|...| < 1 holds for sigma < " +
-                               num(check.sigma_max) +
-                               " (lambda = " + num(check.lambda_at_sigma_max) + " at sigma_max)";
+                               significant(check.sigma_max) +
+                               " (lambda = " + significant(check.lambda_at_sigma_max) +
+                               " at sigma_max)";
   check.message = check.ok ? "B3 holds: " + found + " < 1; " + weighted
                            : "B3 fails: " + found + " >= 1; " + weighted +
                                  "; the certificate of Theorem 1 needs sigma > 0";

@@ -20,13 +20,6 @@ struct NodeData {
   Eigen::VectorXd mortality, kernel, weight, cumulative;  // mu, k, p, int_0^a mu
 };
 
-std::vector<double> all_breakpoints(const AgeModel& model) {
-  std::vector<double> points = model.mortality.breakpoints();
-  for (const auto* f : {&model.birth_kernel, &model.output_weight})
-    points.insert(points.end(), f->breakpoints().begin(), f->breakpoints().end());
-  return points;
-}
-
 Eigen::VectorXd sample(const AgeFunction& f, const Eigen::VectorXd& nodes,
                        const std::string& field) {
   Eigen::VectorXd values(nodes.size());
@@ -44,8 +37,8 @@ NodeData node_data(const AgeModel& model, const EquilibriumOptions& options) {
   if (!(model.age_max > 0) || !std::isfinite(model.age_max))
     throw InputError("age_max", format_number(model.age_max), "must be a finite number > 0");
   NodeData data;
-  data.rule = gauss_legendre_rule(0.0, model.age_max, options.panels, options.points,
-                                  all_breakpoints(model));
+  data.rule =
+      gauss_legendre_rule(0.0, model.age_max, options.panels, options.points, breakpoints(model));
   data.mortality = sample(model.mortality, data.rule.nodes, "mortality");
   data.kernel = sample(model.birth_kernel, data.rule.nodes, "birth_kernel");
   data.weight = sample(model.output_weight, data.rule.nodes, "output_weight");

@@ -23,23 +23,19 @@
 #include <limits>
 
 #include "model/errors.h"
+#include "model/number_text.h"
 
 namespace yieldtrack {
 
 namespace {
 
-std::string num(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.4g", value);
-  return buffer;
-}
+std::string short_number(double value) { return significant(value, 4); }
 
 // A rule on [0, A] with panel edges at the model's and the profile's breakpoints.
 QuadratureRule profile_rule(const Equilibrium& e, std::vector<double> b) {
-  const AgeModel& m = e.model();
-  for (const auto* f : {&m.mortality, &m.birth_kernel, &m.output_weight})
-    b.insert(b.end(), f->breakpoints().begin(), f->breakpoints().end());
-  return gauss_legendre_rule(0.0, m.age_max, 16, 20, b);
+  const std::vector<double> model_points = breakpoints(e.model());
+  b.insert(b.end(), model_points.begin(), model_points.end());
+  return gauss_legendre_rule(0.0, e.model().age_max, 16, 20, b);
 }
 
 double inner(const QuadratureRule& rule, const AgeFunction& f,
@@ -112,18 +108,19 @@ A3Check check_a3(const Equilibrium& equilibrium, const AgeFunction& x0, double t
   check.ok = positive && compatible;
   std::string message = check.ok ? "A3 holds: " : "A3 fails: ";
   if (positive) {
-    message += "x0 > 0 on [0, " + num(model.age_max) + "] (minimum " + num(m.value) +
-               " at a = " + num(m.where) + "); ";
+    message += "x0 > 0 on [0, " + short_number(model.age_max) + "] (minimum " +
+               short_number(m.value) + " at a = " + short_number(m.where) + "); ";
   } else {
-    message += "x0 is not positive: x0 < 0 on about [" + num(m.negative_from) + ", " +
-               num(m.negative_to) + "], minimum " + num(m.value) + " at a = " + num(m.where) + "; ";
+    message += "x0 is not positive: x0 < 0 on about [" + short_number(m.negative_from) + ", " +
+               short_number(m.negative_to) + "], minimum " + short_number(m.value) +
+               " at a = " + short_number(m.where) + "; ";
   }
   if (compatible) {
-    message += "x0(0) = " + num(check.boundary_value) +
-               " equals <k, x0> = " + num(check.birth_integral) + " (BC)";
+    message += "x0(0) = " + short_number(check.boundary_value) +
+               " equals <k, x0> = " + short_number(check.birth_integral) + " (BC)";
   } else {
-    message += "<k, x0> = " + num(check.birth_integral) +
-               " differs from x0(0) = " + num(check.boundary_value) +
+    message += "<k, x0> = " + short_number(check.birth_integral) +
+               " differs from x0(0) = " + short_number(check.boundary_value) +
                ", so x0 is not compatible with (BC) x(0,t) = <k, x[t]>";
   }
   if (!check.ok)
@@ -141,8 +138,8 @@ AgeFunction make_compatible(const Equilibrium& equilibrium, const AgeFunction& x
   const Minimum m = minimum_of(x0, model.age_max);
   if (!(m.value > 0))
     throw InputError("initial_profile", x0.description(),
-                     "make_compatible needs x0 > 0 on [0, A]; minimum " + num(m.value) +
-                         " at a = " + num(m.where));
+                     "make_compatible needs x0 > 0 on [0, A]; minimum " + short_number(m.value) +
+                         " at a = " + short_number(m.where));
   const double x00 = x0(0.0);
   auto k = [&](double a) { return model.birth_kernel(a); };
   double width = model.age_max / 4, kx0_bump = 0;
@@ -157,9 +154,9 @@ AgeFunction make_compatible(const Equilibrium& equilibrium, const AgeFunction& x
   const double kx0 = inner(rule, x0, k);
   const double rest = kx0 - kx0_bump;  // <k, x0 (1 - phi)>
   if (!(kx0_bump <= 0.5 * x00) || !(rest > 0))
-    throw InputError(
-        "initial_profile", x0.description(),
-        "make_compatible needs k x0 > 0 somewhere away from a = 0; found <k, x0> = " + num(kx0));
+    throw InputError("initial_profile", x0.description(),
+                     "make_compatible needs k x0 > 0 somewhere away from a = 0; found <k, x0> = " +
+                         short_number(kx0));
   const double beta = (kx0 - x00) / (x00 - kx0_bump);
   auto p = [&](double a) { return model.output_weight(a); };
   const double px0 = inner(rule, x0, p);

@@ -328,10 +328,7 @@ Characteristic characteristic(const Equilibrium& equilibrium, const SpectrumOpti
   const double size =
       std::hypot(std::max(std::abs(options.re_min), std::abs(options.re_max)), options.im_max);
   const int panels = std::max(1, static_cast<int>(std::ceil(size * model.age_max / 22.0)));
-  std::vector<double> breakpoints = model.mortality.breakpoints();
-  for (const auto* g : {&model.birth_kernel, &model.output_weight})
-    breakpoints.insert(breakpoints.end(), g->breakpoints().begin(), g->breakpoints().end());
-  QuadratureRule own = gauss_legendre_rule(0.0, model.age_max, panels, 20, breakpoints);
+  QuadratureRule own = gauss_legendre_rule(0.0, model.age_max, panels, 20, breakpoints(model));
   if (own.nodes.size() >= rule.nodes.size() && rule.points >= 20)
     return Characteristic(rule.nodes.array(),
                           rule.weights.array() * equilibrium.kernel_at_nodes().array());
