@@ -1,0 +1,52 @@
+// verify-tracking --plots: the figures of a real verification (the paper's
+// trial system, polynomial transition 1 -> 3 over 5, Galerkin plant).
+#include "report/verification_figures.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "model/references.h"
+#include "svg_inspect.h"
+
+namespace yieldtrack::report {
+namespace {
+
+AgeModel paper_model() {
+  ModelSpec spec;
+  spec.age_max = 2.0;
+  spec.mortality.formula = "mu";
+  spec.birth_kernel.formula = "k0*a*(2-a)";
+  spec.output_weight.formula = "1";
+  spec.constants = {{"mu", 0.1}, {"k0", 2.0}};
+  spec.dilution_min = 0.5;
+  spec.dilution_max = 1.5;
+  spec.calibrate = Calibration{"k0", 1.0};
+  return build_model(spec);
+}
+
+TEST(VerificationFigures, WritesTrackingReferenceAndResidualFigures) {
+  Scenario scenario;
+  scenario.model = paper_model();
+  scenario.reference = std::make_shared<PolynomialTransitionReference>(1.0, 3.0, 5.0);
+  scenario.simulation.horizon = 8.0;
+  scenario.simulation.output_step = 0.05;
+  scenario.plant.plant = "galerkin";
+  const VerificationResult result = verify_tracking(scenario);
+  testing::TempDir dir;
+  const auto files = write_verification_figures(result, scenario, nullptr, dir.path / "plots");
+  ASSERT_EQ(files.size(), 3u);
+  for (const auto& file : files) {
+    const std::string svg = testing::read_text_file(file);
+    EXPECT_TRUE(testing::svg_well_formed(svg)) << file;
+    EXPECT_GT(testing::count_non_white(testing::render_png(file, dir.path / "x.png")), 5000);
+  }
+  const auto texts = testing::svg_texts(testing::read_text_file(files[0]));
+  for (const char* wanted :
+       {"y, galerkin", "D, galerkin", "no certificate: bound omitted", "D_FF = -y_ref'/y_ref"}) {
+    EXPECT_NE(std::find(texts.begin(), texts.end(), wanted), texts.end()) << wanted;
+  }
+}
+
+}  // namespace
+}  // namespace yieldtrack::report
