@@ -10,24 +10,14 @@
 #include "model/equilibrium.h"
 #include "model/references.h"
 #include "model/validity.h"
+#include "tests/tracker/certificate_paper.h"
 #include "tracker/certificate.h"
 
 namespace {
 
 using namespace yieldtrack;
 
-ModelSpec paper_spec() {
-  ModelSpec spec;
-  spec.age_max = 2;
-  spec.mortality.formula = "0.1";
-  spec.birth_kernel.formula = "k0*a*(2-a)";
-  spec.output_weight.formula = "1.0";
-  spec.constants = {{"k0", 2.0}};
-  spec.dilution_min = 0.5;
-  spec.dilution_max = 1.5;
-  spec.calibrate = Calibration{"k0", 1.0};
-  return spec;
-}
+using testing_paper::paper_spec;
 
 void BM_CertifyFromSpec(benchmark::State& state) {
   PolynomialTransitionReference ref(1, 3, 5);

@@ -10,6 +10,7 @@
 #include "model/initial_profile.h"
 #include "model/references.h"
 #include "model/validity.h"
+#include "tests/tracker/certificate_paper.h"
 #include "tracker/certificate.h"
 #include "tracker/characteristics_plant.h"
 #include "tracker/closed_loop.h"
@@ -18,23 +19,7 @@
 namespace yieldtrack {
 namespace {
 
-AgeModel paper_model() {
-  ModelSpec spec;
-  spec.age_max = 2;
-  spec.mortality.formula = "0.1";
-  spec.birth_kernel.formula = "k0*a*(2-a)";
-  spec.output_weight.formula = "1.0";
-  spec.constants = {{"k0", 2.0}};
-  spec.dilution_min = 0.5;
-  spec.dilution_max = 1.5;
-  spec.calibrate = Calibration{"k0", 1.0};
-  return build_model(spec);
-}
-
-const Equilibrium& equilibrium() {
-  static const Equilibrium eq = Equilibrium::compute(paper_model());
-  return eq;
-}
+const Equilibrium& equilibrium() { return testing_paper::paper_equilibrium(); }
 
 // A compatible profile x* (1 + c (a - b a^2)) with b = int a k~ / int a^2 k~, so that
 // int k~ (a - b a^2) = 0 and x0(0) = <k, x0> holds exactly.

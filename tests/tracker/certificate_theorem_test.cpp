@@ -12,26 +12,14 @@
 #include "model/equilibrium.h"
 #include "model/references.h"
 #include "model/validity.h"
+#include "tests/tracker/certificate_paper.h"
 #include "tracker/certificate.h"
 
 namespace yieldtrack {
 namespace {
 
-AgeModel paper_model(double dmin = 0.5, double dmax = 1.5) {
-  ModelSpec spec;
-  spec.age_max = 2;
-  spec.mortality.formula = "0.1";
-  spec.birth_kernel.formula = "k0*a*(2-a)";
-  spec.output_weight.formula = "1.0";
-  spec.constants = {{"k0", 2.0}};
-  spec.dilution_min = dmin;
-  spec.dilution_max = dmax;
-  spec.calibrate = Calibration{"k0", 1.0};
-  return build_model(spec);
-}
-
 struct Paper {
-  Equilibrium eq = Equilibrium::compute(paper_model());
+  const Equilibrium& eq = testing_paper::paper_equilibrium();
   CertificateModel model = certificate_model(eq);
 };
 const Paper& paper() {

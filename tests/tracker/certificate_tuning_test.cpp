@@ -10,26 +10,13 @@
 #include "model/errors.h"
 #include "model/references.h"
 #include "model/validity.h"
+#include "tests/tracker/certificate_paper.h"
 #include "tracker/tuning.h"
 
 namespace yieldtrack {
 namespace {
 
-const Equilibrium& equilibrium() {
-  static const Equilibrium eq = [] {
-    ModelSpec spec;
-    spec.age_max = 2;
-    spec.mortality.formula = "0.1";
-    spec.birth_kernel.formula = "k0*a*(2-a)";
-    spec.output_weight.formula = "1.0";
-    spec.constants = {{"k0", 2.0}};
-    spec.dilution_min = 0.5;
-    spec.dilution_max = 1.5;
-    spec.calibrate = Calibration{"k0", 1.0};
-    return Equilibrium::compute(build_model(spec));
-  }();
-  return eq;
-}
+const Equilibrium& equilibrium() { return testing_paper::paper_equilibrium(); }
 
 CertificateReference reference_data(const YieldReference& ref) {
   return certificate_reference(check_validity(ref, equilibrium().dilution(), 0.5, 1.5));
