@@ -1,18 +1,92 @@
-// PLACEHOLDER until the 'verify-tracking' command lands: it refuses to run (exit 1).
+// yieldtrack verify-tracking SCENARIO.json --output RESULT.json [--csv FILE] [--compare]
+//     [--plant NAME]
+// Runs the paper's controller against the chosen plant (exact characteristics,
+// Galerkin or upwind), checks A3 and the validity class first, prints a
+// summary and writes the result JSON (and CSV) atomically.
+#include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <string>
 
 #include "cli/commands.h"
+#include "io/result_json.h"
+#include "io/scenario_json.h"
+#include "model/errors.h"
+#include "tracker/verification.h"
 
 namespace yieldtrack::cli {
+namespace {
+
+struct Options {
+  std::string scenario, output, csv, plant;
+  bool compare = false;
+};
+
+std::string num(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", value);
+  return buffer;
+}
+
+void print_summary(const VerificationResult& r, const Scenario& s) {
+  const TrackingMetrics& m = r.metrics;
+  std::cout << "verify-tracking: plant " << r.run.plant << ", reference " << s.reference->type()
+            << ", horizon " << num(s.simulation.horizon) << "\n";
+  std::cout << "  D* planning " << num(r.planning_dilution) << ", plant " << num(r.plant_dilution)
+            << "; Pi(x0) = " << num(r.initial_projection) << "\n";
+  std::cout << "  validity: " << r.validity.message << "\n";
+  for (auto [t0, value] : m.max_abs_log_error_after) {
+    std::cout << "  max |ln(y/y_ref)| for t >= " << num(t0) << ": " << num(value) << "\n";
+  }
+  std::cout << "  final |ln(y/y_ref)| " << num(std::abs(r.run.log_error.back())) << ", z2 "
+            << num(r.run.z2.back()) << " (D* of the plant " << num(r.plant_dilution) << ")\n";
+  std::cout << "  settling time (1 %): "
+            << (m.settling_time ? num(*m.settling_time) : std::string("not settled"))
+            << "; decay rate " << (m.decay_rate ? num(*m.decay_rate) : std::string("n/a"))
+            << "; time saturated " << num(100 * m.saturation_fraction) << " %\n";
+  if (r.comparison) {
+    std::cout << "  compare " << r.comparison->plants[0] << " vs " << r.comparison->plants[1]
+              << ": max relative difference in y " << num(r.comparison->max_relative_difference_y)
+              << " at t = " << num(r.comparison->at_time) << "\n";
+  }
+  for (const auto& w : r.warnings) std::cout << "  warning: " << w << "\n";
+}
+
+int run(const Options& o) {
+  Scenario scenario = io::load_scenario_file(o.scenario);
+  if (!o.plant.empty()) {
+    if (o.plant != "characteristics" && o.plant != "galerkin" && o.plant != "upwind") {
+      throw InputError("--plant", o.plant, "must be characteristics, galerkin or upwind");
+    }
+    scenario.plant.plant = o.plant;
+  }
+  VerificationResult result = verify_tracking(scenario, {o.compare});
+  io::Json json = io::verification_to_json(result, scenario);
+  if (!o.csv.empty()) io::write_file_atomically(o.csv, io::series_to_csv(result));
+  io::write_json_atomically(o.output, json);
+  print_summary(result, scenario);
+  std::cout << "  wrote " << o.output << (o.csv.empty() ? "" : " and " + o.csv) << "\n";
+  return 0;
+}
+
+}  // namespace
 
 void add_verify_tracking_command(CLI::App& app, Action& action) {
-  auto* command = app.add_subcommand("verify-tracking", "(not built yet)");
-  command->callback([&action] {
-    action = [] {
-      std::cerr << "yieldtrack: 'verify-tracking' is not implemented in this build\n";
-      return 1;
-    };
-  });
+  auto options = std::make_shared<Options>();
+  auto* command = app.add_subcommand(
+      "verify-tracking",
+      "Simulate the paper's controller on a scenario and report tracking metrics.\n\n"
+      "Example:\n  yieldtrack verify-tracking examples/paper/transition.json "
+      "--output transition_result.json --csv transition.csv --compare\n");
+  command->add_option("scenario", options->scenario, "scenario JSON file")->required();
+  command->add_option("--output,-o", options->output, "result JSON file (written atomically)")
+      ->required();
+  command->add_option("--csv", options->csv, "also write the series as CSV");
+  command->add_flag("--compare", options->compare,
+                    "run the characteristics and galerkin plants and report the difference in y");
+  command->add_option("--plant", options->plant,
+                      "override simulation.plant: characteristics, galerkin or upwind");
+  command->callback([&action, options] { action = [options] { return run(*options); }; });
 }
 
 }  // namespace yieldtrack::cli

@@ -15,9 +15,11 @@ std::optional<double> settling_time(const ClosedLoopResult& run, double band) {
   return settled;
 }
 
-void fit_decay(const ClosedLoopResult& run, const MetricsOptions& o, TrackingMetrics& m) {
+void fit_decay(const ClosedLoopResult& run, const MetricsOptions& o, double t_start,
+               TrackingMetrics& m) {
+  m.decay_rate.reset();
+  m.decay_fit_points = 0;
   if (run.t.size() < 3) return;
-  double t_end = run.t.back(), t_start = t_end * (1.0 - o.tail_fraction);
   double n = 0, st = 0, sl = 0, stt = 0, stl = 0;
   bool started = false;
   for (std::size_t i = 0; i < run.t.size(); ++i) {
@@ -64,7 +66,11 @@ TrackingMetrics compute_metrics(const ClosedLoopResult& run, const DilutionBound
   double span = run.t.empty() ? 0 : run.t.back() - run.t.front();
   m.saturation_fraction = span > 0 ? saturated / span : 0;
   m.settling_time = settling_time(run, options.settling_band);
-  fit_decay(run, options, m);
+  double t_tail = run.t.empty() ? 0 : run.t.back() * (1.0 - options.tail_fraction);
+  fit_decay(run, options, t_tail, m);
+  if (m.decay_fit_points < options.min_fit_points) {
+    fit_decay(run, options, m.settling_time.value_or(0.0), m);
+  }
   return m;
 }
 

@@ -18,7 +18,8 @@ struct MetricsOptions {
   std::vector<double> max_after = {0, 5, 10, 15};  // times t0 for max_{t >= t0} |e|
   double settling_band = 0.01;                     // relative band for the settling time
   double tail_fraction = 0.5;                      // fit the decay rate on the last part
-  double noise_floor = 1e-10;                      // |e| below this is left out of the fit
+  double noise_floor = 1e-12;  // |e| below this (round-off) is left out of the fit
+  int min_fit_points = 10;     // fewer on the tail: fit on all points after settling
 };
 
 struct TrackingMetrics {

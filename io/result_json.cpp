@@ -1,0 +1,130 @@
+#include "io/result_json.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace yieldtrack::io {
+namespace {
+
+Json time_or_null(double t) { return std::isfinite(t) ? Json(t) : Json(nullptr); }
+
+template <class T>
+Json optional_number(const std::optional<T>& v) {
+  return v ? Json(*v) : Json(nullptr);
+}
+
+Json plant_to_json(const VerificationResult& r, const Scenario& s) {
+  Json p = {{"name", r.run.plant},
+            {"equilibrium_dilution", r.plant_dilution},
+            {"planning_equilibrium_dilution", r.planning_dilution},
+            {"initial_projection", r.initial_projection},
+            {"different_from_planning_model", s.plant_model.has_value()},
+            {"integrator_steps", r.run.steps},
+            {"rejected_steps", r.run.rejected_steps}};
+  if (r.run.plant == "characteristics") {
+    p["steps_per_age"] = s.plant.characteristics.steps_per_unit_age;
+    p["degree"] = s.plant.characteristics.degree;
+    p["designed_order"] = s.plant.characteristics.degree + 1;
+  } else if (r.run.plant == "galerkin") {
+    p["basis"] = s.plant.galerkin.basis;
+    p["pairs"] = s.plant.galerkin.pairs;
+  } else if (r.run.plant == "upwind") {
+    p["cells"] = s.plant.upwind.cells;
+    p["cfl"] = s.plant.upwind.cfl;
+  }
+  p["sampled_data"] = s.controller.sample_period > 0;
+  p["sample_period"] = s.controller.sample_period;
+  return p;
+}
+
+Json galerkin_to_json(const GalerkinDiagnostics& g) {
+  Json eigen = Json::array();
+  for (const auto& e : g.eigenvalues) {
+    eigen.push_back({{"re", e.value.real()}, {"im", e.value.imag()}, {"spurious", e.spurious}});
+  }
+  return {{"basis", g.basis},
+          {"pairs", g.pairs},
+          {"residual", g.residual},
+          {"residual_relative", g.residual_relative},
+          {"eigenvalues", eigen}};
+}
+
+}  // namespace
+
+Json validity_to_json(const ValidityReport& v) {
+  Json violations = Json::array();
+  for (auto [a, b] : v.violations) violations.push_back({a, time_or_null(b)});
+  return {{"in_class", v.in_class},
+          {"sup_ratio", v.sup_ratio},
+          {"inf_ratio", v.inf_ratio},
+          {"limits", {v.limit_lower, v.limit_upper}},
+          {"margin_lower", v.margin_lower},
+          {"margin_upper", v.margin_upper},
+          {"violations", violations},
+          {"t_crit", time_or_null(v.t_crit)},
+          {"exhaustive", v.exhaustive},
+          {"checked_until", v.checked_until},
+          {"message", v.message}};
+}
+
+Json metrics_to_json(const TrackingMetrics& m) {
+  Json after = Json::array();
+  for (auto [t0, value] : m.max_abs_log_error_after) {
+    after.push_back({{"after", t0}, {"max_abs_log_error", value}});
+  }
+  return {{"max_abs_log_error", after},
+          {"integral_squared_log_error", m.integral_squared_log_error},
+          {"settling_time_1_percent", optional_number(m.settling_time)},
+          {"decay_rate", optional_number(m.decay_rate)},
+          {"decay_fit",
+           {{"points", m.decay_fit_points}, {"from", m.decay_fit_start}, {"to", m.decay_fit_end}}},
+          {"saturation_fraction", m.saturation_fraction}};
+}
+
+Json verification_to_json(const VerificationResult& r, const Scenario& s) {
+  const ClosedLoopResult& run = r.run;
+  Json out;
+  out["plant"] = plant_to_json(r, s);
+  out["series"] = {
+      {"t", run.t},   {"y", run.y},   {"y_ref", run.y_ref},        {"dilution", run.dilution},
+      {"z1", run.z1}, {"z2", run.z2}, {"log_error", run.log_error}};
+  out["metrics"] = metrics_to_json(r.metrics);
+  out["validity"] = validity_to_json(r.validity);
+  out["initial_profile"] = {{"a3_ok", r.a3.ok},
+                            {"a3_message", r.a3.message},
+                            {"output", r.a3.output},
+                            {"minimum", r.a3.minimum}};
+  out["reference"] = {{"type", s.reference->type()}};
+  out["warnings"] = r.warnings;
+  if (r.galerkin) out["galerkin"] = galerkin_to_json(*r.galerkin);
+  if (r.comparison) {
+    out["compare"] = {{"plants", r.comparison->plants},
+                      {"max_relative_difference_y", r.comparison->max_relative_difference_y},
+                      {"max_abs_difference_y", r.comparison->max_abs_difference_y},
+                      {"at_time", r.comparison->at_time}};
+  }
+  out["certificate"] = nullptr;
+  return out;
+}
+
+void add_certificate(Json& result, Json certificate) {
+  result["certificate"] = std::move(certificate);
+}
+
+std::string series_to_csv(const VerificationResult& r) {
+  std::ostringstream out;
+  out << "t,y,y_ref,dilution,z1,z2,log_error" << (r.galerkin ? ",residual" : "") << "\n";
+  char line[512];
+  for (std::size_t i = 0; i < r.run.t.size(); ++i) {
+    std::snprintf(line, sizeof line, "%.10g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", r.run.t[i],
+                  r.run.y[i], r.run.y_ref[i], r.run.dilution[i], r.run.z1[i], r.run.z2[i],
+                  r.run.log_error[i]);
+    out << line;
+    if (r.galerkin) out << "," << r.galerkin->residual[i];
+    out << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace yieldtrack::io

@@ -1,0 +1,142 @@
+#include "tracker/verification.h"
+
+#include <cmath>
+#include <memory>
+
+#include "model/errors.h"
+#include "model/spectrum.h"
+
+namespace yieldtrack {
+namespace {
+
+DilutionBounds controller_bounds(const AgeModel& model) {
+  return {model.dilution_min, model.dilution_max};
+}
+
+void check_initial_profile(VerificationResult& result, const Equilibrium& plant,
+                           const AgeFunction& x0) {
+  result.a3 = check_a3(plant, x0);
+  if (!result.a3.ok) throw InputError("initial_profile", "", "A3 fails: " + result.a3.message);
+}
+
+void check_reference(VerificationResult& result, const Scenario& s, double planning_dilution) {
+  result.validity = check_validity(*s.reference, planning_dilution, s.model.dilution_min,
+                                   s.model.dilution_max, s.validity);
+  if (result.validity.in_class) return;
+  if (!s.allow_invalid_reference) {
+    throw InputError("reference", s.reference->type(),
+                     "B2 fails, the reference is not in the class Y: " + result.validity.message +
+                         " (set \"allow_invalid_reference\": true to run it anyway)");
+  }
+  result.warnings.push_back("reference not in the class Y (run anyway, allow_invalid_reference): " +
+                            result.validity.message);
+}
+
+GalerkinDiagnostics galerkin_diagnostics(const GalerkinPlant& plant, const ClosedLoopResult& run) {
+  GalerkinDiagnostics d;
+  d.eigenvalues = plant.eigenvalues();
+  d.basis = plant.options().basis;
+  d.pairs = plant.options().pairs;
+  for (std::size_t i = 0; i < run.t.size(); ++i) {
+    double scale = std::exp(-(run.theta[i] - run.plant_dilution * run.t[i]));
+    d.residual.push_back(scale * plant.free_residual(run.t[i]));
+    d.residual_relative.push_back(plant.free_residual_relative(run.t[i]));
+  }
+  return d;
+}
+
+struct PlantRun {
+  ClosedLoopResult run;
+  std::vector<std::string> warnings;
+  std::optional<GalerkinDiagnostics> galerkin;
+  double initial_projection = 0;
+};
+
+PlantRun run_plant(const std::string& name, const Scenario& s, const Equilibrium& plant_eq,
+                   const AgeFunction& x0) {
+  PlantRun out;
+  DilutionBounds bounds = controller_bounds(s.model);
+  out.initial_projection = plant_eq.projection([&](double a) { return x0(a); });
+  if (name == "characteristics") {
+    CharacteristicsPlant plant(plant_eq, x0, s.simulation.horizon, s.plant.characteristics);
+    out.run = simulate_closed_loop(plant, *s.reference, s.controller, bounds, s.simulation);
+  } else if (name == "galerkin") {
+    Spectrum spectrum = compute_spectrum(plant_eq);
+    GalerkinPlant plant(plant_eq, spectrum, x0, s.simulation.horizon, s.plant.galerkin);
+    out.run = simulate_closed_loop(plant, *s.reference, s.controller, bounds, s.simulation);
+    out.warnings = plant.warnings();
+    out.galerkin = galerkin_diagnostics(plant, out.run);
+  } else if (name == "upwind") {
+    UpwindPlant plant(s.simulated_model(), x0, s.plant.upwind);
+    out.run = simulate_closed_loop(plant, *s.reference, s.controller, bounds, s.simulation);
+    out.run.plant_dilution = plant_eq.dilution();
+  } else {
+    throw InputError("simulation.plant", name,
+                     "unknown plant; use \"characteristics\", \"galerkin\" or \"upwind\"");
+  }
+  return out;
+}
+
+PlantComparison compare_runs(const ClosedLoopResult& a, const ClosedLoopResult& b) {
+  PlantComparison c;
+  c.plants = {a.plant, b.plant};
+  for (std::size_t i = 0; i < std::min(a.t.size(), b.t.size()); ++i) {
+    double rel = std::abs(b.y[i] / a.y[i] - 1.0);
+    c.max_abs_difference_y = std::max(c.max_abs_difference_y, std::abs(b.y[i] - a.y[i]));
+    if (rel > c.max_relative_difference_y) {
+      c.max_relative_difference_y = rel;
+      c.at_time = a.t[i];
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+AgeFunction resolve_initial_profile(const InitialProfileSpec& spec, const Equilibrium& plant) {
+  if (!spec.function) {
+    if (!(spec.equilibrium_output > 0) || !std::isfinite(spec.equilibrium_output)) {
+      throw InputError("initial_profile.equilibrium", format_number(spec.equilibrium_output),
+                       "must be a positive output y0 (the profile is y0 x*)");
+    }
+    auto eq = std::make_shared<Equilibrium>(plant);
+    double y0 = spec.equilibrium_output;
+    return AgeFunction::callable([eq, y0](double a) { return y0 * eq->profile(a); },
+                                 format_number(y0) + " x*(a)");
+  }
+  return spec.make_compatible ? make_compatible(plant, *spec.function) : *spec.function;
+}
+
+VerificationResult verify_tracking(const Scenario& s, const VerificationOptions& options) {
+  if (!s.reference) throw InputError("reference", "", "is required");
+  validate_controller(s.controller);
+  validate_closed_loop(s.simulation);
+  VerificationResult result;
+  Equilibrium planning = Equilibrium::compute(s.model);
+  Equilibrium plant_eq = s.plant_model ? Equilibrium::compute(*s.plant_model) : planning;
+  result.planning_dilution = planning.dilution();
+  result.plant_dilution = plant_eq.dilution();
+  AgeFunction x0 = resolve_initial_profile(s.initial_profile, plant_eq);
+  check_initial_profile(result, plant_eq, x0);
+  check_reference(result, s, planning.dilution());
+  if (s.plant_model) {
+    result.warnings.push_back("the simulated plant model differs from the planning model: D* = " +
+                              format_number(result.plant_dilution) + " (plant) vs " +
+                              format_number(result.planning_dilution) + " (planning)");
+  }
+  PlantRun main = run_plant(s.plant.plant, s, plant_eq, x0);
+  result.run = std::move(main.run);
+  result.initial_projection = main.initial_projection;
+  result.galerkin = std::move(main.galerkin);
+  for (auto& w : main.warnings) result.warnings.push_back("galerkin: " + w);
+  result.metrics = compute_metrics(result.run, controller_bounds(s.model), s.metrics);
+  if (options.compare) {
+    auto other = [&](const std::string& name) {
+      return name == result.run.plant ? result.run : run_plant(name, s, plant_eq, x0).run;
+    };
+    result.comparison = compare_runs(other("characteristics"), other("galerkin"));
+  }
+  return result;
+}
+
+}  // namespace yieldtrack
