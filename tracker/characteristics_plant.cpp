@@ -58,10 +58,39 @@ CharacteristicsPlant::CharacteristicsPlant(const Equilibrium& equilibrium, const
     throw InputError("initial_profile", format_number(projection_),
                      "Pi(x0) must be positive (the profile carries no reproducing mass)");
   }
+  find_segments(x0);
   precompute_panels(equilibrium, x0);
   precompute_weights();
   solve_renewal();
   compute_output();
+}
+
+void CharacteristicsPlant::find_segments(const AgeFunction& x0) {
+  // psi and h lose smoothness at t = j A and, for a kink of x0 at age e, at
+  // t = j A - e. Such times on the grid end a segment (stencils stay inside).
+  std::vector<int> candidates;
+  for (int j = 0; j * m_ <= nodes_; ++j) candidates.push_back(j * m_);
+  for (double e : x0.breakpoints()) {
+    double r = (age_max_ - e) / dt_;
+    int k = static_cast<int>(std::lround(r));
+    if (e <= 0 || e >= age_max_ || std::abs(r - k) > 1e-9) continue;
+    for (int node = k; node < nodes_; node += m_) candidates.push_back(node);
+  }
+  std::sort(candidates.begin(), candidates.end());
+  boundaries_ = {0};
+  for (int c : candidates) {
+    if (c - boundaries_.back() >= p_) {
+      boundaries_.push_back(c);
+    } else if (c % m_ == 0 && boundaries_.size() > 1) {
+      boundaries_.back() = c;  // a multiple of A wins over a nearby kink
+    }
+  }
+  if (boundaries_.back() != nodes_) boundaries_.back() = nodes_;
+}
+
+std::pair<int, int> CharacteristicsPlant::segment(int interval) const {
+  auto it = std::upper_bound(boundaries_.begin(), boundaries_.end(), interval);
+  return {*(it - 1), *it};
 }
 
 void CharacteristicsPlant::precompute_panels(const Equilibrium& equilibrium,
@@ -94,8 +123,8 @@ void CharacteristicsPlant::precompute_weights() {
 }
 
 CharacteristicsPlant::Stencil CharacteristicsPlant::stencil(int interval, int k, int hi) const {
-  int lo = (interval / m_) * m_;
-  int top = std::min(lo + m_, hi);
+  auto [lo, end] = segment(interval);
+  int top = std::min(end, hi);
   int start = std::clamp(interval - (p_ - 1) / 2, lo, top - p_);
   int offset = interval - start;
   return {start, &lagrange_[(offset * q_ + k) * (p_ + 1)]};
@@ -133,7 +162,7 @@ void CharacteristicsPlant::solve_renewal() {
   };
   int n = 1;
   while (n <= nodes_) {
-    bool block_start = (n - 1) % m_ == 0;
+    bool block_start = std::binary_search(boundaries_.begin(), boundaries_.end() - 1, n - 1);
     if (block_start) {
       // Unknowns psi_n .. psi_{n+p-1}, stencils closed at hi = n - 1 + p.
       int s = n - 1, hi = s + p_;
@@ -182,8 +211,7 @@ void CharacteristicsPlant::compute_output() {
 double CharacteristicsPlant::interpolate(const std::vector<double>& values, double t) const {
   double x = t / dt_;
   int interval = std::clamp(static_cast<int>(std::floor(x)), 0, nodes_ - 1);
-  int lo = (interval / m_) * m_;
-  int top = std::min(lo + m_, nodes_);
+  auto [lo, top] = segment(interval);
   int start = std::clamp(interval - (p_ - 1) / 2, lo, top - p_);
   double w[16];
   lagrange_weights(p_, x - start, w);

@@ -11,12 +11,14 @@
 // computed psi is evaluated inside a panel by Lagrange interpolation of
 // degree p on grid values whose stencil never crosses t = 0 or t = A (where
 // psi and h lose smoothness). Stencils that would need values not yet known
-// are closed by solving the first p steps after t = 0 and after t = A as one
-// linear block. Designed order p + 1 in dt (8 by default); see the
-// convergence test. h between grid points is interpolated the same way.
+// are closed by solving the first p steps of each segment as one linear
+// block. Segments end at t = j A and, when the grid hits them, at t = j A - e
+// for the breakpoints e of x0 (e.g. make_compatible's bump edge). Designed order p + 1 in dt (8 by
+// default); see the convergence test. h between grid points is interpolated the same way.
 #pragma once
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "model/age_function.h"
@@ -26,7 +28,7 @@
 namespace yieldtrack {
 
 struct CharacteristicsOptions {
-  double steps_per_unit_age = 16;  // grid steps per unit of age: dt = A / ceil(A * this)
+  double steps_per_unit_age = 32;  // grid steps per unit of age: dt = A / ceil(A * this)
   int degree = 7;                  // interpolation degree p (designed order p + 1)
   int gauss_points = 8;            // per panel
 };
@@ -53,6 +55,8 @@ class CharacteristicsPlant : public FactoredPlant {
     int start;
     const double* weights;  // p + 1 Lagrange weights
   };
+  void find_segments(const AgeFunction& x0);
+  std::pair<int, int> segment(int interval) const;  // [start, end) nodes of its segment
   void precompute_panels(const Equilibrium& equilibrium, const AgeFunction& x0);
   void precompute_weights();
   void solve_renewal();
@@ -72,6 +76,7 @@ class CharacteristicsPlant : public FactoredPlant {
   std::vector<double> gauss_x_, gauss_w_;
   std::vector<double> kernel_, output_kernel_, psi0_, profile_;  // at panel Gauss nodes
   std::vector<double> lagrange_;  // [offset][k][r]: weights at node k of interval `offset`
+  std::vector<int> boundaries_;   // segment ends (grid nodes), 0 first, nodes_ last
   std::vector<double> psi_, h_;   // at grid nodes 0..nodes_
 };
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "model/initial_profile.h"
 #include "model/quadrature.h"
 #include "tests/tracker/paper_example.h"
 #include "tracker/upwind_plant.h"
@@ -44,6 +45,25 @@ TEST(CharacteristicsPlant, ConvergesAtDesignedOrder) {
   EXPECT_GT(errors[0] / errors[1], 128.0);
   EXPECT_GT(errors[1] / errors[2], 128.0);
   EXPECT_LT(errors[2], 1e-8);  // the default grid meets the accuracy target
+}
+
+TEST(CharacteristicsPlant, ProjectedProfileWithKinkKeepsTheOrder) {
+  // make_compatible adds a C^3 bump ending at eps = 0.5: psi and h lose
+  // smoothness at t = j A - eps, which the grid hits and the stencils respect.
+  Fixture f;
+  AgeFunction x0 =
+      make_compatible(f.eq, AgeFunction::formula("1.25*exp(-1.1*a)*(1+0.3*cos(3*a))", {}, "x0"));
+  ASSERT_FALSE(x0.breakpoints().empty());
+  CharacteristicsPlant reference(f.eq, x0, 6, {96, 7, 8});
+  std::vector<double> errors;
+  for (double steps : {8.0, 16.0, 32.0}) {
+    CharacteristicsPlant plant(f.eq, x0, 6, {steps, 7, 8});
+    errors.push_back(max_relative_difference(plant, reference, 6));
+    std::printf("projected x0: steps/age %3.0f  max rel error in h %.3e\n", steps, errors.back());
+  }
+  EXPECT_GT(errors[0] / errors[1], 128.0);
+  EXPECT_GT(errors[1] / errors[2], 128.0);
+  EXPECT_LT(errors[2], 1e-8);  // the default grid (32 steps per unit age)
 }
 
 TEST(CharacteristicsPlant, InitialOutputAndConservation) {
