@@ -13,13 +13,33 @@ namespace {
 
 // The B3 integral by adaptive Gauss-Kronrod on the pointwise functions
 // (a second quadrature, independent of the kink splitting).
-double b3_by_kronrod(const Equilibrium& e, double lambda, double sigma) {
+template <class Kernel, class Tail>
+double b3_by_kronrod(Kernel kernel, Tail tail, double age_max, double lambda, double sigma) {
+  using boost::math::quadrature::gauss_kronrod;
+  const double mean = gauss_kronrod<double, 31>::integrate([&](double a) { return a * kernel(a); },
+                                                           0.0, age_max, 10, 1e-15);
   auto f = [&](double a) {
-    return std::exp(sigma * a) *
-           std::abs(e.normalised_kernel(a) - lambda * e.kernel_tail(a) / e.mean_age());
+    return std::exp(sigma * a) * std::abs(kernel(a) - lambda * tail(a) / mean);
   };
-  return boost::math::quadrature::gauss_kronrod<double, 31>::integrate(f, 0.0, e.model().age_max,
-                                                                       20, 1e-13);
+  return gauss_kronrod<double, 31>::integrate(f, 0.0, age_max, 20, 1e-13);
+}
+
+double b3_by_kronrod(const Equilibrium& e, double lambda, double sigma) {
+  return b3_by_kronrod([&](double a) { return e.normalised_kernel(a); },
+                       [&](double a) { return e.kernel_tail(a); }, e.model().age_max, lambda,
+                       sigma);
+}
+
+// The paper's system in closed form (D* = 1, mu = 0.1, r = 1.1):
+//   k~(a) = k0 a (2 - a) e^{-r a},  int_a^2 k~ = k0 (G(2) - G(a)) with
+//   G(s) = -e^{-r s} [(2 s - s^2)/r + (2 - 2 s)/r^2 - 2/r^3].
+double paper_b3_by_kronrod(double k0, double lambda, double sigma) {
+  const double r = 1.1;
+  auto g = [&](double s) {
+    return -std::exp(-r * s) * ((2 * s - s * s) / r + (2 - 2 * s) / (r * r) - 2 / (r * r * r));
+  };
+  return b3_by_kronrod([&](double a) { return k0 * a * (2 - a) * std::exp(-r * a); },
+                       [&](double a) { return k0 * (g(2.0) - g(a)); }, 2.0, lambda, sigma);
 }
 
 TEST(Assumptions, PaperSystemHoldsB3WithSigmaMax) {
@@ -28,12 +48,13 @@ TEST(Assumptions, PaperSystemHoldsB3WithSigmaMax) {
   EXPECT_TRUE(b3.ok) << b3.message;
   EXPECT_LT(b3.value, 1.0);
   EXPECT_GT(b3.lambda, 0.0);
-  EXPECT_NEAR(b3.value, b3_by_kronrod(e, b3.lambda, 0.0), 1e-10);
+  const double k0 = e.model().constants.at("k0");
+  EXPECT_NEAR(b3.value, paper_b3_by_kronrod(k0, b3.lambda, 0.0), 1e-10);
   // lambda minimises: nearby lambdas are not better.
   EXPECT_GE(b3_integral(e, b3.lambda * 1.01), b3.value);
   EXPECT_GE(b3_integral(e, b3.lambda * 0.99), b3.value);
   EXPECT_NEAR(b3.sigma_max, 0.7727, 1e-4);
-  EXPECT_NEAR(b3_by_kronrod(e, b3.lambda_at_sigma_max, b3.sigma_max), 1.0, 1e-8);
+  EXPECT_NEAR(paper_b3_by_kronrod(k0, b3.lambda_at_sigma_max, b3.sigma_max), 1.0, 1e-8);
   // Just below sigma_max the weighted form holds, just above it fails for all lambda.
   EXPECT_LT(b3_integral(e, b3.lambda_at_sigma_max, b3.sigma_max - 1e-3), 1.0);
   for (double lambda : {0.5, 0.9, 1.0, b3.lambda_at_sigma_max, 1.2, 2.0})
@@ -46,7 +67,8 @@ TEST(Assumptions, B3IntegralMatchesKronrodAcrossLambdaAndSigma) {
   const Equilibrium e = Equilibrium::compute(build_model(testing::paper_spec()));
   for (double sigma : {-1.0, 0.5})
     for (double lambda : {0.2, 0.87, 3.0})
-      EXPECT_NEAR(b3_integral(e, lambda, sigma), b3_by_kronrod(e, lambda, sigma), 1e-10)
+      EXPECT_NEAR(b3_integral(e, lambda, sigma),
+                  paper_b3_by_kronrod(e.model().constants.at("k0"), lambda, sigma), 1e-10)
           << sigma << " " << lambda;
 }
 
