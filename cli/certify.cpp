@@ -1,18 +1,114 @@
-// PLACEHOLDER until the 'certify' command lands: it refuses to run (exit 1).
+// yieldtrack certify SCENARIO.json [--output FILE] [--target-fraction F]
+//     [--overshoot-cap LOG10] [--overshoot-deviation Z] [--sigma S] [--M M]
+//     [--alpha1 A] [--alpha2 A] [--check-simulation] [--series]
+// The certificate of Theorem 1 for a scenario: the guaranteed rate L(y_ref),
+// its supremum, which term binds, the analysis parameters, the rate/overshoot
+// trade-off; optionally V checked along a run on the exact plant.
+// Exit 0 also when the certificate is not valid (the reasons are reported).
 #include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
 
 #include "cli/commands.h"
+#include "io/certificate_json.h"
+#include "io/json_util.h"
+#include "io/scenario_json.h"
+#include "model/errors.h"
+#include "tracker/certificate_scenario.h"
 
 namespace yieldtrack::cli {
+namespace {
+
+struct Options {
+  std::string scenario, output;
+  double target_fraction = 0.9, overshoot_deviation = 0.1, alpha2 = 1.0;
+  std::optional<double> overshoot_cap, sigma, M, alpha1;
+  bool check_simulation = false, series = false;
+};
+
+CertificateOptions certificate_options(const Options& o) {
+  if (!(o.target_fraction > 0 && o.target_fraction < 1)) {
+    throw InputError("--target-fraction", format_number(o.target_fraction), "must be in (0, 1)");
+  }
+  if (!(o.overshoot_deviation > 0)) {
+    throw InputError("--overshoot-deviation", format_number(o.overshoot_deviation),
+                     "must be positive");
+  }
+  if (!(o.alpha2 > 0)) throw InputError("--alpha2", format_number(o.alpha2), "must be positive");
+  CertificateOptions c;
+  c.target_fraction = o.target_fraction;
+  c.overshoot_deviation = o.overshoot_deviation;
+  c.alpha2 = o.alpha2;
+  c.log10_overshoot_cap = o.overshoot_cap;
+  c.sigma = o.sigma;
+  c.M = o.M;
+  c.alpha1 = o.alpha1;
+  return c;
+}
+
+int run(const Options& o) {
+  Scenario scenario = io::load_scenario_file(o.scenario);
+  ScenarioCertificateOptions options;
+  options.certificate = certificate_options(o);
+  options.check_simulation = o.check_simulation;
+  ScenarioCertificate result = certify_scenario(scenario, options);
+
+  std::cout << "yieldtrack certify " << o.scenario << "\n"
+            << certificate_report(result.certificate);
+  for (const auto& w : result.warnings) std::cout << "  warning: " << w << "\n";
+  io::Json json;
+  json["certificate"] = io::certificate_to_json(result.certificate);
+  json["scenario"] = o.scenario;
+  json["validity"] = {{"in_class", result.validity.in_class},
+                      {"sup_ratio", result.validity.sup_ratio},
+                      {"inf_ratio", result.validity.inf_ratio},
+                      {"message", result.validity.message}};
+  json["warnings"] = result.warnings;
+  if (result.lyapunov) {
+    std::cout << "  simulation check (exact plant): " << (result.lyapunov->ok ? "OK" : "VIOLATED")
+              << "\n    " << result.lyapunov->message << "\n";
+    json["lyapunov_check"] = io::lyapunov_check_to_json(*result.lyapunov, o.series);
+  }
+  if (!o.output.empty()) {
+    io::write_json_atomically(o.output, json);
+    std::cout << "  wrote " << o.output << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
 
 void add_certify_command(CLI::App& app, Action& action) {
-  auto* command = app.add_subcommand("certify", "(not built yet)");
-  command->callback([&action] {
-    action = [] {
-      std::cerr << "yieldtrack: 'certify' is not implemented in this build\n";
-      return 1;
-    };
-  });
+  auto o = std::make_shared<Options>();
+  auto* command = app.add_subcommand(
+      "certify",
+      "The certificate of Theorem 1: the guaranteed exponential rate L(y_ref) of V\n"
+      "(V <= e^{-L t/2} V0 e^{max(0,V0-1)}; the state bound decays at L/4), its supremum\n"
+      "min(beta1, sigma_max, mu1) over the free analysis parameters, which term binds\n"
+      "(observer, internal, reference), and the rate/overshoot trade-off.\n\n"
+      "Example:\n  yieldtrack certify examples/paper/scenario_transition.json --output cert.json\n"
+      "Exit codes: 0 done (also when the certificate is not valid: see 'reasons'), 2 bad "
+      "input, 1 numerical failure.");
+  command->add_option("scenario", o->scenario, "scenario JSON file (as for verify-tracking)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_option("--output", o->output, "JSON file to write (atomically)");
+  command->add_option("--target-fraction", o->target_fraction,
+                      "reach this fraction of the supremum rate with the smallest overshoot "
+                      "(default 0.9)");
+  command->add_option("--overshoot-cap", o->overshoot_cap,
+                      "instead: the largest rate with log10 kappa(z0) <= this cap");
+  command->add_option("--overshoot-deviation", o->overshoot_deviation,
+                      "z0 = ||ln x0/x_ref||_inf + |e0| at which kappa is evaluated (default 0.1)");
+  command->add_option("--sigma", o->sigma, "fix sigma (0 < sigma < sigma_max)");
+  command->add_option("--M", o->M, "fix M (> e^{2 sigma A} beta2 / sigma)");
+  command->add_option("--alpha1", o->alpha1, "fix alpha1 (above the bound of the proof)");
+  command->add_option("--alpha2", o->alpha2, "alpha2 > 0 (default 1)");
+  command->add_flag("--check-simulation", o->check_simulation,
+                    "run the closed loop on the exact plant and check V against its bounds");
+  command->add_flag("--series", o->series, "with --check-simulation: write the V series too");
+  command->callback([&action, o] { action = [o] { return run(*o); }; });
 }
 
 }  // namespace yieldtrack::cli
