@@ -1,0 +1,57 @@
+// Cross-library: every planned example reference is tracked to convergence by
+// the paper's controller on the exact (characteristics) plant, through the
+// tracker's verify_tracking, after a round trip through the reference JSON.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "io/plan_json.h"
+#include "io/reference_json.h"
+#include "tracker/verification.h"
+
+namespace yieldtrack {
+namespace {
+
+const std::filesystem::path kPlans =
+    std::filesystem::path(YIELDTRACK_SOURCE_DIR) / "examples" / "planner";
+
+class PlanTracking : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PlanTracking, PlannedReferenceIsTrackedOnTheExactPlant) {
+  const io::PlanSpec spec = io::load_plan_file(kPlans / (GetParam() + ".json"));
+  const PlannedReference planned = io::plan_from_spec(spec);
+  ASSERT_TRUE(planned.summary.ok) << planned.summary.full_report();
+  const auto file = std::filesystem::temp_directory_path() / ("yieldtrack_" + GetParam() + ".json");
+  io::write_reference_file(file, planned);
+
+  Scenario scenario;
+  scenario.model = spec.model;
+  scenario.reference = io::load_reference_file(file);
+  std::filesystem::remove(file);
+  // Start at equilibrium with a 20 % offset from the reference, observer guess D_min.
+  scenario.initial_profile.equilibrium_output = 1.2 * scenario.reference->value(0.0);
+  scenario.plant.plant = "characteristics";
+  const double T = scenario.reference->tail().time;
+  scenario.simulation.horizon = std::max(20.0, 4 * T);
+  scenario.simulation.output_step = 0.02;
+  scenario.metrics.max_after = {0.0, 0.5 * scenario.simulation.horizon,
+                                0.9 * scenario.simulation.horizon};
+  const VerificationResult result = verify_tracking(scenario);
+  EXPECT_TRUE(result.validity.in_class) << result.validity.message;
+  EXPECT_NEAR(result.validity.sup_ratio, planned.summary.sup_ratio, 1e-9);
+  const auto& after = result.metrics.max_abs_log_error_after;
+  ASSERT_EQ(after.size(), 3u);
+  EXPECT_GT(after[0].second, 0.1);   // it started off the reference
+  EXPECT_LT(after[1].second, 1e-2);  // and converged
+  EXPECT_LT(after[2].second, after[1].second + 1e-12);
+  EXPECT_LT(after[2].second, 1e-3);
+  std::printf("%s: max|ln(y/y_ref)| after t = %.1f: %.3g, after t = %.1f: %.3g\n",
+              GetParam().c_str(), after[1].first, after[1].second, after[2].first, after[2].second);
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, PlanTracking,
+                         ::testing::Values("startup_min_time", "startup_margin", "periodic_harvest",
+                                           "seasonal_demand"));
+
+}  // namespace
+}  // namespace yieldtrack
