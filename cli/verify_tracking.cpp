@@ -9,9 +9,11 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "io/certificate_json.h"
 #include "io/result_json.h"
 #include "io/scenario_json.h"
 #include "model/errors.h"
+#include "tracker/certificate_scenario.h"
 #include "tracker/verification.h"
 
 namespace yieldtrack::cli {
@@ -62,9 +64,12 @@ int run(const Options& o) {
   }
   VerificationResult result = verify_tracking(scenario, {o.compare});
   io::Json json = io::verification_to_json(result, scenario);
+  const Certificate certificate = certify_scenario(scenario).certificate;  // Theorem 1
+  io::add_certificate(json, io::certificate_to_json(certificate));
   if (!o.csv.empty()) io::write_file_atomically(o.csv, io::series_to_csv(result));
   io::write_json_atomically(o.output, json);
   print_summary(result, scenario);
+  std::cout << "  " << certificate_summary(certificate) << "\n";
   std::cout << "  wrote " << o.output << (o.csv.empty() ? "" : " and " + o.csv) << "\n";
   return 0;
 }
