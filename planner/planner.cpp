@@ -326,7 +326,7 @@ std::string PlanSummary::full_report() const {
   std::ostringstream o;
   o << "Plan (" << objective_name << ")\n"
     << "  verdict:        " << (ok ? "usable" : "NOT USABLE") << "\n"
-    << "  Ipopt status:   " << status << " (" << iterations << " iterations, "
+    << "  status:         " << status << " (" << iterations << " iterations, "
     << format_number(std::round(seconds * 1e5) / 100) << " ms)\n"
     << "  message:        " << message << "\n";
   if (ok) {
