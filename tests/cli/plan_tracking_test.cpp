@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "io/model_json.h"
 #include "io/plan_json.h"
 #include "io/reference_json.h"
 #include "tracker/verification.h"
@@ -52,6 +53,34 @@ TEST_P(PlanTracking, PlannedReferenceIsTrackedOnTheExactPlant) {
 INSTANTIATE_TEST_SUITE_P(Examples, PlanTracking,
                          ::testing::Values("startup_min_time", "startup_margin", "periodic_harvest",
                                            "seasonal_demand"));
+
+// A robust plan (equilibrium_interval [0.85, 1.15]) is tracked on plants whose
+// D* is anywhere in the interval (the paper's model recalibrated), while the
+// controller knows only D_min, D_max.
+TEST(RobustPlanTracking, TrackedOnPlantsAcrossItsInterval) {
+  io::PlanSpec spec = io::load_plan_file(kPlans / "startup_min_time.json");
+  spec.request.equilibrium_interval = std::make_pair(0.85, 1.15);
+  const PlannedReference planned = io::plan_from_spec(spec);
+  ASSERT_TRUE(planned.summary.ok) << planned.summary.full_report();
+  const io::Json model_json = io::read_json_file(kPlans / "../paper/model.json");
+  for (double d_star : {0.85, 1.0, 1.15}) {
+    ModelSpec plant_spec = io::parse_model_spec(model_json, "model");
+    plant_spec.calibrate->equilibrium_dilution = d_star;
+    Scenario scenario;
+    scenario.model = build_model(plant_spec);  // validity judged for this plant's D*
+    scenario.reference = planned.reference;
+    scenario.initial_profile.equilibrium_output = 1.3;
+    scenario.plant.plant = "characteristics";
+    scenario.simulation.horizon = 25.0;
+    scenario.simulation.output_step = 0.02;
+    scenario.metrics.max_after = {0.0, 15.0};
+    const VerificationResult result = verify_tracking(scenario);
+    EXPECT_NEAR(result.plant_dilution, d_star, 1e-9);
+    EXPECT_TRUE(result.validity.in_class) << d_star << ": " << result.validity.message;
+    EXPECT_GT(std::min(result.validity.margin_lower, result.validity.margin_upper), 0.05 - 1e-6);
+    EXPECT_LT(result.metrics.max_abs_log_error_after[1].second, 1e-4) << d_star;
+  }
+}
 
 }  // namespace
 }  // namespace yieldtrack
