@@ -70,9 +70,9 @@ TEST(PipelineCli, DefaultExampleWritesEveryOutputConsistently) {
       run("pipeline " + kExample + " --out-dir " + out.string() + " --quiet --csv", " 2>/dev/null");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* file :
-       {"reference.json", "certificate.json", "summary.json", "summary.md", "tracking.svg",
-        "reference.svg", "residual.svg", "tracking_characteristics.csv", "tracking_galerkin.csv",
-        "reference.csv"}) {
+       {"reference.json", "certificate.json", "result.json", "result_galerkin.json", "summary.json",
+        "summary.md", "tracking.svg", "reference.svg", "residual.svg",
+        "tracking_characteristics.csv", "tracking_galerkin.csv", "reference.csv"}) {
     EXPECT_TRUE(fs::exists(out / file)) << file;
   }
   EXPECT_NE(r.output.find("summary: " + (out / "summary.md").string()), std::string::npos)
@@ -122,8 +122,7 @@ void write(const fs::path& file, const std::string& text) { std::ofstream(file) 
 
 TEST(PipelineCli, BadInputNamesTheFieldAndExitsWith2) {
   TempDir dir;
-  const std::string model =
-      std::string(YIELDTRACK_SOURCE_DIR) + "/examples/paper/model.json";
+  const std::string model = std::string(YIELDTRACK_SOURCE_DIR) + "/examples/paper/model.json";
   const std::string plan =
       R"({"model": ")" + model +
       R"(", "kind": "transition", "from": 1, "to": 3, "objective": "min_time", "margin": 0.05})";
