@@ -80,13 +80,29 @@ struct TrialFunctions {
   Eigen::MatrixXd value, slope;
 };
 
+// The model's functions at the nodes: mu, p, k, S(a) = exp(-D* a - int mu), x* = S / <p, S>.
+struct ModelNodes {
+  Eigen::VectorXd mortality, weight, kernel, survival, xstar;
+};
+
+ModelNodes sample_model(const Equilibrium& equilibrium, const PanelRule& panels) {
+  const AgeModel& model = equilibrium.model();
+  const Eigen::VectorXd& a = panels.nodes();
+  ModelNodes m{sample(model.mortality, a),
+               sample(model.output_weight, a),
+               sample(model.birth_kernel, a),
+               a.unaryExpr([&](double x) { return equilibrium.survival(x); }),
+               {}};
+  m.xstar = m.survival * (equilibrium.profile(0.0) / equilibrium.survival(0.0));
+  return m;
+}
+
 // x*, then cos/sin pairs for the given roots (sigma + j omega = -s).
-TrialFunctions equilibrium_modes(const Equilibrium& equilibrium, const PanelRule& panels,
-                                 const Eigen::VectorXd& mortality,
+TrialFunctions equilibrium_modes(double dilution, const PanelRule& panels, const ModelNodes& model,
                                  const std::vector<Complex>& roots) {
   const Eigen::VectorXd& a = panels.nodes();
-  const Eigen::VectorXd xstar = a.unaryExpr([&](double x) { return equilibrium.profile(x); });
-  const Eigen::ArrayXd decay = equilibrium.dilution() + mortality.array();  // -x*'/x*
+  const Eigen::VectorXd& xstar = model.xstar;
+  const Eigen::ArrayXd decay = dilution + model.mortality.array();  // -x*'/x*
   const Eigen::Index m = 1 + 2 * static_cast<Eigen::Index>(roots.size());
   TrialFunctions basis{Eigen::MatrixXd(a.size(), m), Eigen::MatrixXd(a.size(), m)};
   basis.value.col(0) = xstar;
@@ -111,13 +127,12 @@ double weighted_norm(const PanelRule& panels, const Eigen::VectorXd& f) {
 // Biorthogonal coefficients c_s = <pi_s, x0> / <pi_s, phi_s>, phi_s = e^{-s a} x*,
 // pi_s(a) = int_a^A k~(r) e^{-s r} dr * e^{s a} / S(a); as real weights on
 // [x*, C_k, S_k]: c_0, 2 Re c_k, -2 Im c_k.
-Eigen::VectorXd modal_coefficients(const Equilibrium& equilibrium, const PanelRule& panels,
+Eigen::VectorXd modal_coefficients(const PanelRule& panels, const ModelNodes& m,
                                    const Eigen::VectorXd& x0, const std::vector<Complex>& roots) {
   const Eigen::VectorXd& a = panels.nodes();
-  const Eigen::VectorXd kernel =
-      a.unaryExpr([&](double x) { return equilibrium.normalised_kernel(x); });
-  const Eigen::VectorXd survival = a.unaryExpr([&](double x) { return equilibrium.survival(x); });
-  const Eigen::VectorXd xstar = a.unaryExpr([&](double x) { return equilibrium.profile(x); });
+  const Eigen::VectorXd kernel = m.kernel.cwiseProduct(m.survival);  // k~
+  const Eigen::VectorXd& survival = m.survival;
+  const Eigen::VectorXd& xstar = m.xstar;
   const Eigen::VectorXcd w = panels.weights().cast<Complex>();
   auto coefficient = [&](Complex s) {
     const Eigen::ArrayXcd shift = (-s * a.cast<Complex>().array()).exp();  // e^{-s a}
@@ -323,8 +338,7 @@ GalerkinPlant::GalerkinPlant(const Equilibrium& equilibrium, const Spectrum& spe
     breakpoints.insert(breakpoints.end(), f->breakpoints().begin(), f->breakpoints().end());
   const PanelRule panels(0.0, model.age_max, options.quadrature_panels, options.quadrature_points,
                          breakpoints);
-  const Eigen::VectorXd mortality = sample(model.mortality, panels.nodes());
-  const Eigen::VectorXd weight = sample(model.output_weight, panels.nodes());
+  const ModelNodes nodes = sample_model(equilibrium, panels);
   const Eigen::VectorXd initial = sample(x0, panels.nodes());
   if (!initial.allFinite())
     throw InputError("initial_profile", x0.description(), "is not finite on [0, A]");
@@ -332,24 +346,23 @@ GalerkinPlant::GalerkinPlant(const Equilibrium& equilibrium, const Spectrum& spe
     throw InputError("initial_profile", x0.description(), "is zero on [0, A]; A3 needs x0 > 0");
 
   const double boundary = x0(0.0);
-  const double births = panels.weights().dot(
-      (initial.array() * sample(model.birth_kernel, panels.nodes()).array()).matrix());
+  const double births = panels.weights().dot(initial.cwiseProduct(nodes.kernel));
   if (std::abs(boundary - births) >
       kCompatibilityTolerance * std::max(std::abs(boundary), std::abs(births)))
     impl->warnings.push_back("initial profile violates the boundary condition (A3): x0(0) = " +
                              format_number(boundary) + " but <k, x0> = " + format_number(births));
 
-  const TrialFunctions modes = equilibrium_modes(equilibrium, panels, mortality, used);
+  const TrialFunctions modes = equilibrium_modes(impl->dilution, panels, nodes, used);
   TrialFunctions basis;
   if (options.basis == "paper") {
     impl->build_paper(panels, modes, initial, panels.derivative(initial), x0.description(), basis);
   } else {
     basis = modes;
-    impl->lambda0 = modal_coefficients(equilibrium, panels, initial, used);
+    impl->lambda0 = modal_coefficients(panels, nodes, initial, used);
   }
   impl->representation_error =
       weighted_norm(panels, initial - basis.value * impl->lambda0) / weighted_norm(panels, initial);
-  impl->assemble(panels, basis, mortality, weight);
+  impl->assemble(panels, basis, nodes.mortality, nodes.weight);
   impl->diagonalise();
   impl->classify(used, all, basis.value.cols() == modes.value.cols() + 1);
   if (!std::isfinite(impl->output_at(horizon)))
