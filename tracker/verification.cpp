@@ -135,6 +135,13 @@ VerificationResult verify_tracking(const Scenario& s, const VerificationOptions&
       return name == result.run.plant ? result.run : run_plant(name, s, plant_eq, x0).run;
     };
     result.comparison = compare_runs(other("characteristics"), other("galerkin"));
+    if (result.comparison->max_relative_difference_y > 1e-3) {
+      result.warnings.push_back(
+          "compare: galerkin differs from the exact plant by " +
+          format_number(result.comparison->max_relative_difference_y) +
+          " (relative, in y) at t = " + format_number(result.comparison->at_time) +
+          "; more pairs or an initial profile closer to the trial span reduce it");
+    }
   }
   return result;
 }
