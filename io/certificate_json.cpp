@@ -102,25 +102,18 @@ Json lyapunov_check_to_json(const LyapunovCheck& check, bool series) {
 }
 
 Json tuning_to_json(const TuningResult& r) {
+  auto point = [](const ControllerGains& g, double objective, const Certificate& c) {
+    return Json{{"gains", gains_to_json(g)}, {"objective", number(objective)},
+                {"rate", number(c.rate)},    {"rate_supremum", number(c.rate_supremum)},
+                {"binding", c.binding},      {"valid", c.valid}};
+  };
   return {{"objective", r.objective},
           {"direction", r.maximise ? "maximise" : "minimise"},
           {"algorithm", r.algorithm},
           {"evaluations", r.evaluations},
           {"stop_reason", r.stop_reason},
-          {"initial",
-           {{"gains", gains_to_json(r.initial)},
-            {"objective", number(r.initial_objective)},
-            {"rate", number(r.initial_certificate.rate)},
-            {"rate_supremum", number(r.initial_certificate.rate_supremum)},
-            {"binding", r.initial_certificate.binding},
-            {"valid", r.initial_certificate.valid}}},
-          {"tuned",
-           {{"gains", gains_to_json(r.best)},
-            {"objective", number(r.best_objective)},
-            {"rate", number(r.best_certificate.rate)},
-            {"rate_supremum", number(r.best_certificate.rate_supremum)},
-            {"binding", r.best_certificate.binding},
-            {"valid", r.best_certificate.valid}}},
+          {"initial", point(r.initial, r.initial_objective, r.initial_certificate)},
+          {"tuned", point(r.best, r.best_objective, r.best_certificate)},
           {"certificate", certificate_to_json(r.best_certificate)}};
 }
 
