@@ -159,7 +159,7 @@ void add_analyze_model_command(CLI::App& app, Action& action) {
       "--make-compatible --output analysis.json\n"
       "Exit codes: 0 ok (B3 may fail: see the report), 2 bad input or a failed A1/A2/B1/A3, "
       "1 numerical failure.");
-  command->add_option("model", options->model, "model JSON file (see docs/model.md)")
+  command->add_option("model", options->model, "model JSON file (see README.md)")
       ->required()
       ->check(CLI::ExistingFile);
   command->add_option("--initial-profile", options->profile,

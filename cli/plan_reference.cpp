@@ -1,6 +1,6 @@
 // yieldtrack plan-reference PLAN.json --output REF.json [--samples N]
 //     [--max-iterations N] [--tolerance TOL] [--ipopt-print-level L]
-// Plans an optimal yield reference (docs/planner.md), prints the summary and
+// Plans an optimal yield reference (README.md), prints the summary and
 // writes the reference JSON atomically. A request that cannot be met (exit 2)
 // or a plan Ipopt cannot solve (exit 1) is reported and nothing is written.
 #include <iostream>
@@ -46,7 +46,7 @@ void add_plan_reference_command(CLI::App& app, Action& action) {
       "--output startup.json\n"
       "Exit codes: 0 planned and written, 2 bad or infeasible request (the message names\n"
       "the nearest feasible one, e.g. \"needs duration >= X\"), 1 Ipopt failure.");
-  command->add_option("plan", options->plan, "plan JSON file (see docs/planner.md)")
+  command->add_option("plan", options->plan, "plan JSON file (see README.md)")
       ->required()
       ->check(CLI::ExistingFile);
   command

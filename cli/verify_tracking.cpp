@@ -1,5 +1,5 @@
 // yieldtrack verify-tracking SCENARIO.json --output RESULT.json [--csv FILE] [--compare]
-//     [--plant NAME]
+//     [--plant NAME] [--plots DIR]
 // Runs the paper's controller against the chosen plant (exact characteristics,
 // Galerkin or upwind), checks A3 and the validity class first, prints a
 // summary and writes the result JSON (and CSV) atomically.
@@ -13,6 +13,7 @@
 #include "io/result_json.h"
 #include "io/scenario_json.h"
 #include "model/errors.h"
+#include "report/verification_figures.h"
 #include "tracker/certificate_scenario.h"
 #include "tracker/verification.h"
 
@@ -20,7 +21,7 @@ namespace yieldtrack::cli {
 namespace {
 
 struct Options {
-  std::string scenario, output, csv, plant;
+  std::string scenario, output, csv, plant, plots;
   bool compare = false;
 };
 
@@ -71,6 +72,12 @@ int run(const Options& o) {
   print_summary(result, scenario);
   std::cout << "  " << certificate_summary(certificate) << "\n";
   std::cout << "  wrote " << o.output << (o.csv.empty() ? "" : " and " + o.csv) << "\n";
+  if (!o.plots.empty()) {
+    for (const auto& file :
+         report::write_verification_figures(result, scenario, &certificate, o.plots)) {
+      std::cout << "  wrote " << file.string() << "\n";
+    }
+  }
   return 0;
 }
 
@@ -82,13 +89,15 @@ void add_verify_tracking_command(CLI::App& app, Action& action) {
       "verify-tracking",
       "Simulate the paper's controller on a scenario and report tracking metrics.\n\n"
       "Example:\n  yieldtrack verify-tracking examples/paper/transition.json "
-      "--output transition_result.json --csv transition.csv --compare\n");
+      "--output transition_result.json --csv transition.csv --compare --plots figures\n");
   command->add_option("scenario", options->scenario, "scenario JSON file")->required();
   command->add_option("--output,-o", options->output, "result JSON file (written atomically)")
       ->required();
   command->add_option("--csv", options->csv, "also write the series as CSV");
   command->add_flag("--compare", options->compare,
                     "run the characteristics and galerkin plants and report the difference in y");
+  command->add_option("--plots", options->plots,
+                      "write tracking.svg, reference.svg (and residual.svg for galerkin) into DIR");
   command->add_option("--plant", options->plant,
                       "override simulation.plant: characteristics, galerkin or upwind");
   command->callback([&action, options] { action = [options] { return run(*options); }; });

@@ -1,5 +1,5 @@
 // JSON output of the certificate of Theorem 1, of the Lyapunov check along a
-// run, and of a gain tuning (see docs/certificate.md):
+// run, and of a gain tuning (see README.md):
 //   {"valid", "reasons", "notes", "rate", "rate_supremum", "state_decay_rate",
 //    "terms": {"observer", "internal", "reference"}, "binding",
 //    "parameters": {"p1", "p2", "sigma", "lambda", "M", "alpha1", "alpha2"},

@@ -1,4 +1,4 @@
-// The scenario JSON of verify-tracking (docs/tracker.md):
+// The scenario JSON of verify-tracking (README.md):
 // { "model": "model.json" | {...},            path relative to the scenario file
 //   "plant_model": "..." | {...},              optional, the simulated model
 //   "initial_profile": "formula in a" | {"a": [...], "value": [...]} | {"equilibrium": y0}

@@ -7,7 +7,7 @@
 // <prefix>/include/yieldtrack/{model,tracker,planner,io,report}/*.h and are
 // included as "model/equilibrium.h" etc. (the package puts
 // <prefix>/include/yieldtrack on the include path). The usual flow, in a few
-// calls (see examples/library/main.cpp and docs/library.md):
+// calls (see examples/library/main.cpp and README.md):
 //   AgeModel model = io::load_model_file("model.json");          // model/age_model.h
 //   Equilibrium eq(model);  ...                                    // D*, x*, k~, pi (LotkaSharpe)
 //   PlannedReference plan = plan_reference(request, D*, Dmin, Dmax); // planner/planner.h

@@ -31,21 +31,37 @@ nlohmann::json read(const fs::path& p) {
 TEST(VerifyTrackingCli, TransitionIsTrackedAndComparedWithGalerkin) {
   fs::path out = fs::temp_directory_path() / "vt_transition.json";
   fs::path csv = fs::temp_directory_path() / "vt_transition.csv";
+  fs::path plots = fs::temp_directory_path() / "vt_transition_plots";
+  fs::remove_all(plots);
   ASSERT_EQ(run_cli(example("transition.json") + " --output " + out.string() + " --csv " +
-                    csv.string() + " --compare"),
+                    csv.string() + " --compare --plots " + plots.string()),
             0);
   nlohmann::json r = read(out);
   EXPECT_TRUE(r["validity"]["in_class"].get<bool>());
   EXPECT_EQ(r["series"]["t"].size(), 2001u);
   EXPECT_LT(std::abs(r["series"]["log_error"].back().get<double>()), 1e-3);
-  // x0 carries a perturbation outside the 2-pair trial span: Galerkin is off by
-  // percents early on (docs/tracker.md); the comparison must say so.
+  // The smooth compatible profile (the paper's e^{-1.3a} with a compatibility
+  // term): Galerkin with 2 pairs agrees with the exact plant within 1e-3.
+  EXPECT_LT(r["compare"]["max_relative_difference_y"].get<double>(), 1e-3);
+  EXPECT_TRUE(r["warnings"].is_array());
+  EXPECT_TRUE(fs::exists(csv));
+  EXPECT_TRUE(fs::exists(plots / "tracking.svg"));
+  EXPECT_TRUE(fs::exists(plots / "reference.svg"));
+}
+
+TEST(VerifyTrackingCli, SharpProfileMakesGalerkinDifferenceVisible) {
+  fs::path out = fs::temp_directory_path() / "vt_transition_bump.json";
+  ASSERT_EQ(run_cli(example("transition_make_compatible.json") + " --output " + out.string() +
+                    " --compare"),
+            0);
+  nlohmann::json r = read(out);
+  // make_compatible adds a bump on [0, 0.5) outside the 2-pair trial span:
+  // Galerkin is off by percents early on (README.md); the result says so.
   double difference = r["compare"]["max_relative_difference_y"].get<double>();
   EXPECT_GT(difference, 1e-3);
   EXPECT_LT(difference, 0.1);
   EXPECT_LT(r["compare"]["at_time"].get<double>(), 2.0);
-  EXPECT_TRUE(r["warnings"].is_array());
-  EXPECT_TRUE(fs::exists(csv));
+  EXPECT_FALSE(r["warnings"].empty());
 }
 
 TEST(VerifyTrackingCli, RampRunsWithWarningAndSaturates) {

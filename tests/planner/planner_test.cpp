@@ -93,7 +93,7 @@ TEST(Planner, MinTimeBeatsPolynomialAndApproachesTheSlopeBound) {
     previous = T;
   }
   EXPECT_LT(previous - bound, 0.1 * (polynomial_duration - bound));
-  for (int knots : {4, 8, 16, 32}) {  // degree 5, for the table in docs/planner.md
+  for (int knots : {4, 8, 16, 32}) {  // degree 5, for the table in README.md
     PlanRequest r = startup(PlanObjectiveType::kMinTime, 0.0, knots);
     r.degree = 5;
     const PlannedReference planned = plan_reference(r, kDStar, kDMin, kDMax);
