@@ -3,9 +3,8 @@
 // to run in `action`. The CLI only parses, calls the library and prints.
 #pragma once
 
-#include <functional>
-
 #include <CLI/CLI.hpp>
+#include <functional>
 
 namespace yieldtrack::cli {
 

@@ -1,10 +1,9 @@
 // yieldtrack: plan, verify and certify yield references for age-structured
 // chemostats. Exit codes: 0 success, 2 bad input (the message names the
 // field, the value and the rule), 1 internal or numerical failure.
+#include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
-
-#include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
 #include "model/errors.h"

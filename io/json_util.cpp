@@ -1,10 +1,11 @@
 #include "io/json_util.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 namespace yieldtrack::io {
 namespace {

@@ -26,7 +26,7 @@ struct Spectrum {
   // s = 0 first, then by decreasing real part; conjugates both listed
   // (positive imaginary part first).
   std::vector<std::complex<double>> roots;
-  int counted = 0;      // roots in the box by the argument principle
+  int counted = 0;        // roots in the box by the argument principle
   bool complete = false;  // counted == roots.size()
 };
 
