@@ -16,6 +16,15 @@ option(YIELDTRACK_WERROR "Treat warnings as errors" OFF)
 option(YIELDTRACK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(YIELDTRACK_BUILD_TESTS "Build the tests" ON)
 option(YIELDTRACK_BUILD_BENCH "Build the benchmarks" ON)
+option(YIELDTRACK_PCH "Precompile the heavy third-party headers (faster builds)" ON)
+
+# Precompiled third-party headers for a target (no effect on the code).
+function(yieldtrack_precompile target)
+  if(YIELDTRACK_PCH)
+    target_precompile_headers(${target} PRIVATE <string> <vector> <memory> <functional>
+                              <Eigen/Dense> ${ARGN})
+  endif()
+endfunction()
 
 add_compile_options(-Wall -Wextra)
 if(YIELDTRACK_WERROR)
@@ -60,12 +69,17 @@ target_link_libraries(yieldtrack_tracker PUBLIC yieldtrack_model PRIVATE NLopt::
 yieldtrack_library(yieldtrack_planner planner)
 target_link_libraries(yieldtrack_planner PUBLIC yieldtrack_model PRIVATE PkgConfig::IPOPT)
 
+yieldtrack_precompile(yieldtrack_model)
+yieldtrack_precompile(yieldtrack_tracker)
+yieldtrack_precompile(yieldtrack_planner)
 yieldtrack_library(yieldtrack_io io)
 target_link_libraries(yieldtrack_io PUBLIC yieldtrack_model yieldtrack_tracker yieldtrack_planner
                       nlohmann_json::nlohmann_json)
 
+yieldtrack_precompile(yieldtrack_io <nlohmann/json.hpp>)
 yieldtrack_library(yieldtrack_report report)
 target_link_libraries(yieldtrack_report PUBLIC yieldtrack_io PRIVATE PkgConfig::PLPLOT)
+yieldtrack_precompile(yieldtrack_report <nlohmann/json.hpp>)
 
 # The umbrella target users link: yieldtrack::yieldtrack.
 add_library(yieldtrack INTERFACE)
@@ -75,6 +89,7 @@ target_link_libraries(yieldtrack INTERFACE yieldtrack_model yieldtrack_tracker y
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(yieldtrack_cli ${cli_sources})
+yieldtrack_precompile(yieldtrack_cli <CLI/CLI.hpp> <nlohmann/json.hpp>)
 set_target_properties(yieldtrack_cli PROPERTIES OUTPUT_NAME yieldtrack)
 target_link_libraries(yieldtrack_cli PRIVATE yieldtrack CLI11::CLI11)
 
@@ -95,6 +110,7 @@ if(YIELDTRACK_BUILD_TESTS)
     if(test_sources)
       add_executable(test_${folder} ${test_sources})
       target_link_libraries(test_${folder} PRIVATE ${test_library_${folder}} GTest::gtest_main)
+      yieldtrack_precompile(test_${folder} <gtest/gtest.h> <nlohmann/json.hpp>)
       add_dependencies(test_${folder} yieldtrack_cli)
       target_compile_definitions(test_${folder} PRIVATE
         YIELDTRACK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
