@@ -48,15 +48,18 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
 
 include(GNUInstallDirs)
 
-# A library made of every .cpp in a source folder; headers are included as
-# "folder/name.h" from the project root (installed as yieldtrack/folder/name.h).
+# A library made of every .cpp in a source folder. Its public headers live in
+# include/yieldtrack/<folder>/ and are included everywhere as
+# <yieldtrack/<folder>/name.h>; headers private to a folder stay beside its
+# sources and are included as "folder/name.h" from the project root.
 function(yieldtrack_library name folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   add_library(${name} ${sources})
   add_library(yieldtrack::${name} ALIAS ${name})
-  target_include_directories(${name} PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/yieldtrack>)
+  target_include_directories(${name}
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
@@ -92,6 +95,7 @@ add_executable(yieldtrack_cli ${cli_sources})
 yieldtrack_precompile(yieldtrack_cli <CLI/CLI.hpp> <nlohmann/json.hpp>)
 set_target_properties(yieldtrack_cli PROPERTIES OUTPUT_NAME yieldtrack)
 target_link_libraries(yieldtrack_cli PRIVATE yieldtrack CLI11::CLI11)
+target_include_directories(yieldtrack_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 if(YIELDTRACK_BUILD_TESTS)
   enable_testing()
@@ -110,6 +114,7 @@ if(YIELDTRACK_BUILD_TESTS)
     if(test_sources)
       add_executable(test_${folder} ${test_sources})
       target_link_libraries(test_${folder} PRIVATE ${test_library_${folder}} GTest::gtest_main)
+      target_include_directories(test_${folder} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
       yieldtrack_precompile(test_${folder} <gtest/gtest.h> <nlohmann/json.hpp>)
       add_dependencies(test_${folder} yieldtrack_cli)
       target_compile_definitions(test_${folder} PRIVATE
@@ -128,6 +133,7 @@ if(YIELDTRACK_BUILD_BENCH)
     get_filename_component(bench_name ${source} NAME_WE)
     add_executable(${bench_name} ${source})
     target_link_libraries(${bench_name} PRIVATE yieldtrack benchmark::benchmark)
+    target_include_directories(${bench_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${bench_name} PRIVATE
       YIELDTRACK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
       YIELDTRACK_CLI="$<TARGET_FILE:yieldtrack_cli>")
@@ -135,9 +141,8 @@ if(YIELDTRACK_BUILD_BENCH)
 endif()
 
 # --- install ---
-# (owned by the report/library helper; additive block only.)
-# `cmake --install` puts the libraries, the headers of model/ tracker/
-# planner/ io/ report/ under include/yieldtrack/<folder>/, the umbrella header
+# `cmake --install` puts the libraries, the public headers
+# include/yieldtrack/<folder>/*.h, the umbrella header
 # include/yieldtrack/yieldtrack.h, the yieldtrack program and an exported CMake
 # package, so that a consumer writes
 #   find_package(yieldtrack REQUIRED)
@@ -157,13 +162,8 @@ install(TARGETS yieldtrack_model yieldtrack_tracker yieldtrack_planner yieldtrac
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS yieldtrack_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(folder model tracker planner io report)
-  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/
-          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/yieldtrack/${folder}
-          FILES_MATCHING PATTERN "*.h")
-endforeach()
-install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/include/yieldtrack/yieldtrack.h
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/yieldtrack)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/yieldtrack
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 install(EXPORT yieldtrackTargets NAMESPACE yieldtrack:: DESTINATION ${yieldtrack_package_dir})
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/yieldtrackConfig.cmake.in [=[
 @PACKAGE_INIT@

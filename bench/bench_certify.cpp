@@ -6,12 +6,12 @@
 //   BM_ObserverOptimisation beta1 maximised over (p1, p2) alone
 #include <benchmark/benchmark.h>
 
-#include "model/age_model.h"
-#include "model/equilibrium.h"
-#include "model/references.h"
-#include "model/validity.h"
 #include "tests/tracker/certificate_paper.h"
-#include "tracker/certificate.h"
+#include <yieldtrack/model/age_model.h>
+#include <yieldtrack/model/equilibrium.h>
+#include <yieldtrack/model/references.h>
+#include <yieldtrack/model/validity.h>
+#include <yieldtrack/tracker/certificate.h>
 
 namespace {
 

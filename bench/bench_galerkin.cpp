@@ -7,11 +7,11 @@
 // The equilibrium and spectrum (model objects) are computed once, outside the timing.
 #include <benchmark/benchmark.h>
 
-#include "model/age_model.h"
-#include "model/equilibrium.h"
-#include "model/initial_profile.h"
-#include "model/spectrum.h"
-#include "tracker/galerkin_plant.h"
+#include <yieldtrack/model/age_model.h>
+#include <yieldtrack/model/equilibrium.h>
+#include <yieldtrack/model/initial_profile.h>
+#include <yieldtrack/model/spectrum.h>
+#include <yieldtrack/tracker/galerkin_plant.h>
 
 namespace {
 

@@ -5,9 +5,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "io/model_json.h"
-#include "model/assumptions.h"
-#include "model/spectrum.h"
+#include <yieldtrack/io/model_json.h>
+#include <yieldtrack/model/assumptions.h>
+#include <yieldtrack/model/spectrum.h>
 
 namespace {
 

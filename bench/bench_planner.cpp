@@ -3,7 +3,7 @@
 // The paper's trial system: D* = 1, D in [0.5, 1.5].
 #include <benchmark/benchmark.h>
 
-#include "planner/planner.h"
+#include <yieldtrack/planner/planner.h>
 
 namespace yieldtrack {
 namespace {

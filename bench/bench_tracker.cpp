@@ -10,13 +10,13 @@
 #include <cmath>
 #include <cstdio>
 
-#include "model/initial_profile.h"
-#include "model/references.h"
-#include "model/spectrum.h"
-#include "tracker/characteristics_plant.h"
-#include "tracker/closed_loop.h"
-#include "tracker/galerkin_plant.h"
-#include "tracker/upwind_plant.h"
+#include <yieldtrack/model/initial_profile.h>
+#include <yieldtrack/model/references.h>
+#include <yieldtrack/model/spectrum.h>
+#include <yieldtrack/tracker/characteristics_plant.h>
+#include <yieldtrack/tracker/closed_loop.h>
+#include <yieldtrack/tracker/galerkin_plant.h>
+#include <yieldtrack/tracker/upwind_plant.h>
 
 namespace {
 

@@ -9,13 +9,13 @@
 #include <string>
 
 #include "cli/commands.h"
-#include "io/json_util.h"
-#include "io/model_json.h"
-#include "model/assumptions.h"
-#include "model/errors.h"
-#include "model/initial_profile.h"
-#include "model/number_text.h"
-#include "model/spectrum.h"
+#include <yieldtrack/io/json_util.h>
+#include <yieldtrack/io/model_json.h>
+#include <yieldtrack/model/assumptions.h>
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/initial_profile.h>
+#include <yieldtrack/model/number_text.h>
+#include <yieldtrack/model/spectrum.h>
 
 namespace yieldtrack::cli {
 

@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
-#include "model/errors.h"
+#include <yieldtrack/model/errors.h>
 
 int main(int argc, char** argv) {
   using namespace yieldtrack;

@@ -1,13 +1,12 @@
 // yieldtrack pipeline PIPELINE.json --out-dir DIR: plan, verify on the
 // Galerkin and exact plants, certify, and write the outputs and summary.
-#include "report/pipeline.h"
-
 #include <filesystem>
 #include <iostream>
 #include <string>
 
 #include "cli/commands.h"
-#include "io/pipeline_json.h"
+#include <yieldtrack/io/pipeline_json.h>
+#include <yieldtrack/report/pipeline.h>
 
 namespace yieldtrack::cli {
 namespace {

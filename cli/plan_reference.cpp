@@ -8,8 +8,8 @@
 #include <string>
 
 #include "cli/commands.h"
-#include "io/plan_json.h"
-#include "io/reference_json.h"
+#include <yieldtrack/io/plan_json.h>
+#include <yieldtrack/io/reference_json.h>
 
 namespace yieldtrack::cli {
 

@@ -11,11 +11,11 @@
 #include <string>
 
 #include "cli/commands.h"
-#include "io/certificate_json.h"
-#include "io/json_util.h"
-#include "io/scenario_json.h"
-#include "model/errors.h"
-#include "tracker/tuning.h"
+#include <yieldtrack/io/certificate_json.h>
+#include <yieldtrack/io/json_util.h>
+#include <yieldtrack/io/scenario_json.h>
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/tracker/tuning.h>
 
 namespace yieldtrack::cli {
 namespace {

@@ -9,13 +9,13 @@
 #include <string>
 
 #include "cli/commands.h"
-#include "io/certificate_json.h"
-#include "io/result_json.h"
-#include "io/scenario_json.h"
-#include "model/errors.h"
-#include "report/verification_figures.h"
-#include "tracker/certificate_scenario.h"
-#include "tracker/verification.h"
+#include <yieldtrack/io/certificate_json.h>
+#include <yieldtrack/io/result_json.h>
+#include <yieldtrack/io/scenario_json.h>
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/report/verification_figures.h>
+#include <yieldtrack/tracker/certificate_scenario.h>
+#include <yieldtrack/tracker/verification.h>
 
 namespace yieldtrack::cli {
 namespace {

@@ -1,6 +1,6 @@
-#include "io/certificate_json.h"
-
 #include <cmath>
+
+#include <yieldtrack/io/certificate_json.h>
 
 namespace yieldtrack::io {
 namespace {

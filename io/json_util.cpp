@@ -1,11 +1,11 @@
-#include "io/json_util.h"
-
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
+
+#include <yieldtrack/io/json_util.h>
 
 namespace yieldtrack::io {
 namespace {

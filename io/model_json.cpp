@@ -1,5 +1,5 @@
 // The model JSON format -> ModelSpec -> AgeModel (see io/model_json.h).
-#include "io/model_json.h"
+#include <yieldtrack/io/model_json.h>
 
 namespace yieldtrack::io {
 

@@ -1,6 +1,5 @@
-#include "io/pipeline_json.h"
-
-#include "io/model_json.h"
+#include <yieldtrack/io/model_json.h>
+#include <yieldtrack/io/pipeline_json.h>
 
 namespace yieldtrack::io {
 namespace {

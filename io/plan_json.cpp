@@ -1,9 +1,8 @@
-#include "io/plan_json.h"
-
 #include <cmath>
 
-#include "io/model_json.h"
-#include "model/equilibrium.h"
+#include <yieldtrack/io/model_json.h>
+#include <yieldtrack/io/plan_json.h>
+#include <yieldtrack/model/equilibrium.h>
 
 namespace yieldtrack::io {
 namespace {

@@ -1,8 +1,7 @@
-#include "io/reference_json.h"
-
 #include <cmath>
 
-#include "model/bspline_reference.h"
+#include <yieldtrack/io/reference_json.h>
+#include <yieldtrack/model/bspline_reference.h>
 
 namespace yieldtrack::io {
 namespace {

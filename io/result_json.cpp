@@ -1,8 +1,8 @@
-#include "io/result_json.h"
-
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+
+#include <yieldtrack/io/result_json.h>
 
 namespace yieldtrack::io {
 namespace {

@@ -1,8 +1,7 @@
-#include "io/scenario_json.h"
-
-#include "io/model_json.h"
-#include "io/reference_json.h"
-#include "model/references.h"
+#include <yieldtrack/io/model_json.h>
+#include <yieldtrack/io/reference_json.h>
+#include <yieldtrack/io/scenario_json.h>
+#include <yieldtrack/model/references.h>
 
 namespace yieldtrack::io {
 namespace {

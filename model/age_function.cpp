@@ -1,6 +1,4 @@
 // AgeFunction: muparser formulas, piecewise linear tables and callables.
-#include "model/age_function.h"
-
 #include <muParser.h>
 
 #include <algorithm>
@@ -9,7 +7,8 @@
 #include <numbers>
 #include <sstream>
 
-#include "model/errors.h"
+#include <yieldtrack/model/age_function.h>
+#include <yieldtrack/model/errors.h>
 
 namespace yieldtrack {
 

@@ -4,14 +4,13 @@
 // R is bracketed by geometric steps from the written value and solved with
 // TOMS 748. D* = D_target exactly when R = 0, because the integral is
 // strictly decreasing in D.
-#include "model/age_model.h"
-
 #include <boost/math/tools/roots.hpp>
 #include <cmath>
 #include <cstdint>
 
-#include "model/equilibrium.h"
-#include "model/errors.h"
+#include <yieldtrack/model/age_model.h>
+#include <yieldtrack/model/equilibrium.h>
+#include <yieldtrack/model/errors.h>
 
 namespace yieldtrack {
 

@@ -7,8 +7,6 @@
 // bracketing. |h| has kinks where h = k~ - lambda T/m changes sign: on every
 // panel the sign changes of h's Legendre interpolant are located and the
 // integral is split there, so f is accurate to near machine precision.
-#include "model/assumptions.h"
-
 #include <algorithm>
 #include <boost/math/tools/minima.hpp>
 #include <boost/math/tools/roots.hpp>
@@ -17,8 +15,9 @@
 #include <limits>
 #include <vector>
 
-#include "model/errors.h"
-#include "model/number_text.h"
+#include <yieldtrack/model/assumptions.h>
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/number_text.h>
 
 namespace yieldtrack {
 

@@ -1,10 +1,9 @@
-#include "model/bspline_basis.h"
-
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "model/errors.h"
+#include <yieldtrack/model/bspline_basis.h>
+#include <yieldtrack/model/errors.h>
 
 namespace yieldtrack {
 

@@ -1,11 +1,10 @@
-#include "model/bspline_reference.h"
-
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <complex>
 
-#include "model/errors.h"
+#include <yieldtrack/model/bspline_reference.h>
+#include <yieldtrack/model/errors.h>
 
 namespace yieldtrack {
 

@@ -3,12 +3,11 @@
 // Running integrals at the nodes use the panel interpolant (spectral for
 // smooth data); values at an arbitrary age integrate mu afresh from the
 // cached value at the panel's left edge.
-#include "model/equilibrium.h"
-
 #include <algorithm>
 #include <cmath>
 
-#include "model/errors.h"
+#include <yieldtrack/model/equilibrium.h>
+#include <yieldtrack/model/errors.h>
 
 namespace yieldtrack {
 

@@ -1,7 +1,7 @@
-#include "model/errors.h"
-
 #include <cmath>
 #include <cstdio>
+
+#include <yieldtrack/model/errors.h>
 
 namespace yieldtrack {
 

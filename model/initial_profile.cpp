@@ -13,8 +13,6 @@
 // so x_c > 0 wherever x0 > 0. Finally c = <p, x0> / <p, x0 (1 + beta phi)> > 0
 // keeps the output <p, x_c> = <p, x0>. x_c = x0 when x0 is already compatible,
 // and x_c differs from x0 only on [0, eps).
-#include "model/initial_profile.h"
-
 #include <algorithm>
 #include <boost/math/tools/minima.hpp>
 #include <cmath>
@@ -22,8 +20,9 @@
 #include <cstdio>
 #include <limits>
 
-#include "model/errors.h"
-#include "model/number_text.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/initial_profile.h>
+#include <yieldtrack/model/number_text.h>
 
 namespace yieldtrack {
 

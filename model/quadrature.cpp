@@ -1,6 +1,4 @@
 // Composite Gauss-Legendre rules and the Legendre-form panel interpolant.
-#include "model/quadrature.h"
-
 #include <algorithm>
 #include <boost/math/quadrature/gauss.hpp>
 #include <cmath>
@@ -8,7 +6,8 @@
 #include <mutex>
 #include <utility>
 
-#include "model/errors.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/quadrature.h>
 
 namespace yieldtrack {
 

@@ -1,10 +1,9 @@
-#include "model/references.h"
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "model/errors.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/references.h>
 
 namespace yieldtrack {
 namespace {

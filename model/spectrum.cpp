@@ -10,15 +10,14 @@
 // box centre and accepted only if it lies in its box. F is a weighted sum of
 // exponentials over the equilibrium's quadrature nodes, so each evaluation is
 // one pass over the nodes.
-#include "model/spectrum.h"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
 #include <optional>
 
-#include "model/errors.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/spectrum.h>
 
 namespace yieldtrack {
 

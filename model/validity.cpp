@@ -1,12 +1,11 @@
-#include "model/validity.h"
-
 #include <algorithm>
 #include <boost/math/tools/minima.hpp>
 #include <cmath>
 #include <functional>
 #include <sstream>
 
-#include "model/errors.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/validity.h>
 
 namespace yieldtrack {
 namespace {

@@ -6,7 +6,7 @@
 #include <coin/IpSolveStatistics.hpp>
 #include <coin/IpTNLP.hpp>
 
-#include "model/errors.h"
+#include <yieldtrack/model/errors.h>
 
 namespace yieldtrack {
 

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "planner/nlp_problem.h"
+#include <yieldtrack/planner/nlp_problem.h>
 
 namespace yieldtrack {
 

@@ -1,11 +1,10 @@
-#include "planner/plan_problem.h"
-
 #include <cmath>
 #include <limits>
 
-#include "model/errors.h"
-#include "model/quadrature.h"
 #include "planner/plan_integrands.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/quadrature.h>
+#include <yieldtrack/planner/plan_problem.h>
 
 namespace yieldtrack {
 

@@ -1,13 +1,12 @@
-#include "planner/planner.h"
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "model/equilibrium.h"
-#include "model/errors.h"
-#include "model/quadrature.h"
 #include "planner/ipopt_adapter.h"
+#include <yieldtrack/model/equilibrium.h>
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/quadrature.h>
+#include <yieldtrack/planner/planner.h>
 
 namespace yieldtrack {
 

@@ -1,8 +1,7 @@
-#include "report/csv.h"
-
 #include <cstdio>
 
-#include "model/errors.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/report/csv.h>
 
 namespace yieldtrack::report {
 

@@ -1,24 +1,23 @@
-#include "report/pipeline.h"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
 #include <sstream>
 
-#include "io/certificate_json.h"
-#include "io/json_util.h"
-#include "io/plan_json.h"
-#include "io/reference_json.h"
-#include "io/result_json.h"
-#include "model/equilibrium.h"
-#include "model/errors.h"
-#include "model/spectrum.h"
-#include "report/csv.h"
-#include "report/plot.h"
-#include "report/tracking_figures.h"
-#include "tracker/characteristics_plant.h"
-#include "tracker/galerkin_plant.h"
+#include <yieldtrack/io/certificate_json.h>
+#include <yieldtrack/io/json_util.h>
+#include <yieldtrack/io/plan_json.h>
+#include <yieldtrack/io/reference_json.h>
+#include <yieldtrack/io/result_json.h>
+#include <yieldtrack/model/equilibrium.h>
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/spectrum.h>
+#include <yieldtrack/report/csv.h>
+#include <yieldtrack/report/pipeline.h>
+#include <yieldtrack/report/plot.h>
+#include <yieldtrack/report/tracking_figures.h>
+#include <yieldtrack/tracker/characteristics_plant.h>
+#include <yieldtrack/tracker/galerkin_plant.h>
 
 namespace yieldtrack::report {
 namespace {

@@ -1,5 +1,3 @@
-#include "report/plot.h"
-
 #include <plstream.h>
 #include <unistd.h>
 
@@ -9,7 +7,8 @@
 #include <limits>
 #include <memory>
 
-#include "model/errors.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/report/plot.h>
 
 namespace yieldtrack::report {
 namespace {

@@ -1,8 +1,8 @@
-#include "report/summary.h"
-
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+
+#include <yieldtrack/report/summary.h>
 
 namespace yieldtrack::report {
 namespace {

@@ -1,12 +1,11 @@
-#include "report/tracking_figures.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "model/errors.h"
-#include "tracker/certificate.h"
-#include "tracker/closed_loop.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/report/tracking_figures.h>
+#include <yieldtrack/tracker/certificate.h>
+#include <yieldtrack/tracker/closed_loop.h>
 
 namespace yieldtrack::report {
 namespace {

@@ -1,9 +1,8 @@
-#include "report/verification_figures.h"
-
 #include <algorithm>
 
-#include "report/plot.h"
-#include "report/tracking_figures.h"
+#include <yieldtrack/report/plot.h>
+#include <yieldtrack/report/tracking_figures.h>
+#include <yieldtrack/report/verification_figures.h>
 
 namespace yieldtrack::report {
 

@@ -1,5 +1,3 @@
-#include "tracker/certificate.h"
-
 #include <algorithm>
 #include <array>
 #include <boost/math/tools/minima.hpp>
@@ -9,8 +7,9 @@
 #include <numbers>
 #include <sstream>
 
-#include "model/assumptions.h"
-#include "model/errors.h"
+#include <yieldtrack/model/assumptions.h>
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/tracker/certificate.h>
 
 namespace yieldtrack {
 namespace {

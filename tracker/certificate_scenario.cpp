@@ -1,9 +1,8 @@
-#include "tracker/certificate_scenario.h"
-
-#include "model/assumptions.h"
-#include "model/errors.h"
-#include "model/initial_profile.h"
-#include "tracker/verification.h"
+#include <yieldtrack/model/assumptions.h>
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/initial_profile.h>
+#include <yieldtrack/tracker/certificate_scenario.h>
+#include <yieldtrack/tracker/verification.h>
 
 namespace yieldtrack {
 

@@ -1,10 +1,9 @@
-#include "tracker/characteristics_plant.h"
-
 #include <algorithm>
 #include <cmath>
 
-#include "model/errors.h"
-#include "model/quadrature.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/quadrature.h>
+#include <yieldtrack/tracker/characteristics_plant.h>
 
 namespace yieldtrack {
 namespace {

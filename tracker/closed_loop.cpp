@@ -1,10 +1,9 @@
-#include "tracker/closed_loop.h"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 
-#include "model/errors.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/tracker/closed_loop.h>
 
 namespace yieldtrack {
 namespace {

@@ -1,10 +1,9 @@
-#include "tracker/controller.h"
-
 #include <algorithm>
 #include <cmath>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "model/errors.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/tracker/controller.h>
 
 namespace yieldtrack {
 namespace {

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <numeric>
 
-#include "model/errors.h"
+#include <yieldtrack/model/errors.h>
 
 namespace yieldtrack {
 

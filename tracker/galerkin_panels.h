@@ -14,7 +14,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
-#include "model/quadrature.h"
+#include <yieldtrack/model/quadrature.h>
 
 namespace yieldtrack {
 

@@ -11,14 +11,13 @@
 //   h(t) = p^T lambda_s(t),   r_free(t)^2 = lambda_s^T G lambda_s,
 // with G the Gram matrix of the residual columns phi_j' + mu phi_j + (phi^T K)_j.
 // An ill-conditioned V falls back to the matrix exponential.
-#include "tracker/galerkin_plant.h"
-
 #include <algorithm>
 #include <cmath>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "model/errors.h"
 #include "tracker/galerkin_panels.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/tracker/galerkin_plant.h>
 
 namespace yieldtrack {
 

@@ -1,10 +1,9 @@
-#include "tracker/lyapunov_check.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "model/errors.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/tracker/lyapunov_check.h>
 
 namespace yieldtrack {
 namespace {

@@ -1,7 +1,7 @@
-#include "tracker/metrics.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include <yieldtrack/tracker/metrics.h>
 
 namespace yieldtrack {
 namespace {

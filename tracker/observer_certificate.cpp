@@ -1,11 +1,10 @@
-#include "tracker/observer_certificate.h"
-
 #include <algorithm>
 #include <cmath>
 #include <nlopt.hpp>
 #include <vector>
 
-#include "model/errors.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/tracker/observer_certificate.h>
 
 namespace yieldtrack {
 namespace {

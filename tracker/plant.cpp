@@ -1,4 +1,4 @@
-#include "tracker/plant.h"
+#include <yieldtrack/tracker/plant.h>
 
 namespace yieldtrack {
 

@@ -1,5 +1,3 @@
-#include "tracker/tuning.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -7,12 +5,13 @@
 #include <nlopt.hpp>
 #include <vector>
 
-#include "model/errors.h"
-#include "tracker/certificate_scenario.h"
-#include "tracker/characteristics_plant.h"
-#include "tracker/metrics.h"
-#include "tracker/scenario.h"
-#include "tracker/verification.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/tracker/certificate_scenario.h>
+#include <yieldtrack/tracker/characteristics_plant.h>
+#include <yieldtrack/tracker/metrics.h>
+#include <yieldtrack/tracker/scenario.h>
+#include <yieldtrack/tracker/tuning.h>
+#include <yieldtrack/tracker/verification.h>
 
 namespace yieldtrack {
 namespace {

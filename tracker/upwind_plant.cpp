@@ -1,8 +1,7 @@
-#include "tracker/upwind_plant.h"
-
 #include <cmath>
 
-#include "model/errors.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/tracker/upwind_plant.h>
 
 namespace yieldtrack {
 

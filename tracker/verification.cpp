@@ -1,10 +1,9 @@
-#include "tracker/verification.h"
-
 #include <cmath>
 #include <memory>
 
-#include "model/errors.h"
-#include "model/spectrum.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/spectrum.h>
+#include <yieldtrack/tracker/verification.h>
 
 namespace yieldtrack {
 namespace {

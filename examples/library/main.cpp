@@ -1,10 +1,10 @@
 // yieldtrack as a library: plan a start-up transition y_ref: 1 -> 3 on a
 // model, verify it in closed loop on the exact plant, print the certified rate.
 //   yieldtrack_library_example MODEL.json
-#include <yieldtrack/yieldtrack.h>
-
 #include <cmath>
 #include <iostream>
+
+#include <yieldtrack/yieldtrack.h>
 
 int main(int argc, char** argv) {
   using namespace yieldtrack;

@@ -1,47 +1,60 @@
-// yieldtrack: the public C++ API in one include.
+// yieldtrack: the whole public C++ API in one include.
 //
-//   #include <yieldtrack/yieldtrack.h>        // installed: <prefix>/include/yieldtrack/
-//   target_link_libraries(app PRIVATE yieldtrack::yieldtrack)
+//   #include <yieldtrack/yieldtrack.h>
+//   target_link_libraries(app PRIVATE yieldtrack::yieldtrack)   # find_package(yieldtrack)
 //
-// The folders' own headers are installed beside this one as
-// <prefix>/include/yieldtrack/{model,tracker,planner,io,report}/*.h and are
-// included as "model/equilibrium.h" etc. (the package puts
-// <prefix>/include/yieldtrack on the include path). The usual flow, in a few
-// calls (see examples/library/main.cpp and README.md):
-//   AgeModel model = io::load_model_file("model.json");          // model/age_model.h
-//   Equilibrium eq(model);  ...                                    // D*, x*, k~, pi (LotkaSharpe)
-//   PlannedReference plan = plan_reference(request, D*, Dmin, Dmax); // planner/planner.h
-//   ClosedLoopResult run = simulate_closed_loop(plant, *plan.reference, ...); //
-//   tracker/closed_loop.h Certificate c = compute_certificate(eq, validity, gains);      //
-//   tracker/certificate.h (def_L(yref))
-// Errors: InputError (names the JSON path, value and rule) and NumericalError (model/errors.h).
+// Each header below can also be included on its own, always spelled
+// <yieldtrack/<folder>/name.h>. The usual flow (examples/library/main.cpp):
+//   AgeModel model = io::load_model_file("model.json");         // model/age_model.h
+//   Equilibrium eq(model);                                       // D*, x*, k~, pi (LotkaSharpe)
+//   Scenario scenario = io::load_scenario_file("scenario.json"); // io/scenario_json.h
+//   VerificationResult r = verify_tracking(scenario);            // tracker/verification.h
+// Errors: InputError (names the JSON path, value and rule) and NumericalError
+// (model/errors.h).
 #pragma once
 
-#include "io/json_util.h"
-#include "io/model_json.h"
-#include "io/pipeline_json.h"
-#include "io/plan_json.h"
-#include "io/reference_json.h"
-#include "model/age_function.h"
-#include "model/age_model.h"
-#include "model/assumptions.h"
-#include "model/equilibrium.h"
-#include "model/errors.h"
-#include "model/initial_profile.h"
-#include "model/reference.h"
-#include "model/spectrum.h"
-#include "model/validity.h"
-#include "planner/planner.h"
-#include "report/csv.h"
-#include "report/pipeline.h"
-#include "report/plot.h"
-#include "report/summary.h"
-#include "report/tracking_figures.h"
-#include "report/verification_figures.h"
-#include "tracker/certificate.h"
-#include "tracker/characteristics_plant.h"
-#include "tracker/closed_loop.h"
-#include "tracker/controller.h"
-#include "tracker/galerkin_plant.h"
-#include "tracker/metrics.h"
-#include "tracker/plant.h"
+#include <yieldtrack/io/certificate_json.h>
+#include <yieldtrack/io/json_util.h>
+#include <yieldtrack/io/model_json.h>
+#include <yieldtrack/io/pipeline_json.h>
+#include <yieldtrack/io/plan_json.h>
+#include <yieldtrack/io/reference_json.h>
+#include <yieldtrack/io/result_json.h>
+#include <yieldtrack/io/scenario_json.h>
+#include <yieldtrack/model/age_function.h>
+#include <yieldtrack/model/age_model.h>
+#include <yieldtrack/model/assumptions.h>
+#include <yieldtrack/model/bspline_basis.h>
+#include <yieldtrack/model/bspline_reference.h>
+#include <yieldtrack/model/equilibrium.h>
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/initial_profile.h>
+#include <yieldtrack/model/number_text.h>
+#include <yieldtrack/model/quadrature.h>
+#include <yieldtrack/model/reference.h>
+#include <yieldtrack/model/references.h>
+#include <yieldtrack/model/spectrum.h>
+#include <yieldtrack/model/validity.h>
+#include <yieldtrack/planner/nlp_problem.h>
+#include <yieldtrack/planner/plan_problem.h>
+#include <yieldtrack/planner/planner.h>
+#include <yieldtrack/report/csv.h>
+#include <yieldtrack/report/pipeline.h>
+#include <yieldtrack/report/plot.h>
+#include <yieldtrack/report/summary.h>
+#include <yieldtrack/report/tracking_figures.h>
+#include <yieldtrack/report/verification_figures.h>
+#include <yieldtrack/tracker/certificate.h>
+#include <yieldtrack/tracker/certificate_scenario.h>
+#include <yieldtrack/tracker/characteristics_plant.h>
+#include <yieldtrack/tracker/closed_loop.h>
+#include <yieldtrack/tracker/controller.h>
+#include <yieldtrack/tracker/galerkin_plant.h>
+#include <yieldtrack/tracker/lyapunov_check.h>
+#include <yieldtrack/tracker/metrics.h>
+#include <yieldtrack/tracker/observer_certificate.h>
+#include <yieldtrack/tracker/plant.h>
+#include <yieldtrack/tracker/scenario.h>
+#include <yieldtrack/tracker/tuning.h>
+#include <yieldtrack/tracker/upwind_plant.h>
+#include <yieldtrack/tracker/verification.h>

@@ -9,7 +9,7 @@
 #include <set>
 #include <sstream>
 
-#include "io/json_util.h"
+#include <yieldtrack/io/json_util.h>
 
 namespace {
 

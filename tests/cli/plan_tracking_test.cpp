@@ -5,10 +5,10 @@
 
 #include <filesystem>
 
-#include "io/model_json.h"
-#include "io/plan_json.h"
-#include "io/reference_json.h"
-#include "tracker/verification.h"
+#include <yieldtrack/io/model_json.h>
+#include <yieldtrack/io/plan_json.h>
+#include <yieldtrack/io/reference_json.h>
+#include <yieldtrack/tracker/verification.h>
 
 namespace yieldtrack {
 namespace {

@@ -1,12 +1,11 @@
 // The model JSON format: the paper's file, tables, strictness and error paths.
-#include "io/model_json.h"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "model/equilibrium.h"
+#include <yieldtrack/io/model_json.h>
+#include <yieldtrack/model/equilibrium.h>
 
 namespace yieldtrack::io {
 namespace {

@@ -1,12 +1,11 @@
 // The plan JSON: the shipped examples parse to the intended requests, and bad
 // input is rejected with the JSON path of the offending field.
-#include "io/plan_json.h"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
-#include "model/errors.h"
+#include <yieldtrack/io/plan_json.h>
+#include <yieldtrack/model/errors.h>
 
 namespace yieldtrack {
 namespace {

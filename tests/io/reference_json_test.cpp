@@ -1,14 +1,13 @@
 // Reference JSON: write then read round trip, and the knot convention checked
 // against an independent de Boor evaluation written here (scipy's algorithm,
 // including extrapolate='periodic').
-#include "io/reference_json.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 
-#include "model/errors.h"
+#include <yieldtrack/io/reference_json.h>
+#include <yieldtrack/model/errors.h>
 
 namespace yieldtrack {
 namespace {

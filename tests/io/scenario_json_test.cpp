@@ -1,13 +1,12 @@
 // Scenario JSON: the documented format is read into the typed Scenario, and
 // each rule of the issue is enforced with the JSON path in the message.
-#include "io/scenario_json.h"
-
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "io/result_json.h"
-#include "model/errors.h"
+#include <yieldtrack/io/result_json.h>
+#include <yieldtrack/io/scenario_json.h>
+#include <yieldtrack/model/errors.h>
 
 namespace yieldtrack::io {
 namespace {

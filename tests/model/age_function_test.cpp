@@ -1,12 +1,11 @@
 // Formulas (muparser), tables and their errors.
-#include "model/age_function.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "model/errors.h"
+#include <yieldtrack/model/age_function.h>
+#include <yieldtrack/model/errors.h>
 
 namespace yieldtrack {
 namespace {

@@ -1,12 +1,11 @@
 // A1, A2, B1, B3 on the paper's system and on broken variants.
-#include "model/assumptions.h"
-
 #include <gtest/gtest.h>
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <cmath>
 
 #include "paper_model.h"
+#include <yieldtrack/model/assumptions.h>
 
 namespace yieldtrack {
 namespace {

@@ -1,12 +1,11 @@
 // D* and the equilibrium objects against closed forms.
-#include "model/equilibrium.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "model/errors.h"
 #include "paper_model.h"
+#include <yieldtrack/model/equilibrium.h>
+#include <yieldtrack/model/errors.h>
 
 namespace yieldtrack {
 namespace {

@@ -1,13 +1,12 @@
 // A3, make_compatible and Pi(x0) against an independent renewal-equation solver.
-#include "model/initial_profile.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-#include "model/errors.h"
 #include "paper_model.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/initial_profile.h>
 
 namespace yieldtrack {
 namespace {

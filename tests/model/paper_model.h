@@ -2,7 +2,7 @@
 // A = 2, mu = 0.1, k = k0 a (2 - a), p = 1, D in [0.5, 1.5], k0 calibrated to D* = 1.
 #pragma once
 
-#include "model/age_model.h"
+#include <yieldtrack/model/age_model.h>
 
 namespace yieldtrack::testing {
 

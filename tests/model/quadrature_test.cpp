@@ -1,9 +1,9 @@
 // Composite Gauss-Legendre: exactness, breakpoints, running integrals.
-#include "model/quadrature.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include <yieldtrack/model/quadrature.h>
 
 namespace yieldtrack {
 namespace {

@@ -1,10 +1,9 @@
 // The characteristic roots of the paper's system (DESIGN 7.1) and the
 // argument-principle count.
-#include "model/spectrum.h"
-
 #include <gtest/gtest.h>
 
 #include "paper_model.h"
+#include <yieldtrack/model/spectrum.h>
 
 namespace yieldtrack {
 namespace {

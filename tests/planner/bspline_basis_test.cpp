@@ -1,13 +1,12 @@
 // B-spline basis identities, checked against an independent recursive
 // Cox-de Boor evaluation and finite differences.
-#include "model/bspline_basis.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "model/bspline_reference.h"
+#include <yieldtrack/model/bspline_basis.h>
+#include <yieldtrack/model/bspline_reference.h>
 
 namespace yieldtrack {
 namespace {

@@ -1,12 +1,11 @@
 // The planning NLP's exact derivatives against central finite differences
 // (independent of Ipopt's checker), and the integrands' partial derivatives.
-#include "planner/plan_problem.h"
-
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "planner/plan_integrands.h"
+#include <yieldtrack/planner/plan_problem.h>
 
 namespace yieldtrack {
 namespace {

@@ -1,8 +1,6 @@
 // Planning on the paper's trial system (D* = 1, D in [0.5, 1.5]), checked
 // against closed forms, the paper's polynomial transition, dense sampling of
 // v' (independent of the convex-hull argument) and Ipopt's derivative checker.
-#include "planner/planner.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +9,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "model/errors.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/planner/planner.h>
 
 namespace yieldtrack {
 namespace {

@@ -1,15 +1,14 @@
 // The figure API: valid SVG with the labels and legend entries as text,
 // a non-blank rendering in the requested colours, guarded inputs.
-#include "report/plot.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "model/errors.h"
 #include "svg_inspect.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/report/plot.h>
 
 namespace yieldtrack::report {
 namespace {

@@ -1,9 +1,9 @@
 // summary.md says what was planned, whether it is in the class, the rate and
 // its limiting term, tracking per plant, and embeds the figures; summary.json
 // carries the same numbers.
-#include "report/summary.h"
-
 #include <gtest/gtest.h>
+
+#include <yieldtrack/report/summary.h>
 
 namespace yieldtrack::report {
 namespace {

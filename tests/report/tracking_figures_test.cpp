@@ -1,14 +1,13 @@
 // The tracking, reference and residual figures: the panels, their labels and
 // legend entries, the certified bound's values, D_ref = D* - v', rendering.
-#include "report/tracking_figures.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "model/errors.h"
 #include "svg_inspect.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/report/tracking_figures.h>
 
 namespace yieldtrack::report {
 namespace {

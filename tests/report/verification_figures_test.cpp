@@ -1,13 +1,12 @@
 // verify-tracking --plots: the figures of a real verification (the paper's
 // trial system, polynomial transition 1 -> 3 over 5, Galerkin plant).
-#include "report/verification_figures.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-#include "model/references.h"
 #include "svg_inspect.h"
+#include <yieldtrack/model/references.h>
+#include <yieldtrack/report/verification_figures.h>
 
 namespace yieldtrack::report {
 namespace {

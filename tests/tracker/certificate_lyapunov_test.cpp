@@ -5,16 +5,16 @@
 #include <algorithm>
 #include <cmath>
 
-#include "model/age_model.h"
-#include "model/equilibrium.h"
-#include "model/initial_profile.h"
-#include "model/references.h"
-#include "model/validity.h"
 #include "tests/tracker/certificate_paper.h"
-#include "tracker/certificate.h"
-#include "tracker/characteristics_plant.h"
-#include "tracker/closed_loop.h"
-#include "tracker/lyapunov_check.h"
+#include <yieldtrack/model/age_model.h>
+#include <yieldtrack/model/equilibrium.h>
+#include <yieldtrack/model/initial_profile.h>
+#include <yieldtrack/model/references.h>
+#include <yieldtrack/model/validity.h>
+#include <yieldtrack/tracker/certificate.h>
+#include <yieldtrack/tracker/characteristics_plant.h>
+#include <yieldtrack/tracker/closed_loop.h>
+#include <yieldtrack/tracker/lyapunov_check.h>
 
 namespace yieldtrack {
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-#include "tracker/observer_certificate.h"
+#include <yieldtrack/tracker/observer_certificate.h>
 
 namespace yieldtrack {
 namespace {

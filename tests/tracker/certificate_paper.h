@@ -2,8 +2,8 @@
 // A = 2, mu = 0.1, k = k0 a (2 - a), p = 1, D in [0.5, 1.5], k0 calibrated for D* = 1.
 #pragma once
 
-#include "model/age_model.h"
-#include "model/equilibrium.h"
+#include <yieldtrack/model/age_model.h>
+#include <yieldtrack/model/equilibrium.h>
 
 namespace yieldtrack::testing_paper {
 

@@ -7,13 +7,13 @@
 #include <cmath>
 #include <functional>
 
-#include "model/age_model.h"
-#include "model/assumptions.h"
-#include "model/equilibrium.h"
-#include "model/references.h"
-#include "model/validity.h"
 #include "tests/tracker/certificate_paper.h"
-#include "tracker/certificate.h"
+#include <yieldtrack/model/age_model.h>
+#include <yieldtrack/model/assumptions.h>
+#include <yieldtrack/model/equilibrium.h>
+#include <yieldtrack/model/references.h>
+#include <yieldtrack/model/validity.h>
+#include <yieldtrack/tracker/certificate.h>
 
 namespace yieldtrack {
 namespace {

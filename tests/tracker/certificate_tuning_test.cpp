@@ -5,13 +5,13 @@
 #include <cmath>
 #include <memory>
 
-#include "model/age_model.h"
-#include "model/equilibrium.h"
-#include "model/errors.h"
-#include "model/references.h"
-#include "model/validity.h"
 #include "tests/tracker/certificate_paper.h"
-#include "tracker/tuning.h"
+#include <yieldtrack/model/age_model.h>
+#include <yieldtrack/model/equilibrium.h>
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/references.h>
+#include <yieldtrack/model/validity.h>
+#include <yieldtrack/tracker/tuning.h>
 
 namespace yieldtrack {
 namespace {

@@ -1,16 +1,15 @@
 // The exact plant: designed order, conservation of Pi, initial output, and
 // first-order convergence of the upwind baseline towards it.
-#include "tracker/characteristics_plant.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
-#include "model/initial_profile.h"
-#include "model/quadrature.h"
 #include "tests/tracker/paper_example.h"
-#include "tracker/upwind_plant.h"
+#include <yieldtrack/model/initial_profile.h>
+#include <yieldtrack/model/quadrature.h>
+#include <yieldtrack/tracker/characteristics_plant.h>
+#include <yieldtrack/tracker/upwind_plant.h>
 
 namespace yieldtrack {
 namespace {

@@ -1,19 +1,18 @@
 // Closed loop of the controller with the exact plant: integrator accuracy,
 // the delay-model identities, convergence (z2 -> D*, ln(y/y_ref) -> 0), a
 // wrong planning model, saturation, sampled data and the upwind baseline.
-#include "tracker/closed_loop.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 
-#include "model/errors.h"
-#include "model/quadrature.h"
-#include "model/references.h"
 #include "tests/tracker/paper_example.h"
-#include "tracker/characteristics_plant.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/quadrature.h>
+#include <yieldtrack/model/references.h>
+#include <yieldtrack/tracker/characteristics_plant.h>
+#include <yieldtrack/tracker/closed_loop.h>
 
 namespace yieldtrack {
 namespace {

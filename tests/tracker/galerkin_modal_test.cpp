@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "galerkin_models.h"
-#include "tracker/galerkin_plant.h"
+#include <yieldtrack/tracker/galerkin_plant.h>
 
 namespace yieldtrack {
 namespace {

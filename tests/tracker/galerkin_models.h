@@ -11,9 +11,9 @@
 #include <string>
 
 #include "galerkin_renewal.h"
-#include "model/age_model.h"
-#include "model/equilibrium.h"
-#include "model/spectrum.h"
+#include <yieldtrack/model/age_model.h>
+#include <yieldtrack/model/equilibrium.h>
+#include <yieldtrack/model/spectrum.h>
 
 namespace yieldtrack::testing {
 

@@ -15,7 +15,7 @@
 #include <functional>
 #include <vector>
 
-#include "model/quadrature.h"
+#include <yieldtrack/model/quadrature.h>
 
 namespace yieldtrack::testing {
 

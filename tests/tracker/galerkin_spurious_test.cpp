@@ -8,8 +8,8 @@
 #include <cstdio>
 
 #include "galerkin_models.h"
-#include "model/errors.h"
-#include "tracker/galerkin_plant.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/tracker/galerkin_plant.h>
 
 namespace yieldtrack {
 namespace {

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "model/references.h"
-#include "tracker/controller.h"
-#include "tracker/metrics.h"
+#include <yieldtrack/model/references.h>
+#include <yieldtrack/tracker/controller.h>
+#include <yieldtrack/tracker/metrics.h>
 
 namespace yieldtrack {
 namespace {

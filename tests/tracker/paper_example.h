@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "model/age_model.h"
-#include "model/equilibrium.h"
-#include "model/quadrature.h"
+#include <yieldtrack/model/age_model.h>
+#include <yieldtrack/model/equilibrium.h>
+#include <yieldtrack/model/quadrature.h>
 
 namespace yieldtrack::testing {
 

@@ -1,13 +1,12 @@
 // Validity class Y (ValidYref) on the paper's references, against closed forms.
-#include "model/validity.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "model/errors.h"
-#include "model/references.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/references.h>
+#include <yieldtrack/model/validity.h>
 
 namespace yieldtrack {
 namespace {

@@ -1,0 +1,48 @@
+// The plan JSON format (`yieldtrack plan-reference PLAN.json`, issue 5):
+// {
+//   "model": "../paper/model.json" | {model object},   path relative to the plan file
+//   "kind": "transition" | "periodic",
+//   "horizon": 5,                  duration (transition) or period; optional for min_time
+//   "from": 1, "to": 3,            transitions only
+//   "knots": 16,                   equal knot intervals
+//   "degree": 3,                   3 (default) or 5
+//   "objective": {"type": "harvest", "weight": "1+0.8*sin(2*pi*t/2)"}
+//                | {"type": "demand", "demand": "2+0.5*sin(2*pi*t/12)"}
+//                | {"type": "yield" | "margin" | "min_time"} | "margin",
+//   "smoothness": 0,               weight of int v''^2 dt
+//   "margin": 0.05,                validity margin (least margin for "margin")
+//   "equilibrium_interval": [0.9, 1.1],   robust interval for D* (default: nominal D*)
+//   "bounds": {"y_min": 1, "y_max": 3},   capacity (transitions: default [from, to])
+//   "slew": 0.5                    |v''| limit
+// }
+// Formulas are in t, with pi and the model's constants defined. Unknown keys
+// are errors naming their JSON path; so are bad values (the planner's rules
+// are checked here too, so errors carry the full path, e.g. "plan.knots").
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <yieldtrack/io/json_util.h>
+#include <yieldtrack/model/age_model.h>
+#include <yieldtrack/planner/planner.h>
+
+namespace yieldtrack::io {
+
+struct PlanSpec {
+  std::string source;  // where it came from
+  AgeModel model;
+  PlanRequest request;
+};
+
+// `path` is the JSON path of the plan object ("" for a plan file, "plan" in a pipeline).
+PlanSpec parse_plan(const Json& json, const std::filesystem::path& base_dir,
+                    const std::string& path = "");
+PlanSpec load_plan_file(const std::filesystem::path& file);
+
+// Plans the spec's request on its model (D* from the model) and reports
+// planner InputErrors with `path` in front of the field.
+PlannedReference plan_from_spec(const PlanSpec& spec, const PlanOptions& options = {},
+                                const std::string& path = "");
+
+}  // namespace yieldtrack::io

@@ -1,0 +1,26 @@
+// The result JSON of verify-tracking:
+// { "plant": {...}, "series": {"t", "y", "y_ref", "dilution", "z1", "z2", "log_error"},
+//   "metrics": {...}, "validity": {...}, "initial_profile": {...}, "warnings": [...],
+//   "galerkin": {"residual": [...], "residual_relative": [...], "eigenvalues": [...]},  (galerkin)
+//   "compare": {...},                                                                  (--compare)
+//   "certificate": {...} }                         (filled by the caller, see add_certificate)
+// Infinite times (t_crit of a reference that never recovers, open violation
+// ends) are written as null.
+#pragma once
+
+#include <string>
+
+#include <yieldtrack/io/json_util.h>
+#include <yieldtrack/tracker/verification.h>
+
+namespace yieldtrack::io {
+
+Json validity_to_json(const ValidityReport& report);
+Json metrics_to_json(const TrackingMetrics& metrics);
+Json verification_to_json(const VerificationResult& result, const Scenario& scenario);
+// The place for the certificate section (another module computes it).
+void add_certificate(Json& result, Json certificate);
+// CSV: t,y,y_ref,dilution,z1,z2,log_error (and residual for galerkin).
+std::string series_to_csv(const VerificationResult& result);
+
+}  // namespace yieldtrack::io

@@ -1,0 +1,34 @@
+// The scenario JSON of verify-tracking (README.md):
+// { "model": "model.json" | {...},            path relative to the scenario file
+//   "plant_model": "..." | {...},              optional, the simulated model
+//   "initial_profile": "formula in a" | {"a": [...], "value": [...]} | {"equilibrium": y0}
+//                      | {"formula": "...", "make_compatible": true},
+//   "reference": {"type": "constant", "value"} | {"type": "ramp", "offset", "slope"}
+//              | {"type": "paper_periodic", "mean", "amplitude", "omega"}
+//              | {"type": "polynomial_transition", "from", "to", "duration"}
+//              | {"type": "formula", "y", "derivative", "constants", "tail", "tail_time"}
+//              | {"type": "file", "path"},
+//   "controller": {"gamma": 2, "observer_gains": [4, 8], "observer_initial": [0, 0.5],
+//                  "sample_period": 0},
+//   "simulation": {"plant": "characteristics"|"galerkin"|"upwind", "horizon": 20,
+//                  "output_step": 0.01, "tolerance", "steps_per_age", "degree",
+//                  "pairs", "basis", "cells", "cfl", "metrics_after": [0, 5, 10]},
+//   "allow_invalid_reference": false }
+// Unknown keys and bad values are InputErrors naming the JSON path.
+#pragma once
+
+#include <filesystem>
+
+#include <yieldtrack/io/json_util.h>
+#include <yieldtrack/tracker/scenario.h>
+
+namespace yieldtrack::io {
+
+// `base_dir` resolves relative model and reference paths.
+Scenario parse_scenario(const Json& json, const std::filesystem::path& base_dir);
+Scenario load_scenario_file(const std::filesystem::path& file);
+
+ReferencePtr parse_reference(const Json& json, const std::filesystem::path& base_dir,
+                             const std::string& path);
+
+}  // namespace yieldtrack::io

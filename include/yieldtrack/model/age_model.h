@@ -1,0 +1,66 @@
+// The McKendrick-von Foerster chemostat (PDE), (BC), (OE):
+//   x_t + x_a = -(mu(a) + D(t)) x,   x(0,t) = <k, x[t]>,   y = <p, x[t]>,
+// on ages [0, A], with the input D(t) in [D_min, D_max] (A2).
+//
+// ModelSpec is what the user wrote (formulas with constants, an optional
+// calibration); AgeModel is the resolved model the numerics use.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <yieldtrack/model/age_function.h>
+
+namespace yieldtrack {
+
+// A function as written by the user: a formula text, or a table.
+struct FunctionSpec {
+  std::string formula;          // used when table_a is empty
+  std::vector<double> table_a;  // table abscissae (ages)
+  std::vector<double> table_value;
+  std::string field;  // JSON path for error messages, e.g. "model.mortality"
+};
+
+// Solve for one constant so that D* equals a target (the paper's k0).
+struct Calibration {
+  std::string constant;             // name in ModelSpec::constants
+  double equilibrium_dilution = 0;  // target D*
+};
+
+struct ModelSpec {
+  double age_max = 0;          // A
+  FunctionSpec mortality;      // mu(a)
+  FunctionSpec birth_kernel;   // k(a)
+  FunctionSpec output_weight;  // p(a)
+  Constants constants;
+  double dilution_min = 0;  // D_min
+  double dilution_max = 0;  // D_max
+  std::optional<Calibration> calibrate;
+  std::string path;  // JSON path of the model, prefixes non-function fields
+};
+
+struct AgeModel {
+  double age_max = 0;                      // A
+  AgeFunction mortality;                   // mu(a)
+  AgeFunction birth_kernel;                // k(a)
+  AgeFunction output_weight;               // p(a)
+  double dilution_min = 0;                 // D_min
+  double dilution_max = 0;                 // D_max
+  Constants constants;                     // after calibration
+  std::optional<Calibration> calibration;  // what was calibrated, if anything
+};
+
+// Builds the functions (InputError on bad formulas/tables) and performs the
+// calibration if asked (InputError if the target D* cannot be reached).
+// Checks only what is needed to build (A > 0, finite numbers); assumptions
+// A1, A2, B1, B3 are reported by check_assumptions().
+AgeModel build_model(const ModelSpec& spec);
+
+// All table nodes of mu, k and p: the panel boundaries of every age quadrature.
+std::vector<double> breakpoints(const AgeModel& model);
+
+// A formula or table function from its spec (variable "a" for ages, "t" for times).
+AgeFunction make_function(const FunctionSpec& spec, const Constants& constants,
+                          const std::string& variable = "a");
+
+}  // namespace yieldtrack

@@ -1,0 +1,40 @@
+// The paper's standing assumptions, checked, never assumed:
+//   A1  k, p >= 0 with positive integral; mu >= 0
+//   A2  D_min < D_max (and D_min >= 0)
+//   B1  D* in (D_min, D_max)
+//   B3  exists lambda > 0: int_0^A |k~(a) - lambda int_a^A k~ / int s k~| da < 1
+// and, for the certificate, the largest sigma for which the weighted form
+//   int_0^A e^{sigma a} |k~(a) - lambda int_a^A k~ / int s k~| da < 1
+// holds for some lambda (proof of Theorem 1).
+#pragma once
+
+#include <string>
+
+#include <yieldtrack/model/age_model.h>
+#include <yieldtrack/model/equilibrium.h>
+
+namespace yieldtrack {
+
+struct AssumptionCheck {
+  bool ok = false;
+  std::string message;  // what was found, with numbers; the fix where one exists
+};
+
+struct B3Check {
+  bool ok = false;
+  std::string message;
+  double lambda = 0;     // minimiser of the unweighted integral
+  double value = 0;      // the unweighted integral at lambda (< 1 for B3)
+  double sigma_max = 0;  // sup of sigma with weighted integral < 1 for some lambda
+  double lambda_at_sigma_max = 0;
+};
+
+// The B3 integral  int e^{sigma a} |k~ - lambda tail/mean| da  for given sigma, lambda.
+double b3_integral(const Equilibrium& equilibrium, double lambda, double sigma = 0.0);
+
+AssumptionCheck check_a1(const AgeModel& model);
+AssumptionCheck check_a2(const AgeModel& model);
+AssumptionCheck check_b1(const AgeModel& model, double equilibrium_dilution);
+B3Check check_b3(const Equilibrium& equilibrium);
+
+}  // namespace yieldtrack

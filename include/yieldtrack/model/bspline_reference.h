@@ -1,0 +1,51 @@
+// A planned yield reference whose logarithm is a B-spline (section 3 of DESIGN):
+//   v(t) = ln y_ref(t) = sum_i p_i b_i(t),   y_ref = e^v,   y_ref' = v' e^v,
+// so the log-derivative y_ref'/y_ref of (ValidYref) is v' exactly.
+// Beyond the domain [0, T]: a clamped spline is held constant (v' = 0 for
+// t > T; "hold"), a periodic one repeats with period T ("repeat").
+//
+// Two bounds on v':
+//   convex_hull_log_derivative_range()  min/max of the derivative coefficients
+//       (what the planner constrains; valid for every t, possibly loose);
+//   exact_log_derivative_range()        the exact inf/sup: v' is a polynomial
+//       on each knot span, so its extrema are at span ends or at real roots of
+//       v'' inside spans (found from v'' in power form, companion matrix).
+#pragma once
+
+#include <utility>
+
+#include <yieldtrack/model/bspline_basis.h>
+#include <yieldtrack/model/reference.h>
+
+namespace yieldtrack {
+
+class BsplineLogReference : public YieldReference {
+ public:
+  // `parameters` are the basis parameters of v (size basis.num_parameters()).
+  BsplineLogReference(BsplineBasis basis, Eigen::VectorXd parameters);
+
+  const BsplineBasis& basis() const { return basis_; }
+  const Eigen::VectorXd& parameters() const { return parameters_; }
+  Eigen::VectorXd de_boor_coefficients() const;  // c = E p, size N
+
+  double log_value(double t) const;                // v(t)
+  double log_derivative(double t) const override;  // v'(t)
+  double log_second_derivative(double t) const;    // v''(t)
+  double value(double t) const override;           // e^v
+  double derivative(double t) const override;      // v' e^v
+
+  ReferenceTail tail() const override;
+  std::vector<double> breakpoints() const override;  // interior knots
+  std::optional<std::pair<double, double>> exact_log_derivative_range() const override;
+  std::pair<double, double> convex_hull_log_derivative_range() const;
+  std::string type() const override { return "bspline_log"; }
+
+ private:
+  double local_time(double t) const;  // t mapped into [0, T] (hold or repeat)
+  bool beyond_hold(double t) const;   // clamped and t > T: v' = v'' = 0
+
+  BsplineBasis basis_;
+  Eigen::VectorXd parameters_;
+};
+
+}  // namespace yieldtrack

@@ -1,0 +1,94 @@
+// Concrete yield references (the interface is model/reference.h):
+//   constant               y = c                                   (c > 0)
+//   ramp                   y = y4 + y1 t                           (yref_ramp)
+//   paper_periodic         y = y2 + y3 sin(omega t + sin omega t)  (yref_peri)
+//   polynomial_transition  y = y0 + (yD - y0) sum_i g_i (t/tD)^{i+2}, g = (10, -15, 6),
+//                          y = yD for t > tD                        (yref_tran)
+//   formula                y(t), y'(t) given as formulas in t
+// Constructors check positivity where it can be decided from the parameters
+// (InputError naming the parameter); a formula's positivity is checked by
+// check_validity() on its samples.
+#pragma once
+
+#include <string>
+
+#include <yieldtrack/model/age_function.h>
+#include <yieldtrack/model/reference.h>
+
+namespace yieldtrack {
+
+class ConstantReference : public YieldReference {
+ public:
+  explicit ConstantReference(double value);
+  double value(double t) const override;
+  double derivative(double t) const override;
+  ReferenceTail tail() const override { return {ReferenceTail::Kind::kConstantAfter, 0.0}; }
+  std::optional<std::pair<double, double>> exact_log_derivative_range() const override;
+  std::string type() const override { return "constant"; }
+
+ private:
+  double value_;
+};
+
+class RampReference : public YieldReference {
+ public:
+  RampReference(double offset, double slope);  // offset > 0, slope >= 0
+  double value(double t) const override;
+  double derivative(double t) const override;
+  ReferenceTail tail() const override { return {ReferenceTail::Kind::kUnbounded, 0.0}; }
+  // [0, slope/offset]: the ratio slope/(offset + slope t) decreases to 0.
+  std::optional<std::pair<double, double>> exact_log_derivative_range() const override;
+  std::string type() const override { return "ramp"; }
+
+ private:
+  double offset_, slope_;
+};
+
+class PaperPeriodicReference : public YieldReference {
+ public:
+  PaperPeriodicReference(double mean, double amplitude, double omega);  // mean > |amplitude|
+  double value(double t) const override;
+  double derivative(double t) const override;
+  ReferenceTail tail() const override;  // periodic with period 2 pi / omega
+  std::string type() const override { return "paper_periodic"; }
+
+ private:
+  double mean_, amplitude_, omega_;
+};
+
+class PolynomialTransitionReference : public YieldReference {
+ public:
+  PolynomialTransitionReference(double from, double to, double duration);
+  double value(double t) const override;
+  double derivative(double t) const override;
+  ReferenceTail tail() const override { return {ReferenceTail::Kind::kConstantAfter, duration_}; }
+  std::string type() const override { return "polynomial_transition"; }
+
+ private:
+  double from_, to_, duration_;
+};
+
+class FormulaReference : public YieldReference {
+ public:
+  // `value` and `derivative` are functions of t; `tail` says what is known beyond.
+  FormulaReference(AgeFunction value, AgeFunction derivative, ReferenceTail tail,
+                   std::vector<double> breakpoints = {});
+  double value(double t) const override { return value_(t); }
+  double derivative(double t) const override { return derivative_(t); }
+  ReferenceTail tail() const override { return tail_; }
+  std::vector<double> breakpoints() const override { return breakpoints_; }
+  std::string type() const override { return "formula"; }
+
+ private:
+  AgeFunction value_, derivative_;
+  ReferenceTail tail_;
+  std::vector<double> breakpoints_;
+};
+
+// Formulas in t (muparser syntax, `pi` and the constants defined); `field`
+// is the JSON path used in error messages.
+ReferencePtr make_formula_reference(const std::string& value, const std::string& derivative,
+                                    const Constants& constants, ReferenceTail tail,
+                                    const std::string& field = "reference");
+
+}  // namespace yieldtrack

@@ -1,0 +1,49 @@
+// Membership of a reference in the class Y (ValidYref), assumption B2:
+//   D* - D_max < v'(t) < D* - D_min  for all t >= 0,   v' = y_ref'/y_ref.
+// The report gives sup and inf of v', the margins to both limits
+//   margin_lower = D* - D_min - sup v',   margin_upper = D_max - D* + inf v'
+// (the reference term of mu1(yref); DESIGN §7.4), the time intervals where
+// the class is violated, and t_crit, the first time after which the
+// reference stays in the class (the paper's ramp: sup 2.5, t_crit 1.6).
+//
+// Method: when the reference certifies exact bounds (exact_log_derivative_range)
+// they are used; otherwise v' is sampled densely over one period (periodic),
+// up to the switch time (constant after; the tail contributes v' = 0) or up to
+// a horizon (unbounded; not exhaustive, the value at the horizon is noted),
+// every local extremum is refined by Brent's method and every violation
+// boundary by bisection. y_ref must be positive and finite (InputError).
+#pragma once
+
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <yieldtrack/model/reference.h>
+
+namespace yieldtrack {
+
+struct ValidityOptions {
+  double horizon_for_unbounded = 100.0;  // checked interval for tails of kind kUnbounded
+  int samples = 20000;                   // uniform samples on the checked interval
+};
+
+struct ValidityReport {
+  bool in_class = false;
+  double sup_ratio = 0, inf_ratio = 0;  // sup, inf of y_ref'/y_ref over t >= 0 (or checked part)
+  double margin_lower = 0;              // D* - D_min - sup   (> 0 needed)
+  double margin_upper = 0;              // D_max - D* + inf   (> 0 needed)
+  double limit_lower = 0, limit_upper = 0;  // D* - D_max, D* - D_min
+  // Closed intervals [start, end] where v' leaves the open box; end may be +inf.
+  std::vector<std::pair<double, double>> violations;
+  double t_crit = 0;         // 0 if in class; +inf if the violations never end
+  bool exhaustive = false;   // true when the whole half-line t >= 0 was covered
+  double checked_until = 0;  // end of the sampled interval
+  std::string message;       // one line, with the numbers
+};
+
+ValidityReport check_validity(const YieldReference& reference, double equilibrium_dilution,
+                              double dilution_min, double dilution_max,
+                              const ValidityOptions& options = {});
+
+}  // namespace yieldtrack

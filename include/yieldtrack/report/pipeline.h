@@ -1,0 +1,61 @@
+// The whole design loop in one call (issue 5, `yieldtrack pipeline`):
+//   1. plan a yield reference with Ipopt (planner/planner.h);
+//   2. check it against the validity class Y (ValidYref) by dense sampling;
+//   3. simulate the closed loop (D_FF)-(D_CL) on the Galerkin model (section 6,
+//      lambda_dot) and on the exact plant (characteristics / delay model, IDE_psi);
+//   4. certify it: L(y_ref) of Theorem 1 (def_L(yref)) and which term binds;
+//   5. write figures (report/tracking_figures.h) and summary.md / summary.json.
+// The JSON outputs (reference.json, result.json, certificate.json) are written
+// by the caller through the io/ writers; run_pipeline returns the typed
+// results and writes the SVG figures and the summary into options.out_dir.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <yieldtrack/io/pipeline_json.h>
+#include <yieldtrack/model/validity.h>
+#include <yieldtrack/planner/planner.h>
+#include <yieldtrack/report/summary.h>
+#include <yieldtrack/tracker/certificate.h>
+#include <yieldtrack/tracker/closed_loop.h>
+#include <yieldtrack/tracker/metrics.h>
+#include <yieldtrack/tracker/verification.h>
+
+namespace yieldtrack::report {
+
+using PipelineSpec = io::PipelineSpec;  // io/pipeline_json.h
+
+struct PipelineOptions {
+  std::filesystem::path out_dir;
+  bool csv = false;  // also write tracking_<plant>.csv and reference.csv
+  // Called with one line per step (the CLI prints them on stderr unless --quiet).
+  std::function<void(const std::string&)> progress;
+};
+
+struct PipelineResult {
+  PlannedReference plan;
+  ValidityReport validity;
+  std::string initial_profile_note;               // A3 outcome (projected or not)
+  std::vector<VerificationResult> verifications;  // one per plant, in spec order
+  std::vector<ClosedLoopResult> runs;             // their closed loops
+  std::vector<TrackingMetrics> metrics;
+  std::vector<std::string> plant_warnings;               // e.g. the Galerkin spurious eigenvalue
+  std::optional<std::vector<double>> galerkin_residual;  // r(t) on the Galerkin run's grid
+  Certificate certificate;
+  SummaryInput summary;            // what summary.md/json were written from
+  std::vector<std::string> files;  // written by run_pipeline (figures, summary)
+};
+
+// Throws InputError for bad specs (a plan the request makes infeasible names
+// the nearest feasible one), NumericalError when Ipopt or a plant fails; a
+// failed plan is never passed on as if it were good.
+PipelineResult run_pipeline(const PipelineSpec& spec, const PipelineOptions& options);
+
+// Writes summary.md and summary.json for `input` into `out_dir`.
+void write_summary(const SummaryInput& input, const std::filesystem::path& out_dir);
+
+}  // namespace yieldtrack::report

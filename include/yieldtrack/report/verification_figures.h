@@ -1,0 +1,26 @@
+// The figures of `verify-tracking --plots DIR`: from one verification result,
+//   tracking.svg   y/y_ref, D with D_min, D_max, D_FF, |ln(y/y_ref)| (with the
+//                  bound of Theorem 1 (thm:Linf) when a certificate is given);
+//   reference.svg  y_ref and D_ref = D* - y_ref'/y_ref in [D_min, D_max];
+//   residual.svg   the Galerkin residual r(t), when the Galerkin plant ran.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <yieldtrack/tracker/certificate.h>
+#include <yieldtrack/tracker/scenario.h>
+#include <yieldtrack/tracker/verification.h>
+
+namespace yieldtrack::report {
+
+// Writes the figures into `dir` (created if missing) and returns the files
+// written. `certificate` may be null (the bound is then omitted, and the
+// legend says so).
+std::vector<std::filesystem::path> write_verification_figures(const VerificationResult& result,
+                                                              const Scenario& scenario,
+                                                              const Certificate* certificate,
+                                                              const std::filesystem::path& dir);
+
+}  // namespace yieldtrack::report

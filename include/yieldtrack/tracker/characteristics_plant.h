@@ -1,0 +1,83 @@
+// The exact plant, via the delay model (Proposition 1, DESIGN §2):
+//   psi(t) = int_0^A k~(a) psi(t - a) da,   psi(-a) = psi0(a)        (IDE_psi)
+//   psi0(a) = x0(a) / (x*(a) Pi(x0)) - 1                               (IC_etapsi)
+//   h(t) = e^{-D* t} <p, u[t]> = Pi(x0) (1 + int_0^A g(a) psi(t - a) da)
+// so that for any input y(t) = exp(-int_0^t (D - D*)) h(t) (y_psieta) and
+//   x(a,t) = x*(a) Pi(x0) exp(int_0^t (D* - D)) (1 + psi(t - a))    (x_psieta).
+//
+// Numerics: a uniform grid t_n = n dt with dt = A/m. Each integral is split
+// at a = t (where the history switches from psi0, known in closed form, to
+// computed psi) into panels of width dt, each integrated by Gauss-Legendre;
+// computed psi is evaluated inside a panel by Lagrange interpolation of
+// degree p on grid values whose stencil never crosses t = 0 or t = A (where
+// psi and h lose smoothness). Stencils that would need values not yet known
+// are closed by solving the first p steps of each segment as one linear
+// block. Segments end at t = j A and, when the grid hits them, at t = j A - e
+// for the breakpoints e of x0 (e.g. make_compatible's bump edge). Designed order p + 1 in dt (8 by
+// default); see the convergence test. h between grid points is interpolated the same way.
+#pragma once
+
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include <yieldtrack/model/age_function.h>
+#include <yieldtrack/model/equilibrium.h>
+#include <yieldtrack/tracker/plant.h>
+
+namespace yieldtrack {
+
+struct CharacteristicsOptions {
+  double steps_per_unit_age = 32;  // grid steps per unit of age: dt = A / ceil(A * this)
+  int degree = 7;                  // interpolation degree p (designed order p + 1)
+  int gauss_points = 8;            // per panel
+};
+
+class CharacteristicsPlant : public FactoredPlant {
+ public:
+  // `equilibrium` belongs to the simulated (plant) model; x0 should satisfy A3
+  // (the caller checks it). InputError if Pi(x0) <= 0 or options are invalid.
+  CharacteristicsPlant(const Equilibrium& equilibrium, const AgeFunction& x0, double horizon,
+                       const CharacteristicsOptions& options = {});
+
+  std::string name() const override { return "characteristics"; }
+  double scaling_dilution() const override { return dilution_; }
+  double free_output(double t) const override;  // h(t)
+  double horizon() const override { return horizon_; }
+
+  double psi(double tau) const;                              // tau in [-A, horizon]
+  double initial_projection() const { return projection_; }  // Pi(x0)
+  double time_step() const { return dt_; }
+  int steps_per_age() const { return m_; }
+
+ private:
+  struct Stencil {
+    int start;
+    const double* weights;  // p + 1 Lagrange weights
+  };
+  void find_segments(const AgeFunction& x0);
+  std::pair<int, int> segment(int interval) const;  // [start, end) nodes of its segment
+  void precompute_panels(const Equilibrium& equilibrium, const AgeFunction& x0);
+  void precompute_weights();
+  void solve_renewal();
+  void compute_output();
+  // Constant part (psi0 history) of int_0^A kernel psi(t_n - a) da.
+  double history_integral(const std::vector<double>& kernel, int n) const;
+  // Row of the discrete equation: coefficients of psi_0..psi_hi for node n.
+  void accumulate_row(const std::vector<double>& kernel, int n, int hi,
+                      std::vector<double>& row) const;
+  Stencil stencil(int interval, int k, int hi) const;
+  double interpolate(const std::vector<double>& values, double t) const;
+
+  double age_max_ = 0, dilution_ = 0, horizon_ = 0, projection_ = 0, dt_ = 0;
+  int m_ = 0, p_ = 0, q_ = 0, nodes_ = 0;
+  AgeFunction x0_;
+  std::shared_ptr<const Equilibrium> equilibrium_;
+  std::vector<double> gauss_x_, gauss_w_;
+  std::vector<double> kernel_, output_kernel_, psi0_, profile_;  // at panel Gauss nodes
+  std::vector<double> lagrange_;  // [offset][k][r]: weights at node k of interval `offset`
+  std::vector<int> boundaries_;   // segment ends (grid nodes), 0 first, nodes_ last
+  std::vector<double> psi_, h_;   // at grid nodes 0..nodes_
+};
+
+}  // namespace yieldtrack

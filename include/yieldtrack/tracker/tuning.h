@@ -1,0 +1,80 @@
+// Tuning the controller gains (gamma, l1, l2) of (D_FF)-(D_CL) with NLopt.
+//
+// Objectives:
+//   guaranteed  maximise the certified rate L(y_ref) of Theorem 1 (tracker/certificate.h;
+//               with the default parameter choice L = fraction * min(beta1, sigma_max, mu1)),
+//               or its supremum min(beta1(l), sigma_max, mu1(gamma)) itself;
+//   simulated   minimise int_0^T ln(y/y_ref)^2 dt on the exact plant (any callable
+//               objective; exact_plant_objective() builds the default one), subject to a
+//               valid certificate for the tuned gains.
+// The search is over ln(gamma), ln(l1), ln(l2) in the user's box, by NLopt's
+// derivative-free LN_SBPLX (Subplex: robust on the non-smooth min of terms).
+// Note: sigma_max does not depend on the gains and mu1 only through min(2, gamma),
+// so once the reference term binds (and gamma >= 2) the guaranteed rate cannot grow.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include <yieldtrack/model/age_function.h>
+#include <yieldtrack/model/equilibrium.h>
+#include <yieldtrack/model/reference.h>
+#include <yieldtrack/tracker/certificate.h>
+#include <yieldtrack/tracker/closed_loop.h>
+#include <yieldtrack/tracker/controller.h>
+
+namespace yieldtrack {
+
+struct Scenario;
+
+struct GainRange {
+  double min = 0, max = 0;
+};
+
+struct TuningOptions {
+  enum class Objective { kGuaranteed, kSimulated };
+  Objective objective = Objective::kGuaranteed;
+  bool use_supremum = false;  // guaranteed: maximise rate_supremum instead of rate
+  GainRange gamma{0.5, 10.0}, l1{0.5, 20.0}, l2{0.5, 50.0};
+  int max_evaluations = 200;
+  double relative_tolerance = 1e-4;                  // on the gains
+  int progress_every = 10;                           // one progress line per this many evaluations
+  std::function<void(const std::string&)> progress;  // null: silent
+  CertificateOptions certificate;                    // how each candidate is certified
+};
+
+// A simulated objective: a cost to minimise for given gains (e.g. the ISE of ln(y/y_ref)).
+using GainObjective = std::function<double(const ControllerGains&)>;
+
+struct TuningResult {
+  std::string objective;  // "guaranteed_rate", "guaranteed_rate_supremum", "simulated_ise"
+  bool maximise = true;
+  ControllerGains initial, best;
+  double initial_objective = 0, best_objective = 0;
+  Certificate initial_certificate, best_certificate;
+  int evaluations = 0;
+  std::string algorithm = "LN_SBPLX";
+  std::string stop_reason;
+};
+
+// InputError (fields "tuning.gamma_range", ...) for empty or non-positive ranges.
+// Initial gains outside the box are clamped into it for the search start.
+void validate_tuning(const TuningOptions& options);
+
+// `simulated` is required for Objective::kSimulated.
+TuningResult tune_gains(const CertificateModel& model, const CertificateReference& reference,
+                        const ControllerGains& initial, const TuningOptions& options,
+                        const GainObjective& simulated = nullptr);
+
+// int_0^T ln(y/y_ref)^2 dt of the closed loop on the exact plant built once from
+// (equilibrium, x0); the controller's other settings (z0, sample period) from `base`.
+GainObjective exact_plant_objective(const Equilibrium& plant_equilibrium, const AgeFunction& x0,
+                                    ReferencePtr reference, const ControllerOptions& base,
+                                    const DilutionBounds& bounds, const ClosedLoopOptions& loop);
+
+// A scenario's tuning: certificate for the simulated model with the planning
+// bounds (tracker/certificate_scenario.h), the ISE on the exact plant from the
+// scenario's x0 over its simulation horizon, starting from its gains.
+TuningResult tune_scenario(const Scenario& scenario, const TuningOptions& options);
+
+}  // namespace yieldtrack
