@@ -100,10 +100,12 @@ int run(const Options& options) {
   report["spectrum"] = roots;
   report["spectrum_count"] = spectrum.counted;
   report["spectrum_complete"] = spectrum.complete;
-  report["spectrum_box"] = {{"re_min", box.re_min}, {"re_max", box.re_max}, {"im_max", box.im_max}};
+  const SpectrumBox& used = spectrum.box;
+  report["spectrum_box"] = {
+      {"re_min", used.re_min}, {"re_max", used.re_max}, {"im_max", used.im_max}};
   std::cout << "  spectrum: " << spectrum.counted << " roots counted, " << spectrum.roots.size()
-            << " found in " << significant(box.re_min) << " < Re s < " << significant(box.re_max)
-            << ", |Im s| < " << significant(box.im_max)
+            << " found in " << significant(used.re_min) << " < Re s < " << significant(used.re_max)
+            << ", |Im s| < " << significant(used.im_max)
             << (spectrum.complete ? "" : "  (INCOMPLETE)") << "\n   ";
   for (std::size_t i = 0; i < spectrum.roots.size() && i < 7; ++i)
     std::cout << " " << root_text(spectrum.roots[i]) << (i + 1 < spectrum.roots.size() ? "," : "");

@@ -13,6 +13,7 @@
 #include "cli/commands.h"
 #include <yieldtrack/io/certificate_json.h>
 #include <yieldtrack/io/json_util.h>
+#include <yieldtrack/io/result_json.h>
 #include <yieldtrack/io/scenario_json.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
@@ -60,10 +61,7 @@ int run(const Options& o) {
   io::Json json;
   json["certificate"] = io::certificate_to_json(result.certificate);
   json["scenario"] = o.scenario;
-  json["validity"] = {{"in_class", result.validity.in_class},
-                      {"sup_ratio", result.validity.sup_ratio},
-                      {"inf_ratio", result.validity.inf_ratio},
-                      {"message", result.validity.message}};
+  json["validity"] = io::validity_to_json(result.validity);
   json["warnings"] = result.warnings;
   if (result.lyapunov) {
     std::cout << "  simulation check (exact plant): " << (result.lyapunov->ok ? "OK" : "VIOLATED")

@@ -65,12 +65,19 @@ int run(const Options& o) {
   }
   VerificationResult result = verify_tracking(scenario, {o.compare});
   io::Json json = io::verification_to_json(result, scenario);
-  const Certificate certificate = certify_scenario(scenario).certificate;  // Theorem 1
+  const Certificate certificate =
+      certify_scenario(scenario, {}, &result.validity).certificate;  // Theorem 1
   io::add_certificate(json, io::certificate_to_json(certificate));
+  const std::string contradiction = certificate_contradiction(certificate, scenario, result.run);
+  if (!contradiction.empty()) json["warnings"].push_back(contradiction);
   if (!o.csv.empty()) io::write_file_atomically(o.csv, io::series_to_csv(result));
   io::write_json_atomically(o.output, json);
   print_summary(result, scenario);
-  std::cout << "  " << certificate_summary(certificate) << "\n";
+  std::cout << "  " << certificate_scenario_summary(certificate, scenario) << "\n";
+  if (!contradiction.empty()) {
+    std::cout << "  WARNING: " << contradiction << "\n";
+    std::cerr << "yieldtrack verify-tracking: WARNING: " << contradiction << "\n";
+  }
   std::cout << "  wrote " << o.output << (o.csv.empty() ? "" : " and " + o.csv) << "\n";
   if (!o.plots.empty()) {
     for (const auto& file :

@@ -13,6 +13,14 @@ Json inequality_to_json(const InequalityCheck& check) {
           {"worst_time", number(check.worst_time)}};
 }
 
+// The B2 data of a certificate, with the keys of the validity JSON.
+Json reference_validity_to_json(const CertificateReference& r) {
+  return {{"in_class", r.in_class},
+          {"proven", r.proven},
+          {"checked_window", {r.checked_window.first, number(r.checked_window.second)}},
+          {"reason", r.reason}};
+}
+
 }  // namespace
 
 Json gains_to_json(const ControllerGains& gains) {
@@ -66,6 +74,7 @@ Json certificate_to_json(const Certificate& c) {
        {{"deviation", number(c.overshoot_deviation)}, {"log10_kappa", number(c.log10_overshoot)}}},
       {"tradeoff", tradeoff},
       {"gains", gains_to_json(c.gains)},
+      {"validity", reference_validity_to_json(c.reference)},
       {"model",
        {{"equilibrium_dilution", number(c.equilibrium_dilution)},
         {"dilution_bounds", {c.dilution_min, c.dilution_max}},

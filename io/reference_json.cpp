@@ -27,8 +27,10 @@ std::shared_ptr<const BsplineLogReference> parse_bspline_log_reference(const Jso
   if (type != "bspline_log")
     throw InputError(r.child_path("type"), "\"" + type + "\"", "must be \"bspline_log\"");
   const int k = r.optional_int("degree", 3);
-  if (k < 1 || k > 9)
-    throw InputError(r.child_path("degree"), std::to_string(k), "must be in [1, 9]");
+  if (k < 2 || k > 9)
+    throw InputError(r.child_path("degree"), std::to_string(k),
+                     "must be in [2, 9] (the class Y needs y_ref in C1; a degree-1 spline in ln y "
+                     "has a derivative that jumps at every knot)");
   const std::vector<double> knots = r.required_numbers("knots");
   const std::vector<double> coefficients = r.required_numbers("coefficients");
   const std::vector<double> domain = r.required_numbers("domain");

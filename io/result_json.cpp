@@ -23,7 +23,8 @@ Json plant_to_json(const VerificationResult& r, const Scenario& s) {
             {"integrator_steps", r.run.steps},
             {"rejected_steps", r.run.rejected_steps}};
   if (r.run.plant == "characteristics") {
-    p["steps_per_age"] = s.plant.characteristics.steps_per_unit_age;
+    p["steps_per_age"] =
+        resolved_steps_per_unit_age(s.plant.characteristics, s.simulated_model().age_max);
     p["degree"] = s.plant.characteristics.degree;
     p["designed_order"] = s.plant.characteristics.degree + 1;
   } else if (r.run.plant == "galerkin") {
@@ -65,6 +66,9 @@ Json validity_to_json(const ValidityReport& v) {
           {"t_crit", time_or_null(v.t_crit)},
           {"exhaustive", v.exhaustive},
           {"checked_until", v.checked_until},
+          {"proven", v.proven},
+          {"checked_window", {v.checked_window.first, time_or_null(v.checked_window.second)}},
+          {"reason", v.reason},
           {"message", v.message}};
 }
 

@@ -32,7 +32,7 @@ ReferenceTail parse_tail(ObjectReader& r) {
 
 ReferencePtr parse_formula_reference(ObjectReader& r) {
   std::string y = r.required_string("y");
-  std::string dy = r.required_string("derivative");
+  std::string dy = r.optional_string("derivative", "");  // empty: computed from y
   Constants constants;
   if (const Json* c = r.optional("constants")) {
     ObjectReader cr(*c, r.child_path("constants"));
@@ -105,10 +105,11 @@ void parse_simulation(const Json& json, Scenario& s) {
                      "unknown plant; use \"characteristics\", \"galerkin\" or \"upwind\"");
   }
   s.simulation.horizon = r.required_number("horizon");
-  s.simulation.output_step = r.optional_number("output_step", s.simulation.output_step);
+  // Default output step: horizon / 2000 (0.01 for the paper's horizon 20), in any time unit.
+  s.simulation.output_step = r.optional_number("output_step", s.simulation.horizon / 2000);
   s.simulation.tolerance = r.optional_number("tolerance", s.simulation.tolerance);
   auto& ch = s.plant.characteristics;
-  ch.steps_per_unit_age = r.optional_number("steps_per_age", ch.steps_per_unit_age);
+  if (r.has("steps_per_age")) ch.steps_per_unit_age = r.required_number("steps_per_age");
   ch.degree = r.optional_int("degree", ch.degree);
   s.plant.galerkin.pairs = r.optional_int("pairs", s.plant.galerkin.pairs);
   s.plant.galerkin.basis = r.optional_string("basis", s.plant.galerkin.basis);

@@ -102,7 +102,35 @@ Constants calibrate(const ModelSpec& spec, const Calibration& calibration) {
   return constants;
 }
 
+void require_finite_functions(const ModelSpec& spec, const AgeModel& model) {
+  require_finite_on_ages(model.mortality, model.age_max, spec.mortality.field);
+  require_finite_on_ages(model.birth_kernel, model.age_max, spec.birth_kernel.field);
+  require_finite_on_ages(model.output_weight, model.age_max, spec.output_weight.field);
+}
+
 }  // namespace
+
+void require_finite_on_ages(const AgeFunction& f, double age_max, const std::string& field) {
+  constexpr int kSamples = 1024;
+  auto check = [&](double a) {
+    const double value = f(a);
+    if (!std::isfinite(value))
+      throw InputError(
+          field, format_number(value) + " at a = " + format_number(a),
+          "must be a finite number at every age in [0, " + format_number(age_max) + "]");
+  };
+  for (int i = 0; i <= kSamples; ++i) check(age_max * i / kSamples);
+  for (double a : f.breakpoints())
+    if (a >= 0 && a <= age_max) check(a);
+}
+
+std::optional<double> unresolved_positive_age(const AgeFunction& f, double age_max) {
+  for (int j = 1; j <= 60; ++j) {
+    const double a = std::ldexp(age_max, -j);
+    if (f(a) > 0) return a;
+  }
+  return std::nullopt;
+}
 
 AgeFunction make_function(const FunctionSpec& spec, const Constants& constants,
                           const std::string& variable) {
@@ -120,8 +148,11 @@ std::vector<double> breakpoints(const AgeModel& model) {
 
 AgeModel build_model(const ModelSpec& spec) {
   check_buildable(spec);
-  if (!spec.calibrate) return resolve(spec, spec.constants);
+  AgeModel written = resolve(spec, spec.constants);
+  require_finite_functions(spec, written);
+  if (!spec.calibrate) return written;
   AgeModel model = resolve(spec, calibrate(spec, *spec.calibrate));
+  require_finite_functions(spec, model);
   model.calibration = spec.calibrate;
   return model;
 }

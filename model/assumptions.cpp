@@ -109,7 +109,11 @@ std::string where_negative(const AgeFunction& f, double age_max, const std::stri
   for (double a : grid) {
     if (a < 0 || a > age_max) continue;
     const double value = f(a);
-    if (!(value >= minimum)) minimum = value, argmin = a;
+    if (!std::isfinite(value)) {  // reported with its age, never hidden by the next sample
+      minimum = value, argmin = a;
+      return name + " = " + significant(value) + " at a = " + significant(a);
+    }
+    if (value < minimum) minimum = value, argmin = a;
   }
   if (minimum >= 0) return "";
   return name + " = " + significant(minimum) + " < 0 at a = " + significant(argmin);
@@ -136,7 +140,7 @@ AssumptionCheck check_a1(const AgeModel& model) {
     double minimum, argmin;
     std::string negative = where_negative(*item.f, A, item.name, minimum, argmin);
     if (!std::isfinite(minimum)) {
-      problems.push_back(std::string(item.name) + " is not finite on [0, A]");
+      problems.push_back(negative + " is not finite");
       continue;
     }
     if (!negative.empty()) problems.push_back(negative);
@@ -145,7 +149,15 @@ AssumptionCheck check_a1(const AgeModel& model) {
       for (Eigen::Index i = 0; i < rule.nodes.size(); ++i)
         integral += rule.weights[i] * (*item.f)(rule.nodes[i]);
       facts.push_back(std::string("int ") + item.name + " = " + significant(integral));
-      if (!(integral > 0))
+      const auto unseen = integral > 0 ? std::nullopt : unresolved_positive_age(*item.f, A);
+      if (unseen)
+        problems.push_back(std::string("int ") + item.name + " da = " + significant(integral) +
+                           " on 16 quadrature panels of width " + significant(A / 16) +
+                           " but it is " + significant((*item.f)(*unseen)) +
+                           " > 0 at a = " + significant(*unseen) +
+                           ": the age axis is far longer than where the function lives; set "
+                           "age_max to the oldest age that matters");
+      else if (!(integral > 0))
         problems.push_back(std::string("int ") + item.name + " da = " + significant(integral) +
                            " is not > 0");
     }

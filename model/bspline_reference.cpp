@@ -83,6 +83,20 @@ std::vector<double> BsplineLogReference::breakpoints() const {
   return {points.begin() + 1, points.end() - 1};
 }
 
+std::string BsplineLogReference::smoothness_defect() const {
+  if (basis_.degree() < 2)
+    return "a degree-1 spline in ln y has a derivative that jumps at every knot (degree >= 2 "
+           "needed)";
+  if (basis_.is_periodic()) return {};
+  const double T = basis_.domain_end();
+  const double end_slope = basis_.evaluate(parameters_, T, 1);
+  const auto [lo, hi] = convex_hull_log_derivative_range();
+  if (std::abs(end_slope) <= 1e-9 * std::max({std::abs(lo), std::abs(hi), 1.0 / T})) return {};
+  return "v' = " + format_number(end_slope) + " at the end of the domain t = " + format_number(T) +
+         " jumps to 0 where the hold begins (the last coefficients must be "
+         "equal, as plan-reference writes them)";
+}
+
 std::pair<double, double> BsplineLogReference::convex_hull_log_derivative_range() const {
   const Eigen::VectorXd d = basis_.derivative_map(1) * parameters_;
   double lo = d.minCoeff(), hi = d.maxCoeff();

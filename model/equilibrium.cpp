@@ -42,6 +42,15 @@ NodeData node_data(const AgeModel& model, const EquilibriumOptions& options) {
   data.kernel = sample(model.birth_kernel, data.rule.nodes, "birth_kernel");
   data.weight = sample(model.output_weight, data.rule.nodes, "output_weight");
   data.cumulative = data.rule.cumulative(data.mortality);
+  if (!(data.kernel.cwiseAbs().maxCoeff() > 0))
+    if (const auto a = unresolved_positive_age(model.birth_kernel, model.age_max))
+      throw InputError("age_max", format_number(model.age_max),
+                       "the birth kernel is 0 at every quadrature node (" +
+                           std::to_string(options.panels) + " panels of width " +
+                           format_number(model.age_max / options.panels) + ") but k(" +
+                           format_number(*a) + ") = " + format_number(model.birth_kernel(*a)) +
+                           " > 0: the age axis is far longer than the ages where births happen; "
+                           "set age_max to the oldest age that matters");
   return data;
 }
 

@@ -92,6 +92,7 @@ Minimum minimum_of(const AgeFunction& x0, double age_max) {
 
 A3Check check_a3(const Equilibrium& equilibrium, const AgeFunction& x0, double tolerance) {
   const AgeModel& model = equilibrium.model();
+  require_finite_on_ages(x0, model.age_max, "initial_profile");
   const QuadratureRule rule = profile_rule(equilibrium, x0.breakpoints());
   A3Check check;
   const Minimum m = minimum_of(x0, model.age_max);

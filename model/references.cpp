@@ -74,19 +74,4 @@ double PolynomialTransitionReference::derivative(double t) const {
   return (to_ - from_) * 30.0 * s * s * (1.0 - s) * (1.0 - s) / duration_;
 }
 
-FormulaReference::FormulaReference(AgeFunction value, AgeFunction derivative, ReferenceTail tail,
-                                   std::vector<double> breakpoints)
-    : value_(std::move(value)),
-      derivative_(std::move(derivative)),
-      tail_(tail),
-      breakpoints_(std::move(breakpoints)) {}
-
-ReferencePtr make_formula_reference(const std::string& value, const std::string& derivative,
-                                    const Constants& constants, ReferenceTail tail,
-                                    const std::string& field) {
-  AgeFunction y = AgeFunction::formula(value, constants, field + ".y", "t");
-  AgeFunction dy = AgeFunction::formula(derivative, constants, field + ".derivative", "t");
-  return std::make_shared<FormulaReference>(std::move(y), std::move(dy), tail);
-}
-
 }  // namespace yieldtrack

@@ -321,12 +321,19 @@ std::vector<Complex> tidy(std::vector<Complex> roots) {
 // The quadrature for F: e^{-s a} over a panel of width h is integrated to
 // near machine precision (error about (w/2)^40/40! < 1e-16) by 20 Gauss nodes when w = |s| h / 2
 // <= 11. The equilibrium's own nodes are used when they are no more than needed.
-Characteristic characteristic(const Equilibrium& equilibrium, const SpectrumOptions& options) {
+Characteristic characteristic(const Equilibrium& equilibrium, const SpectrumBox& options) {
   const QuadratureRule& rule = equilibrium.rule();
   const AgeModel& model = equilibrium.model();
   const double size =
       std::hypot(std::max(std::abs(options.re_min), std::abs(options.re_max)), options.im_max);
-  const int panels = std::max(1, static_cast<int>(std::ceil(size * model.age_max / 22.0)));
+  const double needed = std::ceil(size * model.age_max / 22.0);
+  if (!(needed <= 1e5))
+    throw InputError("spectrum_box", format_number(size),
+                     "a box of size " + format_number(size) + " on ages [0, " +
+                         format_number(model.age_max) + "] needs " + format_number(needed) +
+                         " quadrature panels (more than 1e5): the kernel lives on a much smaller "
+                         "part of [0, A] than the age axis; lower age_max");
+  const int panels = std::max(1, static_cast<int>(needed));
   QuadratureRule own = gauss_legendre_rule(0.0, model.age_max, panels, 20, breakpoints(model));
   if (own.nodes.size() >= rule.nodes.size() && rule.points >= 20)
     return Characteristic(rule.nodes.array(),
@@ -337,18 +344,17 @@ Characteristic characteristic(const Equilibrium& equilibrium, const SpectrumOpti
   return Characteristic(own.nodes.array(), weights);
 }
 
-}  // namespace
-
-std::complex<double> characteristic_integral(const Equilibrium& equilibrium,
-                                             std::complex<double> s) {
+// The age below which all but 1e-9 of the density k~ lies (A if that is above A/2).
+double kernel_extent(const Equilibrium& equilibrium) {
+  const double age_max = equilibrium.model().age_max;
   const QuadratureRule& rule = equilibrium.rule();
-  return Characteristic(rule.nodes.array(),
-                        rule.weights.array() * equilibrium.kernel_at_nodes().array())
-             .value(s) +
-         1.0;
+  const Eigen::VectorXd& tail = equilibrium.kernel_tail_at_nodes();
+  double extent = age_max;
+  for (Eigen::Index i = tail.size() - 1; i >= 0 && tail[i] <= 1e-9; --i) extent = rule.nodes[i];
+  return extent > 0.5 * age_max ? age_max : extent;
 }
 
-Spectrum compute_spectrum(const Equilibrium& equilibrium, const SpectrumOptions& options) {
+Spectrum search(const Equilibrium& equilibrium, const SpectrumBox& options, double tolerance) {
   const double age_max = equilibrium.model().age_max;
   if (!(options.re_min < options.re_max) || !(options.im_max > 0) ||
       !std::isfinite(options.re_min) || !std::isfinite(options.re_max) ||
@@ -377,7 +383,7 @@ Spectrum compute_spectrum(const Equilibrium& equilibrium, const SpectrumOptions&
   const auto& [upper, strip] = *regions;
   const int in_upper = upper.count(), in_strip = strip.count();
   const int counted = 2 * in_upper + in_strip;
-  Finder finder(f, sampler, options.tolerance);
+  Finder finder(f, sampler, tolerance);
   finder.solve(upper, in_upper, 0);
   const std::size_t upper_found = finder.roots().size();
   for (std::size_t i = 0; i < upper_found; ++i)
@@ -387,7 +393,30 @@ Spectrum compute_spectrum(const Equilibrium& equilibrium, const SpectrumOptions&
   spectrum.roots = tidy(std::move(finder.roots()));
   spectrum.counted = counted;
   spectrum.complete = static_cast<int>(spectrum.roots.size()) == spectrum.counted;
+  spectrum.box = options;
   return spectrum;
+}
+
+}  // namespace
+
+std::complex<double> characteristic_integral(const Equilibrium& equilibrium,
+                                             std::complex<double> s) {
+  const QuadratureRule& rule = equilibrium.rule();
+  return Characteristic(rule.nodes.array(),
+                        rule.weights.array() * equilibrium.kernel_at_nodes().array())
+             .value(s) +
+         1.0;
+}
+
+SpectrumBox spectrum_box(const Equilibrium& equilibrium, const SpectrumOptions& options) {
+  const double age_max = equilibrium.model().age_max;
+  const double l = kernel_extent(equilibrium);
+  return {options.re_min.value_or(std::max(-20.0 / l, -500.0 / age_max)),
+          options.re_max.value_or(2.0 / l), options.im_max.value_or(80.0 / l)};
+}
+
+Spectrum compute_spectrum(const Equilibrium& equilibrium, const SpectrumOptions& options) {
+  return search(equilibrium, spectrum_box(equilibrium, options), options.tolerance);
 }
 
 }  // namespace yieldtrack

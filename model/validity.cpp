@@ -30,16 +30,26 @@ double checked_ratio(const YieldReference& reference, double t) {
   return dy / y;
 }
 
+// The uniform grid end i / n merged with the breakpoints inside (0, end):
+// built in order, no sort of the whole grid.
 Sampled sample(const YieldReference& reference, double end, int samples) {
   Sampled s;
-  int n = std::max(samples, 16);
-  for (int i = 0; i <= n; ++i) s.t.push_back(end * i / n);
-  for (double b : reference.breakpoints()) {
-    if (b > 0 && b < end) s.t.push_back(b);
+  const int n = std::max(samples, 16);
+  std::vector<double> inside;
+  for (double b : reference.breakpoints())
+    if (b > 0 && b < end) inside.push_back(b);
+  std::sort(inside.begin(), inside.end());
+  s.t.reserve(n + 1 + inside.size());
+  std::size_t next = 0;
+  for (int i = 0; i <= n; ++i) {
+    const double t = end * i / n;
+    for (; next < inside.size() && inside[next] <= t; ++next)
+      if (inside[next] < t && (s.t.empty() || inside[next] > s.t.back()))
+        s.t.push_back(inside[next]);
+    if (s.t.empty() || t > s.t.back()) s.t.push_back(t);
   }
-  std::sort(s.t.begin(), s.t.end());
-  s.t.erase(std::unique(s.t.begin(), s.t.end()), s.t.end());
-  for (double t : s.t) s.ratio.push_back(checked_ratio(reference, t));
+  s.ratio.resize(s.t.size());
+  for (std::size_t i = 0; i < s.t.size(); ++i) s.ratio[i] = checked_ratio(reference, s.t[i]);
   return s;
 }
 
@@ -80,15 +90,24 @@ double boundary(const std::function<bool(double)>& violates, double in, double o
   return out;
 }
 
+// Violation intervals from the samples (their values tested by `outside`, no
+// second evaluation), with the refined extrema that violate (`extra`, at most
+// two points) inserted in order; boundaries bisected with `violates`.
 std::vector<std::pair<double, double>> violation_intervals(
-    const Sampled& s, const std::function<bool(double)>& violates,
-    const std::vector<double>& extra_violating_points) {
-  std::vector<std::pair<double, double>> intervals;
-  std::vector<double> t = s.t;
-  for (double x : extra_violating_points) t.push_back(x);
-  std::sort(t.begin(), t.end());
+    const Sampled& s, const std::function<bool(double)>& outside,
+    const std::function<bool(double)>& violates, std::vector<double> extra) {
+  std::sort(extra.begin(), extra.end());
+  std::vector<double> t;
   std::vector<bool> bad;
-  for (double x : t) bad.push_back(violates(x));
+  t.reserve(s.t.size() + extra.size());
+  bad.reserve(s.t.size() + extra.size());
+  std::size_t e = 0;
+  for (std::size_t i = 0; i < s.t.size(); ++i) {
+    for (; e < extra.size() && extra[e] <= s.t[i]; ++e)
+      if (extra[e] < s.t[i]) t.push_back(extra[e]), bad.push_back(true);
+    t.push_back(s.t[i]), bad.push_back(outside(s.ratio[i]));
+  }
+  std::vector<std::pair<double, double>> intervals;
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (!bad[i]) continue;
     double start = i == 0 ? t[0] : boundary(violates, t[i - 1], t[i]);
@@ -103,11 +122,13 @@ std::vector<std::pair<double, double>> violation_intervals(
 
 std::string describe(const ValidityReport& r) {
   std::ostringstream out;
-  out << (r.in_class ? "in class Y" : "NOT in class Y") << ": y_ref'/y_ref in ["
-      << format_number(r.inf_ratio) << ", " << format_number(r.sup_ratio) << "], limits ("
-      << format_number(r.limit_lower) << ", " << format_number(r.limit_upper) << "), margins "
-      << format_number(r.margin_lower) << " (upper limit) and " << format_number(r.margin_upper)
-      << " (lower limit)";
+  out << (r.in_class ? "in class Y"
+          : r.proven ? "NOT in class Y"
+                     : "class Y NOT PROVEN")
+      << ": y_ref'/y_ref in [" << format_number(r.inf_ratio) << ", " << format_number(r.sup_ratio)
+      << "], limits (" << format_number(r.limit_lower) << ", " << format_number(r.limit_upper)
+      << "), margins " << format_number(r.margin_lower) << " (upper limit) and "
+      << format_number(r.margin_upper) << " (lower limit)";
   if (!r.violations.empty()) {
     out << "; violated on";
     for (auto [a, b] : r.violations) {
@@ -116,7 +137,33 @@ std::string describe(const ValidityReport& r) {
     out << "; t_crit = " << (std::isinf(r.t_crit) ? "never" : format_number(r.t_crit));
   }
   if (!r.exhaustive) out << "; checked on [0, " << format_number(r.checked_until) << "] only";
+  if (!r.reason.empty() && !r.violations.empty()) return out.str();  // the intervals say it
+  if (!r.reason.empty()) out << "; " << r.reason;
   return out.str();
+}
+
+// proven / checked_window / reason, from what was covered and what was found.
+void settle_proof(ValidityReport& r, const std::string& smoothness_defect) {
+  const bool violated = !r.in_class;
+  if (!smoothness_defect.empty()) {
+    r.in_class = false;
+    r.proven = true;
+    r.reason = "y_ref is not C1 (the class Y needs y_ref' continuous): " + smoothness_defect;
+  } else if (violated) {
+    r.proven = true;
+    r.reason = "y_ref'/y_ref leaves the open interval (D* - D_max, D* - D_min)";
+  } else if (!r.exhaustive) {
+    r.in_class = false;
+    r.proven = false;
+    r.reason =
+        "the tail is unbounded (no verified constant_after or periodic tail): y_ref'/y_ref "
+        "stays in the class on [0, " +
+        format_number(r.checked_until) +
+        "] but nothing is known after it, so membership in Y for all t is not proven";
+  } else {
+    r.proven = true;
+  }
+  r.checked_window = {0.0, r.proven ? kInfinity : r.checked_until};
 }
 
 }  // namespace
@@ -151,16 +198,14 @@ ValidityReport check_validity(const YieldReference& reference, double equilibriu
   r.margin_lower = r.limit_upper - sup;
   r.margin_upper = inf - r.limit_lower;
 
-  auto violates = [&](double t) {
-    double v = checked_ratio(reference, t);
-    return v >= r.limit_upper || v <= r.limit_lower;
-  };
+  auto outside = [&](double v) { return v >= r.limit_upper || v <= r.limit_lower; };
+  auto violates = [&](double t) { return outside(checked_ratio(reference, t)); };
   std::vector<double> extra;
   for (double t : {t_max, t_min}) {
     if (violates(t)) extra.push_back(t);
   }
-  r.violations =
-      end > 0 ? violation_intervals(s, violates, extra) : std::vector<std::pair<double, double>>{};
+  r.violations = end > 0 ? violation_intervals(s, outside, violates, extra)
+                         : std::vector<std::pair<double, double>>{};
   bool tail_violates = constant_tail && (0.0 >= r.limit_upper || 0.0 <= r.limit_lower);
   if (tail_violates) r.violations.emplace_back(end, kInfinity);
   bool periodic = tail.kind == ReferenceTail::Kind::kPeriodic;
@@ -175,6 +220,7 @@ ValidityReport check_validity(const YieldReference& reference, double equilibriu
     r.t_crit = r.violations.back().second;
   }
   r.in_class = r.violations.empty() && sup < r.limit_upper && inf > r.limit_lower;
+  settle_proof(r, reference.smoothness_defect());
   r.message = describe(r);
   if (open_end) r.message += " (still violated at the end of the checked interval)";
   if (periodic && !r.violations.empty()) r.message += " (repeats every period)";

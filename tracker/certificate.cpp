@@ -135,7 +135,9 @@ void check_assumptions(Certificate& c, const CertificateModel& model,
                         " is not inside (D_min, D_max) = (" + format_number(model.dilution_min) +
                         ", " + format_number(model.dilution_max) + ")");
   }
-  if (!reference.in_class || c.margin_lower <= 0 || c.margin_upper <= 0) {
+  if (!reference.proven) {
+    c.reasons.push_back("B2 not proven: " + reference.reason);
+  } else if (!reference.in_class || c.margin_lower <= 0 || c.margin_upper <= 0) {
     c.reasons.push_back(
         "B2 fails: the reference is not in the class Y (sup y'/y = " +
         format_number(reference.sup_ratio) + ", inf y'/y = " + format_number(reference.inf_ratio) +
@@ -276,7 +278,8 @@ CertificateModel certificate_model(const Equilibrium& equilibrium) {
 }
 
 CertificateReference certificate_reference(const ValidityReport& validity) {
-  return {validity.sup_ratio, validity.inf_ratio, validity.in_class, validity.message};
+  return {validity.sup_ratio, validity.inf_ratio,      validity.in_class, validity.message,
+          validity.proven,    validity.checked_window, validity.reason};
 }
 
 Certificate compute_certificate(const CertificateModel& model,
@@ -288,6 +291,7 @@ Certificate compute_certificate(const CertificateModel& model,
   c.dilution_min = model.dilution_min;
   c.dilution_max = model.dilution_max;
   c.age_max = model.age_max;
+  c.reference = reference;
   c.margin_lower = model.equilibrium_dilution - model.dilution_min - reference.sup_ratio;
   c.margin_upper = model.dilution_max - model.equilibrium_dilution + reference.inf_ratio;
   c.mu2 = 8 * (model.dilution_max - model.dilution_min) / gains.gamma;

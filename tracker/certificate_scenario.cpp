@@ -1,3 +1,7 @@
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
 #include <yieldtrack/model/assumptions.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/initial_profile.h>
@@ -14,15 +18,43 @@ CertificateModel scenario_certificate_model(const Scenario& scenario, const Equi
   return m;
 }
 
+namespace {
+
+// The reference check for the plant's D*, reused when `known` is for the same limits.
+ValidityReport plant_validity(const Scenario& scenario, const CertificateModel& model,
+                              const ValidityReport* known) {
+  const double lower = model.equilibrium_dilution - model.dilution_max;
+  const double upper = model.equilibrium_dilution - model.dilution_min;
+  if (known && known->limit_lower == lower && known->limit_upper == upper) return *known;
+  return check_validity(*scenario.reference, model.equilibrium_dilution, model.dilution_min,
+                        model.dilution_max, scenario.validity);
+}
+
+// max |e| over the times of `run` in [from, to].
+double max_log_error(const ClosedLoopResult& run, double from, double to) {
+  double m = 0;
+  for (std::size_t i = 0; i < run.t.size(); ++i)
+    if (run.t[i] >= from && run.t[i] <= to) m = std::max(m, std::abs(run.log_error[i]));
+  return m;
+}
+
+std::string number(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", value);
+  return buffer;
+}
+
+}  // namespace
+
 ScenarioCertificate certify_scenario(const Scenario& scenario,
-                                     const ScenarioCertificateOptions& options) {
+                                     const ScenarioCertificateOptions& options,
+                                     const ValidityReport* known_validity) {
   if (!scenario.reference) throw InputError("reference", "", "is required");
   validate_controller(scenario.controller);
   ScenarioCertificate out;
   Equilibrium plant = Equilibrium::compute(scenario.simulated_model());
   CertificateModel model = scenario_certificate_model(scenario, plant);
-  out.validity = check_validity(*scenario.reference, plant.dilution(), model.dilution_min,
-                                model.dilution_max, scenario.validity);
+  out.validity = plant_validity(scenario, model, known_validity);
   out.certificate = compute_certificate(model, certificate_reference(out.validity),
                                         scenario.controller.gains, options.certificate);
   if (scenario.plant_model) {
@@ -31,8 +63,9 @@ ScenarioCertificate certify_scenario(const Scenario& scenario,
   }
   if (scenario.controller.sample_period > 0) {
     out.warnings.push_back(
-        "Theorem 1 is for the continuous-time controller; the scenario's "
-        "sample period is ignored by the certificate");
+        "sampled data: Theorem 1 covers the continuous-time controller only; the certificate "
+        "is computed for it and does not cover the sample period " +
+        number(scenario.controller.sample_period) + " of this scenario");
   }
   if (!options.check_simulation) return out;
   if (!out.certificate.valid) {
@@ -52,6 +85,39 @@ ScenarioCertificate certify_scenario(const Scenario& scenario,
       {scenario.model.dilution_min, scenario.model.dilution_max}, scenario.simulation);
   out.lyapunov = check_lyapunov(exact, run, out.certificate, options.lyapunov);
   return out;
+}
+
+}  // namespace yieldtrack
+
+namespace yieldtrack {
+
+std::string certificate_scenario_summary(const Certificate& certificate, const Scenario& scenario) {
+  const double h = scenario.controller.sample_period;
+  std::string line = certificate_summary(certificate);
+  if (!certificate.valid || !(h > 0)) return line;
+  const std::string valid = "certificate VALID";
+  return "certificate VALID for the continuous-time controller only" + line.substr(valid.size()) +
+         "; this run samples every " + number(h) + " (zero-order hold): not covered by Theorem 1";
+}
+
+std::string certificate_contradiction(const Certificate& certificate, const Scenario& scenario,
+                                      const ClosedLoopResult& run) {
+  if (!certificate.valid || run.t.empty()) return {};
+  const double end = run.t.back();
+  const double last = max_log_error(run, 0.75 * end, end);
+  const double before = max_log_error(run, 0.5 * end, 0.75 * end);
+  if (!(last > 1e-3) || last < 0.9 * before) return {};
+  const std::string what =
+      "THE RUN DOES NOT CONVERGE although the certificate is VALID: max "
+      "|ln(y/y_ref)| = " +
+      number(last) + " on [" + number(0.75 * end) + ", " + number(end) + "], not 10 % below " +
+      number(before) + " on [" + number(0.5 * end) + ", " + number(0.75 * end) + "]";
+  if (scenario.controller.sample_period > 0)
+    return what + "; the sample period " + number(scenario.controller.sample_period) +
+           " is outside what Theorem 1 covers (continuous time): shorten it";
+  return what +
+         "; this contradicts Theorem 1: check the plant's accuracy (--compare) and the "
+         "scenario";
 }
 
 }  // namespace yieldtrack

@@ -20,8 +20,9 @@ void lagrange_weights(int p, double x, double* w) {
 }
 
 void validate(const CharacteristicsOptions& o) {
-  if (!(o.steps_per_unit_age > 0) || !std::isfinite(o.steps_per_unit_age)) {
-    throw InputError("simulation.steps_per_age", format_number(o.steps_per_unit_age),
+  if (o.steps_per_unit_age &&
+      (!(*o.steps_per_unit_age > 0) || !std::isfinite(*o.steps_per_unit_age))) {
+    throw InputError("simulation.steps_per_age", format_number(*o.steps_per_unit_age),
                      "must be a positive number");
   }
   if (o.degree < 1 || o.degree > 12) {
@@ -35,6 +36,10 @@ void validate(const CharacteristicsOptions& o) {
 
 }  // namespace
 
+double resolved_steps_per_unit_age(const CharacteristicsOptions& options, double age_max) {
+  return options.steps_per_unit_age.value_or(64.0 / age_max);
+}
+
 CharacteristicsPlant::CharacteristicsPlant(const Equilibrium& equilibrium, const AgeFunction& x0,
                                            double horizon, const CharacteristicsOptions& options)
     : x0_(x0), equilibrium_(std::make_shared<Equilibrium>(equilibrium)) {
@@ -47,7 +52,8 @@ CharacteristicsPlant::CharacteristicsPlant(const Equilibrium& equilibrium, const
   horizon_ = horizon;
   p_ = options.degree;
   q_ = options.gauss_points;
-  m_ = std::max(p_ + 1, static_cast<int>(std::ceil(age_max_ * options.steps_per_unit_age)));
+  m_ = std::max(p_ + 1, static_cast<int>(
+                            std::ceil(age_max_ * resolved_steps_per_unit_age(options, age_max_))));
   dt_ = age_max_ / m_;
   // Whole segments [j A, (j + 1) A], the last one ending beyond the horizon.
   int segments = static_cast<int>(std::ceil((horizon + dt_) / age_max_));

@@ -3,6 +3,7 @@
 
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/spectrum.h>
+#include <yieldtrack/tracker/galerkin_bias.h>
 #include <yieldtrack/tracker/verification.h>
 
 namespace yieldtrack {
@@ -22,6 +23,10 @@ void check_reference(VerificationResult& result, const Scenario& s, double plann
   result.validity = check_validity(*s.reference, planning_dilution, s.model.dilution_min,
                                    s.model.dilution_max, s.validity);
   if (result.validity.in_class) return;
+  if (!result.validity.proven) {  // no violation on the window; the certificate says NOT VALID
+    result.warnings.push_back("validity not proven: " + result.validity.reason);
+    return;
+  }
   if (!s.allow_invalid_reference) {
     throw InputError("reference", s.reference->type(),
                      "B2 fails, the reference is not in the class Y: " + result.validity.message +
@@ -64,6 +69,8 @@ PlantRun run_plant(const std::string& name, const Scenario& s, const Equilibrium
     GalerkinPlant plant(plant_eq, spectrum, x0, s.simulation.horizon, s.plant.galerkin);
     out.run = simulate_closed_loop(plant, *s.reference, s.controller, bounds, s.simulation);
     out.warnings = plant.warnings();
+    if (auto bias = galerkin_bias_warning(plant, out.initial_projection))
+      out.warnings.push_back(*bias);
     out.galerkin = galerkin_diagnostics(plant, out.run);
   } else if (name == "upwind") {
     UpwindPlant plant(s.simulated_model(), x0, s.plant.upwind);

@@ -28,6 +28,7 @@
 #include <yieldtrack/model/bspline_reference.h>
 #include <yieldtrack/model/equilibrium.h>
 #include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/formula_reference.h>
 #include <yieldtrack/model/initial_profile.h>
 #include <yieldtrack/model/number_text.h>
 #include <yieldtrack/model/quadrature.h>
@@ -49,6 +50,7 @@
 #include <yieldtrack/tracker/characteristics_plant.h>
 #include <yieldtrack/tracker/closed_loop.h>
 #include <yieldtrack/tracker/controller.h>
+#include <yieldtrack/tracker/galerkin_bias.h>
 #include <yieldtrack/tracker/galerkin_plant.h>
 #include <yieldtrack/tracker/lyapunov_check.h>
 #include <yieldtrack/tracker/metrics.h>

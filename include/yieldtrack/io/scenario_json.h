@@ -6,7 +6,8 @@
 //   "reference": {"type": "constant", "value"} | {"type": "ramp", "offset", "slope"}
 //              | {"type": "paper_periodic", "mean", "amplitude", "omega"}
 //              | {"type": "polynomial_transition", "from", "to", "duration"}
-//              | {"type": "formula", "y", "derivative", "constants", "tail", "tail_time"}
+//              | {"type": "formula", "y", "derivative" (optional, checked against y),
+//                 "constants", "tail", "tail_time"}
 //              | {"type": "file", "path"},
 //   "controller": {"gamma": 2, "observer_gains": [4, 8], "observer_initial": [0, 0.5],
 //                  "sample_period": 0},

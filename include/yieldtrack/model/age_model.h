@@ -52,9 +52,20 @@ struct AgeModel {
 
 // Builds the functions (InputError on bad formulas/tables) and performs the
 // calibration if asked (InputError if the target D* cannot be reached).
-// Checks only what is needed to build (A > 0, finite numbers); assumptions
-// A1, A2, B1, B3 are reported by check_assumptions().
+// Checks only what is needed to build (A > 0, finite numbers, mu, k and p
+// finite on [0, A] by require_finite_on_ages); assumptions A1, A2, B1, B3 are
+// reported by check_assumptions().
 AgeModel build_model(const ModelSpec& spec);
+
+// InputError(field, "<value> at a = <age>", ...) at the first age where f is
+// not finite, among a = 0, A, the table nodes and 1025 equally spaced ages
+// (a sampled check: a formula singular only between the samples is not seen).
+void require_finite_on_ages(const AgeFunction& f, double age_max, const std::string& field);
+
+// When a quadrature on [0, A] finds int f = 0: an age a = A 2^{-j}
+// (j = 1..60) where f(a) > 0, so that the error can say the quadrature does
+// not see where f lives (a tiny part of a huge age axis), or nothing.
+std::optional<double> unresolved_positive_age(const AgeFunction& f, double age_max);
 
 // All table nodes of mu, k and p: the panel boundaries of every age quadrature.
 std::vector<double> breakpoints(const AgeModel& model);

@@ -38,6 +38,9 @@ class BsplineLogReference : public YieldReference {
   std::vector<double> breakpoints() const override;  // interior knots
   std::optional<std::pair<double, double>> exact_log_derivative_range() const override;
   std::pair<double, double> convex_hull_log_derivative_range() const;
+  // Not C1: degree 1 (v' jumps at the knots), or clamped with v'(T-) != 0
+  // (v' jumps to 0 where the hold begins).
+  std::string smoothness_defect() const override;
   std::string type() const override { return "bspline_log"; }
 
  private:

@@ -49,6 +49,10 @@ class YieldReference {
   virtual std::optional<std::pair<double, double>> exact_log_derivative_range() const {
     return std::nullopt;
   }
+  // Empty when y_ref is C1 on t >= 0 (what the class Y needs); otherwise where
+  // and by how much y_ref'/y_ref jumps (a degree-1 spline, a spline whose v'
+  // is not 0 where the hold begins).
+  virtual std::string smoothness_defect() const { return {}; }
 
   virtual std::string type() const = 0;  // "constant", "ramp", "bspline_log", ...
 };

@@ -4,7 +4,7 @@
 //   paper_periodic         y = y2 + y3 sin(omega t + sin omega t)  (yref_peri)
 //   polynomial_transition  y = y0 + (yD - y0) sum_i g_i (t/tD)^{i+2}, g = (10, -15, 6),
 //                          y = yD for t > tD                        (yref_tran)
-//   formula                y(t), y'(t) given as formulas in t
+//   formula                y(t), y'(t) given as formulas in t (model/formula_reference.h)
 // Constructors check positivity where it can be decided from the parameters
 // (InputError naming the parameter); a formula's positivity is checked by
 // check_validity() on its samples.
@@ -13,6 +13,7 @@
 #include <string>
 
 #include <yieldtrack/model/age_function.h>
+#include <yieldtrack/model/formula_reference.h>
 #include <yieldtrack/model/reference.h>
 
 namespace yieldtrack {
@@ -67,28 +68,5 @@ class PolynomialTransitionReference : public YieldReference {
  private:
   double from_, to_, duration_;
 };
-
-class FormulaReference : public YieldReference {
- public:
-  // `value` and `derivative` are functions of t; `tail` says what is known beyond.
-  FormulaReference(AgeFunction value, AgeFunction derivative, ReferenceTail tail,
-                   std::vector<double> breakpoints = {});
-  double value(double t) const override { return value_(t); }
-  double derivative(double t) const override { return derivative_(t); }
-  ReferenceTail tail() const override { return tail_; }
-  std::vector<double> breakpoints() const override { return breakpoints_; }
-  std::string type() const override { return "formula"; }
-
- private:
-  AgeFunction value_, derivative_;
-  ReferenceTail tail_;
-  std::vector<double> breakpoints_;
-};
-
-// Formulas in t (muparser syntax, `pi` and the constants defined); `field`
-// is the JSON path used in error messages.
-ReferencePtr make_formula_reference(const std::string& value, const std::string& derivative,
-                                    const Constants& constants, ReferenceTail tail,
-                                    const std::string& field = "reference");
 
 }  // namespace yieldtrack

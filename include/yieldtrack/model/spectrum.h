@@ -6,21 +6,34 @@
 // argument principle and located by Newton's method from subdivided boxes.
 // Note (DESIGN §7.1): the paper prints these s; its trial functions use
 // sigma + j omega = -s.
+// Thread-safety: plain functions of const arguments.
 #pragma once
 
 #include <complex>
+#include <optional>
 #include <vector>
 
 #include <yieldtrack/model/equilibrium.h>
 
 namespace yieldtrack {
 
+// The search box. Unset bounds scale with the ages where the kernel lives:
+// with l = A, or the age below which all but 1e-9 of k~ lies when that is
+// less than A/2, the default box is
+//   re_min = max(-20/l, -500/A),  re_max = 2/l,  im_max = 80/l
+// (the paper's A = 2: -10 < Re s < 1, |Im s| < 40). A model rescaled in age
+// by c (A -> cA, mu -> mu/c, k -> k/c) has spectrum s/c, and the default box
+// follows it.
 struct SpectrumOptions {
-  double re_min = -10.0;
-  double re_max = 1.0;
-  double im_max = 40.0;
+  std::optional<double> re_min, re_max, im_max;
   double tolerance = 1e-12;  // on |s|
 };
+
+// The box compute_spectrum() searches for these options.
+struct SpectrumBox {
+  double re_min = 0, re_max = 0, im_max = 0;
+};
+SpectrumBox spectrum_box(const Equilibrium& equilibrium, const SpectrumOptions& options = {});
 
 struct Spectrum {
   // s = 0 first, then by decreasing real part; conjugates both listed
@@ -28,6 +41,7 @@ struct Spectrum {
   std::vector<std::complex<double>> roots;
   int counted = 0;        // roots in the box by the argument principle
   bool complete = false;  // counted == roots.size()
+  SpectrumBox box;        // where they were counted
 };
 
 Spectrum compute_spectrum(const Equilibrium& equilibrium, const SpectrumOptions& options = {});

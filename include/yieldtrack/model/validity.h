@@ -6,6 +6,21 @@
 // the class is violated, and t_crit, the first time after which the
 // reference stays in the class (the paper's ramp: sup 2.5, t_crit 1.6).
 //
+// What is proven and what is only checked (`proven`, `checked_window`, `reason`):
+//   proven for all t >= 0  when the reference certifies exact bounds
+//       (a B-spline in ln y: its polynomial pieces, with the hold or the
+//       repetition after the domain), or its tail is structural: constant
+//       after a switch time or periodic (then one period, or [0, switch], is
+//       all there is to check), or a violation was found (NOT in class is then
+//       a fact);
+//   checked on a window only  when the tail is unbounded (a formula with no
+//       declared tail): no violation on [0, checked_until] does not mean y_ref
+//       stays in Y afterwards (y = exp(0.001 t^2) leaves it at t = 250), so
+//       in_class is false, proven is false and `reason` says why.
+// The class also needs y_ref in C1 (its feedforward is y_ref'/y_ref): a
+// reference whose v' jumps (YieldReference::smoothness_defect()) is NOT in
+// class, with the defect as the reason.
+//
 // Method: when the reference certifies exact bounds (exact_log_derivative_range)
 // they are used; otherwise v' is sampled densely over one period (periodic),
 // up to the switch time (constant after; the tail contributes v' = 0) or up to
@@ -39,9 +54,16 @@ struct ValidityReport {
   double t_crit = 0;         // 0 if in class; +inf if the violations never end
   bool exhaustive = false;   // true when the whole half-line t >= 0 was covered
   double checked_until = 0;  // end of the sampled interval
-  std::string message;       // one line, with the numbers
+  // The verdict (in class or not) holds for every t >= 0; false when the
+  // reference was only checked on checked_window and no violation was found.
+  bool proven = false;
+  // The times the verdict covers: [0, +inf] when proven for all t, else [0, checked_until].
+  std::pair<double, double> checked_window{0.0, 0.0};
+  std::string reason;   // why not in class or why not proven; empty when in class (proven)
+  std::string message;  // one line, with the numbers
 };
 
+// The whole check. Thread-safe for distinct or const references (no shared state).
 ValidityReport check_validity(const YieldReference& reference, double equilibrium_dilution,
                               double dilution_min, double dilution_max,
                               const ValidityOptions& options = {});

@@ -27,6 +27,7 @@
 // kappa is astronomically large (the e^{V0} factor); it is reported as log10.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -67,11 +68,16 @@ struct CertificateModel {
 };
 CertificateModel certificate_model(const Equilibrium& equilibrium);
 
-// The reference data: sup and inf of y_ref'/y_ref (B2).
+// The reference data: sup and inf of y_ref'/y_ref (B2), and whether its
+// membership in Y is proven for all t or only checked on a window
+// (model/validity.h; a certificate needs the proof).
 struct CertificateReference {
   double sup_ratio = 0, inf_ratio = 0;
   bool in_class = false;
   std::string message;
+  bool proven = true;
+  std::pair<double, double> checked_window{0.0, std::numeric_limits<double>::infinity()};
+  std::string reason;
 };
 CertificateReference certificate_reference(const ValidityReport& validity);
 
@@ -105,6 +111,7 @@ struct Certificate {
   std::vector<CertificateTradeoff> tradeoff;
   ControllerGains gains;
   double equilibrium_dilution = 0, dilution_min = 0, dilution_max = 0, age_max = 0;
+  CertificateReference reference;  // the B2 data the certificate used
 };
 
 Certificate compute_certificate(const CertificateModel& model,

@@ -7,6 +7,13 @@
 // With `check_simulation`, the closed loop is run on the exact
 // (characteristics) plant from the scenario's x0 and V is checked along it
 // (tracker/lyapunov_check.h), whatever plant the scenario simulates.
+//
+// What the certificate covers: Theorem 1 is for the continuous-time
+// controller and a reference proven to be in Y for all t >= 0. A scenario with
+// a sample period > 0 (zero-order hold) is not covered: the summary line says
+// so instead of a bare VALID, and certificate_contradiction() flags a run that
+// a VALID certificate says should converge but does not.
+// Thread-safety: plain functions of their arguments (no shared state).
 #pragma once
 
 #include <optional>
@@ -36,7 +43,22 @@ struct ScenarioCertificate {
 // the planning model's dilution bounds (B1 re-checked for them).
 CertificateModel scenario_certificate_model(const Scenario& scenario, const Equilibrium& plant);
 
+// `known_validity`, when given, is reused if it was computed for the plant's
+// D* and the scenario's bounds (its limits match); otherwise it is recomputed.
 ScenarioCertificate certify_scenario(const Scenario& scenario,
-                                     const ScenarioCertificateOptions& options = {});
+                                     const ScenarioCertificateOptions& options = {},
+                                     const ValidityReport* known_validity = nullptr);
+
+// One line: "certificate VALID: L = ..." for the continuous-time controller,
+// "certificate VALID for the continuous-time controller only: ... this run
+// samples every h s (not covered by Theorem 1)" for sampled data, or NOT VALID.
+std::string certificate_scenario_summary(const Certificate& certificate, const Scenario& scenario);
+
+// Non-empty when the certificate is VALID but the run does not converge:
+// max |ln(y/y_ref)| over the last quarter of the horizon exceeds 1e-3 and is
+// not 10 % below its maximum over the quarter before. Says whether sampled data
+// (not covered) explains it or the run contradicts the theorem.
+std::string certificate_contradiction(const Certificate& certificate, const Scenario& scenario,
+                                      const ClosedLoopResult& run);
 
 }  // namespace yieldtrack

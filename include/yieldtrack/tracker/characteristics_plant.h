@@ -18,6 +18,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -28,10 +29,15 @@
 namespace yieldtrack {
 
 struct CharacteristicsOptions {
-  double steps_per_unit_age = 32;  // grid steps per unit of age: dt = A / ceil(A * this)
-  int degree = 7;                  // interpolation degree p (designed order p + 1)
-  int gauss_points = 8;            // per panel
+  // Grid steps per unit of age: dt = A / ceil(A * this). Unset: 64 steps
+  // across [0, A] (32 per unit on the paper's A = 2), whatever the unit of age.
+  std::optional<double> steps_per_unit_age;
+  int degree = 7;        // interpolation degree p (designed order p + 1)
+  int gauss_points = 8;  // per panel
 };
+
+// The steps per unit of age the plant uses for these options on ages [0, A].
+double resolved_steps_per_unit_age(const CharacteristicsOptions& options, double age_max);
 
 class CharacteristicsPlant : public FactoredPlant {
  public:

@@ -1,0 +1,168 @@
+// Formula references: the derivative checked against y, the declared tail
+// checked against y and then imposed, the C1 junction of the tail
+// (model/formula_reference.h).
+#include <algorithm>
+#include <cmath>
+
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/formula_reference.h>
+#include <yieldtrack/model/number_text.h>
+
+namespace yieldtrack {
+namespace {
+
+constexpr int kCheckPoints = 400;  // derivative and tail checks: kCheckPoints + 1 points
+constexpr double kDerivativeTolerance = 1e-6;  // relative to |y'| + |y| / window
+constexpr double kTailTolerance = 1e-9;        // relative to max |y|
+
+// Five-point central difference (error O(h^4)).
+double central(const AgeFunction& y, double t, double h) {
+  return (y(t - 2 * h) - 8 * y(t - h) + 8 * y(t + h) - y(t + 2 * h)) / (12 * h);
+}
+
+// Five-point one-sided difference towards sign(h) (error O(h^4)).
+double one_sided(const AgeFunction& y, double t, double h) {
+  return (-25 * y(t) + 48 * y(t + h) - 36 * y(t + 2 * h) + 16 * y(t + 3 * h) - 3 * y(t + 4 * h)) /
+         (12 * h);
+}
+
+// Length of the interval the formulas are checked on.
+double window_of(const ReferenceTail& tail, double horizon) {
+  if (tail.kind == ReferenceTail::Kind::kUnbounded) return std::max(tail.time, horizon);
+  return tail.time;
+}
+
+// The step of the numerical derivative for a window of length w.
+double step_for(double window) { return 1e-4 * std::max(window, 1e-6); }
+
+void check_derivative(const AgeFunction& y, const AgeFunction& dy, double window,
+                      const std::string& field, const std::string& text) {
+  const double h = step_for(window);
+  double worst = 0, worst_t = 0, worst_given = 0, worst_numeric = 0;
+  for (int i = 0; i <= kCheckPoints; ++i) {
+    const double t = window * i / kCheckPoints;
+    const double numeric = numerical_derivative(y, t, h, t < 2 * h ? 1 : 0);
+    const double given = dy(t);
+    const double scale = std::abs(numeric) + std::abs(y(t)) / std::max(window, 1e-300);
+    const double excess = std::abs(given - numeric) / scale;
+    if (!(excess <= worst))
+      worst = excess, worst_t = t, worst_given = given, worst_numeric = numeric;
+  }
+  if (worst > kDerivativeTolerance || !std::isfinite(worst))
+    throw InputError(
+        field, "\"" + text + "\"",
+        "must be the derivative of y: at t = " + significant(worst_t) + " it gives " +
+            significant(worst_given) + " but y changes at the rate " + significant(worst_numeric) +
+            " (difference " + significant(std::abs(worst_given - worst_numeric)) + "; checked at " +
+            std::to_string(kCheckPoints + 1) + " points of [0, " + significant(window) +
+            "] to 1e-6 relative); omit \"derivative\" to "
+            "have it computed from y");
+}
+
+// The largest |y(t) - y(expected(t))| over the check points of [lo, hi].
+template <class Expected>
+void check_tail_samples(const AgeFunction& y, double lo, double hi, Expected expected,
+                        const std::string& field, const std::string& value,
+                        const std::string& rule) {
+  double scale = 0, worst = 0, worst_t = lo;
+  for (int i = 0; i <= kCheckPoints; ++i)
+    scale = std::max(scale, std::abs(y(lo + (hi - lo) * i / kCheckPoints)));
+  for (int i = 0; i <= kCheckPoints; ++i) {
+    const double t = lo + (hi - lo) * i / kCheckPoints;
+    const double difference = std::abs(y(t) - y(expected(t)));
+    if (!(difference <= worst)) worst = difference, worst_t = t;
+  }
+  if (!(worst <= kTailTolerance * scale))
+    throw InputError(field, value,
+                     rule + ": at t = " + significant(worst_t) + " y differs by " +
+                         significant(worst) + " (checked at " + std::to_string(kCheckPoints + 1) +
+                         " points of [" + significant(lo) + ", " + significant(hi) +
+                         "] to 1e-9 relative)");
+}
+
+void check_tail(const AgeFunction& y, const ReferenceTail& tail, const std::string& field) {
+  const std::string where = field + ".tail_time";
+  const double T = tail.time;
+  if (tail.kind == ReferenceTail::Kind::kConstantAfter) {
+    if (!(T >= 0) || !std::isfinite(T))
+      throw InputError(where, format_number(T), "a constant_after tail needs a finite time >= 0");
+    check_tail_samples(
+        y, T, 3 * T + 1, [T](double) { return T; }, where, format_number(T),
+        "the declared tail constant_after does not hold: y(t) must equal y(" + significant(T) +
+            ") for t >= " + significant(T) + " (write the formula with min(t, " + significant(T) +
+            "))");
+  } else if (tail.kind == ReferenceTail::Kind::kPeriodic) {
+    if (!(T > 0) || !std::isfinite(T))
+      throw InputError(where, format_number(T), "a periodic tail needs a finite period > 0");
+    check_tail_samples(
+        y, T, 2 * T, [T](double t) { return t - T; }, where, format_number(T),
+        "the declared tail periodic does not hold: y(t + " + significant(T) + ") must equal y(t)");
+  }
+}
+
+}  // namespace
+
+double numerical_derivative(const AgeFunction& y, double t, double h, int direction) {
+  if (direction == 0) return (16 * central(y, t, h / 2) - central(y, t, h)) / 15;
+  const double s = direction > 0 ? h : -h;
+  return (32 * one_sided(y, t, s / 2) - one_sided(y, t, s)) / 31;
+}
+
+FormulaReference::FormulaReference(AgeFunction value, AgeFunction derivative, ReferenceTail tail,
+                                   std::vector<double> breakpoints)
+    : value_(std::move(value)),
+      derivative_(std::move(derivative)),
+      tail_(tail),
+      breakpoints_(std::move(breakpoints)) {}
+
+double FormulaReference::local_time(double t) const {
+  if (tail_.kind == ReferenceTail::Kind::kConstantAfter) return std::min(t, tail_.time);
+  if (tail_.kind == ReferenceTail::Kind::kPeriodic && t >= tail_.time)
+    return t - tail_.time * std::floor(t / tail_.time);
+  return t;
+}
+
+double FormulaReference::value(double t) const { return value_(local_time(t)); }
+
+double FormulaReference::derivative(double t) const {
+  if (tail_.kind == ReferenceTail::Kind::kConstantAfter && t > tail_.time) return 0.0;
+  return derivative_(local_time(t));
+}
+
+std::string FormulaReference::smoothness_defect() const {
+  const double T = tail_.time;
+  if (tail_.kind == ReferenceTail::Kind::kUnbounded || !(T > 0)) return {};
+  const double h = step_for(T);
+  const double before = numerical_derivative(value_, T, h, -1) / value_(T);
+  const double scale = 1.0 / T;
+  if (tail_.kind == ReferenceTail::Kind::kConstantAfter) {
+    if (std::abs(before) <= kDerivativeTolerance * (std::abs(before) + scale)) return {};
+    return "y_ref'/y_ref = " + significant(before) + " just before t = " + significant(T) +
+           " jumps to 0 where the constant tail begins";
+  }
+  const double after = numerical_derivative(value_, 0.0, h, 1) / value_(0.0);
+  if (std::abs(before - after) <= kDerivativeTolerance * (std::abs(before) + scale)) return {};
+  return "y_ref'/y_ref = " + significant(before) +
+         " at the end of the period t = " + significant(T) + " but " + significant(after) +
+         " at its start t = 0";
+}
+
+ReferencePtr make_formula_reference(const std::string& value, const std::string& derivative,
+                                    const Constants& constants, ReferenceTail tail,
+                                    const std::string& field, double horizon) {
+  AgeFunction y = AgeFunction::formula(value, constants, field + ".y", "t");
+  check_tail(y, tail, field);
+  const double window = window_of(tail, horizon);
+  if (derivative.empty()) {
+    const double h = step_for(window);
+    AgeFunction dy = AgeFunction::callable(
+        [y, h](double t) { return numerical_derivative(y, t, h, t < 2 * h ? 1 : 0); },
+        "d/dt (" + value + ")");
+    return std::make_shared<FormulaReference>(std::move(y), std::move(dy), tail);
+  }
+  AgeFunction dy = AgeFunction::formula(derivative, constants, field + ".derivative", "t");
+  check_derivative(y, dy, window, field + ".derivative", derivative);
+  return std::make_shared<FormulaReference>(std::move(y), std::move(dy), tail);
+}
+
+}  // namespace yieldtrack

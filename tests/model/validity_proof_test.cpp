@@ -1,0 +1,137 @@
+// What check_validity proves and what it only checks (model/validity.h), and
+// the checks of formula references (model/formula_reference.h), against
+// closed forms: v' = 0.002 t for y = exp(0.001 t^2) reaches the limit 0.5 at
+// t = 250; d/dt (1 + 0.5 sin t) = 0.5 cos t.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "input_error.h"
+#include <yieldtrack/model/bspline_reference.h>
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/formula_reference.h>
+#include <yieldtrack/model/validity.h>
+
+namespace yieldtrack {
+namespace {
+
+// D* = 1, D in [0.5, 1.5]: the class is -0.5 < v' < 0.5.
+ValidityReport paper_check(const YieldReference& r, const ValidityOptions& o = {}) {
+  return check_validity(r, 1.0, 0.5, 1.5, o);
+}
+
+ReferenceTail unbounded() { return {ReferenceTail::Kind::kUnbounded, 0.0}; }
+
+using testing::input_error;
+
+TEST(ValidityProof, UnboundedFormulaIsNotProvenOnItsWindow) {
+  const ReferencePtr y =
+      make_formula_reference("exp(0.001*t^2)", "0.002*t*exp(0.001*t^2)", {}, unbounded());
+  const ValidityReport r = paper_check(*y);
+  EXPECT_TRUE(r.violations.empty());  // v' <= 0.2 on [0, 100]
+  EXPECT_FALSE(r.in_class);
+  EXPECT_FALSE(r.proven);
+  EXPECT_EQ(r.checked_window.first, 0.0);
+  EXPECT_EQ(r.checked_window.second, 100.0);
+  EXPECT_NE(r.reason.find("not proven"), std::string::npos) << r.reason;
+  EXPECT_NE(r.message.find("NOT PROVEN"), std::string::npos) << r.message;
+}
+
+TEST(ValidityProof, AWiderWindowFindsTheExitAtT250) {
+  const ReferencePtr y =
+      make_formula_reference("exp(0.001*t^2)", "", {}, unbounded(), "reference", 400.0);
+  ValidityOptions o;
+  o.horizon_for_unbounded = 400;
+  const ValidityReport r = paper_check(*y, o);
+  EXPECT_FALSE(r.in_class);
+  EXPECT_TRUE(r.proven);  // a violation is a fact
+  ASSERT_EQ(r.violations.size(), 1u);
+  EXPECT_NEAR(r.violations[0].first, 250.0, 1e-6);
+  EXPECT_TRUE(std::isinf(r.violations[0].second));
+}
+
+TEST(ValidityProof, StructuralTailsAreProvenForAllTimes) {
+  const ReferencePtr periodic = make_formula_reference(
+      "1 + 0.1*sin(t)", "0.1*cos(t)", {}, {ReferenceTail::Kind::kPeriodic, 2 * std::numbers::pi});
+  const ValidityReport r = paper_check(*periodic);
+  EXPECT_TRUE(r.in_class) << r.message;
+  EXPECT_TRUE(r.proven);
+  EXPECT_TRUE(std::isinf(r.checked_window.second));
+  // sup of 0.1 cos t / (1 + 0.1 sin t) = 0.1 / sqrt(1 - 0.01) at sin t = -0.1.
+  EXPECT_NEAR(r.sup_ratio, 0.1 / std::sqrt(0.99), 1e-9);
+}
+
+TEST(ValidityProof, WrongDerivativeIsAnInputErrorSayingWhereAndByHowMuch) {
+  const InputError e = input_error([] {
+    make_formula_reference("1 + 0.5*sin(t)", "0", {},
+                           {ReferenceTail::Kind::kPeriodic, 2 * std::numbers::pi});
+  });
+  EXPECT_EQ(e.field(), "reference.derivative");
+  // The worst point of 0 against 0.5 cos t is t = 0 or 2 pi: difference 0.5.
+  EXPECT_NE(e.rule().find("it gives 0 but y changes at the rate 0.5 (difference 0.5"),
+            std::string::npos)
+      << e.rule();
+}
+
+TEST(ValidityProof, OmittedDerivativeIsComputedAccurately) {
+  const ReferencePtr y = make_formula_reference(
+      "1 + 0.5*sin(t)", "", {}, {ReferenceTail::Kind::kPeriodic, 2 * std::numbers::pi});
+  double worst = 0;
+  for (int i = 0; i <= 1000; ++i) {
+    const double t = 20.0 * i / 1000;
+    worst = std::max(worst, std::abs(y->derivative(t) - 0.5 * std::cos(t)));
+  }
+  EXPECT_LT(worst, 1e-10);
+}
+
+TEST(ValidityProof, DeclaredTailsAreCheckedAgainstTheFormula) {
+  const InputError constant = input_error([] {
+    make_formula_reference("1 + 0.1*t", "0.1", {}, {ReferenceTail::Kind::kConstantAfter, 5.0});
+  });
+  EXPECT_EQ(constant.field(), "reference.tail_time");
+  EXPECT_NE(constant.rule().find("constant_after"), std::string::npos) << constant.rule();
+  const InputError periodic = input_error([] {
+    make_formula_reference("1 + 0.1*sin(t)", "0.1*cos(t)", {},
+                           {ReferenceTail::Kind::kPeriodic, 6.0});
+  });
+  EXPECT_EQ(periodic.field(), "reference.tail_time");
+  EXPECT_NE(periodic.rule().find("periodic"), std::string::npos) << periodic.rule();
+}
+
+TEST(ValidityProof, AKinkWhereTheConstantTailBeginsIsNotC1) {
+  // y = 1 + 0.1 min(t, 5): constant after 5 (the tail holds), but v' jumps from 0.1/1.5 to 0.
+  const ReferencePtr y =
+      make_formula_reference("1 + 0.1*min(t, 5)", "", {}, {ReferenceTail::Kind::kConstantAfter, 5});
+  const ValidityReport r = paper_check(*y);
+  EXPECT_FALSE(r.in_class);
+  EXPECT_TRUE(r.proven);
+  EXPECT_NE(r.reason.find("not C1"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find(std::to_string(0.1 / 1.5).substr(0, 6)), std::string::npos) << r.reason;
+}
+
+TEST(ValidityProof, SplineWhoseSlopeJumpsAtTheHoldIsNotInClass) {
+  // Coefficients on a line: v = 0.1 t on [0, 10], so v'(10-) = 0.1 and v' = 0 after.
+  const BsplineBasis basis = BsplineBasis::clamped(3, 4, 10.0);
+  Eigen::VectorXd p(basis.num_parameters());
+  for (int i = 0; i < p.size(); ++i) p[i] = 0.1 * basis.knots().segment(i + 1, 3).mean();
+  const BsplineLogReference ref(basis, p);
+  EXPECT_NEAR(ref.log_derivative(9.999), 0.1, 1e-12);  // linear precision of the spline
+  const ValidityReport r = paper_check(ref);
+  EXPECT_FALSE(r.in_class);
+  EXPECT_TRUE(r.proven);
+  EXPECT_NE(r.reason.find("jumps to 0 where the hold begins"), std::string::npos) << r.reason;
+  EXPECT_NE(r.message.find("NOT in class"), std::string::npos);
+}
+
+TEST(ValidityProof, DegreeOneSplineIsNotInClass) {
+  const BsplineBasis basis = BsplineBasis::periodic(1, 4, 4.0);
+  Eigen::VectorXd p(basis.num_parameters());
+  for (int i = 0; i < p.size(); ++i) p[i] = 0.01 * (i % 2);
+  const ValidityReport r = paper_check(BsplineLogReference(basis, p));
+  EXPECT_FALSE(r.in_class);
+  EXPECT_NE(r.reason.find("degree-1"), std::string::npos) << r.reason;
+}
+
+}  // namespace
+}  // namespace yieldtrack
