@@ -60,7 +60,7 @@ std::pair<double, double> refined_extremum(const YieldReference& reference, cons
   double best_t = s.t[0], best = sign * s.ratio[0];
   for (std::size_t i = 0; i < n; ++i) {
     double here = sign * s.ratio[i];
-    bool left_ok = i == 0 || here >= sign * s.ratio[i - 1];
+    bool left_ok = i == 0 || here > sign * s.ratio[i - 1];  // a plateau is refined once
     bool right_ok = i + 1 == n || here >= sign * s.ratio[i + 1];
     if (!left_ok || !right_ok) continue;
     double lo = s.t[i > 0 ? i - 1 : 0], hi = s.t[std::min(i + 1, n - 1)];

@@ -36,7 +36,7 @@ ModelSpec scaled_paper(double c) {
 // Roots of F inside |s - centre| < radius by the argument principle, with
 // F'(s) = -int a k~ e^{-s a} by a centred difference of characteristic_integral.
 int count_in_circle(const Equilibrium& e, Complex centre, double radius) {
-  const int n = 4096;
+  const int n = 512;  // trapezoidal rule on a circle: error e^{-0.28 n} here
   Complex total = 0;
   for (int i = 0; i < n; ++i) {
     const Complex u = std::polar(1.0, 2 * std::numbers::pi * i / n);
