@@ -206,3 +206,7 @@ if(YIELDTRACK_BUILD_TESTS)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/examples/library/install_test.cmake)
   set_tests_properties(install_package PROPERTIES TIMEOUT 300)
 endif()
+# The manual: snippets run, C++ blocks and the umbrella header compile.
+if(YIELDTRACK_BUILD_TESTS)
+  include(tests/docs/docs_tests.cmake)
+endif()

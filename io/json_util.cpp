@@ -143,6 +143,7 @@ std::vector<double> ObjectReader::required_numbers(const std::string& key) {
 
 void ObjectReader::finish() const {
   for (auto it = json_.begin(); it != json_.end(); ++it) {
+    if (it.key() == "$schema") continue;  // names the file's JSON Schema, for editors
     if (std::find(used_.begin(), used_.end(), it.key()) == used_.end()) {
       throw InputError(child_path(it.key()), brief(it.value()),
                        "unknown key (check the spelling; see the README for the format)");

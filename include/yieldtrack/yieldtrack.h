@@ -5,12 +5,14 @@
 //
 // Each header below can also be included on its own, always spelled
 // <yieldtrack/<folder>/name.h>. The usual flow (examples/library/main.cpp):
-//   AgeModel model = io::load_model_file("model.json");         // model/age_model.h
-//   Equilibrium eq(model);                                       // D*, x*, k~, pi (LotkaSharpe)
-//   Scenario scenario = io::load_scenario_file("scenario.json"); // io/scenario_json.h
-//   VerificationResult r = verify_tracking(scenario);            // tracker/verification.h
+//   using namespace yieldtrack;
+//   AgeModel model = io::load_model_file("model.json");          // io/model_json.h
+//   Equilibrium eq = Equilibrium::compute(model);                 // D*, x*, k~ (LotkaSharpe)
+//   Scenario scenario = io::load_scenario_file("scenario.json");  // io/scenario_json.h
+//   VerificationResult r = verify_tracking(scenario);             // tracker/verification.h
+//   ScenarioCertificate c = certify_scenario(scenario);           // L(y_ref), (def_L(yref))
 // Errors: InputError (names the JSON path, value and rule) and NumericalError
-// (model/errors.h).
+// (<yieldtrack/model/errors.h>). The docs tests compile this example.
 #pragma once
 
 #include <yieldtrack/io/certificate_json.h>

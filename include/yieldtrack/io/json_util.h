@@ -52,7 +52,7 @@ class ObjectReader {
   std::string optional_string(const std::string& key, const std::string& fallback);
   std::vector<double> required_numbers(const std::string& key);
 
-  // Throws InputError naming the first key that was not consumed.
+  // Throws InputError naming the first key not consumed ("$schema" is allowed).
   void finish() const;
 
  private:

@@ -1,0 +1,42 @@
+# The manual's tests (tests/docs/snippets.py): every fence of README.md,
+# CONTRIBUTING.md and docs/*.md is tagged; every ```sh block runs with the
+# built yieldtrack first on PATH; every ```cpp block and the umbrella header's
+# example compile (docs_snippets, built by the test docs_compile) and the
+# blocks with a main() run; quoted output matches; the umbrella header
+# compiles alone (docs_umbrella_alone).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(docs_script ${PROJECT_SOURCE_DIR}/tests/docs/snippets.py)
+file(GLOB docs_pages CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
+list(PREPEND docs_pages ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/CONTRIBUTING.md)
+set(docs_umbrella ${PROJECT_SOURCE_DIR}/include/yieldtrack/yieldtrack.h)
+set(docs_generated ${CMAKE_CURRENT_BINARY_DIR}/docs_snippets.cpp)
+add_custom_command(OUTPUT ${docs_generated}
+  COMMAND Python3::Interpreter ${docs_script} extract-cpp --root ${PROJECT_SOURCE_DIR}
+          --output ${docs_generated} --umbrella ${docs_umbrella} ${docs_pages}
+  DEPENDS ${docs_script} ${docs_pages} ${docs_umbrella}
+  COMMENT "Extracting the manual's C++ snippets")
+add_executable(docs_snippets EXCLUDE_FROM_ALL ${docs_generated})
+target_link_libraries(docs_snippets PRIVATE yieldtrack)
+add_executable(docs_umbrella_alone EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/tests/docs/umbrella_alone.cpp)
+target_link_libraries(docs_umbrella_alone PRIVATE yieldtrack)
+
+add_test(NAME docs_fences COMMAND Python3::Interpreter ${docs_script} fences ${docs_pages})
+add_test(NAME docs_compile
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target docs_snippets docs_umbrella_alone)
+set_tests_properties(docs_compile PROPERTIES FIXTURES_SETUP docs_programs TIMEOUT 900
+                     RESOURCE_LOCK build_tree)
+foreach(page ${docs_pages})
+  file(RELATIVE_PATH page_name ${PROJECT_SOURCE_DIR} ${page})
+  string(REGEX REPLACE "[/.]" "_" test_name "docs_run_${page_name}")
+  string(REGEX REPLACE "_md$" "" test_name "${test_name}")
+  add_test(NAME ${test_name}
+           COMMAND Python3::Interpreter ${docs_script} run ${page} --root ${PROJECT_SOURCE_DIR}
+                   --cli $<TARGET_FILE:yieldtrack_cli> --snippets $<TARGET_FILE:docs_snippets>)
+  set_tests_properties(${test_name} PROPERTIES FIXTURES_REQUIRED docs_programs TIMEOUT 600)
+endforeach()
+
+# The JSON Schemas of docs/schema/ against the examples and the readers.
+add_test(NAME docs_schemas
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/docs/schemas.py
+                 --root ${PROJECT_SOURCE_DIR} --cli $<TARGET_FILE:yieldtrack_cli>)
+set_tests_properties(docs_schemas PROPERTIES TIMEOUT 900)

@@ -1,0 +1,277 @@
+#!/usr/bin/env python3
+"""The JSON Schemas of docs/schema/ against the examples and the readers.
+
+  schemas.py --root DIR --cli PROGRAM
+
+1. Every schema is a valid draft 2020-12 schema.
+2. Every JSON file under examples/ validates against the schema of its
+   format (EXAMPLES below; a file that matches no rule is an error), and so
+   does a reference written by plan-reference.
+3. The bad files of tests/docs/schema_cases/<format>/ (each a reader error
+   case) are rejected by the schema and by the reader (exit code 2, nothing
+   written).
+4. Mutations of every example (an unknown key in each object, each key
+   removed, each value replaced by one of another type): every mutation the
+   schema rejects is rejected by the reader too (exit code 2).
+5. A "$schema" key at the top of a file is accepted by the readers.
+"""
+import argparse
+import copy
+import fnmatch
+import glob
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+import jsonschema
+from referencing import Registry, Resource
+
+# (pattern relative to the repository, format); the first match wins.
+EXAMPLES = [
+    ("examples/paper/model*.json", "model"),
+    ("examples/*/model*.json", "model"),
+    ("examples/paper/*.json", "scenario"),
+    ("examples/planner/*.json", "plan"),
+    ("examples/pipeline/*.json", "pipeline"),
+    ("examples/sweep/*.json", "sweep"),
+]
+TIMEOUT = 120
+
+
+class Checker:
+    def __init__(self, root, cli, work):
+        self.root, self.cli, self.work = os.path.abspath(root), os.path.abspath(cli), work
+        self.schema_dir = os.path.join(root, "docs", "schema")
+        self.failures = []
+        registry = Registry()
+        self.schemas = {}
+        for path in sorted(glob.glob(os.path.join(self.schema_dir, "*.schema.json"))):
+            with open(path, encoding="utf-8") as f:
+                schema = json.load(f)
+            name = os.path.basename(path)
+            try:
+                jsonschema.Draft202012Validator.check_schema(schema)
+            except jsonschema.SchemaError as error:
+                self.fail(f"{name}: not a valid draft 2020-12 schema: {error.message}")
+            if schema.get("$schema") != "https://json-schema.org/draft/2020-12/schema":
+                self.fail(f"{name}: \"$schema\" must name draft 2020-12")
+            registry = registry.with_resource(name, Resource.from_contents(schema))
+            self.schemas[name[: -len(".schema.json")]] = schema
+        self.validators = {
+            fmt: jsonschema.Draft202012Validator(schema, registry=registry)
+            for fmt, schema in self.schemas.items()
+        }
+
+    def fail(self, message):
+        self.failures.append(message)
+
+    def schema_errors(self, fmt, document):
+        return [f"{'/'.join(map(str, e.absolute_path)) or '(top)'}: {e.message}"
+                for e in self.validators[fmt].iter_errors(document)]
+
+    # --- the readers -----------------------------------------------------
+    def read(self, fmt, document, base_dir):
+        """Runs the reader of `fmt` on `document` (written into base_dir so
+        that relative paths resolve as for the original file). Returns
+        (exit code, output, whether an output was written)."""
+        handle, path = tempfile.mkstemp(suffix=".json", dir=base_dir, prefix=".schema-case-")
+        with os.fdopen(handle, "w", encoding="utf-8") as f:
+            json.dump(document, f)
+        out = os.path.join(self.work, "out")
+        try:
+            return self.run_reader(fmt, path, out)
+        finally:
+            os.remove(path)
+
+    def run_reader(self, fmt, path, out):
+        subprocess.run(["rm", "-rf", out], check=True)
+        if fmt == "model":
+            command = [self.cli, "analyze-model", path, "--output", out]
+        elif fmt == "scenario":
+            command = [self.cli, "verify-tracking", path, "--output", out]
+        elif fmt == "plan":
+            command = [self.cli, "plan-reference", path, "--output", out]
+        elif fmt == "pipeline":
+            command = [self.cli, "pipeline", path, "--out-dir", out, "--quiet"]
+        elif fmt == "sweep":
+            command = [self.cli, "sweep", path, "--output", out]
+        elif fmt == "reference":
+            scenario = {
+                "model": os.path.join(self.root, "examples", "paper", "model.json"),
+                "initial_profile": {"equilibrium": 1.0},
+                "reference": {"type": "file", "path": path},
+                "simulation": {"horizon": 1.0},
+            }
+            wrapper = os.path.join(self.work, "reference-scenario.json")
+            with open(wrapper, "w", encoding="utf-8") as f:
+                json.dump(scenario, f)
+            command = [self.cli, "verify-tracking", wrapper, "--output", out]
+        else:
+            raise ValueError(fmt)
+        try:
+            done = subprocess.run(command, capture_output=True, text=True, timeout=TIMEOUT,
+                                  cwd=self.work)
+        except subprocess.TimeoutExpired:
+            return None, "timed out", os.path.exists(out)
+        return done.returncode, done.stdout + done.stderr, os.path.exists(out)
+
+    # --- the checks ------------------------------------------------------
+    def examples(self):
+        found = []
+        for path in sorted(glob.glob(os.path.join(self.root, "examples", "**", "*.json"),
+                                     recursive=True)):
+            relative = os.path.relpath(path, self.root)
+            fmt = next((f for pattern, f in EXAMPLES if fnmatch.fnmatch(relative, pattern)), None)
+            if fmt is None:
+                self.fail(f"{relative}: no schema rule for this example (tests/docs/schemas.py)")
+                continue
+            if fmt not in self.validators:
+                self.fail(f"{relative}: format {fmt} has no docs/schema/{fmt}.schema.json")
+                continue
+            with open(path, encoding="utf-8") as f:
+                document = json.load(f)
+            errors = self.schema_errors(fmt, document)
+            if errors:
+                self.fail(f"{relative}: does not validate against {fmt}.schema.json:\n  "
+                          + "\n  ".join(errors))
+            found.append((relative, fmt, document, os.path.dirname(path)))
+        return found
+
+    def planned_reference(self):
+        plan = os.path.join(self.root, "examples", "planner", "startup_min_time.json")
+        out = os.path.join(self.work, "planned.json")
+        code, output, _ = self.run_reader("plan", plan, out)
+        if code != 0:
+            self.fail(f"plan-reference on {plan} failed ({code}):\n{output}")
+            return []
+        with open(out, encoding="utf-8") as f:
+            document = json.load(f)
+        errors = self.schema_errors("reference", document)
+        if errors:
+            self.fail("a reference written by plan-reference does not validate against "
+                      "reference.schema.json:\n  " + "\n  ".join(errors))
+        return [("plan-reference output", "reference", document, self.work)]
+
+    def bad_cases(self):
+        count = 0
+        cases = os.path.join(self.root, "tests", "docs", "schema_cases")
+        for path in sorted(glob.glob(os.path.join(cases, "*", "*.json"))):
+            fmt = os.path.basename(os.path.dirname(path))
+            relative = os.path.relpath(path, self.root)
+            with open(path, encoding="utf-8") as f:
+                document = json.load(f)
+            count += 1
+            if not self.schema_errors(fmt, document):
+                self.fail(f"{relative}: a reader error case that {fmt}.schema.json accepts")
+            code, output, written = self.read(fmt, document, os.path.dirname(path))
+            if code != 2 or written:
+                self.fail(f"{relative}: the reader gave exit code {code} (expected 2)"
+                          f"{', and wrote an output' if written else ''}:\n{output}")
+        return count
+
+    def mutations(self, examples):
+        checked = 0
+        for name, fmt, document, base_dir in examples:
+            for where, mutated in mutate(document):
+                if not self.schema_errors(fmt, mutated):
+                    continue
+                checked += 1
+                code, output, written = self.read(fmt, mutated, base_dir)
+                if code != 2:
+                    self.fail(f"{name}, {where}: {fmt}.schema.json rejects it, the reader gave "
+                              f"exit code {code}:\n{output[-2000:]}")
+        return checked
+
+    def schema_key(self, examples):
+        quick = {"model", "plan"}
+        for name, fmt, document, base_dir in examples:
+            if fmt in quick and isinstance(document, dict):
+                quick.discard(fmt)
+                marked = dict(document)
+                marked["$schema"] = f"docs/schema/{fmt}.schema.json"
+                code, output, _ = self.read(fmt, marked, base_dir)
+                if code != 0 or self.schema_errors(fmt, marked):
+                    self.fail(f"{name} with a \"$schema\" key: exit code {code}:\n{output}")
+
+
+def paths(node, prefix=()):
+    """Every (path, value) of a JSON document, parents first."""
+    yield prefix, node
+    if isinstance(node, dict):
+        for key, value in node.items():
+            yield from paths(value, prefix + (key,))
+    elif isinstance(node, list):
+        for index, value in enumerate(node):
+            yield from paths(value, prefix + (index,))
+
+
+def replaced(document, path, value=None, remove=False):
+    result = copy.deepcopy(document)
+    parent = result
+    for step in path[:-1]:
+        parent = parent[step]
+    if remove:
+        del parent[path[-1]]
+    else:
+        parent[path[-1]] = value
+    return result
+
+
+def other_type(value):
+    if isinstance(value, bool):
+        return "yes"
+    if isinstance(value, (int, float)):
+        return "7"
+    if isinstance(value, str):
+        return 7
+    if isinstance(value, list):
+        return {"zz": 1}
+    if isinstance(value, dict):
+        return [1]
+    return 1
+
+
+def mutate(document):
+    for path, value in paths(document):
+        label = "/".join(map(str, path)) or "(top)"
+        if isinstance(value, dict):
+            if path and path[-1] == "constants":
+                continue  # any name is a constant
+            extended = copy.deepcopy(value)
+            extended["zz_unknown_key"] = 1
+            yield f"unknown key in {label}", (replaced(document, path, extended) if path
+                                              else extended)
+            for key in value:
+                if key == "$schema":
+                    continue
+                yield f"{label}/{key} removed", replaced(document, path + (key,), remove=True)
+        if any(step in ("samples", "report") for step in path[:-1]):
+            continue  # informative parts, not read
+        if path and isinstance(path[-1], int) and path[-1] > 0:
+            continue  # the first element of a list stands for the others
+        if path:
+            yield f"{label} of another type", replaced(document, path, other_type(value))
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--root", required=True)
+    parser.add_argument("--cli", required=True)
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory(prefix="yieldtrack-schemas-") as work:
+        checker = Checker(args.root, args.cli, work)
+        examples = checker.examples() + checker.planned_reference()
+        bad = checker.bad_cases()
+        mutated = checker.mutations(examples)
+        checker.schema_key(examples)
+    for failure in checker.failures:
+        print(failure, file=sys.stderr)
+    print(f"{len(checker.schemas)} schemas, {len(examples)} examples, {bad} bad cases, "
+          f"{mutated} mutations rejected by schema and reader; {len(checker.failures)} failures")
+    return 1 if checker.failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

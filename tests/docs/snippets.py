@@ -1,0 +1,264 @@
+#!/usr/bin/env python3
+"""The manual's snippets, checked: every fenced block of README.md,
+CONTRIBUTING.md and docs/*.md is tagged, every ```sh block runs, every ```cpp
+block compiles (and runs when it has a main), and every ```text block that
+follows a run is found in that run's output.
+
+  snippets.py fences PAGE...                     every fence has a known tag
+  snippets.py extract-cpp --root DIR --output F PAGE...
+                                                 one C++ file with every cpp block
+  snippets.py run PAGE --root DIR --cli PROGRAM --snippets PROGRAM
+                                                 run the page's sh and cpp blocks
+
+Conventions (CONTRIBUTING.md, "Documentation"):
+  ```sh       run by bash -e in a fresh temporary directory holding a copy of
+              examples/, with the yieldtrack program first on PATH; the blocks
+              of one page run in order in the same directory. The block must
+              exit 0, or N if its first line is "# exit code N".
+  ```text     shown output; right after a ```sh or runnable ```cpp block (only
+              blank lines between) each of its lines must be a line of that
+              block's output (timings such as "14.45 ms" may differ; a line
+              "..." is skipped, a line ending in "..." matches its start).
+  ```cpp      compiled against the library; a block with main() is also run,
+              like an sh block. A block without main() is the body of a
+              function (with using namespace yieldtrack), unless its first
+              line is "// file scope".
+  ```console  set-up commands that cannot run inside a test (not run).
+  ```json ```python ```cmake   shown (```python blocks are run by the Python tests).
+"""
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+TAGS = {"sh", "text", "console", "cpp", "json", "python", "cmake"}
+FENCE = re.compile(r"^(\s*)```(.*)$")
+TIMING = re.compile(r"\d+(?:\.\d+)?(?:e[-+]?\d+)?\s*(?:ms|us|s)\b")
+
+
+class Block:
+    def __init__(self, page, line, tag, text):
+        self.page, self.line, self.tag, self.text = page, line, tag, text
+        self.follows_run = None  # the runnable block a text block shows the output of
+
+    def where(self):
+        return f"{self.page}:{self.line}"
+
+
+def parse(page):
+    """The fenced blocks of a page, with the line of their opening fence."""
+    blocks, errors, current, previous = [], [], None, None
+    with open(page, encoding="utf-8") as f:
+        lines = f.read().split("\n")
+    for number, line in enumerate(lines, 1):
+        match = FENCE.match(line)
+        if current is None:
+            if match:
+                tag = match.group(2).strip()
+                if tag not in TAGS:
+                    errors.append(f"{page}:{number}: fence tagged '{tag}': use one of "
+                                  + ", ".join(sorted(TAGS)))
+                current = Block(page, number, tag, [])
+            elif line.strip() and previous is not None:
+                previous = None  # prose between a run and a text block
+            if re.match(r"^(    |\t)\s*(\$ |yieldtrack )", line):
+                errors.append(f"{page}:{number}: a command in an indented block: "
+                              "put it in a ```sh block (run by the tests) or ```console")
+        elif match and not match.group(2).strip():
+            current.text = "\n".join(current.text) + "\n"
+            if current.tag == "text" and previous is not None:
+                current.follows_run = previous
+            blocks.append(current)
+            previous = current if runnable(current) else None
+            current = None
+        else:
+            current.text.append(line)
+    if current is not None:
+        errors.append(f"{page}:{current.line}: fence never closed")
+    return blocks, errors
+
+
+def has_main(block):
+    return re.search(r"\bint\s+main\s*\(", block.text) is not None
+
+
+def runnable(block):
+    return block.tag == "sh" or (block.tag == "cpp" and has_main(block))
+
+
+def snippet_id(root, block, index):
+    stem = os.path.relpath(block.page, root).replace(os.sep, "_").replace(".md", "")
+    return re.sub(r"\W", "_", stem).lower() + f"_{index}"
+
+
+def cpp_blocks(root, pages, parsed=None):
+    for page in pages:
+        blocks = parsed if parsed is not None else parse(page)[0]
+        for index, block in enumerate(b for b in blocks if b.tag == "cpp"):
+            yield snippet_id(root, block, index), block
+
+
+def generated_cpp(root, pages, umbrella):
+    """One translation unit: every cpp block in its own namespace, and a main
+    that runs the block named by argv[1]."""
+    includes = ["<cmath>", "<iostream>", "<string>", "<vector>", "<yieldtrack/yieldtrack.h>"]
+    bodies, runs = [], []
+    snippets = list(cpp_blocks(root, pages))
+    if umbrella:
+        snippets.append(("umbrella_header_example", umbrella_example(umbrella)))
+    for name, block in snippets:
+        code, first_line = [], block.line + 1
+        for offset, line in enumerate(block.text.rstrip("\n").split("\n")):
+            if line.startswith("#include"):
+                includes.append(line.split(None, 1)[1].strip())
+                code.append("")
+            else:
+                code.append(line)
+        text = "\n".join(code)
+        location = f'#line {first_line} "{os.path.relpath(block.page, root)}"'
+        if has_main(block):
+            takes_arguments = re.search(r"\bmain\s*\(\s*\)", text) is None
+            text = re.sub(r"\bint\s+main\s*\(", "int snippet_main(", text)
+            bodies.append(f"namespace {name} {{\n{location}\n{text}\n}}  // namespace {name}\n")
+            call = "(argc - 1, argv + 1)" if takes_arguments else "()"
+            runs.append(f'  if (name == "{name}") return {name}::snippet_main{call};')
+        elif text.lstrip().startswith("// file scope"):
+            bodies.append(f"namespace {name} {{\nusing namespace yieldtrack;\n{location}\n"
+                          f"{text}\n}}  // namespace {name}\n")
+        else:
+            bodies.append(f"namespace {name} {{\n[[maybe_unused]] void fragment() {{\n"
+                          f"  using namespace yieldtrack;\n{location}\n{text}\n}}\n"
+                          f"}}  // namespace {name}\n")
+    unique = list(dict.fromkeys(includes))
+    return ("// Generated from the manual's ```cpp blocks by tests/docs/snippets.py.\n"
+            "#pragma GCC diagnostic ignored \"-Wunused-variable\"\n"
+            "#pragma GCC diagnostic ignored \"-Wunused-but-set-variable\"\n"
+            + "".join(f"#include {i}\n" for i in unique) + "\n" + "\n".join(bodies)
+            + "\nint main(int argc, char** argv) {\n"
+            "  if (argc < 2) return 2;\n  const std::string name = argv[1];\n"
+            + "\n".join(runs) + '\n  std::cerr << "no snippet " << name << "\\n";\n'
+            "  return 2;\n}\n")
+
+
+def umbrella_example(header):
+    """The usage example in the umbrella header's comment: the lines of the
+    comment after "The usual flow", indented by two or more spaces."""
+    with open(header, encoding="utf-8") as f:
+        lines = f.read().split("\n")
+    start = next(i for i, l in enumerate(lines) if "The usual flow" in l)
+    code = []
+    for line in lines[start + 1:]:
+        if not line.startswith("//   "):
+            break
+        code.append(line[5:])
+    if not code:
+        sys.exit(f"{header}: no example after 'The usual flow'")
+    return Block(header, start + 1, "cpp", "\n".join(code) + "\n")
+
+
+def normalise(line):
+    return TIMING.sub("<time>", line.strip())
+
+
+def check_output(block, output):
+    """The lines of a text block that the run did not print. A quoted line
+    must be a whole output line (surrounding blanks aside); one that ends in
+    "..." stands for every line that starts with the rest."""
+    found = [normalise(l) for l in output.split("\n")]
+    missing = []
+    for line in block.text.split("\n"):
+        wanted = normalise(line)
+        if not wanted or wanted == "...":
+            continue
+        if wanted.endswith("...") and any(f.startswith(wanted[:-3]) for f in found):
+            continue
+        if wanted not in found:
+            missing.append(line)
+    return missing
+
+
+def expected_status(block):
+    match = re.match(r"\s*#\s*exit code (\d+)", block.text)
+    return int(match.group(1)) if match else 0
+
+
+def run_page(page, root, cli, snippets):
+    blocks, errors = parse(page)
+    if errors:
+        return errors
+    failures, outputs = [], {}
+    cpp_ids = {id(b): name for name, b in cpp_blocks(root, [page], blocks)}
+    with tempfile.TemporaryDirectory(prefix="yieldtrack-docs-") as work:
+        shutil.copytree(os.path.join(root, "examples"), os.path.join(work, "examples"))
+        env = dict(os.environ)
+        env["PATH"] = os.path.dirname(os.path.abspath(cli)) + os.pathsep + env.get("PATH", "")
+        for block in blocks:
+            if runnable(block):
+                if block.tag == "sh":
+                    command = ["bash", "-e", "-o", "pipefail", "-c", block.text]
+                else:
+                    command = [snippets, cpp_ids[id(block)]]
+                try:
+                    done = subprocess.run(command, cwd=work, env=env, capture_output=True,
+                                          text=True, timeout=600)
+                except subprocess.TimeoutExpired:
+                    failures.append(f"{block.where()}: timed out")
+                    continue
+                outputs[id(block)] = done.stdout + done.stderr
+                wanted = expected_status(block)
+                if done.returncode != wanted:
+                    failures.append(f"{block.where()}: exit code {done.returncode}, expected "
+                                    f"{wanted}\n--- output ---\n{outputs[id(block)]}")
+            elif block.tag == "text" and block.follows_run is not None:
+                output = outputs.get(id(block.follows_run))
+                if output is None:
+                    continue  # its run failed, already reported
+                missing = check_output(block, output)
+                if missing:
+                    failures.append(f"{block.where()}: quoted output not printed by the run at "
+                                    f"{block.follows_run.where()}:\n  "
+                                    + "\n  ".join(missing) + f"\n--- output ---\n{output}")
+    return failures
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    fences = sub.add_parser("fences")
+    fences.add_argument("pages", nargs="+")
+    extract = sub.add_parser("extract-cpp")
+    extract.add_argument("--root", required=True)
+    extract.add_argument("--output", required=True)
+    extract.add_argument("--umbrella")
+    extract.add_argument("pages", nargs="+")
+    run = sub.add_parser("run")
+    run.add_argument("page")
+    run.add_argument("--root", required=True)
+    run.add_argument("--cli", required=True)
+    run.add_argument("--snippets", required=True)
+    args = parser.parse_args()
+
+    if args.command == "fences":
+        errors = [e for page in args.pages for e in parse(page)[1]]
+        print("\n".join(errors) if errors else f"{len(args.pages)} pages: every fence is tagged")
+        return 1 if errors else 0
+    if args.command == "extract-cpp":
+        text = generated_cpp(args.root, args.pages, args.umbrella)
+        old = open(args.output).read() if os.path.exists(args.output) else None
+        if text != old:
+            with open(args.output, "w", encoding="utf-8") as f:
+                f.write(text)
+        return 0
+    failures = run_page(args.page, args.root, args.cli, args.snippets)
+    for failure in failures:
+        print(failure, file=sys.stderr)
+    if not failures:
+        print(f"{args.page}: every snippet ran and every quoted output matched")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
