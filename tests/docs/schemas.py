@@ -26,7 +26,11 @@ import sys
 import tempfile
 
 import jsonschema
-from referencing import Registry, Resource
+
+try:  # jsonschema >= 4.18
+    from referencing import Registry, Resource
+except ImportError:  # Debian 12's python3-jsonschema 4.10
+    Registry = None
 
 # (pattern relative to the repository, format); the first match wins.
 EXAMPLES = [
@@ -45,7 +49,6 @@ class Checker:
         self.root, self.cli, self.work = os.path.abspath(root), os.path.abspath(cli), work
         self.schema_dir = os.path.join(root, "docs", "schema")
         self.failures = []
-        registry = Registry()
         self.schemas = {}
         for path in sorted(glob.glob(os.path.join(self.schema_dir, "*.schema.json"))):
             with open(path, encoding="utf-8") as f:
@@ -57,12 +60,8 @@ class Checker:
                 self.fail(f"{name}: not a valid draft 2020-12 schema: {error.message}")
             if schema.get("$schema") != "https://json-schema.org/draft/2020-12/schema":
                 self.fail(f"{name}: \"$schema\" must name draft 2020-12")
-            registry = registry.with_resource(name, Resource.from_contents(schema))
             self.schemas[name[: -len(".schema.json")]] = schema
-        self.validators = {
-            fmt: jsonschema.Draft202012Validator(schema, registry=registry)
-            for fmt, schema in self.schemas.items()
-        }
+        self.validators = {fmt: validator(fmt, self.schemas) for fmt in self.schemas}
 
     def fail(self, message):
         self.failures.append(message)
@@ -172,11 +171,12 @@ class Checker:
         return count
 
     def mutations(self, examples):
-        checked = 0
+        checked, seen = 0, set()
         for name, fmt, document, base_dir in examples:
             for where, mutated in mutate(document):
-                if not self.schema_errors(fmt, mutated):
-                    continue
+                if (fmt, where) in seen or not self.schema_errors(fmt, mutated):
+                    continue  # the same mutation of another example of the format
+                seen.add((fmt, where))
                 checked += 1
                 code, output, written = self.read(fmt, mutated, base_dir)
                 if code != 2:
@@ -194,6 +194,18 @@ class Checker:
                 code, output, _ = self.read(fmt, marked, base_dir)
                 if code != 0 or self.schema_errors(fmt, marked):
                     self.fail(f"{name} with a \"$schema\" key: exit code {code}:\n{output}")
+
+
+def validator(fmt, schemas):
+    """A draft 2020-12 validator of `fmt` that resolves the relative
+    references between the schema files ("model.schema.json#/$defs/...")."""
+    files = {f"{name}.schema.json": schema for name, schema in schemas.items()}
+    if Registry is not None:
+        registry = Registry().with_resources(
+            (name, Resource.from_contents(schema)) for name, schema in files.items())
+        return jsonschema.Draft202012Validator(schemas[fmt], registry=registry)
+    resolver = jsonschema.RefResolver(f"{fmt}.schema.json", schemas[fmt], store=files)
+    return jsonschema.Draft202012Validator(schemas[fmt], resolver=resolver)
 
 
 def paths(node, prefix=()):
