@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The manual's snippets, checked: every fenced block of README.md,
-CONTRIBUTING.md and docs/*.md is tagged, every ```sh block runs, every ```cpp
+CONTRIBUTING.md, docs/*.md and examples/*/README.md is tagged, every ```sh block runs, every ```cpp
 block compiles (and runs when it has a main), and every ```text block that
 follows a run is found in that run's output.
 
