@@ -22,6 +22,11 @@ add_executable(docs_umbrella_alone EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/tests/
 target_link_libraries(docs_umbrella_alone PRIVATE yieldtrack)
 
 add_test(NAME docs_fences COMMAND Python3::Interpreter ${docs_script} fences ${docs_pages})
+add_test(NAME docs_equation_functions_exist
+         COMMAND Python3::Interpreter ${docs_script} names ${PROJECT_SOURCE_DIR}/docs/equations.md
+                 --root ${PROJECT_SOURCE_DIR})
+add_test(NAME docs_ci_runs_readme_test_command
+         COMMAND Python3::Interpreter ${docs_script} ci --root ${PROJECT_SOURCE_DIR})
 add_test(NAME docs_compile
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target docs_snippets docs_umbrella_alone)
 set_tests_properties(docs_compile PROPERTIES FIXTURES_SETUP docs_programs TIMEOUT 900

@@ -27,6 +27,7 @@ Conventions (CONTRIBUTING.md, "Documentation"):
   ```json ```python ```cmake   shown (```python blocks are run by the Python tests).
 """
 import argparse
+import glob
 import os
 import re
 import shutil
@@ -224,6 +225,44 @@ def run_page(page, root, cli, snippets):
     return failures
 
 
+def check_names(root, page):
+    """Every identifier in the last column of the page's tables (the code that
+    implements an equation) is declared in a public header."""
+    headers = ""
+    for path in glob.glob(os.path.join(root, "include", "yieldtrack", "**", "*.h"), recursive=True):
+        with open(path, encoding="utf-8") as f:
+            headers += f.read()
+    missing = []
+    with open(page, encoding="utf-8") as f:
+        for number, line in enumerate(f, 1):
+            cells = [c.strip() for c in line.strip().strip("|").split("|")]
+            if not line.startswith("|") or len(cells) < 3 or set(cells[-1]) <= set("-: "):
+                continue
+            for name in re.findall(r"`([A-Za-z_][A-Za-z0-9_]*(?:::[A-Za-z_][A-Za-z0-9_]*)*)`",
+                                   cells[-1]):
+                last = name.split("::")[-1]
+                if not re.search(r"\b" + re.escape(last) + r"\b", headers):
+                    missing.append(f"{page}:{number}: {name} is not declared in a public header")
+    print("\n".join(missing) if missing else f"{page}: every name is declared")
+    return 1 if missing else 0
+
+
+def check_ci(root):
+    """CI runs exactly the test command of the README's set-up block."""
+    blocks, _ = parse(os.path.join(root, "README.md"))
+    setup = next((b for b in blocks if b.tag == "console"), None)
+    commands = [l.split("#")[0].strip() for l in setup.text.split("\n")] if setup else []
+    tests = [c for c in commands if c.startswith("scripts/test")]
+    with open(os.path.join(root, ".ci", "run"), encoding="utf-8") as f:
+        ci = [l.strip() for l in f if l.strip() and not l.startswith("#")]
+    runs = [l.removeprefix("exec ").strip() for l in ci]
+    if len(tests) != 1 or tests[0] not in runs:
+        print(f"README's test command {tests} is not what .ci/run runs: {ci}")
+        return 1
+    print(f"CI runs the README's test command: {tests[0]}")
+    return 0
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -234,6 +273,11 @@ def main():
     extract.add_argument("--output", required=True)
     extract.add_argument("--umbrella")
     extract.add_argument("pages", nargs="+")
+    names = sub.add_parser("names")
+    names.add_argument("page")
+    names.add_argument("--root", required=True)
+    ci = sub.add_parser("ci")
+    ci.add_argument("--root", required=True)
     run = sub.add_parser("run")
     run.add_argument("page")
     run.add_argument("--root", required=True)
@@ -245,6 +289,10 @@ def main():
         errors = [e for page in args.pages for e in parse(page)[1]]
         print("\n".join(errors) if errors else f"{len(args.pages)} pages: every fence is tagged")
         return 1 if errors else 0
+    if args.command == "names":
+        return check_names(args.root, args.page)
+    if args.command == "ci":
+        return check_ci(args.root)
     if args.command == "extract-cpp":
         text = generated_cpp(args.root, args.pages, args.umbrella)
         old = open(args.output).read() if os.path.exists(args.output) else None
