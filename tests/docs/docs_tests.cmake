@@ -25,6 +25,9 @@ add_test(NAME docs_fences COMMAND Python3::Interpreter ${docs_script} fences ${d
 add_test(NAME docs_equation_functions_exist
          COMMAND Python3::Interpreter ${docs_script} names ${PROJECT_SOURCE_DIR}/docs/equations.md
                  --root ${PROJECT_SOURCE_DIR})
+add_test(NAME docs_readme_lists_every_command
+         COMMAND Python3::Interpreter ${docs_script} commands --root ${PROJECT_SOURCE_DIR}
+                 --cli $<TARGET_FILE:yieldtrack_cli>)
 add_test(NAME docs_ci_runs_readme_test_command
          COMMAND Python3::Interpreter ${docs_script} ci --root ${PROJECT_SOURCE_DIR})
 add_test(NAME docs_compile

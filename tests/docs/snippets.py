@@ -9,6 +9,9 @@ follows a run is found in that run's output.
                                                  one C++ file with every cpp block
   snippets.py run PAGE --root DIR --cli PROGRAM --snippets PROGRAM
                                                  run the page's sh and cpp blocks
+  snippets.py names PAGE --root DIR              the functions a page's tables name exist
+  snippets.py commands --root DIR --cli PROGRAM  the README lists every command
+  snippets.py ci --root DIR                      CI runs the README's test command
 
 Conventions (CONTRIBUTING.md, "Documentation"):
   ```sh       run by bash -e in a fresh temporary directory holding a copy of
@@ -247,6 +250,21 @@ def check_names(root, page):
     return 1 if missing else 0
 
 
+def check_commands(root, cli):
+    """The README's command table lists exactly the commands the program has."""
+    done = subprocess.run([cli, "--help"], capture_output=True, text=True, timeout=60)
+    listed = done.stdout.split("Subcommands:", 1)[-1]
+    program = set(re.findall(r"(?m)^  ([a-z][a-z-]*)\s{2,}", listed))
+    with open(os.path.join(root, "README.md"), encoding="utf-8") as f:
+        readme = set(re.findall(r"(?m)^\| `yieldtrack ([a-z][a-z-]*)", f.read()))
+    if not program or program != readme:
+        print(f"yieldtrack --help lists {sorted(program)}, the README's command table "
+              f"{sorted(readme)}")
+        return 1
+    print(f"the README lists every command: {', '.join(sorted(program))}")
+    return 0
+
+
 def check_ci(root):
     """CI runs exactly the test command of the README's set-up block."""
     blocks, _ = parse(os.path.join(root, "README.md"))
@@ -276,6 +294,9 @@ def main():
     names = sub.add_parser("names")
     names.add_argument("page")
     names.add_argument("--root", required=True)
+    commands = sub.add_parser("commands")
+    commands.add_argument("--root", required=True)
+    commands.add_argument("--cli", required=True)
     ci = sub.add_parser("ci")
     ci.add_argument("--root", required=True)
     run = sub.add_parser("run")
@@ -291,6 +312,8 @@ def main():
         return 1 if errors else 0
     if args.command == "names":
         return check_names(args.root, args.page)
+    if args.command == "commands":
+        return check_commands(args.root, args.cli)
     if args.command == "ci":
         return check_ci(args.root)
     if args.command == "extract-cpp":
