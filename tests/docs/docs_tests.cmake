@@ -22,6 +22,7 @@ add_executable(docs_umbrella_alone EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/tests/
 target_link_libraries(docs_umbrella_alone PRIVATE yieldtrack)
 
 add_test(NAME docs_fences COMMAND Python3::Interpreter ${docs_script} fences ${docs_pages})
+add_test(NAME docs_links COMMAND Python3::Interpreter ${docs_script} links ${docs_pages})
 add_test(NAME docs_equation_functions_exist
          COMMAND Python3::Interpreter ${docs_script} names ${PROJECT_SOURCE_DIR}/docs/equations.md
                  --root ${PROJECT_SOURCE_DIR})

@@ -12,6 +12,7 @@ follows a run is found in that run's output.
   snippets.py names PAGE --root DIR              the functions a page's tables name exist
   snippets.py commands --root DIR --cli PROGRAM  the README lists every command
   snippets.py ci --root DIR                      CI runs the README's test command
+  snippets.py links PAGE...                      relative links and their anchors resolve
 
 Conventions (CONTRIBUTING.md, "Documentation"):
   ```sh       run by bash -e in a fresh temporary directory holding a copy of
@@ -265,6 +266,37 @@ def check_commands(root, cli):
     return 0
 
 
+def anchors(page):
+    """The anchors GitHub makes for a page's headings."""
+    with open(page, encoding="utf-8") as f:
+        text = re.sub(r"(?ms)^```.*?^```", "", f.read())
+    slugs = set()
+    for heading in re.findall(r"(?m)^#+ (.*)$", text):
+        slug = re.sub(r"[^\w\- ]", "", heading.strip().lower()).replace(" ", "-")
+        slugs.add(slug)
+    return slugs
+
+
+def check_links(pages):
+    """Every relative link of the pages names a file that exists (and a
+    heading of it, for a link with #anchor)."""
+    broken = []
+    for page in pages:
+        with open(page, encoding="utf-8") as f:
+            text = re.sub(r"(?ms)^```.*?^```", "", f.read())
+        for target in re.findall(r"\]\(([^)\s]+)\)", text):
+            if re.match(r"[a-z]+:", target):
+                continue  # an absolute URL
+            path, _, anchor = target.partition("#")
+            file = os.path.normpath(os.path.join(os.path.dirname(page), path)) if path else page
+            if not os.path.exists(file):
+                broken.append(f"{page}: link to {target}: no such file")
+            elif anchor and file.endswith(".md") and anchor not in anchors(file):
+                broken.append(f"{page}: link to {target}: no such heading")
+    print("\n".join(broken) if broken else f"{len(pages)} pages: every link resolves")
+    return 1 if broken else 0
+
+
 def check_ci(root):
     """CI runs exactly the test command of the README's set-up block."""
     blocks, _ = parse(os.path.join(root, "README.md"))
@@ -297,6 +329,8 @@ def main():
     commands = sub.add_parser("commands")
     commands.add_argument("--root", required=True)
     commands.add_argument("--cli", required=True)
+    links = sub.add_parser("links")
+    links.add_argument("pages", nargs="+")
     ci = sub.add_parser("ci")
     ci.add_argument("--root", required=True)
     run = sub.add_parser("run")
@@ -314,6 +348,8 @@ def main():
         return check_names(args.root, args.page)
     if args.command == "commands":
         return check_commands(args.root, args.cli)
+    if args.command == "links":
+        return check_links(args.pages)
     if args.command == "ci":
         return check_ci(args.root)
     if args.command == "extract-cpp":
