@@ -2,8 +2,8 @@
 # CONTRIBUTING.md, docs/*.md and examples/*/README.md is tagged; every ```sh block runs with the
 # built yieldtrack first on PATH; every ```cpp block and the umbrella header's
 # example compile (docs_snippets, built by the test docs_compile) and the
-# blocks with a main() run; quoted output matches; the umbrella header
-# compiles alone (docs_umbrella_alone).
+# blocks with a main() run; quoted output matches; the umbrella header and
+# every public header compile alone (docs_umbrella_alone, docs_headers_alone).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(docs_script ${PROJECT_SOURCE_DIR}/tests/docs/snippets.py)
 file(GLOB docs_pages CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md
@@ -20,6 +20,25 @@ add_executable(docs_snippets EXCLUDE_FROM_ALL ${docs_generated})
 target_link_libraries(docs_snippets PRIVATE yieldtrack)
 add_executable(docs_umbrella_alone EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/tests/docs/umbrella_alone.cpp)
 target_link_libraries(docs_umbrella_alone PRIVATE yieldtrack)
+# Every public header compiles on its own (one translation unit each).
+file(GLOB_RECURSE docs_public_headers CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/include/yieldtrack/*.h)
+set(docs_header_units "")
+foreach(header ${docs_public_headers})
+  file(RELATIVE_PATH header_name ${PROJECT_SOURCE_DIR}/include ${header})
+  string(REGEX REPLACE "[/.]" "_" unit_name "${header_name}")
+  set(unit ${CMAKE_CURRENT_BINARY_DIR}/header_alone/${unit_name}.cpp)
+  set(unit_text "#include <${header_name}>  // alone: the header includes what it needs\n")
+  if(EXISTS ${unit})
+    file(READ ${unit} old_text)
+  endif()
+  if(NOT EXISTS ${unit} OR NOT old_text STREQUAL unit_text)
+    file(WRITE ${unit} "${unit_text}")
+  endif()
+  list(APPEND docs_header_units ${unit})
+endforeach()
+add_library(docs_headers_alone OBJECT EXCLUDE_FROM_ALL ${docs_header_units})
+target_link_libraries(docs_headers_alone PRIVATE yieldtrack)
 
 add_test(NAME docs_fences COMMAND Python3::Interpreter ${docs_script} fences ${docs_pages})
 add_test(NAME docs_links COMMAND Python3::Interpreter ${docs_script} links ${docs_pages})
@@ -32,7 +51,8 @@ add_test(NAME docs_readme_lists_every_command
 add_test(NAME docs_ci_runs_readme_test_command
          COMMAND Python3::Interpreter ${docs_script} ci --root ${PROJECT_SOURCE_DIR})
 add_test(NAME docs_compile
-         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target docs_snippets docs_umbrella_alone)
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR}
+                 --target docs_snippets docs_umbrella_alone docs_headers_alone)
 set_tests_properties(docs_compile PROPERTIES FIXTURES_SETUP docs_programs TIMEOUT 900
                      RESOURCE_LOCK build_tree)
 foreach(page ${docs_pages})
