@@ -1,4 +1,4 @@
-// Planner timings (issue 5 targets: periodic plan with 40 knot intervals
+// Planner timings (targets: periodic plan with 40 knot intervals
 // < 100 ms, a transition < 50 ms), with Ipopt's iteration counts as counters.
 // The paper's trial system: D* = 1, D in [0.5, 1.5].
 #include <benchmark/benchmark.h>

@@ -2,7 +2,7 @@
 // derivatives the exact gradient and Hessian need (chain rule through the
 // B-spline: v = B p, v' = B1 p at the quadrature nodes, see plan_problem.h).
 // In the tracked regime D_ref = D* - v' and the harvest rate is
-// H = (D* - v') e^v (DESIGN section 6). Objectives are minimised, so the
+// H = (D* - v') e^v (docs/planner.md). Objectives are minimised, so the
 // rewards carry a minus sign.
 #pragma once
 

@@ -228,7 +228,7 @@ Triple choose_parameters(Certificate& c, const CertificateModel& model,
 
 double reference_rate(double gamma, double equilibrium_dilution, double dilution_min,
                       double dilution_max, double sup_ratio, double inf_ratio) {
-  // (mu1(yref)) -- NOT (def_L(yref)), which swaps inf and sup (DESIGN §7.4).
+  // (mu1(yref)) -- NOT (def_L(yref)), which swaps inf and sup (docs/equations.md, item 4).
   double lower = equilibrium_dilution - dilution_min - sup_ratio;
   double upper = dilution_max - equilibrium_dilution + inf_ratio;
   return std::min(2.0, gamma) * std::min({1.0, lower, upper});

@@ -153,7 +153,7 @@ GainObjective exact_plant_objective(const Equilibrium& plant_equilibrium, const 
                                     ReferencePtr reference, const ControllerOptions& base,
                                     const DilutionBounds& bounds, const ClosedLoopOptions& loop) {
   validate_closed_loop(loop);
-  // The plant does not depend on the controller (DESIGN §2): build it once.
+  // The plant does not depend on the controller (plant.h): build it once.
   auto plant = std::make_shared<CharacteristicsPlant>(plant_equilibrium, x0, loop.horizon);
   return [plant, reference, base, bounds, loop](const ControllerGains& gains) {
     ControllerOptions controller = base;

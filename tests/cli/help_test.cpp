@@ -1,5 +1,5 @@
 // Every command answers --help with exit code 0, names itself, and shows an
-// example line (issue 6).
+// example line.
 #include <gtest/gtest.h>
 
 #include <array>

@@ -89,7 +89,7 @@ TEST(ScenarioJson, VerificationEnforcesValidityAndA3) {
   EXPECT_NEAR(out["validity"]["t_crit"].get<double>(), 1.6, 1e-9);
   EXPECT_EQ(out["series"]["t"].size(), out["series"]["y"].size());
   EXPECT_TRUE(out["certificate"].is_null());
-  // The printed x0 of the paper violates A3 (DESIGN §7.2).
+  // The printed x0 of the paper violates A3 (docs/equations.md, item 2).
   j = base_scenario();
   j["initial_profile"] = "-0.054*a + exp(-1.30*a)";
   EXPECT_THROW(verify_tracking(parse_scenario(j, ".")), InputError);

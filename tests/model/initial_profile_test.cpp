@@ -22,7 +22,7 @@ TEST(InitialProfile, PaperPrintedProfileIsRejectedWithNumbers) {
   EXPECT_NEAR(a3.argmin, 2.0, 1e-6);
   EXPECT_NEAR(a3.boundary_value, 1.0, 1e-15);
   EXPECT_NEAR(a3.birth_integral, 0.713, 5e-4);
-  EXPECT_NEAR(a3.output, 0.604, 5e-4);  // DESIGN 7.2: <1, x0> = 0.604
+  EXPECT_NEAR(a3.output, 0.604, 5e-4);  // the paper's x0: <1, x0> = 0.604
   const std::string& m = a3.message;
   EXPECT_NE(m.find("x0 < 0 on about [1.7"), std::string::npos) << m;
   EXPECT_NE(m.find("<k, x0> = 0.713"), std::string::npos) << m;

@@ -1,4 +1,4 @@
-// The characteristic roots of the paper's system (DESIGN 7.1) and the
+// The characteristic roots of the paper's system (docs/equations.md, item 1) and the
 // argument-principle count.
 #include <gtest/gtest.h>
 

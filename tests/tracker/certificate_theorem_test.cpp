@@ -219,7 +219,7 @@ TEST(CertificateTheorem, InvalidCasesGiveReasons) {
 }
 
 TEST(CertificateTheorem, FastTransitionOutsideClass) {
-  // t_Delta = 4 < 4.25 (DESIGN §7.3): sup y'/y > 0.5, so B2 fails.
+  // t_Delta = 4 < 4.25 (docs/equations.md, item 3): sup y'/y > 0.5, so B2 fails.
   PolynomialTransitionReference ref(1, 3, 4);
   ValidityReport v = check_validity(ref, paper().eq.dilution(), 0.5, 1.5);
   Certificate c =

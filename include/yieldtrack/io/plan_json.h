@@ -1,4 +1,4 @@
-// The plan JSON format (`yieldtrack plan-reference PLAN.json`, issue 5):
+// The plan JSON format (`yieldtrack plan-reference PLAN.json`):
 // {
 //   "model": "../paper/model.json" | {model object},   path relative to the plan file
 //   "kind": "transition" | "periodic",

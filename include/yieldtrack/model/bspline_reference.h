@@ -1,4 +1,4 @@
-// A planned yield reference whose logarithm is a B-spline (section 3 of DESIGN):
+// A planned yield reference whose logarithm is a B-spline (docs/planner.md):
 //   v(t) = ln y_ref(t) = sum_i p_i b_i(t),   y_ref = e^v,   y_ref' = v' e^v,
 // so the log-derivative y_ref'/y_ref of (ValidYref) is v' exactly.
 // Beyond the domain [0, T]: a clamped spline is held constant (v' = 0 for

@@ -2,7 +2,7 @@
 //   D* - D_max < v'(t) < D* - D_min  for all t >= 0,   v' = y_ref'/y_ref.
 // The report gives sup and inf of v', the margins to both limits
 //   margin_lower = D* - D_min - sup v',   margin_upper = D_max - D* + inf v'
-// (the reference term of mu1(yref); DESIGN §7.4), the time intervals where
+// (the reference term of mu1(yref); docs/certificate.md), the time intervals where
 // the class is violated, and t_crit, the first time after which the
 // reference stays in the class (the paper's ramp: sup 2.5, t_crit 1.6).
 //

@@ -1,4 +1,4 @@
-// The planning problem as a plain nonlinear program (DESIGN section 6).
+// The planning problem as a plain nonlinear program (docs/planner.md).
 //
 // Unknowns: the B-spline parameters p of v = ln y_ref (and the duration T for
 // min_time, the margin m for the margin objective). With D1, D2 the

@@ -1,4 +1,4 @@
-// Planning yield references with Ipopt (DESIGN section 6, issue 5).
+// Planning yield references with Ipopt (docs/planner.md).
 //
 //   PlanRequest  what the user wants (the typed form of the plan JSON)
 //   PlanOptions  how to solve (Ipopt tolerances, iterations, print level, derivative test)

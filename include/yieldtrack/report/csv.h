@@ -1,4 +1,4 @@
-// CSV export of series for spreadsheets (issue 6, --csv): one header line,
+// CSV export of series for spreadsheets (--csv): one header line,
 // then one row per sample; numbers with 12 significant digits; columns must
 // have equal lengths (InputError otherwise).
 #pragma once

@@ -1,4 +1,4 @@
-// The whole design loop in one call (issue 5, `yieldtrack pipeline`):
+// The whole design loop in one call (`yieldtrack pipeline`):
 //   1. plan a yield reference with Ipopt (planner/planner.h);
 //   2. check it against the validity class Y (ValidYref) by dense sampling;
 //   3. simulate the closed loop (D_FF)-(D_CL) on the Galerkin model (section 6,

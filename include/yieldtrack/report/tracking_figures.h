@@ -1,4 +1,4 @@
-// The figures users read a design from (issue 6), built from plain typed data:
+// The figures users read a design from, built from plain typed data:
 //
 //  tracking_figure:  (a) y and y_ref against t; (b) D with D_min, D_max and the
 //                    feedforward D_FF = -y_ref'/y_ref (D_FF); (c) |ln(y/y_ref)| on a
@@ -9,7 +9,7 @@
 //                    (the validity class (ValidYref) shrunk by the planning margin).
 //  residual_figure:  the Galerkin residual r(t) = ||R[t]||_2 (section 6) on a log axis.
 //
-// kappa of (thm:Linf) is usually astronomically large (DESIGN §5, the e^{V0}
+// kappa of (thm:Linf) is usually astronomically large (docs/certificate.md, the e^{V0}
 // factor). When kappa e^{-L t/4} stays far above the data over the horizon the
 // panel draws the decay rate L/4 as a line through the initial error instead,
 // and says so in the legend: the slope is certified, the offset is not.

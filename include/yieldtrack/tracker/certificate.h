@@ -9,7 +9,7 @@
 // NOTE the paper's (def_L(yref)) swaps inf and sup in the reference term; the
 // proof (Lemma 3, (mu1(yref)) and (def_mu1)) needs the margins
 //   D* - D_min - sup(y'/y)   and   D_max - D* + inf(y'/y),
-// which is what is used here (DESIGN §7.4).
+// which is what is used here (docs/equations.md, item 4).
 //
 // Free analysis parameters: (p1, p2) subject to (ineq_p12) (chosen to maximise
 // beta1, tracker/observer_certificate.h), sigma in (0, sigma_max) where

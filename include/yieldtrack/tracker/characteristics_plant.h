@@ -1,4 +1,4 @@
-// The exact plant, via the delay model (Proposition 1, DESIGN §2):
+// The exact plant, via the delay model (Proposition 1 of the paper):
 //   psi(t) = int_0^A k~(a) psi(t - a) da,   psi(-a) = psi0(a)        (IDE_psi)
 //   psi0(a) = x0(a) / (x*(a) Pi(x0)) - 1                               (IC_etapsi)
 //   h(t) = e^{-D* t} <p, u[t]> = Pi(x0) (1 + int_0^A g(a) psi(t - a) da)

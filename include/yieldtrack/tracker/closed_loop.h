@@ -1,6 +1,6 @@
 // The closed loop of the controller (D_FF)-(D_CL) with a plant.
 //
-// FactoredPlant (DESIGN §2): with theta~ = int_0^t (D - D*_plant) the output is
+// FactoredPlant (plant.h): with theta~ = int_0^t (D - D*_plant) the output is
 //   y(t) = exp(-theta~(t)) h(t),
 // so the loop is the 3-state ODE (theta~, z1, z2):
 //   theta~' = D - D*_plant,  z' = (z_dot),  D = sat(D_FF + z2 + gamma e),

@@ -3,7 +3,7 @@
 // Trial functions phi (basis "paper"): phi1 = x0, phi2 = x*, then pairs
 //   cos(omega_k a) e^{sigma_k a} x*(a), sin(omega_k a) e^{sigma_k a} x*(a)
 // with sigma_k + j omega_k = -s_k for the non-zero characteristic roots s_k
-// (DESIGN §7.1). Weak form: M = <phi, phi^T>, N = -<phi, phi'^T + mu phi^T>,
+// (docs/equations.md). Weak form: M = <phi, phi^T>, N = -<phi, phi'^T + mu phi^T>,
 //   lambda' = (M^{-1} N - I D) lambda  (lambda_dot),
 // so lambda(t) = exp(-int D) exp(M^{-1}N t) lambda0: the input commutes with
 // everything and h(t) = e^{-D* t} p^T exp(M^{-1}N t) lambda0.
@@ -11,7 +11,7 @@
 // does not depend on D either: r(t) = exp(-int_0^t D) r_free(t).
 //
 // phi1 = x0 adds one eigenvalue of M^{-1}N that matches no characteristic root
-// (DESIGN §2); it is reported and flagged. Basis "modal": x* and the pairs only,
+// (docs/galerkin.md); it is reported and flagged. Basis "modal": x* and the pairs only,
 // x0 entering through the adjoint (biorthogonal) projection, so the x*
 // coefficient is exactly Pi(x0) and no spurious eigenvalue appears.
 #pragma once

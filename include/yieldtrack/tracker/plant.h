@@ -1,4 +1,4 @@
-// Plants whose input factors out (DESIGN §2).
+// Plants whose input factors out (Proposition 1 of the paper).
 //
 // Because D(t) acts on every age alike, x(a,t) = exp(-int_0^t D) u(a,t), where
 // u solves (PDE)-(BC) with D = 0 from x0. A plant of this kind is therefore
