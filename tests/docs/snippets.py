@@ -13,6 +13,7 @@ follows a run is found in that run's output.
   snippets.py commands --root DIR --cli PROGRAM  the README lists every command
   snippets.py ci --root DIR                      CI runs the README's test command
   snippets.py links PAGE...                      relative links and their anchors resolve
+  snippets.py internal --root DIR                no machine paths or internal references
 
 Conventions (CONTRIBUTING.md, "Documentation"):
   ```sh       run by bash -e in a fresh temporary directory holding a copy of
@@ -297,6 +298,30 @@ def check_links(pages):
     return 1 if broken else 0
 
 
+# Spelled in pieces so that this file does not match itself.
+INTERNAL = re.compile("|".join([r"/" + "work/", r"\b" + "DES" + r"IGN\b", r"\b" + "TE" + r"AM\.md\b",
+                                r"\b" + "iss" + r"ues? #?\d+\b"]))
+SOURCES = (".h", ".cpp", ".md", ".json", ".py", ".cmake", ".txt", ".in")
+
+
+def check_internal(root):
+    """The repository speaks to users and contributors: no machine paths and
+    no references to internal notes or trackers, in code, docs or scripts."""
+    found = []
+    for folder, dirs, files in os.walk(root):
+        dirs[:] = [d for d in dirs if not d.startswith((".", "build", "out"))]
+        for name in files:
+            path = os.path.join(folder, name)
+            if not (name.endswith(SOURCES) or os.path.relpath(folder, root) in ("scripts", ".ci")):
+                continue
+            with open(path, encoding="utf-8", errors="replace") as f:
+                for number, line in enumerate(f, 1):
+                    if INTERNAL.search(line):
+                        found.append(f"{os.path.relpath(path, root)}:{number}: {line.strip()}")
+    print("\n".join(found) if found else "no machine paths or internal references")
+    return 1 if found else 0
+
+
 def check_ci(root):
     """CI runs exactly the test command of the README's set-up block."""
     blocks, _ = parse(os.path.join(root, "README.md"))
@@ -331,6 +356,8 @@ def main():
     commands.add_argument("--cli", required=True)
     links = sub.add_parser("links")
     links.add_argument("pages", nargs="+")
+    internal = sub.add_parser("internal")
+    internal.add_argument("--root", required=True)
     ci = sub.add_parser("ci")
     ci.add_argument("--root", required=True)
     run = sub.add_parser("run")
@@ -350,6 +377,8 @@ def main():
         return check_commands(args.root, args.cli)
     if args.command == "links":
         return check_links(args.pages)
+    if args.command == "internal":
+        return check_internal(args.root)
     if args.command == "ci":
         return check_ci(args.root)
     if args.command == "extract-cpp":
