@@ -1,6 +1,6 @@
 // analyze-model, verify-tracking (every plant) and plan-reference with
 // default options when ages are in other units: the paper's model rescaled in
-// age by c (A = 2c, mu = 0.1/c, k(a) = k0 (a/c)(2 - a/c)/c, D in [0.5, 1.5]/c,
+// age by c (A = 2c, mu = 0.1/c, k(a) = k0 (a/c)(2 - a/c)/c, p = 1/c, D in [0.5, 1.5]/c,
 // times c for the reference, the gains and the horizon). The scaling law is
 // the independent check: D* = 1/c, spectrum s/c, and the tracked output at
 // time c t equals the paper's at time t; a plan's margin scales by 1/c.
@@ -52,7 +52,7 @@ fs::path model(double c) {
                {{"age_max", 2 * c},
                 {"mortality", "mu"},
                 {"birth_kernel", "k0 * (a/c) * (2 - a/c) / c"},
-                {"output_weight", "1"},
+                {"output_weight", "1 / c"},  // y = <p, x> is then the paper's y
                 {"constants", {{"mu", 0.1 / c}, {"k0", 2.0}, {"c", c}}},
                 {"dilution_bounds", {0.5 / c, 1.5 / c}},
                 {"calibrate", {{"constant", "k0"}, {"equilibrium_dilution", 1.0 / c}}}});

@@ -90,7 +90,8 @@ TEST(CertificateCoverage, WrongFormulaDerivativeIsExit2NamingTheField) {
   const auto r = run("verify-tracking " + scenario.string() + " --output " + out.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("reference.derivative"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("difference 0.1"), std::string::npos) << r.out;
+  // y' = 0.1 cos t: the reported rate is within 0.1 of 0, never 0 at the worst point.
+  EXPECT_NE(r.out.find("it gives 0 but y changes at the rate"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(out));
 }
 

@@ -23,8 +23,8 @@ std::string error_field(const Json& json) {
 }
 
 Json formula(const std::string& extra) {
-  return parse_json_text(R"({"type": "formula", "y": "2 + 0.1*sin(t)", "tail": "periodic",
-                             "tail_time": 6.283185307179586)" +
+  return parse_json_text(R"j({"type": "formula", "y": "2 + 0.1*sin(t)", "tail": "periodic",
+                             "tail_time": 6.283185307179586)j" +
                              extra + "}",
                          "reference");
 }
@@ -35,15 +35,15 @@ TEST(ReferenceChecks, FormulaDerivativeMayBeOmitted) {
 }
 
 TEST(ReferenceChecks, AWrongDerivativeNamesItsField) {
-  EXPECT_EQ(error_field(formula(R"(, "derivative": "0")")), "reference.derivative");
-  EXPECT_EQ(error_field(formula(R"(, "derivative": "0.1*cos(t)")")), "(no error)");
+  EXPECT_EQ(error_field(formula(R"j(, "derivative": "0")j")), "reference.derivative");
+  EXPECT_EQ(error_field(formula(R"j(, "derivative": "0.1*cos(t)")j")), "(no error)");
 }
 
 TEST(ReferenceChecks, AWrongPeriodNamesTheTailTime) {
   const Json json = parse_json_text(
-      R"({"type": "formula", "y": "2 + 0.1*sin(t)", "tail": "periodic", "tail_time": 6})",
+      R"j({"type": "formula", "y": "2 + 0.1*sin(t)", "tail": "periodic", "tail_time": 6})j",
       "reference");
-EXPECT_EQ(error_field(json), "reference.tail_time");
+  EXPECT_EQ(error_field(json), "reference.tail_time");
 }
 
 TEST(ReferenceChecks, DegreeOneFileIsRejected) {
