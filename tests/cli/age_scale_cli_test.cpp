@@ -81,7 +81,7 @@ TEST_P(AgeScale, AnalyzeModelFindsTheScaledSpectrum) {
   EXPECT_NEAR(r["equilibrium_dilution"].get<double>() * c, 1.0, 1e-10);
   EXPECT_TRUE(r["spectrum_complete"].get<bool>());
   ASSERT_GE(r["spectrum"].size(), 5u);
-  // The paper's printed roots (DESIGN §7.1): -2.0169 +- 4.4134j, -2.4935 +- 7.6160j.
+  // The paper's printed roots (docs/equations.md): -2.0169 +- 4.4134j, -2.4935 +- 7.6160j.
   EXPECT_NEAR(r["spectrum"][1][0].get<double>() * c, -2.0169, 1e-4);
   EXPECT_NEAR(r["spectrum"][1][1].get<double>() * c, 4.4134, 1e-4);
   EXPECT_NEAR(r["spectrum"][3][0].get<double>() * c, -2.4935, 1e-4);
