@@ -90,6 +90,31 @@ add_library(yieldtrack::yieldtrack ALIAS yieldtrack)
 target_link_libraries(yieldtrack INTERFACE yieldtrack_model yieldtrack_tracker yieldtrack_planner
                       yieldtrack_io yieldtrack_report)
 
+# The Python module (python/): ON when pybind11 and a Python 3 with numpy are found.
+# The interpreter is the first python3 on PATH that imports numpy (or -DPython3_EXECUTABLE).
+if(NOT DEFINED Python3_EXECUTABLE)
+  find_program(yieldtrack_path_python3 NAMES python3)
+  foreach(candidate ${yieldtrack_path_python3} /usr/bin/python3)
+    execute_process(COMMAND ${candidate} -c "import numpy" RESULT_VARIABLE numpy_missing
+                    OUTPUT_QUIET ERROR_QUIET)
+    if(numpy_missing EQUAL 0)
+      set(Python3_EXECUTABLE ${candidate} CACHE FILEPATH "Python 3 for the yieldtrack module")
+      break()
+    endif()
+  endforeach()
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+set(PYBIND11_FINDPYTHON ON)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(pybind11_FOUND)
+  set(yieldtrack_python_default ON)
+else()
+  set(yieldtrack_python_default OFF)
+endif()
+option(YIELDTRACK_PYTHON "Build the Python module (python/)" ${yieldtrack_python_default})
+
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(yieldtrack_cli ${cli_sources})
 yieldtrack_precompile(yieldtrack_cli <CLI/CLI.hpp> <nlohmann/json.hpp>)
@@ -138,6 +163,10 @@ if(YIELDTRACK_BUILD_BENCH)
       YIELDTRACK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
       YIELDTRACK_CLI="$<TARGET_FILE:yieldtrack_cli>")
   endforeach()
+endif()
+
+if(YIELDTRACK_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # --- install ---

@@ -9,11 +9,13 @@
 #include <string>
 
 #include "cli/commands.h"
+#include <yieldtrack/io/analysis_json.h>
 #include <yieldtrack/io/json_util.h>
 #include <yieldtrack/io/model_json.h>
 #include <yieldtrack/model/assumptions.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/initial_profile.h>
+#include <yieldtrack/model/model_analysis.h>
 #include <yieldtrack/model/number_text.h>
 #include <yieldtrack/model/spectrum.h>
 
@@ -50,10 +52,6 @@ SpectrumOptions parse_box(const std::string& text) {
   return options;
 }
 
-io::Json check_json(const AssumptionCheck& check) {
-  return {{"ok", check.ok}, {"message", check.message}};
-}
-
 std::string root_text(std::complex<double> s) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.5f", s.real());
@@ -63,86 +61,57 @@ std::string root_text(std::complex<double> s) {
   return text + (s.imag() > 0 ? " + " : " - ") + buffer + "j";
 }
 
-int run(const Options& options) {
-  const AgeModel model = io::load_model_file(options.model);
-  const AssumptionCheck a1 = check_a1(model), a2 = check_a2(model);
-  if (!a1.ok) throw InputError(options.model, "", a1.message);
-  if (!a2.ok) throw InputError(options.model + ": dilution_bounds", "", a2.message);
-  const Equilibrium equilibrium = Equilibrium::compute(model);
-  const double d = equilibrium.dilution();
-  const AssumptionCheck b1 = check_b1(model, d);
-  if (!b1.ok) throw InputError(options.model + ": dilution_bounds", "", b1.message);
-  const SpectrumOptions box = parse_box(options.box);
-  const Spectrum spectrum = [&] {
-    try {
-      return compute_spectrum(equilibrium, box);
-    } catch (const InputError& e) {  // name the option the user typed
-      if (e.field() != "spectrum_box") throw;
-      throw InputError("--spectrum-box", e.value(), e.rule());
-    }
-  }();
-  const B3Check b3 = check_b3(equilibrium);
+ModelAnalysis analyze(const AgeModel& model, const Options& options) {
+  ModelAnalysisOptions o;
+  o.source = options.model;
+  o.spectrum = parse_box(options.box);
+  if (!options.profile.empty()) {
+    o.initial_profile = AgeFunction::formula(options.profile, model.constants, "--initial-profile");
+  }
+  o.make_compatible = options.make_compatible;
+  try {
+    return analyze_model(model, o);
+  } catch (const InputError& e) {  // name the option the user typed
+    if (e.field() != "spectrum_box") throw;
+    throw InputError("--spectrum-box", e.value(), e.rule());
+  }
+}
 
-  io::Json report;
-  report["model"] = options.model;
-  report["equilibrium_dilution"] = d;
+void print_report(const ModelAnalysis& r, const AgeModel& model, const Options& options) {
   std::cout << "yieldtrack analyze-model " << options.model << "\n";
   if (model.calibration) {
     const std::string& name = model.calibration->constant;
-    report["calibrated_constants"] = {{name, model.constants.at(name)}};
     std::cout << "  calibrated " << name << " = " << significant(model.constants.at(name))
               << " so that D* = " << significant(model.calibration->equilibrium_dilution) << "\n";
   }
-  std::cout << "  D* = " << significant(d)
-            << "   mean age of k~ = " << significant(equilibrium.mean_age()) << "\n";
-  io::Json roots = io::Json::array();
-  for (const auto& s : spectrum.roots) roots.push_back({s.real(), s.imag()});
-  report["spectrum"] = roots;
-  report["spectrum_count"] = spectrum.counted;
-  report["spectrum_complete"] = spectrum.complete;
-  report["spectrum_box"] = {{"re_min", box.re_min}, {"re_max", box.re_max}, {"im_max", box.im_max}};
+  std::cout << "  D* = " << significant(r.dilution)
+            << "   mean age of k~ = " << significant(r.mean_age) << "\n";
+  const Spectrum& spectrum = r.spectrum;
   std::cout << "  spectrum: " << spectrum.counted << " roots counted, " << spectrum.roots.size()
-            << " found in " << significant(box.re_min) << " < Re s < " << significant(box.re_max)
-            << ", |Im s| < " << significant(box.im_max)
+            << " found in " << significant(r.box.re_min) << " < Re s < "
+            << significant(r.box.re_max) << ", |Im s| < " << significant(r.box.im_max)
             << (spectrum.complete ? "" : "  (INCOMPLETE)") << "\n   ";
   for (std::size_t i = 0; i < spectrum.roots.size() && i < 7; ++i)
     std::cout << " " << root_text(spectrum.roots[i]) << (i + 1 < spectrum.roots.size() ? "," : "");
   std::cout << (spectrum.roots.size() > 7 ? " ...\n" : "\n");
-  io::Json assumptions = {{"A1", check_json(a1)}, {"A2", check_json(a2)}, {"B1", check_json(b1)}};
-  assumptions["B3"] = {{"ok", b3.ok},
-                       {"message", b3.message},
-                       {"lambda", b3.lambda},
-                       {"value", b3.value},
-                       {"sigma_max", b3.sigma_max},
-                       {"lambda_at_sigma_max", b3.lambda_at_sigma_max}};
-  for (const auto* check : {&a1, &a2, &b1}) std::cout << "  " << check->message << "\n";
-  std::cout << "  " << b3.message << "\n";
-
-  std::optional<A3Check> a3;
-  if (!options.profile.empty()) {
-    AgeFunction x0 = AgeFunction::formula(options.profile, model.constants, "--initial-profile");
-    if (options.make_compatible) x0 = make_compatible(equilibrium, x0);
-    a3 = check_a3(equilibrium, x0);
-    const double projection = equilibrium.projection([&](double a) { return x0(a); });
-    assumptions["A3"] = {{"ok", a3->ok},
-                         {"message", a3->message},
-                         {"minimum", a3->minimum},
-                         {"argmin", a3->argmin},
-                         {"boundary_value", a3->boundary_value},
-                         {"birth_integral", a3->birth_integral},
-                         {"output", a3->output}};
-    report["initial_profile"] = x0.description();
-    report["projection"] = projection;
-    std::cout << "  initial profile x0 = " << x0.description() << "\n  " << a3->message
-              << "\n  Pi(x0) = " << significant(projection)
+  for (const auto* check : {&r.a1, &r.a2, &r.b1}) std::cout << "  " << check->message << "\n";
+  std::cout << "  " << r.b3.message << "\n";
+  if (r.a3) {
+    std::cout << "  initial profile x0 = " << r.initial_profile->description() << "\n  "
+              << r.a3->message << "\n  Pi(x0) = " << significant(r.projection)
               << "  (under D = D*, y(t) -> Pi(x0) because <p, x*> = 1)\n";
   }
-  report["assumptions"] = assumptions;
+}
+
+int run(const Options& options) {
+  const AgeModel model = io::load_model_file(options.model);
+  const ModelAnalysis r = analyze(model, options);
+  print_report(r, model, options);
   if (!options.output.empty()) {
-    io::write_json_atomically(options.output, report);
+    io::write_json_atomically(options.output, io::analysis_to_json(r, model, options.model));
     std::cout << "  wrote " << options.output << "\n";
   }
-  if (a3 && !a3->ok) throw InputError("--initial-profile", options.profile, a3->message);
+  if (r.a3 && !r.a3->ok) throw InputError("--initial-profile", options.profile, r.a3->message);
   return 0;
 }
 

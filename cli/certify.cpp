@@ -12,6 +12,7 @@
 
 #include "cli/commands.h"
 #include <yieldtrack/io/certificate_json.h>
+#include <yieldtrack/io/command_json.h>
 #include <yieldtrack/io/json_util.h>
 #include <yieldtrack/io/scenario_json.h>
 #include <yieldtrack/model/errors.h>
@@ -57,21 +58,12 @@ int run(const Options& o) {
   std::cout << "yieldtrack certify " << o.scenario << "\n"
             << certificate_report(result.certificate);
   for (const auto& w : result.warnings) std::cout << "  warning: " << w << "\n";
-  io::Json json;
-  json["certificate"] = io::certificate_to_json(result.certificate);
-  json["scenario"] = o.scenario;
-  json["validity"] = {{"in_class", result.validity.in_class},
-                      {"sup_ratio", result.validity.sup_ratio},
-                      {"inf_ratio", result.validity.inf_ratio},
-                      {"message", result.validity.message}};
-  json["warnings"] = result.warnings;
   if (result.lyapunov) {
     std::cout << "  simulation check (exact plant): " << (result.lyapunov->ok ? "OK" : "VIOLATED")
               << "\n    " << result.lyapunov->message << "\n";
-    json["lyapunov_check"] = io::lyapunov_check_to_json(*result.lyapunov, o.series);
   }
   if (!o.output.empty()) {
-    io::write_json_atomically(o.output, json);
+    io::write_json_atomically(o.output, io::certify_output_json(result, o.scenario, o.series));
     std::cout << "  wrote " << o.output << "\n";
   }
   return 0;

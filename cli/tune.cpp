@@ -12,6 +12,7 @@
 
 #include "cli/commands.h"
 #include <yieldtrack/io/certificate_json.h>
+#include <yieldtrack/io/command_json.h>
 #include <yieldtrack/io/json_util.h>
 #include <yieldtrack/io/scenario_json.h>
 #include <yieldtrack/model/errors.h>
@@ -74,10 +75,7 @@ int run(const Options& o) {
   print_row("after", r.best, r.best_objective, r.best_certificate);
   std::cout << "  tuned certificate: " << certificate_summary(r.best_certificate) << "\n";
   if (!o.output.empty()) {
-    io::Json json;
-    json["tuning"] = io::tuning_to_json(r);
-    json["scenario"] = o.scenario;
-    io::write_json_atomically(o.output, json);
+    io::write_json_atomically(o.output, io::tuning_output_json(r, o.scenario));
     std::cout << "  wrote " << o.output << "\n";
   }
   return 0;

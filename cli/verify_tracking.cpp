@@ -9,7 +9,7 @@
 #include <string>
 
 #include "cli/commands.h"
-#include <yieldtrack/io/certificate_json.h>
+#include <yieldtrack/io/command_json.h>
 #include <yieldtrack/io/result_json.h>
 #include <yieldtrack/io/scenario_json.h>
 #include <yieldtrack/model/errors.h>
@@ -64,9 +64,8 @@ int run(const Options& o) {
     scenario.plant.plant = o.plant;
   }
   VerificationResult result = verify_tracking(scenario, {o.compare});
-  io::Json json = io::verification_to_json(result, scenario);
   const Certificate certificate = certify_scenario(scenario).certificate;  // Theorem 1
-  io::add_certificate(json, io::certificate_to_json(certificate));
+  const io::Json json = io::verification_output_json(result, scenario, certificate);
   if (!o.csv.empty()) io::write_file_atomically(o.csv, io::series_to_csv(result));
   io::write_json_atomically(o.output, json);
   print_summary(result, scenario);

@@ -13,7 +13,9 @@
 // (model/errors.h).
 #pragma once
 
+#include <yieldtrack/io/analysis_json.h>
 #include <yieldtrack/io/certificate_json.h>
+#include <yieldtrack/io/command_json.h>
 #include <yieldtrack/io/json_util.h>
 #include <yieldtrack/io/model_json.h>
 #include <yieldtrack/io/pipeline_json.h>
@@ -29,6 +31,7 @@
 #include <yieldtrack/model/equilibrium.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/initial_profile.h>
+#include <yieldtrack/model/model_analysis.h>
 #include <yieldtrack/model/number_text.h>
 #include <yieldtrack/model/quadrature.h>
 #include <yieldtrack/model/reference.h>

@@ -1,0 +1,26 @@
+// The JSON files the commands write, assembled in one place so that the CLI
+// and the Python module write the same document for the same inputs:
+//   verify-tracking --output: the result JSON (io/result_json.h) with the
+//     certificate of Theorem 1 in "certificate";
+//   certify --output: {"certificate", "scenario", "validity", "warnings", "lyapunov_check"};
+//   tune --output: {"tuning", "scenario"}.
+// `source` is what the file names as "scenario" (the CLI: the scenario path).
+// Thread-safety: pure functions of their arguments.
+#pragma once
+
+#include <string>
+
+#include <yieldtrack/io/json_util.h>
+#include <yieldtrack/tracker/certificate_scenario.h>
+#include <yieldtrack/tracker/tuning.h>
+#include <yieldtrack/tracker/verification.h>
+
+namespace yieldtrack::io {
+
+Json verification_output_json(const VerificationResult& result, const Scenario& scenario,
+                              const Certificate& certificate);
+// `series`: also the V series of the Lyapunov check.
+Json certify_output_json(const ScenarioCertificate& result, const std::string& source, bool series);
+Json tuning_output_json(const TuningResult& result, const std::string& source);
+
+}  // namespace yieldtrack::io

@@ -1,0 +1,35 @@
+#include <yieldtrack/io/certificate_json.h>
+#include <yieldtrack/io/command_json.h>
+#include <yieldtrack/io/result_json.h>
+
+namespace yieldtrack::io {
+
+Json verification_output_json(const VerificationResult& result, const Scenario& scenario,
+                              const Certificate& certificate) {
+  Json json = verification_to_json(result, scenario);
+  add_certificate(json, certificate_to_json(certificate));
+  return json;
+}
+
+Json certify_output_json(const ScenarioCertificate& result, const std::string& source,
+                         bool series) {
+  Json json;
+  json["certificate"] = certificate_to_json(result.certificate);
+  json["scenario"] = source;
+  json["validity"] = {{"in_class", result.validity.in_class},
+                      {"sup_ratio", result.validity.sup_ratio},
+                      {"inf_ratio", result.validity.inf_ratio},
+                      {"message", result.validity.message}};
+  json["warnings"] = result.warnings;
+  if (result.lyapunov) json["lyapunov_check"] = lyapunov_check_to_json(*result.lyapunov, series);
+  return json;
+}
+
+Json tuning_output_json(const TuningResult& result, const std::string& source) {
+  Json json;
+  json["tuning"] = tuning_to_json(result);
+  json["scenario"] = source;
+  return json;
+}
+
+}  // namespace yieldtrack::io

@@ -1,0 +1,281 @@
+#include "commands.h"
+
+#include <pybind11/stl.h>
+
+#include <optional>
+
+#include "documents.h"
+#include "library_lock.h"
+#include <yieldtrack/io/analysis_json.h>
+#include <yieldtrack/io/command_json.h>
+#include <yieldtrack/io/reference_json.h>
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/model_analysis.h>
+#include <yieldtrack/report/pipeline.h>
+#include <yieldtrack/report/summary.h>
+
+namespace yieldtrack::python {
+namespace {
+
+// Keeps a C++ result alive while numpy views of its series exist.
+template <class T>
+py::capsule owner(std::shared_ptr<T> value) {
+  return py::capsule(new std::shared_ptr<T>(std::move(value)),
+                     [](void* p) { delete static_cast<std::shared_ptr<T>*>(p); });
+}
+
+py::dict run_series(const ClosedLoopResult& run, const py::handle& keep) {
+  py::dict series;
+  series["t"] = view(run.t, keep);
+  series["y"] = view(run.y, keep);
+  series["y_ref"] = view(run.y_ref, keep);
+  series["dilution"] = view(run.dilution, keep);
+  series["z1"] = view(run.z1, keep);
+  series["z2"] = view(run.z2, keep);
+  series["log_error"] = view(run.log_error, keep);
+  series["theta"] = view(run.theta, keep);
+  series["feedforward"] = view(run.feedforward, keep);
+  return series;
+}
+
+std::optional<AgeFunction> initial_profile(const py::object& x0, const AgeModel& model) {
+  if (x0.is_none()) return std::nullopt;
+  if (py::isinstance<py::str>(x0)) {
+    return AgeFunction::formula(x0.cast<std::string>(), model.constants, "initial_profile");
+  }
+  if (PyCallable_Check(x0.ptr())) return sample_callable(x0, model.age_max, "initial_profile");
+  throw InputError("initial_profile", brief_repr(x0),
+                   "must be a formula string in a or a callable of a numpy array of ages");
+}
+
+SpectrumOptions spectrum_box(const py::object& box) {
+  SpectrumOptions o;
+  if (box.is_none()) return o;
+  py::array v = finite_array(box, "spectrum_box");
+  if (v.size() != 3) {
+    throw InputError("spectrum_box", brief_repr(box),
+                     "must be three numbers (re_min, re_max, im_max)");
+  }
+  const double* x = static_cast<const double*>(v.data());
+  o.re_min = x[0], o.re_max = x[1], o.im_max = x[2];
+  return o;
+}
+
+py::tuple analyze(const ModelDocument& model, const py::object& x0, bool make_compatible,
+                  const py::object& box) {
+  ModelAnalysisOptions o;
+  o.source = model.source;
+  o.spectrum = spectrum_box(box);
+  o.initial_profile = initial_profile(x0, model.value);
+  o.make_compatible = make_compatible;
+  const ModelAnalysis r = compute([&] { return analyze_model(model.value, o); });
+  if (r.a3 && !r.a3->ok) {
+    throw InputError("initial_profile", r.initial_profile->description(), r.a3->message);
+  }
+  return py::make_tuple(from_json(io::analysis_to_json(r, model.value, model.source)), py::dict());
+}
+
+struct Simulation {
+  Scenario scenario;
+  VerificationResult result;
+  Certificate certificate;
+};
+
+py::tuple simulate(const ScenarioDocument& doc, const std::optional<std::string>& plant,
+                   bool compare) {
+  auto s = std::make_shared<Simulation>();
+  s->scenario = doc.value;
+  if (plant) {
+    if (*plant != "characteristics" && *plant != "galerkin" && *plant != "upwind") {
+      throw InputError("plant", *plant, "must be characteristics, galerkin or upwind");
+    }
+    s->scenario.plant.plant = *plant;
+  }
+  const io::Json json = compute([&] {
+    s->result = verify_tracking(s->scenario, {compare});
+    s->certificate = certify_scenario(s->scenario).certificate;  // Theorem 1
+    return io::verification_output_json(s->result, s->scenario, s->certificate);
+  });
+  py::capsule keep = owner(s);
+  py::dict series = run_series(s->result.run, keep);
+  if (s->result.galerkin) {
+    series["residual"] = view(s->result.galerkin->residual, keep);
+    series["residual_relative"] = view(s->result.galerkin->residual_relative, keep);
+  }
+  return py::make_tuple(from_json(json), series);
+}
+
+double positive(double value, const char* field) {
+  if (!(value > 0) || !std::isfinite(value)) {
+    throw InputError(field, format_number(value), "must be a positive finite number");
+  }
+  return value;
+}
+
+std::optional<double> finite(const std::optional<double>& value, const char* field) {
+  if (value && !std::isfinite(*value)) {
+    throw InputError(field, format_number(*value), "must be finite");
+  }
+  return value;
+}
+
+CertificateOptions certificate_options(const py::dict& kw) {
+  CertificateOptions c;
+  auto get = [&](const char* key) -> std::optional<double> {
+    if (!kw.contains(key) || kw[key].is_none()) return std::nullopt;
+    return finite_number(kw[key], key);
+  };
+  if (auto f = get("target_fraction")) {
+    if (!(*f > 0 && *f < 1))
+      throw InputError("target_fraction", format_number(*f), "must be in (0, 1)");
+    c.target_fraction = *f;
+  }
+  if (auto z = get("overshoot_deviation"))
+    c.overshoot_deviation = positive(*z, "overshoot_deviation");
+  if (auto a = get("alpha2")) c.alpha2 = positive(*a, "alpha2");
+  c.log10_overshoot_cap = finite(get("overshoot_cap"), "overshoot_cap");
+  c.sigma = finite(get("sigma"), "sigma");
+  c.M = finite(get("M"), "M");
+  c.alpha1 = finite(get("alpha1"), "alpha1");
+  return c;
+}
+
+py::tuple certify(const ScenarioDocument& doc, bool check_simulation, bool series,
+                  const py::kwargs& kw) {
+  for (auto item : kw) {
+    const std::string key = py::str(item.first);
+    static const char* known[] = {
+        "target_fraction", "overshoot_cap", "overshoot_deviation", "sigma", "M",
+        "alpha1",          "alpha2"};
+    if (std::none_of(std::begin(known), std::end(known), [&](const char* k) { return key == k; }))
+      throw InputError(key, "", "unknown option of certify");
+  }
+  ScenarioCertificateOptions options;
+  options.certificate = certificate_options(kw);
+  options.check_simulation = check_simulation;
+  const io::Json json = compute([&] {
+    return io::certify_output_json(certify_scenario(doc.value, options), doc.source, series);
+  });
+  return py::make_tuple(from_json(json), py::dict());
+}
+
+GainRange gain_range(const py::object& range, const char* field, GainRange fallback) {
+  if (range.is_none()) return fallback;
+  py::array v = finite_array(range, field);
+  if (v.size() != 2) {
+    throw InputError(field, brief_repr(range), "must be (min, max)");
+  }
+  const double* x = static_cast<const double*>(v.data());
+  return {x[0], x[1]};
+}
+
+// Calls a Python progress callback from inside a computation (takes the GIL).
+std::function<void(const std::string&)> progress_callback(const py::object& progress) {
+  if (progress.is_none()) return {};
+  auto f = std::make_shared<py::object>(progress);
+  return [f](const std::string& line) {
+    py::gil_scoped_acquire acquire;
+    (*f)(line);
+  };
+}
+
+py::tuple tune(const ScenarioDocument& doc, const std::string& objective, const py::object& gamma,
+               const py::object& l1, const py::object& l2, std::optional<int> max_evaluations,
+               bool supremum, const py::object& progress) {
+  TuningOptions o;
+  if (objective == "guaranteed") {
+    o.objective = TuningOptions::Objective::kGuaranteed;
+  } else if (objective == "simulated") {
+    o.objective = TuningOptions::Objective::kSimulated;
+  } else {
+    throw InputError("objective", objective, "must be 'guaranteed' or 'simulated'");
+  }
+  const bool simulated = o.objective == TuningOptions::Objective::kSimulated;
+  o.use_supremum = supremum;
+  o.gamma = gain_range(gamma, "gamma_range", o.gamma);
+  o.l1 = gain_range(l1, "l1_range", o.l1);
+  o.l2 = gain_range(l2, "l2_range", o.l2);
+  if (max_evaluations && *max_evaluations <= 0) {
+    throw InputError("max_evaluations", std::to_string(*max_evaluations), "must be positive");
+  }
+  o.max_evaluations = max_evaluations ? *max_evaluations : (simulated ? 60 : 200);
+  o.progress_every = simulated ? 5 : 20;
+  o.progress = progress_callback(progress);
+  validate_tuning(o);
+  const io::Json json =
+      compute([&] { return io::tuning_output_json(tune_scenario(doc.value, o), doc.source); });
+  return py::make_tuple(from_json(json), py::dict());
+}
+
+struct Planned {
+  PlannedReference planned;
+};
+
+py::tuple plan(const PlanDocument& doc, int samples, int max_iterations, double tolerance) {
+  if (samples < 2) throw InputError("samples", std::to_string(samples), "must be >= 2");
+  if (max_iterations < 1) {
+    throw InputError("max_iterations", std::to_string(max_iterations), "must be >= 1");
+  }
+  PlanOptions options;
+  options.max_iterations = max_iterations;
+  options.tolerance = positive(tolerance, "tolerance");
+  auto p = std::make_shared<Planned>();
+  const io::Json json = compute([&] {
+    p->planned = io::plan_from_spec(doc.value, options);
+    p->planned.summary.require_usable();
+    return io::reference_to_json(p->planned, samples);
+  });
+  py::dict extra;
+  extra["report"] = py::str(p->planned.summary.full_report());
+  extra["reference"] =
+      py::cast(std::const_pointer_cast<YieldReference>(ReferencePtr(p->planned.reference)));
+  return py::make_tuple(from_json(json), extra);
+}
+
+py::tuple pipeline(const PipelineDocument& doc, const py::object& out_dir, bool csv,
+                   const py::object& progress) {
+  report::PipelineOptions options;
+  options.out_dir = py::str(py::module_::import("os").attr("fspath")(out_dir)).cast<std::string>();
+  options.csv = csv;
+  options.progress = progress_callback(progress);
+  auto r = std::make_shared<report::PipelineResult>();
+  const io::Json json = compute([&] {
+    std::error_code ec;
+    std::filesystem::create_directories(options.out_dir, ec);
+    *r = report::run_pipeline(doc.value, options);
+    return report::summary_json(r->summary);
+  });
+  py::capsule keep = owner(r);
+  py::dict extra;
+  py::dict runs;
+  for (const ClosedLoopResult& run : r->runs) runs[py::str(run.plant)] = run_series(run, keep);
+  extra["runs"] = runs;
+  extra["files"] = py::cast(r->files);
+  extra["reference"] =
+      py::cast(std::const_pointer_cast<YieldReference>(ReferencePtr(r->plan.reference)));
+  return py::make_tuple(from_json(json), extra);
+}
+
+}  // namespace
+
+std::mutex& library_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+void register_commands(py::module_& m) {
+  using namespace pybind11::literals;
+  m.def("_analyze", &analyze, "model"_a, "initial_profile"_a = py::none(),
+        "make_compatible"_a = false, "spectrum_box"_a = py::none());
+  m.def("_simulate", &simulate, "scenario"_a, "plant"_a = py::none(), "compare"_a = false);
+  m.def("_certify", &certify, "scenario"_a, "check_simulation"_a = false, "series"_a = false);
+  m.def("_tune", &tune, "scenario"_a, "objective"_a = "guaranteed", "gamma_range"_a = py::none(),
+        "l1_range"_a = py::none(), "l2_range"_a = py::none(), "max_evaluations"_a = py::none(),
+        "supremum"_a = false, "progress"_a = py::none());
+  m.def("_plan", &plan, "plan"_a, "samples"_a = 201, "max_iterations"_a = 500,
+        "tolerance"_a = 1e-9);
+  m.def("_pipeline", &pipeline, "pipeline"_a, "out_dir"_a, "csv"_a = false,
+        "progress"_a = py::none());
+}
+
+}  // namespace yieldtrack::python

@@ -1,0 +1,12 @@
+// The functions of the Python module: analyze, plan, simulate, certify, tune,
+// pipeline; each returns (dict equal to the file the CLI writes, {name: numpy view}).
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+namespace yieldtrack::python {
+
+void register_commands(pybind11::module_& m);
+void register_objects(pybind11::module_& m);  // references and plants (objects.cpp)
+
+}  // namespace yieldtrack::python

@@ -1,0 +1,202 @@
+#include "documents.h"
+
+#include <pybind11/stl.h>
+
+#include <yieldtrack/io/model_json.h>
+#include <yieldtrack/io/scenario_json.h>
+#include <yieldtrack/model/chebyshev_function.h>
+#include <yieldtrack/model/errors.h>
+
+namespace yieldtrack::python {
+namespace {
+
+constexpr const char* kCallableRule =
+    "a Python callable is accepted for mortality, birth_kernel, output_weight and "
+    "initial_profile";
+
+// Where a callable of a document goes: the JSON path and the function it replaces.
+struct Slot {
+  std::string path;
+  AgeFunction* function;
+  double age_max;  // the callable is sampled on [0, A]
+};
+
+void model_slots(std::vector<Slot>& slots, const std::string& prefix, AgeModel& model) {
+  const std::string p = prefix.empty() ? "" : prefix + ".";
+  slots.push_back({p + "mortality", &model.mortality, model.age_max});
+  slots.push_back({p + "birth_kernel", &model.birth_kernel, model.age_max});
+  slots.push_back({p + "output_weight", &model.output_weight, model.age_max});
+}
+
+// A model cannot be calibrated once a callable replaced one of its functions.
+void reject_calibration(const io::Json& json, const CallableInput& c) {
+  const auto dot = c.path.rfind('.');
+  const std::string prefix = dot == std::string::npos ? "" : c.path.substr(0, dot);
+  const io::Json* model = &json;
+  std::string pointer;
+  for (char ch : prefix) pointer += ch == '.' ? '/' : ch;
+  if (!prefix.empty()) {
+    const io::Json::json_pointer at("/" + pointer);
+    if (!json.contains(at)) return;
+    model = &json.at(at);
+  }
+  if (model->is_object() && model->contains("calibrate")) {
+    throw InputError(prefix.empty() ? "calibrate" : prefix + ".calibrate", "",
+                     "cannot calibrate a model whose functions are Python callables; give the "
+                     "constant's value instead");
+  }
+}
+
+void substitute(const JsonInput& input, const std::vector<Slot>& slots) {
+  for (const CallableInput& c : input.callables) {
+    auto slot =
+        std::find_if(slots.begin(), slots.end(), [&](const Slot& s) { return s.path == c.path; });
+    if (slot == slots.end()) throw InputError(c.path, "<callable>", kCallableRule);
+    *slot->function = sample_callable(c.function, slot->age_max, c.path);
+  }
+}
+
+void check_callables(const JsonInput& input) {
+  for (const CallableInput& c : input.callables) reject_calibration(input.json, c);
+}
+
+void parse(const io::Json& json, ModelDocument& d) {
+  d.value = build_model(io::parse_model_spec(json, ""));
+}
+void parse(const io::Json& json, ScenarioDocument& d) {
+  d.value = io::parse_scenario(json, d.base_dir);
+}
+void parse(const io::Json& json, PlanDocument& d) {
+  d.value = io::parse_plan(json, d.base_dir, "");
+}
+void parse(const io::Json& json, PipelineDocument& d) {
+  d.value = io::parse_pipeline(json, d.base_dir, d.source);
+}
+
+std::vector<Slot> slots(ModelDocument& d) {
+  std::vector<Slot> out;
+  model_slots(out, "", d.value);
+  return out;
+}
+std::vector<Slot> slots(ScenarioDocument& d) {
+  std::vector<Slot> out;
+  Scenario& s = d.value;
+  model_slots(out, "model", s.model);
+  if (s.plant_model) model_slots(out, "plant_model", *s.plant_model);
+  if (s.initial_profile.function) {
+    const double A = s.simulated_model().age_max;
+    out.push_back({"initial_profile", &*s.initial_profile.function, A});
+    out.push_back({"initial_profile.formula", &*s.initial_profile.function, A});
+  }
+  return out;
+}
+std::vector<Slot> slots(PlanDocument& d) {
+  std::vector<Slot> out;
+  model_slots(out, "model", d.value.model);
+  return out;
+}
+std::vector<Slot> slots(PipelineDocument& d) {
+  std::vector<Slot> out;
+  model_slots(out, "plan.model", d.value.plan.model);
+  out.push_back({"initial_profile", &d.value.initial_profile, d.value.plan.model.age_max});
+  return out;
+}
+
+std::string fspath(const py::handle& path) {
+  return py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
+}
+
+template <class D>
+std::shared_ptr<D> make_document(const py::object& dict, std::filesystem::path base_dir,
+                                 std::string source) {
+  if (!py::isinstance<py::dict>(dict)) {
+    throw InputError("", brief_repr(dict), "must be a dict");
+  }
+  auto doc = std::make_shared<D>();
+  doc->document = py::module_::import("copy").attr("deepcopy")(dict);
+  doc->source = std::move(source);
+  doc->base_dir = std::move(base_dir);
+  const JsonInput input = to_json(doc->document);
+  check_callables(input);
+  parse(input.json, *doc);
+  substitute(input, slots(*doc));
+  return doc;
+}
+
+// Reads a JSON file with the library's reader (its errors name line and column).
+py::object read_file(const py::object& path) { return from_json(io::read_json_file(fspath(path))); }
+
+template <class D>
+void bind_document(py::module_& m, const char* name, const char* doc) {
+  py::class_<D, std::shared_ptr<D>>(m, name, doc)
+      .def_static(
+          "from_dict",
+          [](const py::object& d, const py::object& base_dir) {
+            return make_document<D>(d,
+                                    base_dir.is_none() ? std::filesystem::current_path()
+                                                       : std::filesystem::path(fspath(base_dir)),
+                                    "<dict>");
+          },
+          py::arg("document"), py::arg("base_dir") = py::none(),
+          "From the JSON format as a dict; relative file names inside are resolved\n"
+          "against base_dir (default: the current folder). Raises InputError.")
+      .def_static(
+          "load",
+          [](const py::object& path) {
+            const std::filesystem::path file = fspath(path);
+            return make_document<D>(read_file(path), file.parent_path(), file.string());
+          },
+          py::arg("path"), "From a JSON file (the format of the command-line program).")
+      .def_readonly("source", &D::source, "the file it was read from, or '<dict>'")
+      .def(
+          "to_dict",
+          [](const D& d) { return py::module_::import("copy").attr("deepcopy")(d.document); },
+          "The document as given (a copy; callables kept).")
+      .def("_yieldtrack_document", [](const D& d, const std::string& path) {
+        (void)path;
+        return d.document;
+      });
+}
+
+}  // namespace
+
+AgeFunction sample_callable(const py::object& function, double age_max, const std::string& field) {
+  py::module_ numpy = py::module_::import("numpy");
+  VectorisedSampler sampler = [&](const std::vector<double>& x) {
+    py::array_t<double> a(static_cast<py::ssize_t>(x.size()), x.data());
+    py::object result = function(a);  // the callable's own exceptions propagate
+    py::array_t<double> values;
+    try {
+      values = numpy.attr("ascontiguousarray")(numpy.attr("broadcast_to")(
+          numpy.attr("asarray")(result, "float64"), py::make_tuple(x.size())));
+    } catch (const py::error_already_set&) {
+      throw InputError(field, brief_repr(result),
+                       "must return one number per age (an array shaped like its argument)");
+    }
+    return std::vector<double>(values.data(), values.data() + values.size());
+  };
+  const std::string name = py::str(py::getattr(function, "__name__", py::str("callable")));
+  return chebyshev_function(sampler, 0.0, age_max, "python:" + name, field);
+}
+
+void register_documents(py::module_& m) {
+  m.def("_read_json", &read_file, py::arg("path"));
+  bind_document<ModelDocument>(
+      m, "Model",
+      "An age-structured chemostat (PDE), (BC), (OE): mortality mu(a), birth "
+      "kernel k(a),\noutput weight p(a) on [0, A], dilution bounds [D_min, "
+      "D_max] (the model JSON format).");
+  bind_document<ScenarioDocument>(
+      m, "Scenario",
+      "A tracking scenario (the scenario JSON format of verify-tracking): "
+      "model, plant_model,\ninitial_profile x0, reference y_ref, controller "
+      "(D_FF)-(D_CL), simulation.");
+  bind_document<PlanDocument>(m, "Plan",
+                              "A reference-planning request (the plan JSON format of "
+                              "plan-reference).");
+  bind_document<PipelineDocument>(m, "Pipeline",
+                                  "A pipeline: plan, verify on the plants, certify (the pipeline "
+                                  "JSON format).");
+}
+
+}  // namespace yieldtrack::python

@@ -1,0 +1,39 @@
+// The input documents of the Python module: Model, Scenario, Plan, Pipeline.
+// Each is read from a dict (the JSON format's Python spelling) or a file
+// through the io/ readers, so that there is one schema with two spellings;
+// Python callables stand where a formula is accepted (mortality, birth_kernel,
+// output_weight, initial_profile) and are sampled once (model/chebyshev_function.h).
+// Thread-safety: a document is immutable after construction; its typed value
+// may be read from several threads; `document` (a Python dict) needs the GIL.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "convert.h"
+#include <yieldtrack/io/pipeline_json.h>
+#include <yieldtrack/io/plan_json.h>
+#include <yieldtrack/tracker/scenario.h>
+
+namespace yieldtrack::python {
+
+template <class Typed>
+struct Document {
+  Typed value;                     // what the io/ reader built (callables substituted)
+  py::object document;             // a deep copy of the dict given (callables kept)
+  std::string source;              // the file it came from, or "<dict>"
+  std::filesystem::path base_dir;  // resolves relative paths inside
+};
+
+using ModelDocument = Document<AgeModel>;
+using ScenarioDocument = Document<Scenario>;
+using PlanDocument = Document<io::PlanSpec>;
+using PipelineDocument = Document<io::PipelineSpec>;
+
+// A Python callable of age (numpy in, numpy out) as a function on [0, age_max].
+AgeFunction sample_callable(const py::object& function, double age_max, const std::string& field);
+
+void register_documents(py::module_& m);
+
+}  // namespace yieldtrack::python

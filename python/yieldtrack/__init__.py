@@ -1,0 +1,199 @@
+"""yieldtrack: plan, verify and certify yield references for age-structured chemostats.
+
+The McKendrick-von Foerster chemostat x_t + x_a = -(mu(a) + D(t)) x, x(0,t) = <k, x[t]>,
+y = <p, x[t]>, controlled by the paper's output feedback (D_FF)-(D_CL).
+
+Inputs are the JSON formats of the command-line program, as dicts or files:
+``Model``, ``Scenario``, ``Plan``, ``Pipeline`` (``from_dict`` / ``load``); a function
+that accepts a file name or a dict accepts those objects too. Where a formula is accepted
+for mortality, birth_kernel, output_weight or initial_profile, a vectorised Python callable
+of a numpy array of ages may stand instead; it is sampled once (piecewise Chebyshev).
+
+Functions: analyze, plan, simulate, certify, tune, pipeline. Every result has ``to_dict()``
+equal to the JSON file the command-line program writes for the same input; its series are
+read-only numpy arrays (``result.t``, ``result.y``, ...) and its other sections attributes
+(``result.metrics.settling_time``, ``result.certificate.rate``).
+
+Errors: ``InputError`` (a ValueError with ``.field``, ``.value``, ``.rule``) for bad input,
+``NumericalError`` (a RuntimeError) for a computation that failed.
+
+Threads: computations release the GIL; they run one at a time (the library is serialised
+by one lock), so other Python threads keep running but simulations do not run in parallel.
+"""
+
+import copy as _copy
+import os as _os
+
+from . import _yieldtrack as _c
+from ._yieldtrack import (
+    InputError,
+    Model,
+    NumericalError,
+    Pipeline,
+    Plan,
+    Plant,
+    Reference,
+    Scenario,
+    __version__,
+)
+
+__all__ = [
+    "InputError", "NumericalError", "Model", "Scenario", "Plan", "Pipeline", "Reference",
+    "Plant", "Record", "Result", "analyze", "plan", "simulate", "certify", "tune", "pipeline",
+    "__version__",
+]
+
+
+class Record:
+    """A read-only attribute view of one section of a result (a JSON object)."""
+
+    def __init__(self, document):
+        self._document = document
+
+    def __getattr__(self, name):
+        if name.startswith("_"):
+            raise AttributeError(name)
+        try:
+            return _wrap(self._document[name])
+        except KeyError:
+            raise AttributeError(f"no field {name!r}; fields: {sorted(self._document)}") from None
+
+    def __getitem__(self, key):
+        return _wrap(self._document[key])
+
+    def __contains__(self, key):
+        return key in self._document
+
+    def __dir__(self):
+        return sorted(self._document)
+
+    def to_dict(self):
+        """A copy of the section as plain Python values."""
+        return _copy.deepcopy(self._document)
+
+    def __repr__(self):
+        return f"Record({self._document!r})"
+
+
+def _wrap(value):
+    return Record(value) if isinstance(value, dict) else value
+
+
+class Result(Record):
+    """A result: ``to_dict()`` equals the JSON the command-line program writes;
+    series are numpy arrays (read-only views, no copies), other fields attributes."""
+
+    def __init__(self, document, extra):
+        super().__init__(document)
+        self._extra = extra
+
+    def __getattr__(self, name):
+        if not name.startswith("_") and name in self._extra:
+            return self._extra[name]
+        return super().__getattr__(name)
+
+    def __dir__(self):
+        return sorted(set(self._document) | set(self._extra))
+
+    def __repr__(self):
+        return f"{type(self).__name__}(fields={sorted(self._document)}, series={sorted(self._extra)})"
+
+
+class AnalysisResult(Result):
+    """analyze(): D* (``equilibrium_dilution``), the spectrum, the assumption checks."""
+
+
+class SimulationResult(Result):
+    """simulate(): series t, y, y_ref, dilution, z1, z2, log_error, theta, feedforward
+    (numpy), and metrics, validity, certificate, warnings as in the result JSON."""
+
+
+class CertificateResult(Result):
+    """certify(): the certificate of Theorem 1, the validity of y_ref, warnings."""
+
+
+class TuningResult(Result):
+    """tune(): the gains and certificates before and after (``tuning``)."""
+
+
+class PlanResult(Result):
+    """plan(): the reference JSON (to_dict), ``reference`` (a Reference) and ``report``."""
+
+
+class PipelineResult(Result):
+    """pipeline(): summary.json (to_dict), ``runs`` {plant: series}, ``files``, ``reference``."""
+
+
+def _document(kind, value, name):
+    if isinstance(value, kind):
+        return value
+    if isinstance(value, dict):
+        return kind.from_dict(value)
+    if isinstance(value, (str, _os.PathLike)):
+        return kind.load(value)
+    raise InputError_(name, repr(value)[:60],
+                      f"must be a {kind.__name__}, a dict in its JSON format or a file name")
+
+
+def InputError_(field, value, rule):  # noqa: N802 (builds the documented exception)
+    error = InputError(f"{field} = {value}: {rule}")
+    error.field, error.value, error.rule = field, value, rule
+    return error
+
+
+def analyze(model, initial_profile=None, *, make_compatible=False, spectrum_box=None):
+    """Analyse a model (``yieldtrack analyze-model``): D* (LotkaSharpe), the mean age of k~,
+    the spectrum 1 = int k~(a) e^{-s a} da in the box ``spectrum_box = (re_min, re_max,
+    im_max)`` (default (-10, 1, 40)), the checks A1, A2, B1, B3 and, with an initial profile
+    x0 (a formula in a, or a callable of ages), A3 and Pi(x0) (def_Pi).
+
+    Raises InputError for a failed A1, A2, B1 or A3 (as the CLI's exit code 2)."""
+    m = _document(Model, model, "model")
+    return AnalysisResult(*_c._analyze(m, initial_profile, make_compatible, spectrum_box))
+
+
+def simulate(scenario, *, plant=None, compare=False):
+    """Run the paper's controller (D_FF)-(D_CL) on the scenario's plant
+    (``yieldtrack verify-tracking``): A3 and the validity class Y (ValidYref) are checked
+    first; ``plant`` overrides simulation.plant ('characteristics', 'galerkin', 'upwind');
+    ``compare`` also runs the characteristics and galerkin plants and reports the difference.
+    The result carries the certificate of Theorem 1 like the CLI's result JSON."""
+    s = _document(Scenario, scenario, "scenario")
+    return SimulationResult(*_c._simulate(s, plant, compare))
+
+
+def certify(scenario, *, check_simulation=False, series=False, **options):
+    """The certificate of Theorem 1 (``yieldtrack certify``): the guaranteed rate L(y_ref)
+    (def_L(yref)), its supremum min(beta1, sigma_max, mu1), the binding term, the analysis
+    parameters and the rate/overshoot trade-off. ``options``: target_fraction (0.9),
+    overshoot_cap (log10), overshoot_deviation (0.1), sigma, M, alpha1, alpha2 (1).
+    ``check_simulation`` checks V along a run on the exact plant (``series``: the V series)."""
+    s = _document(Scenario, scenario, "scenario")
+    return CertificateResult(*_c._certify(s, check_simulation, series, **options))
+
+
+def tune(scenario, *, objective="guaranteed", gamma_range=None, l1_range=None, l2_range=None,
+         max_evaluations=None, supremum=False, progress=None):
+    """Tune the gains (gamma, l1, l2) within ranges (``yieldtrack tune``): maximise the
+    guaranteed rate L of Theorem 1 ('guaranteed') or minimise int ln(y/y_ref)^2 dt on the
+    exact plant ('simulated'). ``progress``: a callable receiving one line per few evaluations."""
+    s = _document(Scenario, scenario, "scenario")
+    return TuningResult(*_c._tune(s, objective, gamma_range, l1_range, l2_range,
+                                  max_evaluations, supremum, progress))
+
+
+def plan(plan, *, samples=201, max_iterations=500, tolerance=1e-9):
+    """Plan an optimal yield reference with Ipopt (``yieldtrack plan-reference``): ln y_ref
+    a B-spline, inside the validity class Y (ValidYref) for every t >= 0. Raises InputError
+    for an infeasible request (naming the nearest feasible one), NumericalError when Ipopt
+    fails. ``to_dict()`` is the reference JSON with ``samples`` samples."""
+    p = _document(Plan, plan, "plan")
+    return PlanResult(*_c._plan(p, samples, max_iterations, tolerance))
+
+
+def pipeline(pipeline, out_dir, *, csv=False, progress=None):
+    """Plan, verify on the Galerkin and exact plants, certify, and write reference.json,
+    result.json, certificate.json, summary.md, summary.json and the SVG figures into
+    ``out_dir`` (``yieldtrack pipeline``). ``to_dict()`` is summary.json."""
+    p = _document(Pipeline, pipeline, "pipeline")
+    return PipelineResult(*_c._pipeline(p, out_dir, csv, progress))

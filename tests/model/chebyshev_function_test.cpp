@@ -1,0 +1,70 @@
+// chebyshev_function: a vectorised sampler rebuilt as a piecewise Chebyshev
+// interpolant, checked against the functions it samples (closed forms).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <yieldtrack/model/chebyshev_function.h>
+#include <yieldtrack/model/errors.h>
+
+namespace yieldtrack {
+namespace {
+
+VectorisedSampler of(double (*f)(double), int* calls = nullptr) {
+  return [f, calls](const std::vector<double>& x) {
+    if (calls) ++*calls;
+    std::vector<double> y(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) y[i] = f(x[i]);
+    return y;
+  };
+}
+
+double max_error(const AgeFunction& g, double (*f)(double), double lo, double hi) {
+  double error = 0;
+  for (int i = 0; i <= 1000; ++i) {
+    const double x = lo + (hi - lo) * (i + 0.37 * std::sin(i)) / 1000.0;
+    if (x < lo || x > hi) continue;
+    error = std::max(error, std::abs(g(x) - f(x)));
+  }
+  return error;
+}
+
+double gaussian(double a) { return std::exp(-a * a); }
+double kink(double a) { return std::abs(a - 0.3); }
+double oscillation(double a) { return std::sin(40 * a); }
+
+TEST(ChebyshevFunction, SmoothFunctionToRoundOff) {
+  ChebyshevSummary s;
+  AgeFunction g = chebyshev_function(of(gaussian), 0, 2, "gaussian", "k", {}, &s);
+  EXPECT_LT(max_error(g, gaussian, 0, 2), 1e-14);
+  EXPECT_EQ(s.panels, 1);
+  EXPECT_TRUE(s.converged);
+  EXPECT_LE(s.calls, 3);                    // degrees 16, 32, (64)
+  EXPECT_DOUBLE_EQ(g(5.0), gaussian(2.0));  // held outside [lo, hi]
+}
+
+TEST(ChebyshevFunction, OscillationNeedsHigherDegree) {
+  ChebyshevSummary s;
+  AgeFunction g = chebyshev_function(of(oscillation), 0, 2, "sin", "k", {}, &s);
+  EXPECT_LT(max_error(g, oscillation, 0, 2), 1e-12);
+  EXPECT_TRUE(s.converged);
+}
+
+TEST(ChebyshevFunction, KinkIsIsolatedByPanels) {
+  ChebyshevSummary s;
+  AgeFunction g = chebyshev_function(of(kink), 0, 1, "kink", "k", {}, &s);
+  EXPECT_GT(s.panels, 1);
+  EXPECT_EQ(g.breakpoints().size(), static_cast<std::size_t>(s.panels - 1));
+  EXPECT_LT(max_error(g, kink, 0, 1), 1e-9);
+}
+
+TEST(ChebyshevFunction, BadSamplesAreInputErrors) {
+  auto nan = [](const std::vector<double>& x) { return std::vector<double>(x.size(), NAN); };
+  EXPECT_THROW(chebyshev_function(nan, 0, 1, "nan", "model.mortality"), InputError);
+  auto short_answer = [](const std::vector<double>&) { return std::vector<double>(2, 1.0); };
+  EXPECT_THROW(chebyshev_function(short_answer, 0, 1, "short", "k"), InputError);
+  EXPECT_THROW(chebyshev_function(of(gaussian), 1, 1, "empty", "k"), InputError);
+}
+
+}  // namespace
+}  // namespace yieldtrack
