@@ -2,6 +2,7 @@
 
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <optional>
 
 #include "documents.h"
@@ -91,13 +92,16 @@ py::tuple simulate(const ScenarioDocument& doc, const std::optional<std::string>
     }
     s->scenario.plant.plant = *plant;
   }
+  const auto start = std::chrono::steady_clock::now();
   const io::Json json = compute([&] {
     s->result = verify_tracking(s->scenario, {compare});
     s->certificate = certify_scenario(s->scenario).certificate;  // Theorem 1
     return io::verification_output_json(s->result, s->scenario, s->certificate);
   });
+  const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - start;
   py::capsule keep = owner(s);
   py::dict series = run_series(s->result.run, keep);
+  series["compute_seconds"] = seconds.count();
   if (s->result.galerkin) {
     series["residual"] = view(s->result.galerkin->residual, keep);
     series["residual_relative"] = view(s->result.galerkin->residual_relative, keep);

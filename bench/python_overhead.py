@@ -1,0 +1,61 @@
+#!/usr/bin/env python3
+"""The cost of the Python layer (a script, not a Google Benchmark program):
+
+1. simulate() on the paper's transition (examples/paper/transition.json, exact plant,
+   horizon 20, output step 0.01): the whole Python call against the C++ computation
+   inside it (verify_tracking + the certificate + the result JSON, timed in C++ and
+   reported as compute_seconds); the difference is the binding's overhead (the JSON
+   document converted to Python values, the numpy views, the result object).
+2. A model written as numpy callables against the same model as formulas: building the
+   model (the callables are sampled) and the closed loop on it.
+
+    scripts/python bench/python_overhead.py [repeats]
+"""
+
+import pathlib
+import statistics
+import sys
+import time
+
+import numpy as np
+
+import yieldtrack as yt
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+REPEATS = int(sys.argv[1]) if len(sys.argv) > 1 else 7
+
+
+def best(f):
+    times = []
+    for _ in range(REPEATS):
+        start = time.perf_counter()
+        value = f()
+        times.append(time.perf_counter() - start)
+    return min(times), statistics.median(times), value
+
+
+scenario = yt.Scenario.load(ROOT / "examples" / "paper" / "transition.json")
+calls, inner = [], []
+for _ in range(REPEATS):
+    start = time.perf_counter()
+    result = yt.simulate(scenario)
+    calls.append(time.perf_counter() - start)
+    inner.append(result.compute_seconds)
+overhead = [c - i for c, i in zip(calls, inner)]
+print(f"simulate(transition): Python call {min(calls) * 1e3:.1f} ms (median "
+      f"{statistics.median(calls) * 1e3:.1f}), C++ computation {min(inner) * 1e3:.1f} ms, "
+      f"overhead {statistics.median(overhead) * 1e3:.2f} ms = "
+      f"{100 * statistics.median(overhead) / statistics.median(inner):.1f} %")
+
+formulas = {"age_max": 2.0, "mortality": "0.1 + 0.2 * a^2", "birth_kernel": "2 * a * (2 - a)",
+            "output_weight": "1 + 0.5 * sin(a)", "dilution_bounds": [0.3, 1.8]}
+callables = dict(formulas, mortality=lambda a: 0.1 + 0.2 * a**2,
+                 birth_kernel=lambda a: 2 * a * (2 - a), output_weight=lambda a: 1 + 0.5 * np.sin(a))
+for name, model in (("formulas", formulas), ("numpy callables", callables)):
+    build, _, m = best(lambda: yt.Model.from_dict(model))
+    run = {"model": model, "initial_profile": {"formula": "exp(-1.3 * a)", "make_compatible": True},
+           "reference": {"type": "polynomial_transition", "from": 1, "to": 2, "duration": 4},
+           "simulation": {"horizon": 20, "output_step": 0.01}}
+    s = yt.Scenario.from_dict(run)
+    loop, _, _ = best(lambda: yt.simulate(s))
+    print(f"{name:>16}: Model.from_dict {build * 1e3:.2f} ms, simulate {loop * 1e3:.1f} ms")
