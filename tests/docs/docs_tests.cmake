@@ -48,6 +48,8 @@ add_test(NAME docs_equation_functions_exist
 add_test(NAME docs_readme_lists_every_command
          COMMAND Python3::Interpreter ${docs_script} commands --root ${PROJECT_SOURCE_DIR}
                  --cli $<TARGET_FILE:yieldtrack_cli>)
+add_test(NAME docs_no_internal_references
+         COMMAND Python3::Interpreter ${docs_script} internal --root ${PROJECT_SOURCE_DIR})
 add_test(NAME docs_ci_runs_readme_test_command
          COMMAND Python3::Interpreter ${docs_script} ci --root ${PROJECT_SOURCE_DIR})
 add_test(NAME docs_compile

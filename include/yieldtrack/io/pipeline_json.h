@@ -1,6 +1,6 @@
 // The pipeline JSON format (`yieldtrack pipeline PIPELINE.json --out-dir DIR`):
 // {
-//   "plan": <plan object (the plan-reference format, issue 5)> | "plan.json",
+//   "plan": <plan object (the plan-reference format)> | "plan.json",
 //   "initial_profile": "exp(-1.3*a)" | {"a": [...], "value": [...]},   x0(a), A3 checked
 //   "project_initial_profile": false,     use the compatible projection if x0 violates A3
 //   "controller": {"gamma": 2, "l1": 4, "l2": 8, "observer_initial": [0, 0.5],

@@ -4,7 +4,7 @@
 // s = 0 is a simple root; all others have Re s < 0. Inside a box
 // re_min < Re s < re_max, |Im s| < im_max the roots are counted by the
 // argument principle and located by Newton's method from subdivided boxes.
-// Note (DESIGN §7.1): the paper prints these s; its trial functions use
+// Note (docs/equations.md): the paper prints these s; its trial functions use
 // sigma + j omega = -s.
 #pragma once
 

@@ -10,7 +10,7 @@
 // driven by h (tracker/closed_loop.h). D* here is the plant model's own
 // equilibrium dilution; it only scales, the controller never sees it.
 //
-// Implementations: CharacteristicsPlant (exact, renewal equation; DESIGN
+// Implementations: CharacteristicsPlant (exact, renewal equation; the paper's
 // "Delay model") and GalerkinPlant (the paper's section 6).
 #pragma once
 
