@@ -114,7 +114,7 @@ void register_objects(py::module_& m) {
   py::class_<FactoredPlant, std::shared_ptr<FactoredPlant>>(
       m, "Plant",
       "A plant whose input factors out: y(t) = exp(-int_0^t (D - D*)) h(t) for any input D,\n"
-      "with the scaled free output h(t) = e^{-D* t} <p, u[t]> (DESIGN: D factors out).")
+      "with the scaled free output h(t) = e^{-D* t} <p, u[t]> (the input factors out).")
       .def_static(
           "from_scenario",
           [](const ScenarioDocument& doc, const std::optional<std::string>& plant) {
