@@ -15,7 +15,9 @@
 // (<yieldtrack/model/errors.h>). The docs tests compile this example.
 #pragma once
 
+#include <yieldtrack/io/analysis_json.h>
 #include <yieldtrack/io/certificate_json.h>
+#include <yieldtrack/io/command_json.h>
 #include <yieldtrack/io/json_util.h>
 #include <yieldtrack/io/model_json.h>
 #include <yieldtrack/io/pipeline_json.h>
@@ -32,6 +34,7 @@
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/formula_reference.h>
 #include <yieldtrack/model/initial_profile.h>
+#include <yieldtrack/model/model_analysis.h>
 #include <yieldtrack/model/number_text.h>
 #include <yieldtrack/model/quadrature.h>
 #include <yieldtrack/model/reference.h>
