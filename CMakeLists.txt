@@ -96,6 +96,7 @@ yieldtrack_precompile(yieldtrack_cli <CLI/CLI.hpp> <nlohmann/json.hpp>)
 set_target_properties(yieldtrack_cli PROPERTIES OUTPUT_NAME yieldtrack)
 target_link_libraries(yieldtrack_cli PRIVATE yieldtrack CLI11::CLI11)
 target_include_directories(yieldtrack_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(yieldtrack_cli PRIVATE YIELDTRACK_VERSION="${PROJECT_VERSION}")
 
 if(YIELDTRACK_BUILD_TESTS)
   enable_testing()

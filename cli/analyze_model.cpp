@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/guards.h"
 #include <yieldtrack/io/json_util.h>
 #include <yieldtrack/io/model_json.h>
 #include <yieldtrack/model/assumptions.h>
@@ -64,6 +65,7 @@ std::string root_text(std::complex<double> s) {
 }
 
 int run(const Options& options) {
+  check_outputs_of(options.model, {{"--output", options.output}});
   const AgeModel model = io::load_model_file(options.model);
   const AssumptionCheck a1 = check_a1(model), a2 = check_a2(model);
   if (!a1.ok) throw InputError(options.model, "", a1.message);

@@ -5,12 +5,14 @@
 // its supremum, which term binds, the analysis parameters, the rate/overshoot
 // trade-off; optionally V checked along a run on the exact plant.
 // Exit 0 also when the certificate is not valid (the reasons are reported).
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/guards.h"
 #include <yieldtrack/io/certificate_json.h>
 #include <yieldtrack/io/json_util.h>
 #include <yieldtrack/io/scenario_json.h>
@@ -24,8 +26,30 @@ struct Options {
   std::string scenario, output;
   double target_fraction = 0.9, overshoot_deviation = 0.1, alpha2 = 1.0;
   std::optional<double> overshoot_cap, sigma, M, alpha1;
-  bool check_simulation = false, series = false;
+  bool check_simulation = false, series = false, allow_large_run = false;
 };
+
+void require_positive_option(const std::optional<double>& value, const char* option) {
+  if (value && !(*value > 0 && std::isfinite(*value))) {
+    throw InputError(option, format_number(*value), "must be a positive number");
+  }
+}
+
+// A fixed analysis parameter outside the range the proof admits is a bad
+// option (exit 2), not a certificate with a meaningless rate.
+void reject_bad_parameters(const Options& o, const Certificate& c) {
+  const std::pair<const std::optional<double>*, const char*> fixed[] = {
+      {&o.sigma, "sigma"}, {&o.M, "M"}, {&o.alpha1, "alpha1"}};
+  for (const auto& [value, name] : fixed) {
+    if (!*value) continue;
+    const std::string prefix = std::string(name) + " = ";
+    for (const std::string& reason : c.reasons) {
+      if (reason.rfind(prefix, 0) != 0) continue;
+      const std::string rule = reason.substr(reason.find(' ', prefix.size()) + 1);
+      throw InputError(std::string("--") + name, format_number(**value), rule);
+    }
+  }
+}
 
 CertificateOptions certificate_options(const Options& o) {
   if (!(o.target_fraction > 0 && o.target_fraction < 1)) {
@@ -36,6 +60,12 @@ CertificateOptions certificate_options(const Options& o) {
                      "must be positive");
   }
   if (!(o.alpha2 > 0)) throw InputError("--alpha2", format_number(o.alpha2), "must be positive");
+  if (o.overshoot_cap && !std::isfinite(*o.overshoot_cap)) {
+    throw InputError("--overshoot-cap", format_number(*o.overshoot_cap), "must be finite");
+  }
+  require_positive_option(o.sigma, "--sigma");
+  require_positive_option(o.M, "--M");
+  require_positive_option(o.alpha1, "--alpha1");
   CertificateOptions c;
   c.target_fraction = o.target_fraction;
   c.overshoot_deviation = o.overshoot_deviation;
@@ -48,11 +78,18 @@ CertificateOptions certificate_options(const Options& o) {
 }
 
 int run(const Options& o) {
-  Scenario scenario = io::load_scenario_file(o.scenario);
+  check_outputs_of(o.scenario, {{"--output", o.output}});
   ScenarioCertificateOptions options;
   options.certificate = certificate_options(o);
   options.check_simulation = o.check_simulation;
+  Scenario scenario = io::load_scenario_file(o.scenario);
+  if (o.check_simulation) {
+    Scenario exact = scenario;  // the simulation check runs the exact plant
+    exact.plant.plant = "characteristics";
+    io::enforce_limits(io::estimate_scenario(exact), {}, o.allow_large_run);
+  }
   ScenarioCertificate result = certify_scenario(scenario, options);
+  reject_bad_parameters(o, result.certificate);
 
   std::cout << "yieldtrack certify " << o.scenario << "\n"
             << certificate_report(result.certificate);
@@ -87,7 +124,7 @@ void add_certify_command(CLI::App& app, Action& action) {
       "(V <= e^{-L t/2} V0 e^{max(0,V0-1)}; the state bound decays at L/4), its supremum\n"
       "min(beta1, sigma_max, mu1) over the free analysis parameters, which term binds\n"
       "(observer, internal, reference), and the rate/overshoot trade-off.\n\n"
-      "Example:\n  yieldtrack certify examples/paper/scenario_transition.json --output cert.json\n"
+      "Example:\n  yieldtrack certify examples/paper/certify_transition.json --output cert.json\n"
       "Exit codes: 0 done (also when the certificate is not valid: see 'reasons'), 2 bad "
       "input, 1 numerical failure.");
   command->add_option("scenario", o->scenario, "scenario JSON file (as for verify-tracking)")
@@ -108,6 +145,7 @@ void add_certify_command(CLI::App& app, Action& action) {
   command->add_flag("--check-simulation", o->check_simulation,
                     "run the closed loop on the exact plant and check V against its bounds");
   command->add_flag("--series", o->series, "with --check-simulation: write the V series too");
+  add_allow_large_run(command, o->allow_large_run);
   command->callback([&action, o] { action = [o] { return run(*o); }; });
 }
 

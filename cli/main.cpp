@@ -2,10 +2,14 @@
 // chemostats. Exit codes: 0 success, 2 bad input (the message names the
 // field, the value and the rule), 1 internal or numerical failure.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "cli/commands.h"
+#include <yieldtrack/io/json_util.h>
 #include <yieldtrack/model/errors.h>
 
 int main(int argc, char** argv) {
@@ -15,6 +19,7 @@ int main(int argc, char** argv) {
       "for age-structured chemostats (McKendrick-von Foerster model).\n\n"
       "Example:\n  yieldtrack analyze-model examples/paper/model.json\n",
       "yieldtrack"};
+  app.set_version_flag("--version", std::string("yieldtrack ") + YIELDTRACK_VERSION);
   app.require_subcommand(1);
   cli::Action action;
   cli::add_analyze_model_command(app, action);
@@ -23,6 +28,17 @@ int main(int argc, char** argv) {
   cli::add_tune_command(app, action);
   cli::add_plan_reference_command(app, action);
   cli::add_pipeline_command(app, action);
+  if (argc > 1 && argv[1][0] != '-') {  // name the unknown command, suggest the nearest
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+    if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+      const std::string near = io::closest_key(argv[1], names);
+      std::cerr << "yieldtrack: error: " << argv[1] << ": unknown command"
+                << (near.empty() ? "" : "; did you mean " + near + "?")
+                << " (yieldtrack --help lists the commands)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -5,7 +5,9 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/guards.h"
 #include <yieldtrack/io/pipeline_json.h>
+#include <yieldtrack/io/scenario_blocks.h>
 #include <yieldtrack/report/pipeline.h>
 
 namespace yieldtrack::cli {
@@ -16,13 +18,31 @@ struct PipelineArguments {
   std::string out_dir;
   bool quiet = false;
   bool csv = false;
+  bool allow_large_run = false;
 };
+
+// The fixed files the pipeline writes into its output folder.
+std::vector<std::string> pipeline_outputs() {
+  std::vector<std::string> names{"reference.json", "result.json",  "certificate.json",
+                                 "summary.md",     "summary.json", "tracking.svg",
+                                 "reference.svg",  "residual.svg", "reference.csv"};
+  for (const std::string& plant : io::plant_names()) {
+    names.push_back("result_" + plant + ".json");
+    names.push_back("tracking_" + plant + ".csv");
+  }
+  return names;
+}
 
 int run(const PipelineArguments& args) {
   namespace fs = std::filesystem;
-  const io::PipelineSpec spec = io::load_pipeline_file(args.pipeline_file);
   std::error_code ec;
-  fs::create_directories(args.out_dir, ec);
+  if (fs::is_directory(args.out_dir, ec)) {
+    check_outputs_of(args.pipeline_file,
+                     io::outputs_in("--out-dir", args.out_dir, pipeline_outputs()));
+  }
+  const io::PipelineSpec spec = io::load_pipeline_file(args.pipeline_file);
+  io::enforce_limits(io::estimate_pipeline(spec), {}, args.allow_large_run);
+  io::prepare_output_folder("--out-dir", args.out_dir);
   report::PipelineOptions options;
   options.out_dir = args.out_dir;
   options.csv = args.csv;
@@ -55,10 +75,13 @@ void add_pipeline_command(CLI::App& app, Action& action) {
       "result.json, certificate.json, summary.md, summary.json and SVG figures.\n\n"
       "Example:\n  yieldtrack pipeline examples/pipeline/paper_startup.json --out-dir "
       "out/startup\n");
-  command->add_option("PIPELINE", args->pipeline_file, "pipeline JSON file")->required();
+  command->add_option("PIPELINE", args->pipeline_file, "pipeline JSON file")
+      ->required()
+      ->check(CLI::ExistingFile);
   command->add_option("--out-dir", args->out_dir, "output folder (created if missing)")->required();
   command->add_flag("--quiet", args->quiet, "no progress messages on stderr");
   command->add_flag("--csv", args->csv, "also write every series as CSV (tracking_<plant>.csv)");
+  add_allow_large_run(command, args->allow_large_run);
   command->callback([&action, args] { action = [args] { return run(*args); }; });
 }
 

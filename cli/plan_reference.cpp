@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/guards.h"
 #include <yieldtrack/io/plan_json.h>
 #include <yieldtrack/io/reference_json.h>
 
@@ -20,10 +21,16 @@ struct Options {
   std::string output;
   int samples = 201;
   PlanOptions solver;
+  bool allow_large_run = false;
 };
 
 int run(const Options& options) {
+  check_outputs_of(options.plan, {{"--output", options.output}});
   const io::PlanSpec spec = io::load_plan_file(options.plan);
+  const io::ResourceEstimate estimate = io::estimate_plan(spec, options.samples);
+  io::enforce_limits(estimate, {}, options.allow_large_run);
+  const RunProgress progress("plan-reference", estimate);
+  progress.step("planning with Ipopt");
   const PlannedReference planned = io::plan_from_spec(spec, options.solver);
   std::cout << "yieldtrack plan-reference " << options.plan << "\n"
             << planned.summary.full_report();
@@ -67,6 +74,7 @@ void add_plan_reference_command(CLI::App& app, Action& action) {
       ->add_option("--ipopt-print-level", options->solver.print_level,
                    "Ipopt print_level 0..12 (default 0: silent)")
       ->check(CLI::Range(0, 12));
+  add_allow_large_run(command, options->allow_large_run);
   command->callback([&action, options] { action = [options] { return run(*options); }; });
 }
 

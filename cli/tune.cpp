@@ -4,15 +4,19 @@
 // Tunes the gains (gamma, l1, l2) with NLopt: maximise the guaranteed rate of
 // Theorem 1, or minimise int ln(y/y_ref)^2 dt on the exact plant; reports the
 // gains and figures before and after; progress on stderr.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/guards.h"
 #include <yieldtrack/io/certificate_json.h>
 #include <yieldtrack/io/json_util.h>
+#include <yieldtrack/io/scenario_blocks.h>
 #include <yieldtrack/io/scenario_json.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/tracker/tuning.h>
@@ -23,8 +27,8 @@ namespace {
 struct Options {
   std::string scenario, output, objective = "guaranteed";
   std::string gamma_range, l1_range, l2_range;
-  int max_evaluations = 0;  // 0: the objective's default
-  bool supremum = false, quiet = false;
+  std::optional<int> max_evaluations;  // empty: the objective's default
+  bool supremum = false, quiet = false, allow_large_run = false;
 };
 
 GainRange parse_range(const std::string& text, const std::string& option, GainRange fallback) {
@@ -60,11 +64,31 @@ int run(const Options& o) {
   options.gamma = parse_range(o.gamma_range, "--gamma-range", options.gamma);
   options.l1 = parse_range(o.l1_range, "--l1-range", options.l1);
   options.l2 = parse_range(o.l2_range, "--l2-range", options.l2);
-  options.max_evaluations = o.max_evaluations > 0 ? o.max_evaluations : (simulated ? 60 : 200);
+  if (o.max_evaluations && *o.max_evaluations < 1) {
+    throw InputError("--max-evaluations", std::to_string(*o.max_evaluations),
+                     "must be a whole number >= 1");
+  }
+  options.max_evaluations = o.max_evaluations.value_or(simulated ? 60 : 200);
   options.progress_every = simulated ? 5 : 20;
   if (!o.quiet) options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
-  validate_tuning(options);
+  try {
+    validate_tuning(options);
+  } catch (const InputError& e) {  // name the option the user typed: tuning.l1_range -> --l1-range
+    std::string option = e.field();
+    if (option.rfind("tuning.", 0) == 0) option = "--" + option.substr(7);
+    std::replace(option.begin(), option.end(), '_', '-');
+    throw InputError(option, e.value(), e.rule());
+  }
+  check_outputs_of(o.scenario, {{"--output", o.output}});
   Scenario scenario = io::load_scenario_file(o.scenario);
+  if (simulated) {  // every evaluation runs the closed loop on the exact plant
+    Scenario exact = scenario;
+    exact.plant.plant = "characteristics";
+    const io::ResourceEstimate estimate =
+        io::repeated(io::estimate_scenario(exact), options.max_evaluations,
+                     "--max-evaluations = " + std::to_string(options.max_evaluations));
+    io::enforce_limits(estimate, {}, o.allow_large_run);
+  }
   TuningResult r = tune_scenario(scenario, options);
 
   std::cout << "yieldtrack tune " << o.scenario << ": " << r.objective << " ("
@@ -77,6 +101,9 @@ int run(const Options& o) {
     io::Json json;
     json["tuning"] = io::tuning_to_json(r);
     json["scenario"] = o.scenario;
+    ControllerOptions tuned = scenario.controller;
+    tuned.gains = r.best;
+    json["controller"] = io::controller_to_json(tuned);  // paste into the scenario
     io::write_json_atomically(o.output, json);
     std::cout << "  wrote " << o.output << "\n";
   }
@@ -91,9 +118,10 @@ void add_tune_command(CLI::App& app, Action& action) {
       "tune",
       "Tune the controller gains (gamma, l1, l2) within bounds with NLopt (LN_SBPLX):\n"
       "maximise the guaranteed rate L of Theorem 1 (objective 'guaranteed'), or minimise\n"
-      "int ln(y/y_ref)^2 dt on the exact plant keeping a valid certificate ('simulated').\n\n"
-      "Example:\n  yieldtrack tune examples/paper/scenario_transition.json --objective simulated "
-      "--output tuned.json\n"
+      "int ln(y/y_ref)^2 dt on the exact plant keeping a valid certificate ('simulated').\n"
+      "The output's \"controller\" block can be pasted into the scenario.\n\n"
+      "Example:\n  yieldtrack tune examples/paper/certify_transition.json --objective simulated "
+      "--max-evaluations 10 --output tuned.json\n"
       "Exit codes: 0 done, 2 bad input, 1 numerical failure.");
   command->add_option("scenario", o->scenario, "scenario JSON file (as for verify-tracking)")
       ->required()
@@ -108,6 +136,7 @@ void add_tune_command(CLI::App& app, Action& action) {
   command->add_flag("--supremum", o->supremum,
                     "guaranteed: maximise the supremum min(beta1, sigma_max, mu1) instead of L");
   command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  add_allow_large_run(command, o->allow_large_run);
   command->callback([&action, o] { action = [o] { return run(*o); }; });
 }
 

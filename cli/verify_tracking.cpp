@@ -9,8 +9,10 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/guards.h"
 #include <yieldtrack/io/certificate_json.h>
 #include <yieldtrack/io/result_json.h>
+#include <yieldtrack/io/scenario_blocks.h>
 #include <yieldtrack/io/scenario_json.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/report/verification_figures.h>
@@ -22,8 +24,20 @@ namespace {
 
 struct Options {
   std::string scenario, output, csv, plant, plots;
-  bool compare = false;
+  bool compare = false, allow_large_run = false;
 };
+
+// The files verify-tracking writes, checked against its inputs first.
+void check_outputs(const Options& o) {
+  std::vector<io::OutputFile> outputs{{"--output", o.output}, {"--csv", o.csv}};
+  if (!o.plots.empty()) {
+    io::prepare_output_folder("--plots", o.plots);
+    for (const auto& f :
+         io::outputs_in("--plots", o.plots, {"tracking.svg", "reference.svg", "residual.svg"}))
+      outputs.push_back(f);
+  }
+  check_outputs_of(o.scenario, outputs);
+}
 
 std::string num(double value) {
   char buffer[32];
@@ -56,14 +70,20 @@ void print_summary(const VerificationResult& r, const Scenario& s) {
 }
 
 int run(const Options& o) {
+  check_outputs(o);
   Scenario scenario = io::load_scenario_file(o.scenario);
-  if (!o.plant.empty()) {
-    if (o.plant != "characteristics" && o.plant != "galerkin" && o.plant != "upwind") {
-      throw InputError("--plant", o.plant, "must be characteristics, galerkin or upwind");
-    }
-    scenario.plant.plant = o.plant;
+  if (!o.plant.empty()) scenario.plant.plant = io::require_plant_name(o.plant, "--plant");
+  io::ResourceEstimate estimate = io::estimate_scenario(scenario);
+  if (o.compare) {  // the exact and the Galerkin plant both run
+    Scenario other = scenario;
+    other.plant.plant = scenario.plant.plant == "galerkin" ? "characteristics" : "galerkin";
+    io::add(estimate, io::estimate_scenario(other));
   }
+  io::enforce_limits(estimate, {}, o.allow_large_run);
+  const RunProgress progress("verify-tracking", estimate);
+  progress.step("closed loop on the " + scenario.plant.plant + " plant");
   VerificationResult result = verify_tracking(scenario, {o.compare});
+  progress.step("certificate (Theorem 1) and outputs");
   io::Json json = io::verification_to_json(result, scenario);
   const Certificate certificate = certify_scenario(scenario).certificate;  // Theorem 1
   io::add_certificate(json, io::certificate_to_json(certificate));
@@ -90,7 +110,9 @@ void add_verify_tracking_command(CLI::App& app, Action& action) {
       "Simulate the paper's controller on a scenario and report tracking metrics.\n\n"
       "Example:\n  yieldtrack verify-tracking examples/paper/transition.json "
       "--output transition_result.json --csv transition.csv --compare --plots figures\n");
-  command->add_option("scenario", options->scenario, "scenario JSON file")->required();
+  command->add_option("scenario", options->scenario, "scenario JSON file")
+      ->required()
+      ->check(CLI::ExistingFile);
   command->add_option("--output,-o", options->output, "result JSON file (written atomically)")
       ->required();
   command->add_option("--csv", options->csv, "also write the series as CSV");
@@ -100,6 +122,7 @@ void add_verify_tracking_command(CLI::App& app, Action& action) {
                       "write tracking.svg, reference.svg (and residual.svg for galerkin) into DIR");
   command->add_option("--plant", options->plant,
                       "override simulation.plant: characteristics, galerkin or upwind");
+  add_allow_large_run(command, options->allow_large_run);
   command->callback([&action, options] { action = [options] { return run(*options); }; });
 }
 

@@ -24,6 +24,93 @@ std::pair<int, int> line_and_column(const std::string& text, std::size_t offset)
   return {line, column};
 }
 
+// The JSON path of the value being read, tracked through a SAX pass: used to
+// name the field of a number that overflows a double (the DOM parser only
+// knows the byte offset).
+class PathTracker : public nlohmann::json_sax<Json> {
+ public:
+  std::string failed_path;
+
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { return open(false); }
+  bool key(string_t& name) override {
+    levels_.back().key = name;
+    return true;
+  }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t) override { return open(true); }
+  bool end_array() override { return close(); }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+    failed_path = path();
+    return false;
+  }
+
+ private:
+  struct Level {
+    bool array = false;
+    std::size_t index = 0;
+    std::string key;
+  };
+  bool value() {
+    if (!levels_.empty() && levels_.back().array) ++levels_.back().index;
+    return true;
+  }
+  bool open(bool array) {
+    levels_.push_back({array, 0, ""});
+    return true;
+  }
+  bool close() {
+    levels_.pop_back();
+    return value();
+  }
+  std::string path() const {
+    std::string out;
+    for (const Level& level : levels_) {
+      if (level.array) {
+        out.push_back('[');
+        out.append(std::to_string(level.index));
+        out.push_back(']');
+      } else if (!level.key.empty()) {
+        if (!out.empty()) out.push_back('.');
+        out.append(level.key);
+      }
+    }
+    return out;
+  }
+  std::vector<Level> levels_;
+};
+
+// The number token at the failure, e.g. "1e999", from nlohmann's message.
+std::string quoted_token(const std::string& message) {
+  const auto open = message.find('\'');
+  const auto close = message.rfind('\'');
+  if (open == std::string::npos || close <= open) return "";
+  return message.substr(open + 1, close - open - 1);
+}
+
+// Edit distance between two keys (insertions, deletions, substitutions and
+// swaps of neighbours each count 1: "kidn" is one edit from "kind").
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  }
+  return d[a.size()][b.size()];
+}
+
 }  // namespace
 
 Json parse_json_text(const std::string& text, const std::string& what) {
@@ -38,7 +125,27 @@ Json parse_json_text(const std::string& text, const std::string& what) {
     throw InputError(what, "",
                      "malformed JSON at line " + std::to_string(line) + ", column " +
                          std::to_string(column) + ": " + reason);
+  } catch (const Json::out_of_range& e) {  // a number beyond the range of a double
+    PathTracker tracker;
+    Json::sax_parse(text, &tracker);
+    const std::string field = tracker.failed_path.empty() ? what : tracker.failed_path;
+    throw InputError(field, quoted_token(e.what()),
+                     "number overflows the range of a double (|x| < 1.8e308)" +
+                         (field == what ? std::string() : " in " + what));
   }
+}
+
+std::string closest_key(const std::string& key, const std::vector<std::string>& known) {
+  std::string best;
+  std::size_t best_distance = 3;  // suggest only keys within 2 edits
+  for (const std::string& candidate : known) {
+    const std::size_t d = edit_distance(key, candidate);
+    if (d < best_distance && 2 * d < std::max(key.size(), candidate.size())) {
+      best = candidate;
+      best_distance = d;
+    }
+  }
+  return best;
 }
 
 Json read_json_file(const std::filesystem::path& path) {
@@ -88,15 +195,33 @@ std::string ObjectReader::child_path(const std::string& key) const {
   return path_.empty() ? key : path_ + "." + key;
 }
 
-bool ObjectReader::has(const std::string& key) const { return json_.contains(key); }
+void ObjectReader::know(const std::string& key) const {
+  if (std::find(known_.begin(), known_.end(), key) == known_.end()) known_.push_back(key);
+}
+
+bool ObjectReader::has(const std::string& key) const {
+  know(key);
+  return json_.contains(key);
+}
 
 const Json& ObjectReader::required(const std::string& key) {
-  if (!json_.contains(key)) throw InputError(child_path(key), "", "is required but missing");
+  know(key);
+  if (!json_.contains(key)) {
+    for (auto it = json_.begin(); it != json_.end(); ++it) {  // a misspelt key?
+      if (!closest_key(it.key(), {key}).empty() &&
+          std::find(known_.begin(), known_.end(), it.key()) == known_.end()) {
+        throw InputError(child_path(it.key()), brief(it.value()),
+                         "unknown key " + it.key() + "; did you mean " + key + "?");
+      }
+    }
+    throw InputError(child_path(key), "", "is required but missing");
+  }
   used_.push_back(key);
   return json_.at(key);
 }
 
 const Json* ObjectReader::optional(const std::string& key) {
+  know(key);
   if (!json_.contains(key)) return nullptr;
   used_.push_back(key);
   return &json_.at(key);
@@ -144,10 +269,17 @@ std::vector<double> ObjectReader::required_numbers(const std::string& key) {
 void ObjectReader::finish() const {
   for (auto it = json_.begin(); it != json_.end(); ++it) {
     if (std::find(used_.begin(), used_.end(), it.key()) == used_.end()) {
-      throw InputError(child_path(it.key()), brief(it.value()),
-                       "unknown key (check the spelling; see the README for the format)");
+      throw InputError(child_path(it.key()), brief(it.value()), unknown_key_rule(it.key()));
     }
   }
+}
+
+std::string ObjectReader::unknown_key_rule(const std::string& key) const {
+  const std::string suggestion = closest_key(key, known_);
+  if (!suggestion.empty()) return "unknown key " + key + "; did you mean " + suggestion + "?";
+  std::string list;
+  for (const std::string& k : known_) list += (list.empty() ? "" : ", ") + k;
+  return "unknown key " + key + (list.empty() ? "" : "; the keys here are " + list);
 }
 
 double as_number(const Json& value, const std::string& path) {

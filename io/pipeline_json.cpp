@@ -1,52 +1,21 @@
+#include <algorithm>
+
 #include <yieldtrack/io/model_json.h>
 #include <yieldtrack/io/pipeline_json.h>
+#include <yieldtrack/io/scenario_blocks.h>
 
 namespace yieldtrack::io {
 namespace {
 
 namespace fs = std::filesystem;
 
-ControllerOptions parse_controller(const Json& json, const std::string& path) {
-  ObjectReader r(json, path);
-  ControllerOptions c;
-  c.gains.gamma = r.optional_number("gamma", c.gains.gamma);
-  c.gains.l1 = r.optional_number("l1", c.gains.l1);
-  c.gains.l2 = r.optional_number("l2", c.gains.l2);
-  if (const Json* z0 = r.optional("observer_initial")) {
-    const std::vector<double> v = as_numbers(*z0, r.child_path("observer_initial"));
-    if (v.size() != 2) {
-      throw InputError(r.child_path("observer_initial"), brief(*z0),
-                       "must be [z1, z2] (z2 is the initial guess of D*)");
-    }
-    c.observer_initial = {v[0], v[1]};
-  }
-  c.sample_period = r.optional_number("sample_period", c.sample_period);
-  r.finish();
-  validate_controller(c);
-  return c;
-}
-
-ClosedLoopOptions parse_simulation(const Json& json, const std::string& path) {
-  ObjectReader r(json, path);
-  ClosedLoopOptions s;
-  s.horizon = r.optional_number("horizon", s.horizon);
-  s.output_step = r.optional_number("output_step", s.output_step);
-  s.tolerance = r.optional_number("tolerance", s.tolerance);
-  r.finish();
-  validate_closed_loop(s);  // its errors name "simulation.<key>"
-  return s;
-}
-
 GalerkinOptions parse_galerkin(const Json& json, const std::string& path) {
   ObjectReader r(json, path);
   GalerkinOptions g;
   g.basis = r.optional_string("basis", g.basis);
-  if (g.basis != "paper" && g.basis != "modal") {
-    throw InputError(r.child_path("basis"), g.basis, "must be \"paper\" or \"modal\"");
-  }
   g.pairs = r.optional_int("pairs", g.pairs);
-  if (g.pairs < 0) throw InputError(r.child_path("pairs"), std::to_string(g.pairs), "must be >= 0");
   r.finish();
+  validate_galerkin(g, path);
   return g;
 }
 
@@ -69,18 +38,65 @@ std::vector<std::string> parse_plants(const Json& json, const std::string& path)
   std::vector<std::string> plants;
   for (std::size_t i = 0; i < json.size(); ++i) {
     const std::string p = path + "[" + std::to_string(i) + "]";
-    const std::string name = as_string(json[i], p);
-    if (name != "galerkin" && name != "characteristics") {
-      throw InputError(p, name, "must be \"galerkin\" or \"characteristics\"");
+    const std::string& name = require_plant_name(as_string(json[i], p), p);
+    if (std::find(plants.begin(), plants.end(), name) != plants.end()) {
+      throw InputError(p, "\"" + name + "\"", "is listed twice; each plant runs once");
     }
     plants.push_back(name);
   }
   return plants;
 }
 
-AgeFunction parse_initial_profile(const Json& json, const Constants& constants) {
-  FunctionSpec spec = parse_function_spec(json, "initial_profile");
-  return make_function(spec, constants, "a");
+PlanSpec parse_plan_entry(const Json& plan, const fs::path& base_dir) {
+  if (!plan.is_string()) return parse_plan(plan, base_dir, "plan");
+  const fs::path file = base_dir / as_string(plan, "plan");
+  if (!fs::exists(file)) throw InputError("plan", brief(plan), "plan file not found");
+  return load_plan_file(file);
+}
+
+// "initial_profile" and its alias "project_initial_profile".
+void parse_profile(ObjectReader& r, PipelineSpec& spec) {
+  if (const Json* x0 = r.optional("initial_profile")) {
+    spec.initial_profile = parse_initial_profile(*x0, spec.simulated_model(), "initial_profile");
+  } else {
+    spec.initial_profile.function = AgeFunction::constant(1.0);
+  }
+  if (const Json* project = r.optional("project_initial_profile")) {
+    const Json* x0 = r.optional("initial_profile");
+    if (x0 && x0->is_object() && x0->contains("make_compatible")) {
+      throw InputError("project_initial_profile", brief(*project),
+                       "give either project_initial_profile or "
+                       "initial_profile.make_compatible, not both");
+    }
+    spec.initial_profile.make_compatible =
+        r.optional_bool("project_initial_profile", false) || spec.initial_profile.make_compatible;
+  }
+}
+
+// "simulation", "plants" and the alias "galerkin".
+void parse_plants_and_simulation(ObjectReader& r, PipelineSpec& spec) {
+  const Json* simulation = r.optional("simulation");
+  SimulationBlock block;
+  if (simulation) block = parse_simulation(*simulation, "simulation", false);
+  spec.simulation = block.run;
+  spec.plant_options = block.plant;
+  spec.metrics = block.metrics;
+  if (const Json* p = r.optional("plants")) {
+    if (block.plant_given) {
+      throw InputError("simulation.plant", brief(simulation->at("plant")),
+                       "give either \"plants\" or simulation.plant, not both");
+    }
+    spec.plants = parse_plants(*p, "plants");
+  } else if (block.plant_given) {
+    spec.plants = {block.plant.plant};
+  }
+  if (const Json* g = r.optional("galerkin")) {
+    if (simulation && (simulation->contains("basis") || simulation->contains("pairs"))) {
+      throw InputError("galerkin", brief(*g),
+                       "give either \"galerkin\" or simulation.basis/pairs, not both");
+    }
+    spec.plant_options.galerkin = parse_galerkin(*g, "galerkin");
+  }
 }
 
 }  // namespace
@@ -89,26 +105,15 @@ PipelineSpec parse_pipeline(const Json& json, const fs::path& base_dir, const st
   ObjectReader r(json, "");
   PipelineSpec spec;
   spec.source = source;
-  const Json& plan = r.required("plan");
-  if (plan.is_string()) {
-    const fs::path file = base_dir / as_string(plan, "plan");
-    if (!fs::exists(file)) throw InputError("plan", plan.get<std::string>(), "plan file not found");
-    spec.plan = load_plan_file(file);
-  } else {
-    spec.plan = parse_plan(plan, base_dir, "plan");
+  spec.plan = parse_plan_entry(r.required("plan"), base_dir);
+  if (const Json* p = r.optional("plant_model")) {
+    spec.plant_model = load_model(*p, base_dir, "plant_model");
   }
-  if (const Json* x0 = r.optional("initial_profile")) {
-    spec.initial_profile = parse_initial_profile(*x0, spec.plan.model.constants);
-  } else {
-    spec.initial_profile = AgeFunction::constant(1.0);
-  }
-  spec.project_initial_profile = r.optional_bool("project_initial_profile", false);
-  if (const Json* c = r.optional("controller"))
+  parse_profile(r, spec);
+  if (const Json* c = r.optional("controller")) {
     spec.controller = parse_controller(*c, "controller");
-  if (const Json* s = r.optional("simulation"))
-    spec.simulation = parse_simulation(*s, "simulation");
-  if (const Json* p = r.optional("plants")) spec.plants = parse_plants(*p, "plants");
-  if (const Json* g = r.optional("galerkin")) spec.galerkin = parse_galerkin(*g, "galerkin");
+  }
+  parse_plants_and_simulation(r, spec);
   if (const Json* c = r.optional("certificate")) {
     spec.certificate = parse_certificate(*c, "certificate");
   }

@@ -33,6 +33,20 @@ AgeFunction time_formula(const Json& json, const std::string& path, const Consta
   return f;
 }
 
+// A demand is a product outflow: negative values are an input error. Checked
+// on the same 1001 samples of [0, horizon] as the finiteness.
+void require_nonnegative_samples(const AgeFunction& f, const Json& json, const std::string& path,
+                                 double horizon) {
+  const double span = horizon > 0 ? horizon : 1.0;
+  for (int i = 0; i <= 1000; ++i) {
+    const double t = span * i / 1000;
+    if (f(t) < 0)
+      throw InputError(path, brief(json),
+                       "is " + format_number(f(t)) + " at t = " + format_number(t) +
+                           " (a demand is a product outflow and must be >= 0)");
+  }
+}
+
 void parse_objective(const Json& json, const std::string& path, const Constants& constants,
                      PlanRequest& request) {
   if (json.is_string()) {
@@ -48,8 +62,9 @@ void parse_objective(const Json& json, const std::string& path, const Constants&
     request.weight = time_formula(*w, r.child_path("weight"), constants, request.horizon);
   }
   if (request.objective == PlanObjectiveType::kDemand) {
-    request.demand =
-        time_formula(r.required("demand"), r.child_path("demand"), constants, request.horizon);
+    const Json& demand = r.required("demand");
+    request.demand = time_formula(demand, r.child_path("demand"), constants, request.horizon);
+    require_nonnegative_samples(request.demand, demand, r.child_path("demand"), request.horizon);
   }
   r.finish();
 }

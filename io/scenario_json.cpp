@@ -1,5 +1,6 @@
 #include <yieldtrack/io/model_json.h>
 #include <yieldtrack/io/reference_json.h>
+#include <yieldtrack/io/scenario_blocks.h>
 #include <yieldtrack/io/scenario_json.h>
 #include <yieldtrack/model/references.h>
 
@@ -42,90 +43,6 @@ ReferencePtr parse_formula_reference(ObjectReader& r) {
     cr.finish();
   }
   return make_formula_reference(y, dy, constants, parse_tail(r), r.path());
-}
-
-InitialProfileSpec parse_initial_profile(const Json& json, const Constants& constants) {
-  const std::string path = "initial_profile";
-  InitialProfileSpec spec;
-  if (json.is_string()) {
-    spec.function = make_function({json.get<std::string>(), {}, {}, path}, constants);
-    return spec;
-  }
-  ObjectReader r(json, path);
-  if (r.has("equilibrium")) {
-    spec.equilibrium_output =
-        require_positive(r.required_number("equilibrium"), r.child_path("equilibrium"));
-  } else if (r.has("formula")) {
-    spec.function =
-        make_function({r.required_string("formula"), {}, {}, r.child_path("formula")}, constants);
-  } else if (r.has("a")) {
-    FunctionSpec f{"", r.required_numbers("a"), r.required_numbers("value"), path};
-    spec.function = make_function(f, constants);
-  } else {
-    throw InputError(path, brief(json),
-                     "must be a formula string, {\"a\": [...], \"value\": [...]}, "
-                     "{\"formula\": ...} or {\"equilibrium\": y0}");
-  }
-  spec.make_compatible = r.optional_bool("make_compatible", false);
-  r.finish();
-  return spec;
-}
-
-ControllerOptions parse_controller(const Json& json) {
-  ObjectReader r(json, "controller");
-  ControllerOptions c;
-  c.gains.gamma = r.optional_number("gamma", c.gains.gamma);
-  if (const Json* l = r.optional("observer_gains")) {
-    std::vector<double> v = as_numbers(*l, r.child_path("observer_gains"));
-    if (v.size() != 2) {
-      throw InputError(r.child_path("observer_gains"), brief(*l), "must be [l1, l2]");
-    }
-    c.gains.l1 = v[0];
-    c.gains.l2 = v[1];
-  }
-  if (const Json* z = r.optional("observer_initial")) {
-    std::vector<double> v = as_numbers(*z, r.child_path("observer_initial"));
-    if (v.size() != 2) {
-      throw InputError(r.child_path("observer_initial"), brief(*z), "must be [z1, z2]");
-    }
-    c.observer_initial = {v[0], v[1]};
-  }
-  c.sample_period = r.optional_number("sample_period", 0.0);
-  r.finish();
-  validate_controller(c);
-  return c;
-}
-
-void parse_simulation(const Json& json, Scenario& s) {
-  ObjectReader r(json, "simulation");
-  s.plant.plant = r.optional_string("plant", s.plant.plant);
-  if (s.plant.plant != "characteristics" && s.plant.plant != "galerkin" &&
-      s.plant.plant != "upwind") {
-    throw InputError(r.child_path("plant"), s.plant.plant,
-                     "unknown plant; use \"characteristics\", \"galerkin\" or \"upwind\"");
-  }
-  s.simulation.horizon = r.required_number("horizon");
-  s.simulation.output_step = r.optional_number("output_step", s.simulation.output_step);
-  s.simulation.tolerance = r.optional_number("tolerance", s.simulation.tolerance);
-  auto& ch = s.plant.characteristics;
-  ch.steps_per_unit_age = r.optional_number("steps_per_age", ch.steps_per_unit_age);
-  ch.degree = r.optional_int("degree", ch.degree);
-  s.plant.galerkin.pairs = r.optional_int("pairs", s.plant.galerkin.pairs);
-  s.plant.galerkin.basis = r.optional_string("basis", s.plant.galerkin.basis);
-  if (s.plant.galerkin.basis != "paper" && s.plant.galerkin.basis != "modal") {
-    throw InputError(r.child_path("basis"), s.plant.galerkin.basis,
-                     "must be \"paper\" or \"modal\"");
-  }
-  if (s.plant.galerkin.pairs < 0) {
-    throw InputError(r.child_path("pairs"), std::to_string(s.plant.galerkin.pairs), "must be >= 0");
-  }
-  s.plant.upwind.cells = r.optional_int("cells", s.plant.upwind.cells);
-  s.plant.upwind.cfl = r.optional_number("cfl", s.plant.upwind.cfl);
-  if (const Json* m = r.optional("metrics_after")) {
-    s.metrics.max_after = as_numbers(*m, r.child_path("metrics_after"));
-  }
-  r.finish();
-  validate_closed_loop(s.simulation);
 }
 
 }  // namespace
@@ -171,10 +88,13 @@ Scenario parse_scenario(const Json& json, const std::filesystem::path& base_dir)
   if (const Json* p = r.optional("plant_model"))
     s.plant_model = load_model(*p, base_dir, "plant_model");
   s.initial_profile =
-      parse_initial_profile(r.required("initial_profile"), s.simulated_model().constants);
+      parse_initial_profile(r.required("initial_profile"), s.simulated_model(), "initial_profile");
   s.reference = parse_reference(r.required("reference"), base_dir, "reference");
-  if (const Json* c = r.optional("controller")) s.controller = parse_controller(*c);
-  parse_simulation(r.required("simulation"), s);
+  if (const Json* c = r.optional("controller")) s.controller = parse_controller(*c, "controller");
+  SimulationBlock simulation = parse_simulation(r.required("simulation"), "simulation", true);
+  s.simulation = simulation.run;
+  s.plant = simulation.plant;
+  s.metrics = simulation.metrics;
   s.allow_invalid_reference = r.optional_bool("allow_invalid_reference", false);
   r.finish();
   return s;

@@ -36,6 +36,8 @@ void check_buildable(const ModelSpec& spec) {
   if (!std::isfinite(spec.age_max) || !(spec.age_max > 0))
     throw InputError(join(spec.path, "age_max"), format_number(spec.age_max),
                      "the maximum age A must be a finite number > 0");
+  for (const FunctionSpec* f : {&spec.mortality, &spec.birth_kernel, &spec.output_weight})
+    check_table_ages(*f, spec.age_max);
   if (!std::isfinite(spec.dilution_min) || !std::isfinite(spec.dilution_max))
     throw InputError(
         join(spec.path, "dilution_bounds"),
@@ -46,6 +48,19 @@ void check_buildable(const ModelSpec& spec) {
       throw InputError(join(spec.path, "constants." + name), format_number(value),
                        "constants must be finite numbers");
 }
+
+}  // namespace
+
+void check_table_ages(const FunctionSpec& spec, double age_max) {
+  for (std::size_t i = 0; i < spec.table_a.size(); ++i) {
+    const double a = spec.table_a[i];
+    if (!(a >= 0 && a <= age_max))
+      throw InputError(spec.field + ".a[" + std::to_string(i) + "]", format_number(a),
+                       "table ages must lie in [0, A] = [0, " + format_number(age_max) + "]");
+  }
+}
+
+namespace {
 
 // Solves for the calibrated constant; returns the constants with its value.
 Constants calibrate(const ModelSpec& spec, const Calibration& calibration) {

@@ -48,14 +48,14 @@ Scenario plant_scenario(const PipelineSpec& spec, const PipelineResult& result,
                         const std::string& plant) {
   Scenario scenario;
   scenario.model = spec.plan.model;
-  scenario.initial_profile.function = spec.initial_profile;
-  scenario.initial_profile.make_compatible = spec.project_initial_profile;
+  scenario.plant_model = spec.plant_model;
+  scenario.initial_profile = spec.initial_profile;
   scenario.reference = result.plan.reference;
   scenario.controller = spec.controller;
   scenario.simulation = spec.simulation;
+  scenario.plant = spec.plant_options;
   scenario.plant.plant = plant;
-  scenario.plant.galerkin = spec.galerkin;
-  scenario.plant.characteristics = spec.characteristics;
+  scenario.metrics = spec.metrics;
   return scenario;
 }
 
@@ -264,8 +264,8 @@ PipelineResult run_pipeline(const PipelineSpec& spec, const PipelineOptions& opt
     }
     result.summary.plants.push_back(p);
   }
-  if (spec.project_initial_profile) {
-    result.summary.notes.push_back("x0 = " + spec.initial_profile.description() +
+  if (spec.initial_profile.make_compatible && spec.initial_profile.function) {
+    result.summary.notes.push_back("x0 = " + spec.initial_profile.function->description() +
                                    " was projected onto the A3-compatible set (same <p, x0>)");
   }
   progress.step("figures and summary");

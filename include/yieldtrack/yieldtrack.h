@@ -14,12 +14,15 @@
 #pragma once
 
 #include <yieldtrack/io/certificate_json.h>
+#include <yieldtrack/io/input_files.h>
 #include <yieldtrack/io/json_util.h>
 #include <yieldtrack/io/model_json.h>
 #include <yieldtrack/io/pipeline_json.h>
 #include <yieldtrack/io/plan_json.h>
 #include <yieldtrack/io/reference_json.h>
+#include <yieldtrack/io/resource_estimate.h>
 #include <yieldtrack/io/result_json.h>
+#include <yieldtrack/io/scenario_blocks.h>
 #include <yieldtrack/io/scenario_json.h>
 #include <yieldtrack/model/age_function.h>
 #include <yieldtrack/model/age_model.h>

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -64,14 +66,20 @@ TEST(CertifyCli, BadOptionsExitTwo) {
   EXPECT_EQ(run("certify /nonexistent/scenario.json"), 2);
 }
 
-TEST(CertifyCli, UserParametersBelowTheProofAreReported) {
-  fs::path out = output("fixed.json");
-  ASSERT_EQ(
-      run("certify " + example("transition.json") + " --sigma 0.5 --M 1 --output " + out.string()),
-      0);
-  Json c = read(out).at("certificate");
-  EXPECT_FALSE(c["valid"].get<bool>());
-  EXPECT_DOUBLE_EQ(c["parameters"]["sigma"].get<double>(), 0.5);
+// A fixed analysis parameter outside what the proof admits is a bad option:
+// exit 2 naming it and the bound, nothing written (not a meaningless rate).
+TEST(CertifyCli, UserParametersBelowTheProofAreBadOptions) {
+  fs::path out = output("fixed.json"), err = output("fixed.err");
+  fs::remove(out);
+  EXPECT_EQ(
+      run("certify " + example("transition.json") + " --sigma 0.5 --M 1 --output " + out.string(),
+          "> /dev/null 2> " + err.string()),
+      2);
+  EXPECT_FALSE(fs::exists(out));
+  std::ifstream in(err);
+  const std::string message((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(message.find("--M = 1: must exceed e^{2 sigma A} beta2 / sigma"), std::string::npos)
+      << message;
 }
 
 }  // namespace

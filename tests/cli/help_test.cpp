@@ -1,10 +1,17 @@
 // Every command answers --help with exit code 0, names itself, and shows an
-// example line (issue 6).
+// example; every example line of every help text is run (in a fresh folder
+// holding a copy of examples/) and must succeed; --version prints the version.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -40,6 +47,70 @@ TEST_P(CommandHelp, RunsAndShowsAnExample) {
 INSTANTIATE_TEST_SUITE_P(AllCommands, CommandHelp,
                          ::testing::Values("analyze-model", "verify-tracking", "certify", "tune",
                                            "plan-reference", "pipeline"));
+
+// The lines "  yieldtrack ..." that follow "Example:" in a help text.
+std::vector<std::string> example_lines(const std::string& help) {
+  std::vector<std::string> lines;
+  std::istringstream in(help);
+  std::string line;
+  bool in_example = false;
+  while (std::getline(in, line)) {
+    if (line.find("Example") != std::string::npos) {
+      in_example = true;
+      continue;
+    }
+    if (in_example && line.rfind("  yieldtrack ", 0) == 0) {
+      lines.push_back(line.substr(std::string("  yieldtrack ").size()));
+    } else {
+      in_example = false;
+    }
+  }
+  return lines;
+}
+
+TEST_P(CommandHelp, EveryExampleRuns) {
+  const std::vector<std::string> examples =
+      example_lines(run(std::string(GetParam()) + " --help").output);
+  ASSERT_FALSE(examples.empty());
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() /
+                       ("yieldtrack_help_" + std::to_string(::getpid()) + "_" + GetParam());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::copy(fs::path(YIELDTRACK_SOURCE_DIR) / "examples", dir / "examples",
+           fs::copy_options::recursive);
+  for (const std::string& example : examples) {
+    const CommandRun r = run("--version > /dev/null && cd '" + dir.string() + "' && " +
+                             YIELDTRACK_CLI + " " + example);
+    EXPECT_EQ(r.exit_code, 0) << "yieldtrack " << example << "\n" << r.output;
+  }
+  fs::remove_all(dir);
+}
+
+// The version in the top-level CMakeLists.txt: project(yieldtrack VERSION x.y.z ...).
+std::string project_version() {
+  std::ifstream in(std::string(YIELDTRACK_SOURCE_DIR) + "/CMakeLists.txt");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::smatch m;
+  const std::string s = text.str();
+  if (!std::regex_search(s, m, std::regex(R"(project\(yieldtrack VERSION ([0-9.]+))"))) return "?";
+  return m[1];
+}
+
+TEST(ProgramHelp, VersionIsTheProjectVersion) {
+  const CommandRun r = run("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.output, "yieldtrack " + project_version() + "\n");
+}
+
+TEST(ProgramHelp, ItsExampleRuns) {
+  const std::vector<std::string> examples = example_lines(run("--help").output);
+  ASSERT_EQ(examples.size(), 1u);
+  const CommandRun r = run("--version > /dev/null && cd '" + std::string(YIELDTRACK_SOURCE_DIR) +
+                           "' && " + YIELDTRACK_CLI + " " + examples[0]);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}
 
 TEST(ProgramHelp, ListsEveryCommand) {
   const CommandRun help = run("--help");

@@ -84,11 +84,15 @@ TEST(PipelineCli, DefaultExampleWritesEveryOutputConsistently) {
   EXPECT_EQ(summary["certificate"]["binding"], certificate["binding"]);
   EXPECT_TRUE(summary["plan"]["in_class"].get<bool>());
   EXPECT_EQ(reference["type"], "bspline_log");
-  // min_time with margin 0.05 beats the paper's polynomial (needs >= 4.72)
-  // and cannot beat ln(3)/0.45 (the steepest admissible slope).
+  // min_time with margin 0.05: the hull certificate bounds the coefficients
+  // of v' by 0.45; a cubic joined C2 to constant ends has its first two and
+  // last two v' coefficients zero, and the quadratic B-splines of v' on 16
+  // equal spans integrate to h/3, 2h/3, h, ..., h, 2h/3, h/3 (h = T/16). So
+  // ln 3 = int v' <= 0.45 (T - 2h): the least duration is T = 8 ln 3 / (7 0.45).
   const double duration = summary["plan"]["horizon"].get<double>();
-  EXPECT_LT(duration, 4.72);
-  EXPECT_GE(duration, std::log(3.0) / 0.45 - 1e-6);
+  const double least = 8 * std::log(3.0) / (7 * 0.45);
+  EXPECT_GE(duration, least * (1 - 1e-9));
+  EXPECT_NEAR(duration, least, 1e-4 * least);
   // Tracked to convergence on both plants; the exact plant is the reference.
   ASSERT_EQ(summary["plants"].size(), 2u);
   for (const auto& plant : summary["plants"]) {

@@ -3,6 +3,7 @@
 // tracker's verify_tracking, after a round trip through the reference JSON.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include <yieldtrack/io/model_json.h>
@@ -44,7 +45,11 @@ TEST_P(PlanTracking, PlannedReferenceIsTrackedOnTheExactPlant) {
   ASSERT_EQ(after.size(), 3u);
   EXPECT_GT(after[0].second, 0.1);   // it started off the reference
   EXPECT_LT(after[1].second, 1e-2);  // and converged
-  EXPECT_LT(after[2].second, after[1].second + 1e-12);
+  // Between 0.5 H and 0.9 H the error decays exponentially: with the default
+  // gains the sharp asymptotic rate is min(|Re s1|, gamma, observer) = 2 on
+  // the paper's model; half of it is a safe bound (down to the noise floor).
+  const double span = after[2].first - after[1].first;
+  EXPECT_LT(after[2].second, std::max(after[1].second * std::exp(-1.0 * span), 1e-9));
   EXPECT_LT(after[2].second, 1e-3);
   std::printf("%s: max|ln(y/y_ref)| after t = %.1f: %.3g, after t = %.1f: %.3g\n",
               GetParam().c_str(), after[1].first, after[1].second, after[2].first, after[2].second);

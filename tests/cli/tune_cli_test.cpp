@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -23,7 +24,18 @@ TEST(TuneCli, GuaranteedRateImprovesOnConstantReference) {
   EXPECT_GT(t["tuned"]["objective"].get<double>(), 1.2 * t["initial"]["objective"].get<double>());
   EXPECT_TRUE(t["tuned"]["valid"].get<bool>());
   EXPECT_TRUE(t["certificate"]["valid"].get<bool>());
-  EXPECT_GT(fs::file_size(err), 0u);  // progress lines
+  // The "controller" block pasted into the scenario: certify, a second path
+  // through the program, finds the rate tune reported for those gains.
+  const Json controller = read(out).at("controller");
+  EXPECT_DOUBLE_EQ(controller["gamma"].get<double>(), t["tuned"]["gains"]["gamma"].get<double>());
+  Json scenario = read(example("certify_constant.json"));
+  scenario["controller"] = controller;
+  scenario["model"] = example("model.json");
+  const fs::path pasted = output("pasted.json"), certified = output("pasted_certificate.json");
+  std::ofstream(pasted) << scenario.dump();
+  ASSERT_EQ(run("certify " + pasted.string() + " --output " + certified.string()), 0);
+  EXPECT_NEAR(read(certified)["certificate"]["rate"].get<double>(),
+              t["tuned"]["rate"].get<double>(), 1e-9);
 }
 
 TEST(TuneCli, SimulatedIseImprovesQuietly) {

@@ -57,7 +57,7 @@ TEST(ModelJson, FunctionSpecs) {
   EXPECT_EQ(table.table_value[1], 3.0);
   expect_input_error(
       [] { parse_function_spec(Json::parse(R"({"a": [0, 1], "values": [2, 3]})"), "m.k"); },
-      "m.k.value", "missing");
+      "m.k.values", "unknown key values; did you mean value?");
   expect_input_error([] { parse_function_spec(Json::parse("[1, 2]"), "m.k"); }, "m.k", "formula");
 }
 

@@ -119,7 +119,13 @@ TEST(BsplineLogReference, ValueDerivativeAndTails) {
   const BsplineLogReference ref(basis, p);
   for (double t : {0.3, 1.1, 1.9}) {
     EXPECT_NEAR(ref.value(t), std::exp(basis.evaluate(p, t)), 1e-14);
-    EXPECT_NEAR(ref.derivative(t) / ref.value(t), ref.log_derivative(t), 1e-14);
+    // Against central differences of the value and of its logarithm (step
+    // 1e-4: truncation ~1e-8 times the third derivative, far below 1e-6).
+    const double h = 1e-4;
+    EXPECT_NEAR(ref.derivative(t), (ref.value(t + h) - ref.value(t - h)) / (2 * h),
+                1e-6 * ref.value(t));
+    EXPECT_NEAR(ref.log_derivative(t),
+                (std::log(ref.value(t + h)) - std::log(ref.value(t - h))) / (2 * h), 1e-6);
   }
   EXPECT_EQ(ref.tail().kind, ReferenceTail::Kind::kConstantAfter);
   EXPECT_NEAR(ref.value(7.0), std::exp(p[p.size() - 1]), 1e-14);

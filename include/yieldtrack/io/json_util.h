@@ -4,6 +4,8 @@
 // struct; the numerics never see JSON. These helpers make the parsing strict
 // and the errors precise: every InputError carries the JSON path of the
 // field ("scenario.controller.gamma"), the value found and the rule broken.
+// Thread safety: the free functions are safe to call from any thread; an
+// ObjectReader is a one-thread view of one object (it records the keys read).
 #pragma once
 
 #include <filesystem>
@@ -20,7 +22,8 @@ namespace yieldtrack::io {
 using Json = nlohmann::json;
 
 // Reads and parses a JSON file; a syntax error becomes an InputError naming
-// the file, line and column; a missing file names the path.
+// the file, line and column; a number that overflows a double (1e999) names
+// its JSON path; a missing file names the path.
 Json read_json_file(const std::filesystem::path& path);
 // Parses JSON text; `what` names the source in messages.
 Json parse_json_text(const std::string& text, const std::string& what);
@@ -52,14 +55,23 @@ class ObjectReader {
   std::string optional_string(const std::string& key, const std::string& fallback);
   std::vector<double> required_numbers(const std::string& key);
 
-  // Throws InputError naming the first key that was not consumed.
+  // Throws InputError naming the first key that was not consumed and, when
+  // one is within two edits, the known key it probably meant
+  // ("unknown key mortalty; did you mean mortality?").
   void finish() const;
 
  private:
+  void know(const std::string& key) const;
+  std::string unknown_key_rule(const std::string& key) const;
+
   const Json& json_;
   std::string path_;
   std::vector<std::string> used_;
+  mutable std::vector<std::string> known_;  // every key asked for, present or not
 };
+
+// The key of `known` within two edits of `key` (the closest), or "".
+std::string closest_key(const std::string& key, const std::vector<std::string>& known);
 
 // Checked conversions of a JSON value at `path`.
 double as_number(const Json& value, const std::string& path);

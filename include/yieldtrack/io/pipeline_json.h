@@ -1,26 +1,32 @@
 // The pipeline JSON format (`yieldtrack pipeline PIPELINE.json --out-dir DIR`):
 // {
-//   "plan": <plan object (the plan-reference format, issue 5)> | "plan.json",
-//   "initial_profile": "exp(-1.3*a)" | {"a": [...], "value": [...]},   x0(a), A3 checked
-//   "project_initial_profile": false,     use the compatible projection if x0 violates A3
-//   "controller": {"gamma": 2, "l1": 4, "l2": 8, "observer_initial": [0, 0.5],
-//                  "sample_period": 0},   (D_FF)-(D_CL); observer_initial[1] guesses D*
-//   "simulation": {"horizon": 20, "output_step": 0.01, "tolerance": 1e-11},
-//   "plants": ["galerkin", "characteristics"],
-//   "galerkin": {"basis": "paper" | "modal", "pairs": 2},
+//   "plan": <plan object (the plan-reference format)> | "plan.json",
+//   "plant_model": "model.json" | {...},   optional, the simulated model (default: the plan's)
+//   "initial_profile": ...,    x0(a), the scenario's block (io/scenario_blocks.h); default 1
+//   "controller": {...},       the scenario's block: gamma, l1, l2, observer_initial, ...
+//   "simulation": {...},       the scenario's block; "horizon" defaults to 20
+//   "plants": ["galerkin", "characteristics"],   any of characteristics, galerkin, upwind
 //   "certificate": {"target_fraction": 0.9}
 // }
+// Aliases kept for existing files:
+//   "project_initial_profile": true  is  "initial_profile": {..., "make_compatible": true}
+//   "galerkin": {"basis", "pairs"}   is  "simulation": {"basis", "pairs"}
+//   "simulation": {"plant": P}       is  "plants": [P]
 // Only "plan" is required. A path is relative to the pipeline file's folder.
-// The plant is the plan's model (the controller needs only D_min, D_max).
-// Unknown keys are errors naming their JSON path.
+// The controller needs only D_min, D_max of the plan's model.
+// Unknown keys, duplicate plants and keys given twice (under a name and its
+// alias) are errors naming their JSON path.
+// PipelineSpec is a plain value: safe to share read-only between threads.
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <yieldtrack/io/json_util.h>
 #include <yieldtrack/io/plan_json.h>
+#include <yieldtrack/io/scenario_blocks.h>
 #include <yieldtrack/model/age_function.h>
 #include <yieldtrack/tracker/certificate.h>
 #include <yieldtrack/tracker/characteristics_plant.h>
@@ -32,16 +38,18 @@ namespace yieldtrack::io {
 
 struct PipelineSpec {
   std::string source;  // where the spec came from (for the summary)
-  PlanSpec plan;       // the plan's model (also the simulated plant) and request
+  PlanSpec plan;       // the plan's model and request
   PlanOptions plan_options;
-  AgeFunction initial_profile;           // x0
-  bool project_initial_profile = false;  // make x0 compatible (A3) instead of rejecting it
+  std::optional<AgeModel> plant_model;  // the simulated model; the plan's model if empty
+  InitialProfileSpec initial_profile;   // x0 (default 1), make_compatible: project onto A3
   ControllerOptions controller;
   ClosedLoopOptions simulation;
+  PlantSettings plant_options;  // each plant's options (plant_options.plant is not used)
+  MetricsOptions metrics;
   std::vector<std::string> plants{"galerkin", "characteristics"};
-  GalerkinOptions galerkin;
-  CharacteristicsOptions characteristics;
   CertificateOptions certificate;
+
+  const AgeModel& simulated_model() const { return plant_model ? *plant_model : plan.model; }
 };
 
 // `base_dir` resolves relative paths; `source` is recorded in the spec.

@@ -1,18 +1,14 @@
 // The scenario JSON of verify-tracking (README.md):
 // { "model": "model.json" | {...},            path relative to the scenario file
 //   "plant_model": "..." | {...},              optional, the simulated model
-//   "initial_profile": "formula in a" | {"a": [...], "value": [...]} | {"equilibrium": y0}
-//                      | {"formula": "...", "make_compatible": true},
+//   "initial_profile": see io/scenario_blocks.h (shared with the pipeline),
 //   "reference": {"type": "constant", "value"} | {"type": "ramp", "offset", "slope"}
 //              | {"type": "paper_periodic", "mean", "amplitude", "omega"}
 //              | {"type": "polynomial_transition", "from", "to", "duration"}
 //              | {"type": "formula", "y", "derivative", "constants", "tail", "tail_time"}
 //              | {"type": "file", "path"},
-//   "controller": {"gamma": 2, "observer_gains": [4, 8], "observer_initial": [0, 0.5],
-//                  "sample_period": 0},
-//   "simulation": {"plant": "characteristics"|"galerkin"|"upwind", "horizon": 20,
-//                  "output_step": 0.01, "tolerance", "steps_per_age", "degree",
-//                  "pairs", "basis", "cells", "cfl", "metrics_after": [0, 5, 10]},
+//   "controller": see io/scenario_blocks.h (gamma, l1, l2 or observer_gains, ...),
+//   "simulation": see io/scenario_blocks.h ("horizon" is required here),
 //   "allow_invalid_reference": false }
 // Unknown keys and bad values are InputErrors naming the JSON path.
 #pragma once
@@ -20,6 +16,7 @@
 #include <filesystem>
 
 #include <yieldtrack/io/json_util.h>
+#include <yieldtrack/io/scenario_blocks.h>
 #include <yieldtrack/tracker/scenario.h>
 
 namespace yieldtrack::io {

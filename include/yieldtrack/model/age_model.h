@@ -62,5 +62,7 @@ std::vector<double> breakpoints(const AgeModel& model);
 // A formula or table function from its spec (variable "a" for ages, "t" for times).
 AgeFunction make_function(const FunctionSpec& spec, const Constants& constants,
                           const std::string& variable = "a");
+// InputError at `spec.field`.a[i] when a table age lies outside [0, A].
+void check_table_ages(const FunctionSpec& spec, double age_max);
 
 }  // namespace yieldtrack
