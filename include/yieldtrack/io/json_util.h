@@ -55,9 +55,9 @@ class ObjectReader {
   std::string optional_string(const std::string& key, const std::string& fallback);
   std::vector<double> required_numbers(const std::string& key);
 
-  // Throws InputError naming the first key that was not consumed and, when
-  // one is within two edits, the known key it probably meant
-  // ("unknown key mortalty; did you mean mortality?").
+  // Throws InputError naming the first key not consumed ("$schema" is
+  // allowed) and, when one is within two edits, the known key it probably
+  // meant ("unknown key mortalty; did you mean mortality?").
   void finish() const;
 
  private:
