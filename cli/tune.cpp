@@ -15,6 +15,7 @@
 #include "cli/commands.h"
 #include "cli/guards.h"
 #include <yieldtrack/io/certificate_json.h>
+#include <yieldtrack/io/command_json.h>
 #include <yieldtrack/io/json_util.h>
 #include <yieldtrack/io/scenario_blocks.h>
 #include <yieldtrack/io/scenario_json.h>
@@ -98,9 +99,7 @@ int run(const Options& o) {
   print_row("after", r.best, r.best_objective, r.best_certificate);
   std::cout << "  tuned certificate: " << certificate_summary(r.best_certificate) << "\n";
   if (!o.output.empty()) {
-    io::Json json;
-    json["tuning"] = io::tuning_to_json(r);
-    json["scenario"] = o.scenario;
+    io::Json json = io::tuning_output_json(r, o.scenario);
     ControllerOptions tuned = scenario.controller;
     tuned.gains = r.best;
     json["controller"] = io::controller_to_json(tuned);  // paste into the scenario

@@ -10,7 +10,7 @@
 
 #include "cli/commands.h"
 #include "cli/guards.h"
-#include <yieldtrack/io/certificate_json.h>
+#include <yieldtrack/io/command_json.h>
 #include <yieldtrack/io/result_json.h>
 #include <yieldtrack/io/scenario_blocks.h>
 #include <yieldtrack/io/scenario_json.h>
@@ -84,9 +84,8 @@ int run(const Options& o) {
   progress.step("closed loop on the " + scenario.plant.plant + " plant");
   VerificationResult result = verify_tracking(scenario, {o.compare});
   progress.step("certificate (Theorem 1) and outputs");
-  io::Json json = io::verification_to_json(result, scenario);
   const Certificate certificate = certify_scenario(scenario).certificate;  // Theorem 1
-  io::add_certificate(json, io::certificate_to_json(certificate));
+  const io::Json json = io::verification_output_json(result, scenario, certificate);
   if (!o.csv.empty()) io::write_file_atomically(o.csv, io::series_to_csv(result));
   io::write_json_atomically(o.output, json);
   print_summary(result, scenario);
