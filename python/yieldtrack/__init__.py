@@ -131,11 +131,11 @@ def _document(kind, value, name):
         return kind.from_dict(value)
     if isinstance(value, (str, _os.PathLike)):
         return kind.load(value)
-    raise InputError_(name, repr(value)[:60],
+    raise _input_error(name, repr(value)[:60],
                       f"must be a {kind.__name__}, a dict in its JSON format or a file name")
 
 
-def InputError_(field, value, rule):  # noqa: N802 (builds the documented exception)
+def _input_error(field, value, rule):
     error = InputError(f"{field} = {value}: {rule}")
     error.field, error.value, error.rule = field, value, rule
     return error
