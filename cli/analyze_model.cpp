@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/guards.h"
 #include <yieldtrack/io/analysis_json.h>
 #include <yieldtrack/io/json_util.h>
 #include <yieldtrack/io/model_json.h>
@@ -104,6 +105,7 @@ void print_report(const ModelAnalysis& r, const AgeModel& model, const Options& 
 }
 
 int run(const Options& options) {
+  check_outputs_of(options.model, {{"--output", options.output}});
   const AgeModel model = io::load_model_file(options.model);
   const ModelAnalysis r = analyze(model, options);
   print_report(r, model, options);
