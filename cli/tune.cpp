@@ -1,12 +1,16 @@
 // yieldtrack tune SCENARIO.json [--objective guaranteed|simulated] [--output FILE]
 //     [--gamma-range MIN,MAX] [--l1-range MIN,MAX] [--l2-range MIN,MAX]
 //     [--max-evaluations N] [--supremum] [--quiet]
+//     | yieldtrack tune SCENARIO.json --rate R [--output FILE]
 // Tunes the gains (gamma, l1, l2) with NLopt: maximise the guaranteed rate of
 // Theorem 1, or minimise int ln(y/y_ref)^2 dt on the exact plant; reports the
-// gains and figures before and after; progress on stderr.
+// gains and figures before and after; progress on stderr. With --rate: the
+// closed-form pole placement for the sharp rate R (below |Re s1|), no search.
+// The output JSON holds a "controller" block to paste into a scenario.
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -24,6 +28,7 @@ struct Options {
   std::string scenario, output, objective = "guaranteed";
   std::string gamma_range, l1_range, l2_range;
   int max_evaluations = 0;  // 0: the objective's default
+  std::optional<double> rate;
   bool supremum = false, quiet = false;
 };
 
@@ -46,7 +51,38 @@ void print_row(const char* label, const ControllerGains& g, double objective,
       label, g.gamma, g.l1, g.l2, objective, c.rate, c.rate_supremum, c.binding.c_str());
 }
 
+io::Json controller_block(const Scenario& scenario, const ControllerGains& gains) {
+  ControllerOptions controller = scenario.controller;
+  controller.gains = gains;
+  return io::controller_to_json(controller);
+}
+
+int run_pole_placement(const Options& o) {
+  Scenario scenario = io::load_scenario_file(o.scenario);
+  PolePlacementResult r = tune_by_pole_placement(scenario, *o.rate);
+  std::printf("yieldtrack tune %s: pole placement for the sharp rate r = %.4g\n",
+              o.scenario.c_str(), r.requested_rate);
+  std::printf("  gains gamma = %.6g, l1 = %.6g, l2 = %.6g (eig M = -r, -r +- j r)\n", r.gains.gamma,
+              r.gains.l1, r.gains.l2);
+  std::cout << "  " << asymptotic_rate_summary(r.asymptotic_rate) << "\n";
+  std::cout << "  certificate for these gains: " << certificate_summary(r.certificate) << "\n";
+  if (!o.output.empty()) {
+    io::Json json;
+    json["tuning"] = {{"objective", "pole_placement"},
+                      {"requested_rate", r.requested_rate},
+                      {"gains", io::gains_to_json(r.gains)},
+                      {"asymptotic_rate", io::asymptotic_rate_to_json(r.asymptotic_rate)},
+                      {"certificate", io::certificate_to_json(r.certificate)}};
+    json["controller"] = controller_block(scenario, r.gains);
+    json["scenario"] = o.scenario;
+    io::write_json_atomically(o.output, json);
+    std::cout << "  wrote " << o.output << "\n";
+  }
+  return 0;
+}
+
 int run(const Options& o) {
+  if (o.rate) return run_pole_placement(o);
   TuningOptions options;
   if (o.objective == "guaranteed") {
     options.objective = TuningOptions::Objective::kGuaranteed;
@@ -76,6 +112,7 @@ int run(const Options& o) {
   if (!o.output.empty()) {
     io::Json json;
     json["tuning"] = io::tuning_to_json(r);
+    json["controller"] = controller_block(scenario, r.best);
     json["scenario"] = o.scenario;
     io::write_json_atomically(o.output, json);
     std::cout << "  wrote " << o.output << "\n";
@@ -91,7 +128,8 @@ void add_tune_command(CLI::App& app, Action& action) {
       "tune",
       "Tune the controller gains (gamma, l1, l2) within bounds with NLopt (LN_SBPLX):\n"
       "maximise the guaranteed rate L of Theorem 1 (objective 'guaranteed'), or minimise\n"
-      "int ln(y/y_ref)^2 dt on the exact plant keeping a valid certificate ('simulated').\n\n"
+      "int ln(y/y_ref)^2 dt on the exact plant keeping a valid certificate ('simulated'),\n"
+      "or place the gains in closed form for a sharp rate (--rate).\n\n"
       "Example:\n  yieldtrack tune examples/paper/scenario_transition.json --objective simulated "
       "--output tuned.json\n"
       "Exit codes: 0 done, 2 bad input, 1 numerical failure.");
@@ -108,6 +146,9 @@ void add_tune_command(CLI::App& app, Action& action) {
   command->add_flag("--supremum", o->supremum,
                     "guaranteed: maximise the supremum min(beta1, sigma_max, mu1) instead of L");
   command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  command->add_option("--rate", o->rate,
+                      "instead of a search: place the gains in closed form so that the error "
+                      "decays at this sharp rate (must be below |Re s1|)");
   command->callback([&action, o] { action = [o] { return run(*o); }; });
 }
 

@@ -47,6 +47,11 @@ void print_summary(const VerificationResult& r, const Scenario& s) {
             << (m.settling_time ? num(*m.settling_time) : std::string("not settled"))
             << "; decay rate " << (m.decay_rate ? num(*m.decay_rate) : std::string("n/a"))
             << "; time saturated " << num(100 * m.saturation_fraction) << " %\n";
+  std::cout << "  " << asymptotic_rate_summary(r.asymptotic_rate) << "; observed decay "
+            << (m.decay_rate ? num(*m.decay_rate) + " on [" + num(m.decay_fit_start) + ", " +
+                                   num(m.decay_fit_end) + "]"
+                             : std::string("n/a (no decay above the noise floor)"))
+            << "\n";
   if (r.comparison) {
     std::cout << "  compare " << r.comparison->plants[0] << " vs " << r.comparison->plants[1]
               << ": max relative difference in y " << num(r.comparison->max_relative_difference_y)

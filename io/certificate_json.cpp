@@ -19,6 +19,22 @@ Json gains_to_json(const ControllerGains& gains) {
   return {{"gamma", gains.gamma}, {"l1", gains.l1}, {"l2", gains.l2}};
 }
 
+Json asymptotic_rate_to_json(const AsymptoticRate& r) {
+  return {{"value", number(r.value)},
+          {"limited_by", r.limited_by},
+          {"spectral_gap", r.spectral_gap ? number(*r.spectral_gap) : Json(nullptr)},
+          {"controller_rate", number(r.controller_rate)},
+          {"sample_period", r.sample_period},
+          {"note", r.note}};
+}
+
+Json controller_to_json(const ControllerOptions& c) {
+  return {{"gamma", c.gains.gamma},
+          {"observer_gains", {c.gains.l1, c.gains.l2}},
+          {"observer_initial", {c.observer_initial(0), c.observer_initial(1)}},
+          {"sample_period", c.sample_period}};
+}
+
 Json certificate_to_json(const Certificate& c) {
   Json tradeoff = Json::array();
   for (const auto& row : c.tradeoff) {
@@ -66,6 +82,8 @@ Json certificate_to_json(const Certificate& c) {
        {{"deviation", number(c.overshoot_deviation)}, {"log10_kappa", number(c.log10_overshoot)}}},
       {"tradeoff", tradeoff},
       {"gains", gains_to_json(c.gains)},
+      {"asymptotic_rate",
+       c.asymptotic_rate ? asymptotic_rate_to_json(*c.asymptotic_rate) : Json(nullptr)},
       {"model",
        {{"equilibrium_dilution", number(c.equilibrium_dilution)},
         {"dilution_bounds", {c.dilution_min, c.dilution_max}},

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include <yieldtrack/io/certificate_json.h>
 #include <yieldtrack/io/result_json.h>
 
 namespace yieldtrack::io {
@@ -104,6 +105,7 @@ Json verification_to_json(const VerificationResult& r, const Scenario& s) {
                       {"max_abs_difference_y", r.comparison->max_abs_difference_y},
                       {"at_time", r.comparison->at_time}};
   }
+  out["asymptotic_rate"] = asymptotic_rate_to_json(r.asymptotic_rate);
   out["certificate"] = nullptr;
   return out;
 }

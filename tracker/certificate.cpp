@@ -397,6 +397,10 @@ std::string certificate_report(const Certificate& c) {
                   c.overshoot_deviation, c.log10_overshoot);
     out << line;
   }
+  if (c.asymptotic_rate) {
+    out << "  " << asymptotic_rate_summary(*c.asymptotic_rate)
+        << ": the exact rate of ln(y/y_ref) once D stays unsaturated\n";
+  }
   if (!c.tradeoff.empty()) {
     out << "  rate vs overshoot (kappa at z0 = " << c.overshoot_deviation << "):\n";
     out << "    fraction      rate  log10 kappa     sigma           M      alpha1\n";

@@ -1,6 +1,7 @@
 #include <yieldtrack/model/assumptions.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/initial_profile.h>
+#include <yieldtrack/model/spectrum.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
 #include <yieldtrack/tracker/verification.h>
 
@@ -25,6 +26,8 @@ ScenarioCertificate certify_scenario(const Scenario& scenario,
                                 model.dilution_max, scenario.validity);
   out.certificate = compute_certificate(model, certificate_reference(out.validity),
                                         scenario.controller.gains, options.certificate);
+  out.certificate.asymptotic_rate = asymptotic_rate(
+      compute_spectrum(plant), scenario.controller.gains, scenario.controller.sample_period);
   if (scenario.plant_model) {
     out.warnings.push_back("certified for the simulated plant model (D* = " +
                            format_number(plant.dilution()) + "), not the planning model");

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/spectrum.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
 #include <yieldtrack/tracker/characteristics_plant.h>
 #include <yieldtrack/tracker/metrics.h>
@@ -68,6 +69,13 @@ double search_objective(const std::vector<double>& x, std::vector<double>&, void
     o.progress(line);
   }
   return value;
+}
+
+// The reference data for the simulated model's D* and the planning bounds.
+CertificateReference scenario_reference(const Scenario& s, const Equilibrium& plant,
+                                        const CertificateModel& model) {
+  return certificate_reference(check_validity(*s.reference, plant.dilution(), model.dilution_min,
+                                              model.dilution_max, s.validity));
 }
 
 void check_range(const GainRange& r, const std::string& field) {
@@ -168,9 +176,6 @@ TuningResult tune_scenario(const Scenario& scenario, const TuningOptions& option
   validate_tuning(options);
   Equilibrium plant = Equilibrium::compute(scenario.simulated_model());
   CertificateModel model = scenario_certificate_model(scenario, plant);
-  ValidityReport validity =
-      check_validity(*scenario.reference, plant.dilution(), model.dilution_min, model.dilution_max,
-                     scenario.validity);
   GainObjective ise;
   if (options.objective == TuningOptions::Objective::kSimulated) {
     ise = exact_plant_objective(plant, resolve_initial_profile(scenario.initial_profile, plant),
@@ -178,8 +183,23 @@ TuningResult tune_scenario(const Scenario& scenario, const TuningOptions& option
                                 {scenario.model.dilution_min, scenario.model.dilution_max},
                                 scenario.simulation);
   }
-  return tune_gains(model, certificate_reference(validity), scenario.controller.gains, options,
-                    ise);
+  return tune_gains(model, scenario_reference(scenario, plant, model), scenario.controller.gains,
+                    options, ise);
+}
+
+PolePlacementResult tune_by_pole_placement(const Scenario& scenario, double rate,
+                                           const std::string& field) {
+  if (!scenario.reference) throw InputError("reference", "", "is required");
+  Equilibrium plant = Equilibrium::compute(scenario.simulated_model());
+  Spectrum spectrum = compute_spectrum(plant);
+  PolePlacementResult r;
+  r.requested_rate = rate;
+  r.gains = place_gains(rate, spectral_gap(spectrum), field);
+  r.asymptotic_rate = asymptotic_rate(spectrum, r.gains, scenario.controller.sample_period);
+  CertificateModel model = scenario_certificate_model(scenario, plant);
+  r.certificate = compute_certificate(model, scenario_reference(scenario, plant, model), r.gains);
+  r.certificate.asymptotic_rate = r.asymptotic_rate;
+  return r;
 }
 
 }  // namespace yieldtrack

@@ -129,6 +129,8 @@ VerificationResult verify_tracking(const Scenario& s, const VerificationOptions&
   result.galerkin = std::move(main.galerkin);
   for (auto& w : main.warnings) result.warnings.push_back("galerkin: " + w);
   result.metrics = compute_metrics(result.run, controller_bounds(s.model), s.metrics);
+  result.asymptotic_rate =
+      asymptotic_rate(compute_spectrum(plant_eq), s.controller.gains, s.controller.sample_period);
   if (options.compare) {
     auto other = [&](const std::string& name) {
       return name == result.run.plant ? result.run : run_plant(name, s, plant_eq, x0).run;

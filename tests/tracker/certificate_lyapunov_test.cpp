@@ -1,16 +1,19 @@
-// V (CLF_V) along closed-loop runs on the exact plant stays under the bounds of
-// Theorem 1, for initial profiles near and far from x_ref.
+// Theorem 1's lemmas along closed-loop runs on the exact plant, for initial
+// profiles near and far from x_ref, and the state's decay at the sharp rate.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "tests/tracker/certificate_paper.h"
 #include <yieldtrack/model/age_model.h>
 #include <yieldtrack/model/equilibrium.h>
 #include <yieldtrack/model/initial_profile.h>
 #include <yieldtrack/model/references.h>
+#include <yieldtrack/model/spectrum.h>
 #include <yieldtrack/model/validity.h>
+#include <yieldtrack/tracker/asymptotic_rate.h>
 #include <yieldtrack/tracker/certificate.h>
 #include <yieldtrack/tracker/characteristics_plant.h>
 #include <yieldtrack/tracker/closed_loop.h>
@@ -52,13 +55,20 @@ LyapunovCheck run_check(const AgeFunction& x0, const YieldReference& ref, double
   return check_lyapunov(plant, run, c);
 }
 
-void expect_all_bounds(const LyapunovCheck& check) {
-  EXPECT_EQ(check.ges.violations, 0) << check.message;
-  EXPECT_EQ(check.comparison.violations, 0) << check.message;
+// The lemma inequalities of the proof, checked increment by increment along the
+// run (each can fail: J, eta^2 and W must decrease as fast as the lemmas say).
+// V_GES and the comparison bound are not asserted: with V0 ~ 1e3..1e5 their
+// factor e^{V0} puts them 10^743 and more above V, so they cannot fail.
+// What can, and is checked instead: the state deviation of (thm:Linf) decays at
+// the sharp rate min(|Re s1|, -alpha(M)) = 2 of the error loop, within 2 %.
+void expect_lemmas_and_sharp_rate(const LyapunovCheck& check) {
   EXPECT_EQ(check.observer.violations, 0) << check.message;
   EXPECT_EQ(check.scalar.violations, 0) << check.message;
   EXPECT_EQ(check.internal.violations, 0) << check.message;
-  EXPECT_TRUE(check.ok);
+  static const double sharp =
+      asymptotic_rate(compute_spectrum(equilibrium()), ControllerGains{2, 4, 8}).value;
+  ASSERT_TRUE(check.observed_state_decay.has_value());
+  EXPECT_NEAR(*check.observed_state_decay / sharp, 1.0, 0.02);
 }
 
 TEST(CertificateLyapunov, ComparisonSolutionSolvesTheOde) {
@@ -81,12 +91,12 @@ TEST(CertificateLyapunov, TransitionFromSeveralProfiles) {
     AgeFunction x0 = AgeFunction::callable(
         [scale](double a) { return scale * equilibrium().profile(a); }, "scaled x*");
     LyapunovCheck check = run_check(x0, ref, 20);
-    expect_all_bounds(check);
+    expect_lemmas_and_sharp_rate(check);
     EXPECT_GT(check.V0, 1.0);  // far from x_ref
   }
   // strongly non-equilibrium, compatible: ln(x0/x_ref) varies by ~3 over the ages
   LyapunovCheck bent = run_check(bent_profile(3.0, 0.5), ref, 20);
-  expect_all_bounds(bent);
+  expect_lemmas_and_sharp_rate(bent);
   EXPECT_GT(bent.W.front(), 0.3);
   EXPECT_GT(bent.C.front(), 0.0);  // x0 > 0 (A3)
   double lo = 1e300, hi = 0;
@@ -100,20 +110,20 @@ TEST(CertificateLyapunov, TransitionFromSeveralProfiles) {
   for (const char* formula : {"exp(-1.3*a)", "3*exp(-3*a) + 0.05"}) {
     AgeFunction raw = AgeFunction::formula(formula, {}, "x0");
     LyapunovCheck check = run_check(make_compatible(equilibrium(), raw), ref, 20);
-    expect_all_bounds(check);
+    expect_lemmas_and_sharp_rate(check);
   }
 }
 
-TEST(CertificateLyapunov, ObservedDecayIsFasterThanGuaranteed) {
+TEST(CertificateLyapunov, VDecaysAtTheSharpRate) {
+  // V = eta^2 + alpha1 sqrt(Q) + alpha2 Q: for small deviations alpha1 sqrt(Q)
+  // dominates, and sqrt(Q) ~ |e| + W decays at the sharp rate.
   ConstantReference ref(1.0);
   LyapunovCheck check = run_check(bent_profile(1.5, 0.5), ref, 20);
-  expect_all_bounds(check);
+  expect_lemmas_and_sharp_rate(check);
   ASSERT_TRUE(check.observed_V_decay.has_value());
-  EXPECT_GT(*check.observed_V_decay, check.guaranteed_V_decay);
-  ASSERT_TRUE(check.observed_state_decay.has_value());
-  EXPECT_GT(*check.observed_state_decay, check.guaranteed_state_decay);
-  // the slowest closed-loop modes decay at about 2 (observer poles -2 +- 2j, Re s = -2.017)
-  EXPECT_NEAR(*check.observed_state_decay, 2.0, 0.3);
+  std::printf("V decays at %.4f (guaranteed L/2 = %.4f)\n", *check.observed_V_decay,
+              check.guaranteed_V_decay);
+  EXPECT_NEAR(*check.observed_V_decay / 2.0, 1.0, 0.03);
 }
 
 TEST(CertificateLyapunov, EquilibriumStartOnlyObserverError) {
@@ -121,7 +131,7 @@ TEST(CertificateLyapunov, EquilibriumStartOnlyObserverError) {
   ConstantReference ref(1.0);
   AgeFunction x0 = AgeFunction::callable([](double a) { return equilibrium().profile(a); }, "x*");
   LyapunovCheck check = run_check(x0, ref, 20);
-  expect_all_bounds(check);
+  expect_lemmas_and_sharp_rate(check);
   for (double d : check.delta) EXPECT_NEAR(d, 0.0, 1e-8);
   EXPECT_NEAR(check.e2.front(), -0.5, 1e-9);  // z2(0) - D* = 0.5 - 1
 }

@@ -85,6 +85,23 @@ double b3_by_simpson(double lambda, double sigma) {
   return total;
 }
 
+// mu1 of the transition with sup y'/y sampled densely; inf is 0 (monotone transition).
+double sampled_mu1() {
+  PolynomialTransitionReference ref(1, 3, 5);
+  double sup = 0;
+  for (int i = 0; i <= 200000; ++i) sup = std::max(sup, ref.log_derivative(5.0 * i / 200000));
+  return 2 * std::min({1.0, 1 - 0.5 - sup, 1.5 - 1 + 0.0});
+}
+
+// (def_L(yref)) written out for the paper's system (A = 2, D in [0.5, 1.5], gamma = 2).
+double theorem_rate(const Certificate& c, double s, double M, double a1) {
+  double beta = std::min(c.terms.observer, s - std::exp(2 * s * 2) * c.beta2 / M);
+  return std::min(
+      beta - 8 * (1.5 - 0.5) / a1 *
+                 (1 / (2 * std::sqrt(c.K1)) + std::sqrt(2.0) * std::exp(2 * s) / std::sqrt(M)),
+      c.terms.reference);
+}
+
 TEST(CertificateTheorem, PaperTransitionFigures) {
   Certificate c = transition_certificate();
   EXPECT_TRUE(c.valid) << (c.reasons.empty() ? "" : c.reasons.front());
@@ -94,20 +111,15 @@ TEST(CertificateTheorem, PaperTransitionFigures) {
   EXPECT_NEAR(c.parameters.p2, 0.347, 5e-3);
   EXPECT_NEAR(c.terms.reference, 0.1497, 5e-4);
   EXPECT_EQ(c.binding, "reference");
-  EXPECT_DOUBLE_EQ(c.rate_supremum,
-                   std::min({c.terms.observer, c.terms.internal, c.terms.reference}));
-  EXPECT_DOUBLE_EQ(c.state_decay_rate, c.rate / 4);
+  // the supremum is the reference term, here from an independent sampling of y'/y
+  EXPECT_NEAR(c.rate_supremum, sampled_mu1(), 1e-6);
   // default: 90 % of the supremum, never above it
   EXPECT_GE(c.rate, 0.9 * c.rate_supremum * (1 - 1e-6));
   EXPECT_LT(c.rate, c.rate_supremum);
 }
 
 TEST(CertificateTheorem, ReferenceTermFromIndependentSampling) {
-  // sup of y'/y sampled densely here; inf is 0 (monotone transition).
-  PolynomialTransitionReference ref(1, 3, 5);
-  double sup = 0;
-  for (int i = 0; i <= 200000; ++i) sup = std::max(sup, ref.log_derivative(5.0 * i / 200000));
-  double mu1 = 2 * std::min({1.0, 1 - 0.5 - sup, 1.5 - 1 + 0.0});
+  double mu1 = sampled_mu1();
   EXPECT_NEAR(transition_certificate().terms.reference, mu1, 1e-6);
   // the correct (mu1(yref)) form; the printed (def_L(yref)) would use inf in the
   // first margin and give min(2,gamma) min{1, 0.5 - 0, 0.5 + sup} = 2 * 0.5 = 1.
@@ -118,11 +130,7 @@ TEST(CertificateTheorem, RateMatchesTheoremFormula) {
   Certificate c = transition_certificate();
   double s = c.parameters.sigma, M = c.parameters.M, a1 = c.parameters.alpha1;
   double beta = std::min(c.terms.observer, s - std::exp(2 * s * 2) * c.beta2 / M);
-  double L = std::min(
-      beta - 8 * (1.5 - 0.5) / a1 *
-                 (1 / (2 * std::sqrt(c.K1)) + std::sqrt(2.0) * std::exp(2 * s) / std::sqrt(M)),
-      c.terms.reference);
-  EXPECT_NEAR(c.rate, L, 1e-12);
+  EXPECT_NEAR(c.rate, theorem_rate(c, s, M, a1), 1e-12);
   EXPECT_NEAR(c.beta, beta, 1e-12);
   // the lower bounds of the proof hold for the parameters used
   EXPECT_GT(M * s, c.beta2 * std::exp(2 * s * 2));
@@ -177,7 +185,7 @@ TEST(CertificateTheorem, FixedParametersAreCheckedAgainstTheProof) {
   Certificate c = transition_certificate(o);
   EXPECT_TRUE(c.valid);
   EXPECT_DOUBLE_EQ(c.parameters.sigma, 0.5);
-  EXPECT_NEAR(c.rate, certified_rate(c, 0.5, 1e4, 1e4), 1e-15);
+  EXPECT_NEAR(c.rate, theorem_rate(c, 0.5, 1e4, 1e4), 1e-12);
   o.M = 1.0;  // below e^{2 sigma A} beta2 / sigma
   Certificate bad = transition_certificate(o);
   EXPECT_FALSE(bad.valid);

@@ -48,6 +48,50 @@ TEST(Metrics, NoiseFloorIsLeftOutOfTheFit) {
   EXPECT_LT(m.decay_fit_end, 20.0);
 }
 
+// e = 0.3 e^{-r t} cos(w t) + noise of amplitude `noise` (deterministic, non-decaying).
+ClosedLoopResult oscillating(double rate, double omega, double noise, double plateau = 0) {
+  ClosedLoopResult r = synthetic(rate);
+  for (std::size_t i = 0; i < r.t.size(); ++i) {
+    double t = r.t[i];
+    r.log_error[i] = 0.3 * std::exp(-rate * t) * std::cos(omega * t) +
+                     noise * std::sin(1e3 * t * t) + plateau * (1 + 0.5 * std::sin(7 * t));
+    r.y[i] = r.y_ref[i] * std::exp(r.log_error[i]);
+  }
+  return r;
+}
+
+TEST(Metrics, EnvelopeOfAnOscillatingErrorAboveTheNoise) {
+  // A straight fit of ln|e| through the zeros of cos would be meaningless; the
+  // envelope's peaks decay at the rate. Rough noise of 1e-7 must be left out:
+  // the signal reaches it at t = ln(0.3 / 1e-7) / 0.75 = 19.9; the window ends before.
+  for (double omega : {2.0, 4.41}) {
+    TrackingMetrics m = compute_metrics(oscillating(0.75, omega, 1e-7), {0.5, 1.5});
+    ASSERT_TRUE(m.decay_rate.has_value()) << omega;
+    EXPECT_NEAR(*m.decay_rate, 0.75, 0.0075) << omega;
+    EXPECT_LT(m.decay_fit_end, 18.5) << "the window stops above the noise";
+    EXPECT_GT(m.decay_fit_end, 14.0) << "the window reaches down to the noise";
+  }
+  // the noise floor is the plants': below it the fit would see a plateau
+  ClosedLoopResult fast = oscillating(2.0, 2.0, 1e-10);
+  TrackingMetrics m = compute_metrics(fast, {0.5, 1.5});
+  ASSERT_TRUE(m.decay_rate.has_value());
+  EXPECT_NEAR(*m.decay_rate, 2.0, 0.02);
+}
+
+TEST(Metrics, NoDecayRateWithoutSignal) {
+  // a persistent error (as with a noisy sensor): the envelope falls by far less than a decade
+  TrackingMetrics m = compute_metrics(oscillating(0.75, 2.0, 0, 0.02), {0.5, 1.5});
+  EXPECT_FALSE(m.decay_rate.has_value());
+  // an error that is all below the noise floor
+  ClosedLoopResult flat = oscillating(0, 1.0, 0);
+  for (double& e : flat.log_error) e *= 1e-10;
+  EXPECT_FALSE(compute_metrics(flat, {0.5, 1.5}).decay_rate.has_value());
+  // the fit starts after the last saturation: D at its bound until t = 19.9 leaves too little
+  ClosedLoopResult late = oscillating(0.75, 2.0, 0);
+  for (std::size_t i = 0; i < late.t.size(); ++i) late.dilution[i] = late.t[i] < 19.9 ? 1.5 : 1.0;
+  EXPECT_FALSE(compute_metrics(late, {0.5, 1.5}).decay_rate.has_value());
+}
+
 TEST(Controller, LawSaturatesAndUsesTheFeedforward) {
   ControllerGains g{2, 4, 8};
   DilutionBounds b{0.5, 1.5};
@@ -64,8 +108,12 @@ TEST(Controller, DiscreteObserverMatchesFineIntegration) {
   Eigen::Vector2d z0(0.1, 0.5), z = z0;
   const int n = 20000;
   const double h = period / n;
-  for (int i = 0; i < n; ++i) {  // RK4 on (z_dot) with the inputs held
-    auto f = [&](const Eigen::Vector2d& v) { return observer_derivative(g, v, e, ff, d); };
+  // RK4 on (z_dot) written out from the paper, the inputs held:
+  //   z1' = -l1 z1 + z2 + l1 e + D_FF - D,  z2' = -l2 z1 + l2 e.
+  auto f = [&](const Eigen::Vector2d& v) {
+    return Eigen::Vector2d(-g.l1 * v(0) + v(1) + g.l1 * e + ff - d, -g.l2 * v(0) + g.l2 * e);
+  };
+  for (int i = 0; i < n; ++i) {
     Eigen::Vector2d k1 = f(z), k2 = f(z + h / 2 * k1), k3 = f(z + h / 2 * k2), k4 = f(z + h * k3);
     z += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
   }

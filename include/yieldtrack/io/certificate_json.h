@@ -4,7 +4,8 @@
 //    "terms": {"observer", "internal", "reference"}, "binding",
 //    "parameters": {"p1", "p2", "sigma", "lambda", "M", "alpha1", "alpha2"},
 //    "constants": {"beta", "beta1", "beta2", "K1", "K2", "K1_tilde", "mu1", "mu2", ...},
-//    "overshoot": {"deviation", "log10_kappa"}, "tradeoff": [...], "gains": {...}}
+//    "overshoot": {"deviation", "log10_kappa"}, "tradeoff": [...], "gains": {...},
+//    "asymptotic_rate": {...} or null}
 #pragma once
 
 #include <yieldtrack/io/json_util.h>
@@ -18,6 +19,11 @@ Json certificate_to_json(const Certificate& certificate);
 // Figures of the check; the series (t, V, bounds, ...) only when `series`.
 Json lyapunov_check_to_json(const LyapunovCheck& check, bool series = false);
 Json gains_to_json(const ControllerGains& gains);
+// {"value", "limited_by", "spectral_gap", "controller_rate", "sample_period", "note"}
+Json asymptotic_rate_to_json(const AsymptoticRate& rate);
 Json tuning_to_json(const TuningResult& result);
+// The scenario's "controller" block: {"gamma", "observer_gains", "observer_initial",
+// "sample_period"} (paste-able into a scenario).
+Json controller_to_json(const ControllerOptions& controller);
 
 }  // namespace yieldtrack::io

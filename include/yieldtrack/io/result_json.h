@@ -3,7 +3,9 @@
 //   "metrics": {...}, "validity": {...}, "initial_profile": {...}, "warnings": [...],
 //   "galerkin": {"residual": [...], "residual_relative": [...], "eigenvalues": [...]},  (galerkin)
 //   "compare": {...},                                                                  (--compare)
-//   "certificate": {...} }                         (filled by the caller, see add_certificate)
+//   "asymptotic_rate": {...},            (io/certificate_json.h; the observed one is
+//   metrics.decay_rate) "certificate": {...} }                         (filled by the caller, see
+//   add_certificate)
 // Infinite times (t_crit of a reference that never recovers, open violation
 // ends) are written as null.
 #pragma once

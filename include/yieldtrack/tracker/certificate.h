@@ -33,6 +33,7 @@
 
 #include <yieldtrack/model/equilibrium.h>
 #include <yieldtrack/model/validity.h>
+#include <yieldtrack/tracker/asymptotic_rate.h>
 #include <yieldtrack/tracker/controller.h>
 #include <yieldtrack/tracker/observer_certificate.h>
 
@@ -104,6 +105,9 @@ struct Certificate {
   double overshoot_deviation = 0, log10_overshoot = 0;  // z0 and log10 kappa(z0)
   std::vector<CertificateTradeoff> tradeoff;
   ControllerGains gains;
+  // The sharp rate of the error once D stays unsaturated, beside L (filled by
+  // certify_scenario; the spectrum is not part of the theorem's constants).
+  std::optional<AsymptoticRate> asymptotic_rate;
   double equilibrium_dilution = 0, dilution_min = 0, dilution_max = 0, age_max = 0;
 };
 

@@ -9,6 +9,9 @@
 //               valid certificate for the tuned gains.
 // The search is over ln(gamma), ln(l1), ln(l2) in the user's box, by NLopt's
 // derivative-free LN_SBPLX (Subplex: robust on the non-smooth min of terms).
+// Pole placement (tune_by_pole_placement): the closed form of tracker/asymptotic_rate.h,
+// gains (r, 2r, 2r^2) with -alpha(M) = r for a requested r below the population's
+// spectral gap |Re s1|; no search.
 // Note: sigma_max does not depend on the gains and mu1 only through min(2, gamma),
 // so once the reference term binds (and gamma >= 2) the guaranteed rate cannot grow.
 #pragma once
@@ -19,6 +22,7 @@
 #include <yieldtrack/model/age_function.h>
 #include <yieldtrack/model/equilibrium.h>
 #include <yieldtrack/model/reference.h>
+#include <yieldtrack/tracker/asymptotic_rate.h>
 #include <yieldtrack/tracker/certificate.h>
 #include <yieldtrack/tracker/closed_loop.h>
 #include <yieldtrack/tracker/controller.h>
@@ -76,5 +80,16 @@ GainObjective exact_plant_objective(const Equilibrium& plant_equilibrium, const 
 // bounds (tracker/certificate_scenario.h), the ISE on the exact plant from the
 // scenario's x0 over its simulation horizon, starting from its gains.
 TuningResult tune_scenario(const Scenario& scenario, const TuningOptions& options);
+
+struct PolePlacementResult {
+  double requested_rate = 0;
+  ControllerGains gains;
+  AsymptoticRate asymptotic_rate;  // of the placed gains (with the scenario's sample period)
+  Certificate certificate;         // Theorem 1 for the placed gains
+};
+
+// InputError (field `field`) unless 0 < rate < |Re s1| of the simulated model.
+PolePlacementResult tune_by_pole_placement(const Scenario& scenario, double rate,
+                                           const std::string& field = "--rate");
 
 }  // namespace yieldtrack

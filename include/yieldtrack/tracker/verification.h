@@ -4,7 +4,8 @@
 //   2. the validity class Y (B2) for the planning model's D* and bounds
 //      (InputError unless allow_invalid_reference, then a warning);
 //   3. the plant (characteristics, galerkin or upwind) and the closed loop;
-//   4. the metrics; for galerkin the residual series and the spectrum of
+//   4. the metrics and the sharp asymptotic rate (tracker/asymptotic_rate.h); for galerkin the
+//   residual series and the spectrum of
 //      M^{-1}N; with `compare`, the characteristics and galerkin plants both
 //      run and the largest difference in y is reported.
 #pragma once
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include <yieldtrack/model/initial_profile.h>
+#include <yieldtrack/tracker/asymptotic_rate.h>
 #include <yieldtrack/tracker/scenario.h>
 
 namespace yieldtrack {
@@ -47,6 +49,7 @@ struct VerificationResult {
   std::vector<std::string> warnings;
   std::optional<GalerkinDiagnostics> galerkin;
   std::optional<PlantComparison> comparison;
+  AsymptoticRate asymptotic_rate;  // of the simulated model, beside metrics.decay_rate (observed)
 };
 
 // The initial profile of a scenario on the simulated model's equilibrium.
