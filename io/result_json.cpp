@@ -80,6 +80,7 @@ Json metrics_to_json(const TrackingMetrics& m) {
           {"decay_rate", optional_number(m.decay_rate)},
           {"decay_fit",
            {{"points", m.decay_fit_points}, {"from", m.decay_fit_start}, {"to", m.decay_fit_end}}},
+          {"last_saturated", m.last_saturated},
           {"saturation_fraction", m.saturation_fraction}};
 }
 
