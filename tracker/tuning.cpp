@@ -154,6 +154,7 @@ TuningResult tune_gains(const CertificateModel& model, const CertificateReferenc
   r.best = improved ? s.best_gains : initial;
   r.best_objective = improved ? s.best : r.initial_objective;
   r.best_certificate = compute_certificate(model, reference, r.best, options.certificate);
+  r.tuned_controller.gains = r.best;
   return r;
 }
 
@@ -183,8 +184,11 @@ TuningResult tune_scenario(const Scenario& scenario, const TuningOptions& option
                                 {scenario.model.dilution_min, scenario.model.dilution_max},
                                 scenario.simulation);
   }
-  return tune_gains(model, scenario_reference(scenario, plant, model), scenario.controller.gains,
-                    options, ise);
+  TuningResult r = tune_gains(model, scenario_reference(scenario, plant, model),
+                              scenario.controller.gains, options, ise);
+  r.tuned_controller = scenario.controller;
+  r.tuned_controller.gains = r.best;
+  return r;
 }
 
 PolePlacementResult tune_by_pole_placement(const Scenario& scenario, double rate,

@@ -59,6 +59,9 @@ struct TuningResult {
   int evaluations = 0;
   std::string algorithm = "LN_SBPLX";
   std::string stop_reason;
+  // The tuned gains with the scenario's other controller settings (z0, sample
+  // period; defaults for tune_gains): the block to paste into a scenario.
+  ControllerOptions tuned_controller;
 };
 
 // InputError (fields "tuning.gamma_range", ...) for empty or non-positive ranges.
