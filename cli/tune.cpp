@@ -7,6 +7,7 @@
 // gains and figures before and after; progress on stderr. With --rate: the
 // closed-form pole placement for the sharp rate R (below |Re s1|), no search.
 // The output JSON holds a "controller" block to paste into a scenario.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -15,9 +16,11 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/guards.h"
 #include <yieldtrack/io/certificate_json.h>
 #include <yieldtrack/io/command_json.h>
 #include <yieldtrack/io/json_util.h>
+#include <yieldtrack/io/scenario_blocks.h>
 #include <yieldtrack/io/scenario_json.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/tracker/tuning.h>
@@ -28,9 +31,9 @@ namespace {
 struct Options {
   std::string scenario, output, objective = "guaranteed";
   std::string gamma_range, l1_range, l2_range;
-  int max_evaluations = 0;  // 0: the objective's default
+  std::optional<int> max_evaluations;  // empty: the objective's default
   std::optional<double> rate;
-  bool supremum = false, quiet = false;
+  bool supremum = false, quiet = false, allow_large_run = false;
 };
 
 GainRange parse_range(const std::string& text, const std::string& option, GainRange fallback) {
@@ -97,11 +100,31 @@ int run(const Options& o) {
   options.gamma = parse_range(o.gamma_range, "--gamma-range", options.gamma);
   options.l1 = parse_range(o.l1_range, "--l1-range", options.l1);
   options.l2 = parse_range(o.l2_range, "--l2-range", options.l2);
-  options.max_evaluations = o.max_evaluations > 0 ? o.max_evaluations : (simulated ? 60 : 200);
+  if (o.max_evaluations && *o.max_evaluations < 1) {
+    throw InputError("--max-evaluations", std::to_string(*o.max_evaluations),
+                     "must be a whole number >= 1");
+  }
+  options.max_evaluations = o.max_evaluations.value_or(simulated ? 60 : 200);
   options.progress_every = simulated ? 5 : 20;
   if (!o.quiet) options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
-  validate_tuning(options);
+  try {
+    validate_tuning(options);
+  } catch (const InputError& e) {  // name the option the user typed: tuning.l1_range -> --l1-range
+    std::string option = e.field();
+    if (option.rfind("tuning.", 0) == 0) option = "--" + option.substr(7);
+    std::replace(option.begin(), option.end(), '_', '-');
+    throw InputError(option, e.value(), e.rule());
+  }
+  check_outputs_of(o.scenario, {{"--output", o.output}});
   Scenario scenario = io::load_scenario_file(o.scenario);
+  if (simulated) {  // every evaluation runs the closed loop on the exact plant
+    Scenario exact = scenario;
+    exact.plant.plant = "characteristics";
+    const io::ResourceEstimate estimate =
+        io::repeated(io::estimate_scenario(exact), options.max_evaluations,
+                     "--max-evaluations = " + std::to_string(options.max_evaluations));
+    io::enforce_limits(estimate, {}, o.allow_large_run);
+  }
   TuningResult r = tune_scenario(scenario, options);
 
   std::cout << "yieldtrack tune " << o.scenario << ": " << r.objective << " ("
@@ -126,9 +149,10 @@ void add_tune_command(CLI::App& app, Action& action) {
       "Tune the controller gains (gamma, l1, l2) within bounds with NLopt (LN_SBPLX):\n"
       "maximise the guaranteed rate L of Theorem 1 (objective 'guaranteed'), or minimise\n"
       "int ln(y/y_ref)^2 dt on the exact plant keeping a valid certificate ('simulated'),\n"
-      "or place the gains in closed form for a sharp rate (--rate).\n\n"
-      "Example:\n  yieldtrack tune examples/paper/scenario_transition.json --objective simulated "
-      "--output tuned.json\n"
+      "or place the gains in closed form for a sharp rate (--rate).\n"
+      "The output's \"controller\" block can be pasted into the scenario.\n\n"
+      "Example:\n  yieldtrack tune examples/paper/certify_transition.json --objective simulated "
+      "--max-evaluations 10 --output tuned.json\n"
       "Exit codes: 0 done, 2 bad input, 1 numerical failure.");
   command->add_option("scenario", o->scenario, "scenario JSON file (as for verify-tracking)")
       ->required()
@@ -146,6 +170,7 @@ void add_tune_command(CLI::App& app, Action& action) {
   command->add_option("--rate", o->rate,
                       "instead of a search: place the gains in closed form so that the error "
                       "decays at this sharp rate (must be below |Re s1|)");
+  add_allow_large_run(command, o->allow_large_run);
   command->callback([&action, o] { action = [o] { return run(*o); }; });
 }
 

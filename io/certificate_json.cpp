@@ -28,13 +28,6 @@ Json asymptotic_rate_to_json(const AsymptoticRate& r) {
           {"note", r.note}};
 }
 
-Json controller_to_json(const ControllerOptions& c) {
-  return {{"gamma", c.gains.gamma},
-          {"observer_gains", {c.gains.l1, c.gains.l2}},
-          {"observer_initial", {c.observer_initial(0), c.observer_initial(1)}},
-          {"sample_period", c.sample_period}};
-}
-
 Json certificate_to_json(const Certificate& c) {
   Json tradeoff = Json::array();
   for (const auto& row : c.tradeoff) {

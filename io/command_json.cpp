@@ -1,6 +1,7 @@
 #include <yieldtrack/io/certificate_json.h>
 #include <yieldtrack/io/command_json.h>
 #include <yieldtrack/io/result_json.h>
+#include <yieldtrack/io/scenario_blocks.h>
 
 namespace yieldtrack::io {
 

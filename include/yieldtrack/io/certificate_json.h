@@ -22,8 +22,5 @@ Json gains_to_json(const ControllerGains& gains);
 // {"value", "limited_by", "spectral_gap", "controller_rate", "sample_period", "note"}
 Json asymptotic_rate_to_json(const AsymptoticRate& rate);
 Json tuning_to_json(const TuningResult& result);
-// The scenario's "controller" block: {"gamma", "observer_gains", "observer_initial",
-// "sample_period"} (paste-able into a scenario).
-Json controller_to_json(const ControllerOptions& controller);
 
 }  // namespace yieldtrack::io
