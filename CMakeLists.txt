@@ -17,6 +17,7 @@ option(YIELDTRACK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(YIELDTRACK_BUILD_TESTS "Build the tests" ON)
 option(YIELDTRACK_BUILD_BENCH "Build the benchmarks" ON)
 option(YIELDTRACK_PCH "Precompile the heavy third-party headers (faster builds)" ON)
+option(YIELDTRACK_TSAN "Build with ThreadSanitizer (CI builds only the concurrency tests so)" OFF)
 
 # Precompiled third-party headers for a target (no effect on the code).
 function(yieldtrack_precompile target)
@@ -34,6 +35,10 @@ if(YIELDTRACK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(YIELDTRACK_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -84,11 +89,31 @@ yieldtrack_library(yieldtrack_report report)
 target_link_libraries(yieldtrack_report PUBLIC yieldtrack_io PRIVATE PkgConfig::PLPLOT)
 yieldtrack_precompile(yieldtrack_report <nlohmann/json.hpp>)
 
+# Design studies (yieldtrack sweep): SQLite journal; MPI in one translation
+# unit, compiled only when MPI is found (otherwise a one-process stand-in).
+find_package(SQLite3 REQUIRED)
+option(YIELDTRACK_MPI "Build the sweep with MPI when MPI is found" ON)
+if(YIELDTRACK_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
+yieldtrack_library(yieldtrack_study study)
+target_link_libraries(yieldtrack_study PUBLIC yieldtrack_report PRIVATE SQLite::SQLite3
+                      Boost::headers)
+if(MPI_CXX_FOUND)
+  target_sources(yieldtrack_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/mpi_distribution.cpp)
+  target_link_libraries(yieldtrack_study PRIVATE MPI::MPI_CXX)
+  set(YIELDTRACK_HAVE_MPI ON)
+else()
+  target_sources(yieldtrack_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/no_mpi.cpp)
+  set(YIELDTRACK_HAVE_MPI OFF)
+endif()
+yieldtrack_precompile(yieldtrack_study <nlohmann/json.hpp>)
+
 # The umbrella target users link: yieldtrack::yieldtrack.
 add_library(yieldtrack INTERFACE)
 add_library(yieldtrack::yieldtrack ALIAS yieldtrack)
 target_link_libraries(yieldtrack INTERFACE yieldtrack_model yieldtrack_tracker yieldtrack_planner
-                      yieldtrack_io yieldtrack_report)
+                      yieldtrack_io yieldtrack_report yieldtrack_study)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(yieldtrack_cli ${cli_sources})
@@ -109,19 +134,25 @@ if(YIELDTRACK_BUILD_TESTS)
   set(test_library_io yieldtrack_io)
   set(test_library_report yieldtrack_report)
   set(test_library_cli yieldtrack)
-  foreach(folder model tracker planner io report cli)
+  set(test_library_study yieldtrack_study)
+  set(test_library_concurrency yieldtrack_report)  # thread-safety tests, also under TSan
+  foreach(folder model tracker planner io report study cli concurrency)
     file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${folder}/*.cpp)
     if(test_sources)
       add_executable(test_${folder} ${test_sources})
       target_link_libraries(test_${folder} PRIVATE ${test_library_${folder}} GTest::gtest_main)
       target_include_directories(test_${folder} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
       yieldtrack_precompile(test_${folder} <gtest/gtest.h> <nlohmann/json.hpp>)
-      add_dependencies(test_${folder} yieldtrack_cli)
+      if(NOT folder STREQUAL "concurrency")
+        add_dependencies(test_${folder} yieldtrack_cli)
+      endif()
       target_compile_definitions(test_${folder} PRIVATE
         YIELDTRACK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-        YIELDTRACK_CLI="$<TARGET_FILE:yieldtrack_cli>")
+        YIELDTRACK_CLI="$<TARGET_FILE:yieldtrack_cli>"
+        YIELDTRACK_HAVE_MPI=$<BOOL:${YIELDTRACK_HAVE_MPI}>
+        YIELDTRACK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
       gtest_discover_tests(test_${folder} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-                           DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+                           DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS ${folder})
     endif()
   endforeach()
 endif()
@@ -156,7 +187,7 @@ target_include_directories(yieldtrack INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set(yieldtrack_package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/yieldtrack)
 install(TARGETS yieldtrack_model yieldtrack_tracker yieldtrack_planner yieldtrack_io
-                yieldtrack_report yieldtrack
+                yieldtrack_report yieldtrack_study yieldtrack
         EXPORT yieldtrackTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -174,6 +205,10 @@ find_dependency(muparser)
 find_dependency(NLopt)
 find_dependency(Boost 1.74)
 find_dependency(PkgConfig)
+find_dependency(SQLite3)
+if(@YIELDTRACK_HAVE_MPI@)
+  find_dependency(MPI COMPONENTS CXX)
+endif()
 if(NOT TARGET PkgConfig::IPOPT)
   pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 endif()
@@ -191,6 +226,11 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/yieldtrackConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/yieldtrackConfigVersion.cmake
         DESTINATION ${yieldtrack_package_dir})
 
+# Test-only: the study and CLI tests read and edit a journal with SQLite.
+if(YIELDTRACK_BUILD_TESTS AND TARGET test_study)
+  target_link_libraries(test_study PRIVATE SQLite::SQLite3)
+  target_link_libraries(test_cli PRIVATE SQLite::SQLite3)
+endif()
 # Test-only: the report tests decode the PNG that rsvg-convert renders, with zlib.
 find_package(ZLIB)
 if(YIELDTRACK_BUILD_TESTS AND TARGET test_report AND ZLIB_FOUND)

@@ -16,5 +16,6 @@ void add_certify_command(CLI::App& app, Action& action);
 void add_tune_command(CLI::App& app, Action& action);
 void add_plan_reference_command(CLI::App& app, Action& action);
 void add_pipeline_command(CLI::App& app, Action& action);
+void add_sweep_command(CLI::App& app, Action& action);
 
 }  // namespace yieldtrack::cli

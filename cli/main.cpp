@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   cli::add_tune_command(app, action);
   cli::add_plan_reference_command(app, action);
   cli::add_pipeline_command(app, action);
+  cli::add_sweep_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

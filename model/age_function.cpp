@@ -2,11 +2,13 @@
 #include <muParser.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <deque>
 #include <numbers>
-#include <sstream>
+#include <optional>
 
+#include "model/formula_parser.h"
 #include <yieldtrack/model/age_function.h>
 #include <yieldtrack/model/errors.h>
 
@@ -46,17 +48,81 @@ std::string known_names(const Constants& constants, const std::string& variable)
 
 struct AgeFunction::Impl {
   enum class Kind { kFormula, kTable, kConstant, kCallable } kind = Kind::kConstant;
-  // Formula: the parser reads `variable` through a pointer to this slot.
-  // muparser evaluation is not thread-safe; share an AgeFunction across
-  // threads only by copying it per thread after rebuilding it.
-  mu::Parser parser;
-  mutable double variable = 0.0;
+  // Formula: its source only. Each thread evaluates it with a parser of its
+  // own (model/formula_parser.h), so nothing mutable is shared. Impl objects
+  // are always made by make_shared (the parser cache relies on it).
+  FormulaSource source;
   std::vector<double> x, y;  // table
-  double value = 0.0;        // constant
+  double value = 0.0;        // constant (also a formula that does not use the variable)
   std::function<double(double)> function;
   std::vector<double> breakpoints;
   std::string description;
 };
+
+namespace {
+
+bool blank(const std::string& text) {
+  return text.find_first_not_of(" \t\n\r") == std::string::npos;
+}
+
+std::string trimmed(const std::string& text) {
+  const auto first = text.find_first_not_of(" \t\n\r");
+  const auto last = text.find_last_not_of(" \t\n\r");
+  return text.substr(first, last - first + 1);
+}
+
+// The value of a formula that is a plain number or a constant's name, found
+// without building a parser (a closed loop builds dozens of such functions).
+std::optional<double> literal_value(const std::string& expression, const Constants& constants) {
+  const std::string text = trimmed(expression);
+  if (text == "pi") return std::numbers::pi;
+  if (auto it = constants.find(text); it != constants.end()) return it->second;
+  if (text.find_first_not_of("0123456789.eE-") != std::string::npos) return std::nullopt;
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
+    return std::nullopt;
+  return value;
+}
+
+void check_constant_names(const Constants& constants, const std::string& variable,
+                          const std::string& field) {
+  for (const auto& [name, value] : constants)
+    if (name == variable)
+      throw InputError(field, name, "a constant may not be named like the variable " + variable);
+}
+
+// Parses the formula once, reporting syntax errors (with their position), all
+// undefined names at once and evaluation errors as InputError.
+std::unique_ptr<FormulaParser> validated_parser(const FormulaSource& source,
+                                                const std::string& field) {
+  const std::string quoted = "\"" + source.expression + "\"";
+  UndefinedNames undefined;
+  std::unique_ptr<FormulaParser> compiled;
+  try {
+    compiled = build_parser(source, collect_undefined, &undefined);
+    compiled->parser.GetUsedVar();  // parses the whole expression
+  } catch (const mu::Parser::exception_type& error) {
+    throw InputError(field, quoted, "the formula does not parse: " + parser_message(error));
+  }
+  if (!undefined.names.empty()) {
+    std::string list;
+    for (const auto& name : undefined.names) list += (list.empty() ? "'" : ", '") + name + "'";
+    throw InputError(field, quoted,
+                     "undefined name(s) " + list + "; known names are " +
+                         known_names(source.constants, source.variable) +
+                         " (define constants in \"constants\")");
+  }
+  try {  // evaluation errors (e.g. division by zero checks) surface now, not later
+    compiled->eval(0.0);
+    compiled->parser.SetVarFactory(nullptr, nullptr);
+  } catch (const mu::Parser::exception_type& error) {
+    throw InputError(field, quoted, "the formula cannot be evaluated: " + parser_message(error));
+  }
+  return compiled;
+}
+
+}  // namespace
 
 AgeFunction::AgeFunction() : AgeFunction(constant(0.0)) {}
 
@@ -64,43 +130,27 @@ AgeFunction::AgeFunction(std::shared_ptr<const Impl> impl) : impl_(std::move(imp
 
 AgeFunction AgeFunction::formula(const std::string& expression, const Constants& constants,
                                  const std::string& field, const std::string& variable) {
-  auto impl = std::make_shared<Impl>();
-  impl->kind = Impl::Kind::kFormula;
-  impl->description = expression;
-  if (expression.find_first_not_of(" \t\n\r") == std::string::npos)
+  if (blank(expression))
     throw InputError(field, "\"" + expression + "\"", "a formula in " + variable + " is required");
-  UndefinedNames undefined;
-  try {
-    impl->parser.DefineVar(variable, &impl->variable);
-    impl->parser.DefineConst("pi", std::numbers::pi);
-    for (const auto& [name, value] : constants) {
-      if (name == variable)
-        throw InputError(field, name, "a constant may not be named like the variable " + variable);
-      if (name != "pi") impl->parser.DefineConst(name, value);
-    }
-    impl->parser.SetVarFactory(collect_undefined, &undefined);
-    impl->parser.SetExpr(expression);
-    impl->parser.GetUsedVar();  // parses the whole expression
-  } catch (const mu::Parser::exception_type& error) {
-    throw InputError(field, "\"" + expression + "\"",
-                     "the formula does not parse: " + parser_message(error));
+  check_constant_names(constants, variable, field);
+  auto impl = std::make_shared<Impl>();
+  impl->description = expression;
+  if (const std::optional<double> value = literal_value(expression, constants)) {
+    impl->kind = Impl::Kind::kConstant;
+    impl->value = *value;
+    return AgeFunction(std::shared_ptr<const Impl>(std::move(impl)));
   }
-  if (!undefined.names.empty()) {
-    std::string list;
-    for (const auto& name : undefined.names) list += (list.empty() ? "'" : ", '") + name + "'";
-    throw InputError(field, "\"" + expression + "\"",
-                     "undefined name(s) " + list + "; known names are " +
-                         known_names(constants, variable) + " (define constants in \"constants\")");
+  impl->source = {expression, constants, variable};
+  std::unique_ptr<FormulaParser> compiled = validated_parser(impl->source, field);
+  if (!compiled->parser.GetUsedVar().contains(variable)) {  // a constant expression
+    impl->kind = Impl::Kind::kConstant;
+    impl->value = compiled->parser.Eval();
+    return AgeFunction(std::shared_ptr<const Impl>(std::move(impl)));
   }
-  try {  // evaluation errors (e.g. division by zero checks) surface now, not later
-    impl->variable = 0.0;
-    impl->parser.Eval();
-    impl->parser.SetVarFactory(nullptr, nullptr);
-  } catch (const mu::Parser::exception_type& error) {
-    throw InputError(field, "\"" + expression + "\"",
-                     "the formula cannot be evaluated: " + parser_message(error));
-  }
-  return AgeFunction(std::shared_ptr<const Impl>(std::move(impl)));
+  impl->kind = Impl::Kind::kFormula;
+  std::shared_ptr<const Impl> shared(std::move(impl));
+  adopt_thread_parser(shared, std::move(compiled));
+  return AgeFunction(std::move(shared));
 }
 
 AgeFunction AgeFunction::table(std::vector<double> abscissae, std::vector<double> values,
@@ -156,8 +206,7 @@ double AgeFunction::operator()(double x) const {
   const Impl& f = *impl_;
   switch (f.kind) {
     case Impl::Kind::kFormula:
-      f.variable = x;
-      return f.parser.Eval();
+      return thread_parser(impl_, f.source).eval(x);
     case Impl::Kind::kTable: {
       if (x <= f.x.front()) return f.y.front();
       if (x >= f.x.back()) return f.y.back();

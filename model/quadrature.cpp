@@ -2,8 +2,7 @@
 #include <algorithm>
 #include <boost/math/quadrature/gauss.hpp>
 #include <cmath>
-#include <map>
-#include <mutex>
+#include <optional>
 #include <utility>
 
 #include <yieldtrack/model/errors.h>
@@ -108,13 +107,24 @@ Reference make_reference(int points) {
   return r;
 }
 
+constexpr int kMostPoints = 40;
+
+// Every supported rule, built once on first use (a function-local static:
+// thread-safe initialisation, then lock-free reads of immutable data).
+const std::vector<std::optional<Reference>>& all_references() {
+  static const std::vector<std::optional<Reference>> table = [] {
+    std::vector<std::optional<Reference>> rules(kMostPoints + 1);
+    for (int points = 2; points <= kMostPoints; ++points)
+      if (gauss_legendre_supported(points)) rules[points] = make_reference(points);
+    return rules;
+  }();
+  return table;
+}
+
 const Reference& reference(int points) {
-  static std::mutex mutex;
-  static std::map<int, Reference> cache;
-  std::lock_guard<std::mutex> lock(mutex);
-  auto it = cache.find(points);
-  if (it == cache.end()) it = cache.emplace(points, make_reference(points)).first;
-  return it->second;
+  const auto& table = all_references();
+  if (points < 0 || points > kMostPoints || !table[points]) nodes_for(points);  // throws
+  return *table[points];
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpSolveStatistics.hpp>
 #include <coin/IpTNLP.hpp>
+#include <mutex>
 
 #include <yieldtrack/model/errors.h>
 
@@ -132,9 +133,18 @@ class Adapter : public Ipopt::TNLP {
   const NlpProblem& problem_;
 };
 
+// The one lock every Ipopt solve of the library holds: Ipopt runs over the
+// sequential MUMPS, whose Fortran state is global (two solves at once crash).
+std::mutex& ipopt_lock() {
+  static std::mutex lock;
+  return lock;
+}
+
 }  // namespace
 
 IpoptOutcome solve_with_ipopt(const NlpProblem& problem, const IpoptSettings& settings) {
+  // Held until the application (and MUMPS with it) is destroyed on return.
+  const std::lock_guard<std::mutex> serialised(ipopt_lock());
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   auto options = app->Options();
   options->SetStringValue("sb", "yes");  // no banner

@@ -1,6 +1,10 @@
 // The thin bridge from an NlpProblem (planner/nlp_problem.h) to Ipopt's TNLP:
 // it copies bounds, values and derivatives, sets the options and reports the
 // solver's status. All the mathematics lives in the NlpProblem.
+//
+// Thread safety: solve_with_ipopt may be called from any thread; every solve
+// holds one library-wide lock (Ipopt over the sequential MUMPS is not
+// thread-safe), so concurrent solves run one after the other.
 #pragma once
 
 #include <string>

@@ -43,22 +43,6 @@ class Progress {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-// The verify-tracking scenario of one plant: the plan's model and reference.
-Scenario plant_scenario(const PipelineSpec& spec, const PipelineResult& result,
-                        const std::string& plant) {
-  Scenario scenario;
-  scenario.model = spec.plan.model;
-  scenario.initial_profile.function = spec.initial_profile;
-  scenario.initial_profile.make_compatible = spec.project_initial_profile;
-  scenario.reference = result.plan.reference;
-  scenario.controller = spec.controller;
-  scenario.simulation = spec.simulation;
-  scenario.plant.plant = plant;
-  scenario.plant.galerkin = spec.galerkin;
-  scenario.plant.characteristics = spec.characteristics;
-  return scenario;
-}
-
 ReferencePlot reference_plot(const PipelineSpec& spec, const PipelineResult& result) {
   ReferencePlot plot;
   const YieldReference& reference = *result.plan.reference;
@@ -212,6 +196,21 @@ void write_summary(const SummaryInput& input, const fs::path& out_dir) {
   io::write_json_atomically(out_dir / "summary.json", summary_json(input));
 }
 
+Scenario pipeline_scenario(const PipelineSpec& spec, ReferencePtr reference,
+                           const std::string& plant) {
+  Scenario scenario;
+  scenario.model = spec.plan.model;
+  scenario.initial_profile.function = spec.initial_profile;
+  scenario.initial_profile.make_compatible = spec.project_initial_profile;
+  scenario.reference = std::move(reference);
+  scenario.controller = spec.controller;
+  scenario.simulation = spec.simulation;
+  scenario.plant.plant = plant;
+  scenario.plant.galerkin = spec.galerkin;
+  scenario.plant.characteristics = spec.characteristics;
+  return scenario;
+}
+
 PipelineResult run_pipeline(const PipelineSpec& spec, const PipelineOptions& options) {
   if (!fs::is_directory(options.out_dir)) {
     throw InputError("--out-dir", options.out_dir.string(), "must be an existing folder");
@@ -236,7 +235,7 @@ PipelineResult run_pipeline(const PipelineSpec& spec, const PipelineOptions& opt
   std::vector<Scenario> scenarios;
   for (const std::string& plant : spec.plants) {
     progress.step("closed loop on the " + plant + " plant");
-    scenarios.push_back(plant_scenario(spec, result, plant));
+    scenarios.push_back(pipeline_scenario(spec, result.plan.reference, plant));
     result.verifications.push_back(verify_tracking(scenarios.back()));
     const VerificationResult& v = result.verifications.back();
     result.runs.push_back(v.run);

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <mutex>
 
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/report/plot.h>
@@ -278,6 +279,13 @@ class PanelDrawer {
   void draw_series() {
     for (const Series& s : panel_.series) {
       const PLINT index = take_color(s.color ? *s.color : palette_color(palette_next_++));
+      if (s.markers) {
+        pls_.col0(index);
+        pls_.width(1.0);
+        pls_.poin(static_cast<PLINT>(s.x.size()), s.x.data(), s.y.data(), 4);  // open circles
+        if (!s.label.empty()) legend_.push_back({PL_LEGEND_COLOR_BOX, s.label, index, 1, 1.0});
+        continue;
+      }
       stroke(index, line_style_code(s.style), s.width, static_cast<PLINT>(s.x.size()), s.x.data(),
              s.y.data());
       if (!s.label.empty()) {
@@ -347,10 +355,19 @@ int items_in(const Panel& panel) {
   return static_cast<int>(panel.series.size() + panel.bands.size() + panel.hlines.size());
 }
 
+// The one lock every figure of the library holds while PLplot draws it:
+// PLplot keeps a process-wide current stream, so two figures drawn at once
+// would draw into each other's streams.
+std::mutex& plplot_lock() {
+  static std::mutex lock;
+  return lock;
+}
+
 void render(const std::vector<PreparedPanel>& panels, const Figure& figure, const fs::path& file) {
   int most_items = 0;
   for (const PreparedPanel& p : panels) most_items = std::max(most_items, items_in(p.panel));
-  plstream pls;  // its own PLplot stream: no state shared with other figures
+  const std::lock_guard<std::mutex> serialised(plplot_lock());  // held until the stream ends
+  plstream pls;  // its own PLplot stream, drawn under the lock
   pls.sdev("svg");
   pls.sfnam(file.string().c_str());
   pls.spage(0.0, 0.0, figure.width, figure.panel_height * static_cast<int>(panels.size()), 0, 0);

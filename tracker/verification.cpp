@@ -51,27 +51,37 @@ struct PlantRun {
   double initial_projection = 0;
 };
 
+std::shared_ptr<const FactoredPlant> make_factored_plant(const std::string& name, const Scenario& s,
+                                                         const Equilibrium& plant_eq,
+                                                         const AgeFunction& x0) {
+  if (name == "characteristics")
+    return std::make_shared<CharacteristicsPlant>(plant_eq, x0, s.simulation.horizon,
+                                                  s.plant.characteristics);
+  if (name == "galerkin")
+    return std::make_shared<GalerkinPlant>(plant_eq, compute_spectrum(plant_eq), x0,
+                                           s.simulation.horizon, s.plant.galerkin);
+  return nullptr;
+}
+
 PlantRun run_plant(const std::string& name, const Scenario& s, const Equilibrium& plant_eq,
-                   const AgeFunction& x0) {
+                   const AgeFunction& x0, std::shared_ptr<const FactoredPlant> plant = nullptr) {
   PlantRun out;
   DilutionBounds bounds = controller_bounds(s.model);
   out.initial_projection = plant_eq.projection([&](double a) { return x0(a); });
-  if (name == "characteristics") {
-    CharacteristicsPlant plant(plant_eq, x0, s.simulation.horizon, s.plant.characteristics);
-    out.run = simulate_closed_loop(plant, *s.reference, s.controller, bounds, s.simulation);
-  } else if (name == "galerkin") {
-    Spectrum spectrum = compute_spectrum(plant_eq);
-    GalerkinPlant plant(plant_eq, spectrum, x0, s.simulation.horizon, s.plant.galerkin);
-    out.run = simulate_closed_loop(plant, *s.reference, s.controller, bounds, s.simulation);
-    out.warnings = plant.warnings();
-    out.galerkin = galerkin_diagnostics(plant, out.run);
-  } else if (name == "upwind") {
-    UpwindPlant plant(s.simulated_model(), x0, s.plant.upwind);
-    out.run = simulate_closed_loop(plant, *s.reference, s.controller, bounds, s.simulation);
+  if (name == "upwind") {
+    UpwindPlant upwind(s.simulated_model(), x0, s.plant.upwind);
+    out.run = simulate_closed_loop(upwind, *s.reference, s.controller, bounds, s.simulation);
     out.run.plant_dilution = plant_eq.dilution();
-  } else {
+    return out;
+  }
+  if (!plant) plant = make_factored_plant(name, s, plant_eq, x0);
+  if (!plant)
     throw InputError("simulation.plant", name,
                      "unknown plant; use \"characteristics\", \"galerkin\" or \"upwind\"");
+  out.run = simulate_closed_loop(*plant, *s.reference, s.controller, bounds, s.simulation);
+  if (const auto* galerkin = dynamic_cast<const GalerkinPlant*>(plant.get())) {
+    out.warnings = galerkin->warnings();
+    out.galerkin = galerkin_diagnostics(*galerkin, out.run);
   }
   return out;
 }
@@ -106,16 +116,36 @@ AgeFunction resolve_initial_profile(const InitialProfileSpec& spec, const Equili
   return spec.make_compatible ? make_compatible(plant, *spec.function) : *spec.function;
 }
 
+// The equilibria and x0 of a scenario, without its plant.
+PrecomputedPlant precompute_equilibria(const Scenario& s) {
+  PrecomputedPlant p;
+  p.planning = std::make_shared<const Equilibrium>(Equilibrium::compute(s.model));
+  p.simulated = s.plant_model
+                    ? std::make_shared<const Equilibrium>(Equilibrium::compute(*s.plant_model))
+                    : p.planning;
+  p.initial_profile = resolve_initial_profile(s.initial_profile, *p.simulated);
+  return p;
+}
+
+PrecomputedPlant precompute_plant(const Scenario& s) {
+  PrecomputedPlant p = precompute_equilibria(s);
+  p.plant = make_factored_plant(s.plant.plant, s, *p.simulated, p.initial_profile);
+  return p;
+}
+
 VerificationResult verify_tracking(const Scenario& s, const VerificationOptions& options) {
   if (!s.reference) throw InputError("reference", "", "is required");
   validate_controller(s.controller);
   validate_closed_loop(s.simulation);
   VerificationResult result;
-  Equilibrium planning = Equilibrium::compute(s.model);
-  Equilibrium plant_eq = s.plant_model ? Equilibrium::compute(*s.plant_model) : planning;
+  PrecomputedPlant own;
+  const PrecomputedPlant& shared =
+      options.precomputed ? *options.precomputed : (own = precompute_equilibria(s));
+  const Equilibrium& planning = *shared.planning;
+  const Equilibrium& plant_eq = *shared.simulated;
+  const AgeFunction& x0 = shared.initial_profile;
   result.planning_dilution = planning.dilution();
   result.plant_dilution = plant_eq.dilution();
-  AgeFunction x0 = resolve_initial_profile(s.initial_profile, plant_eq);
   check_initial_profile(result, plant_eq, x0);
   check_reference(result, s, planning.dilution());
   if (s.plant_model) {
@@ -123,7 +153,7 @@ VerificationResult verify_tracking(const Scenario& s, const VerificationOptions&
                               format_number(result.plant_dilution) + " (plant) vs " +
                               format_number(result.planning_dilution) + " (planning)");
   }
-  PlantRun main = run_plant(s.plant.plant, s, plant_eq, x0);
+  PlantRun main = run_plant(s.plant.plant, s, plant_eq, x0, shared.plant);
   result.run = std::move(main.run);
   result.initial_projection = main.initial_projection;
   result.galerkin = std::move(main.galerkin);

@@ -11,6 +11,10 @@
 //   VerificationResult r = verify_tracking(scenario);            // tracker/verification.h
 // Errors: InputError (names the JSON path, value and rule) and NumericalError
 // (model/errors.h).
+//
+// Thread safety: each header states the thread-safety of its types; in short, values and models are
+// immutable and shareable, Ipopt solves and PLplot drawing are serialised behind library-wide
+// locks.
 #pragma once
 
 #include <yieldtrack/io/certificate_json.h>
@@ -44,6 +48,16 @@
 #include <yieldtrack/report/summary.h>
 #include <yieldtrack/report/tracking_figures.h>
 #include <yieldtrack/report/verification_figures.h>
+#include <yieldtrack/study/case_runner.h>
+#include <yieldtrack/study/design.h>
+#include <yieldtrack/study/distribution.h>
+#include <yieldtrack/study/journal.h>
+#include <yieldtrack/study/json_path.h>
+#include <yieldtrack/study/plant_cache.h>
+#include <yieldtrack/study/sweep.h>
+#include <yieldtrack/study/sweep_figures.h>
+#include <yieldtrack/study/sweep_outputs.h>
+#include <yieldtrack/study/sweep_spec.h>
 #include <yieldtrack/tracker/certificate.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
 #include <yieldtrack/tracker/characteristics_plant.h>

@@ -5,6 +5,8 @@
 //    "parameters": {"p1", "p2", "sigma", "lambda", "M", "alpha1", "alpha2"},
 //    "constants": {"beta", "beta1", "beta2", "K1", "K2", "K1_tilde", "mu1", "mu2", ...},
 //    "overshoot": {"deviation", "log10_kappa"}, "tradeoff": [...], "gains": {...}}
+//
+// Thread safety: pure functions of their arguments; safe to call from any thread.
 #pragma once
 
 #include <yieldtrack/io/json_util.h>

@@ -4,6 +4,10 @@
 // struct; the numerics never see JSON. These helpers make the parsing strict
 // and the errors precise: every InputError carries the JSON path of the
 // field ("scenario.controller.gamma"), the value found and the rule broken.
+//
+// Thread safety: the free functions keep no state and are safe to call from any thread (the atomic
+// writers on distinct paths); an ObjectReader records the keys it has read: not thread-safe, one
+// instance per thread.
 #pragma once
 
 #include <filesystem>

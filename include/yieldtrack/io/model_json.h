@@ -5,6 +5,8 @@
 //   "calibrate": {"constant": "k0", "equilibrium_dilution": 1.0} }
 // A function is a formula string in `a` or {"a": [...], "value": [...]}.
 // Unknown keys are errors.
+//
+// Thread safety: the readers keep no state; safe to call from any thread.
 #pragma once
 
 #include <filesystem>

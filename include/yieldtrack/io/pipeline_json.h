@@ -13,6 +13,9 @@
 // Only "plan" is required. A path is relative to the pipeline file's folder.
 // The plant is the plan's model (the controller needs only D_min, D_max).
 // Unknown keys are errors naming their JSON path.
+//
+// Thread safety: PipelineSpec is a plain value, safe to share read-only; the reader keeps no state
+// and is safe to call from any thread.
 #pragma once
 
 #include <filesystem>

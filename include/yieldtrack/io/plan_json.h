@@ -18,6 +18,9 @@
 // Formulas are in t, with pi and the model's constants defined. Unknown keys
 // are errors naming their JSON path; so are bad values (the planner's rules
 // are checked here too, so errors carry the full path, e.g. "plan.knots").
+//
+// Thread safety: PlanSpec is a plain value, safe to share read-only; the reader keeps no state and
+// is safe to call from any thread.
 #pragma once
 
 #include <filesystem>

@@ -4,6 +4,9 @@
 //  "periodic", "after_domain": "hold"|"repeat", "samples": {...}, "report": {...}}
 // `knots` is the full knot vector (de Boor; what scipy.interpolate.BSpline
 // takes), `coefficients` are those of v = ln y_ref.
+//
+// Thread safety: the readers and writers keep no state and are safe to call from any thread; the
+// references they return are immutable and safe to share.
 #pragma once
 
 #include <filesystem>

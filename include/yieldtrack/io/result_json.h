@@ -6,6 +6,8 @@
 //   "certificate": {...} }                         (filled by the caller, see add_certificate)
 // Infinite times (t_crit of a reference that never recovers, open violation
 // ends) are written as null.
+//
+// Thread safety: pure functions of their arguments; safe to call from any thread.
 #pragma once
 
 #include <string>

@@ -15,6 +15,9 @@
 //                  "pairs", "basis", "cells", "cfl", "metrics_after": [0, 5, 10]},
 //   "allow_invalid_reference": false }
 // Unknown keys and bad values are InputErrors naming the JSON path.
+//
+// Thread safety: the readers keep no state and are safe to call from any thread; the Scenario they
+// return is safe to share read-only.
 #pragma once
 
 #include <filesystem>

@@ -4,6 +4,10 @@
 //
 // ModelSpec is what the user wrote (formulas with constants, an optional
 // calibration); AgeModel is the resolved model the numerics use.
+//
+// Thread safety: the specs and AgeModel are values whose functions are immutable
+// (model/age_function.h); safe to share read-only. build_model keeps no state and is safe to call
+// from any thread.
 #pragma once
 
 #include <optional>

@@ -6,6 +6,8 @@
 // and, for the certificate, the largest sigma for which the weighted form
 //   int_0^A e^{sigma a} |k~(a) - lambda int_a^A k~ / int s k~| da < 1
 // holds for some lambda (proof of Theorem 1).
+//
+// Thread safety: pure functions of their arguments; safe to call from any thread.
 #pragma once
 
 #include <string>

@@ -20,6 +20,8 @@
 //             `intervals` of them. This is exactly scipy.interpolate.BSpline(t, c, k,
 //             extrapolate='periodic') with base interval [t_k, t_N] = [0, T].
 // Parameters p (size P) expand to de Boor coefficients c = E p (expansion()).
+//
+// Thread safety: BsplineBasis is immutable after construction; safe to share between threads.
 #pragma once
 
 #include <Eigen/Dense>

@@ -10,6 +10,8 @@
 //   exact_log_derivative_range()        the exact inf/sup: v' is a polynomial
 //       on each knot span, so its extrema are at span ends or at real roots of
 //       v'' inside spans (found from v'' in power form, companion matrix).
+//
+// Thread safety: immutable after construction; safe to share between threads.
 #pragma once
 
 #include <utility>

@@ -8,6 +8,9 @@
 //   Pi(f)   <pi, f> / <pi, x*>                                     (def_Pi)
 // D* is found by bracketing then safeguarded Newton (the integral is strictly
 // decreasing in D), to relative accuracy 1e-12.
+//
+// Thread safety: Equilibrium is immutable after construction; one instance may be shared by any
+// number of threads.
 #pragma once
 
 #include <Eigen/Dense>

@@ -8,6 +8,9 @@
 // NumericalError: a computation that should have worked did not (a root
 // finder that did not converge, a non-finite intermediate). The CLI exits
 // with code 1.
+//
+// Thread safety: the exception types are values like std::runtime_error; format_number keeps no
+// state.
 #pragma once
 
 #include <stdexcept>

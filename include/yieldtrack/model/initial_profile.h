@@ -2,6 +2,8 @@
 //   x0 > 0 on [0, A] and x0(0) = <k, x0> (compatibility with (BC)).
 // make_compatible() projects a positive profile onto the compatible set while
 // keeping <p, x0> (documented in the README).
+//
+// Thread safety: pure functions of their arguments; safe to call from any thread.
 #pragma once
 
 #include <string>

@@ -1,5 +1,7 @@
 // Numbers in messages: `digits` significant digits (printf %g), so that a
 // message says "0.7134" rather than "0.71342877316263".
+//
+// Thread safety: a pure function; safe to call from any thread.
 #pragma once
 
 #include <cstdio>

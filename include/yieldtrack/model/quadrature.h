@@ -5,6 +5,10 @@
 // Within a panel the node values define the interpolating polynomial of
 // degree points-1; its Legendre expansion gives spectrally accurate running
 // integrals (cumulative(), tail()) and values between nodes (PanelInterpolant).
+//
+// Thread safety: QuadratureRule and PanelInterpolant are values, immutable after construction and
+// safe to share read-only; the reference rules are built once (thread-safe static initialisation)
+// and then read without a lock.
 #pragma once
 
 #include <Eigen/Dense>

@@ -8,6 +8,9 @@
 // transition, formulas, planned B-splines in ln y) implement this interface.
 // What happens after the last interesting time is described by tail(), so
 // that a validity check over the infinite interval [0, inf) is possible.
+//
+// Thread safety: implementations must be immutable after construction, so that one reference may be
+// evaluated from many threads at once; every reference of the library is.
 #pragma once
 
 #include <limits>

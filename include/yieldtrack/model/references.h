@@ -8,6 +8,9 @@
 // Constructors check positivity where it can be decided from the parameters
 // (InputError naming the parameter); a formula's positivity is checked by
 // check_validity() on its samples.
+//
+// Thread safety: every reference here is immutable after construction; safe to share between
+// threads.
 #pragma once
 
 #include <string>

@@ -6,6 +6,9 @@
 // argument principle and located by Newton's method from subdivided boxes.
 // Note (DESIGN §7.1): the paper prints these s; its trial functions use
 // sigma + j omega = -s.
+//
+// Thread safety: compute_spectrum keeps no state and is safe to call from any thread; the results
+// are plain values.
 #pragma once
 
 #include <complex>

@@ -12,6 +12,9 @@
 // a horizon (unbounded; not exhaustive, the value at the horizon is noted),
 // every local extremum is refined by Brent's method and every violation
 // boundary by bisection. y_ref must be positive and finite (InputError).
+//
+// Thread safety: the checks keep no state and are safe to call from any thread; the reports are
+// plain values.
 #pragma once
 
 #include <limits>

@@ -4,6 +4,9 @@
 // pattern, and the Hessian of the Lagrangian sigma f + sum_i lambda_i g_i in
 // a fixed lower-triangular pattern. Plain code: the Ipopt adapter
 // (planner/ipopt_adapter.h) only copies arrays in and out.
+//
+// Thread safety: the members are const and implementations keep no mutable state, so a problem may
+// be evaluated from many threads at once; PlanProblem does.
 #pragma once
 
 #include <Eigen/Dense>

@@ -20,6 +20,8 @@
 //              lo T <= D1_tau p <= hi T,  |D2_tau p| <= r T^2
 // Integrals: Gauss-Legendre on each knot span (exact for the polynomial
 // smoothness term; `points_per_span` nodes for the exponential terms).
+//
+// Thread safety: PlanProblem is immutable after construction; safe to share between threads.
 #pragma once
 
 #include <optional>

@@ -12,6 +12,11 @@
 // transition the planner first computes the shortest feasible duration
 // (min_time under the same margin, bounds and slew), so a horizon that is too
 // short is reported as "needs duration >= X" instead of an Ipopt failure.
+//
+// Thread safety: plan_reference may be called from many threads at once; every Ipopt solve holds
+// one library-wide lock (Ipopt over the sequential MUMPS is not thread-safe), so the solves
+// themselves run one at a time while everything else runs in parallel. The results are plain
+// values.
 #pragma once
 
 #include <memory>

@@ -1,6 +1,8 @@
 // CSV export of series for spreadsheets (issue 6, --csv): one header line,
 // then one row per sample; numbers with 12 significant digits; columns must
 // have equal lengths (InputError otherwise).
+//
+// Thread safety: a pure function; safe to call from any thread.
 #pragma once
 
 #include <string>

@@ -8,6 +8,10 @@
 // The JSON outputs (reference.json, result.json, certificate.json) are written
 // by the caller through the io/ writers; run_pipeline returns the typed
 // results and writes the SVG figures and the summary into options.out_dir.
+//
+// Thread safety: run_pipeline may run on many threads at once for distinct out_dirs: its Ipopt
+// solve and its figure drawing hold the library's locks (planner/planner.h, report/plot.h);
+// `progress` is called on the calling thread.
 #pragma once
 
 #include <filesystem>
@@ -54,6 +58,11 @@ struct PipelineResult {
 // the nearest feasible one), NumericalError when Ipopt or a plant fails; a
 // failed plan is never passed on as if it were good.
 PipelineResult run_pipeline(const PipelineSpec& spec, const PipelineOptions& options);
+
+// The verify-tracking scenario of one plant of a pipeline: the plan's model
+// (also the simulated one), x0, the planned reference, controller and settings.
+Scenario pipeline_scenario(const PipelineSpec& spec, ReferencePtr reference,
+                           const std::string& plant);
 
 // Writes summary.md and summary.json for `input` into `out_dir`.
 void write_summary(const SummaryInput& input, const std::filesystem::path& out_dir);

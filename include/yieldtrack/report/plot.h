@@ -11,6 +11,11 @@
 // exit on bad input): empty or mismatched series and non-finite values are an
 // InputError; on a log axis, values <= 0 are clipped to a floor and the clip
 // is reported (a legend note and PlotSummary::warnings).
+//
+// Thread safety: the figure types are plain values; write_svg may be called
+// from any thread (on distinct files): PLplot keeps a process-wide current
+// stream, so drawing holds one library-wide lock and figures are drawn one at
+// a time (their preparation and checks run in parallel).
 #pragma once
 
 #include <filesystem>
@@ -31,7 +36,8 @@ struct Series {
   std::vector<double> x, y;
   std::optional<Color> color;  // default: the next palette colour
   LineStyle style = LineStyle::kSolid;
-  double width = 2.0;  // in SVG pixels
+  double width = 2.0;    // in SVG pixels
+  bool markers = false;  // draw each point as a circle (a scatter) instead of a line
 };
 
 // The region low <= y <= high across the whole x range, filled in a light colour.

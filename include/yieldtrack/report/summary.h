@@ -7,6 +7,8 @@
 // tracking went on each plant; it embeds the SVG figures with ![...](file.svg).
 // Inputs are plain typed data so the text can be produced (and tested)
 // without running the numerics.
+//
+// Thread safety: pure functions of their arguments; safe to call from any thread.
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -13,6 +13,9 @@
 // factor). When kappa e^{-L t/4} stays far above the data over the horizon the
 // panel draws the decay rate L/4 as a line through the initial error instead,
 // and says so in the legend: the slope is certified, the offset is not.
+//
+// Thread safety: the builders are pure functions returning Figure values; safe to call from any
+// thread (writing: report/plot.h).
 #pragma once
 
 #include <optional>

@@ -3,6 +3,9 @@
 //                  bound of Theorem 1 (thm:Linf) when a certificate is given);
 //   reference.svg  y_ref and D_ref = D* - y_ref'/y_ref in [D_min, D_max];
 //   residual.svg   the Galerkin residual r(t), when the Galerkin plant ran.
+//
+// Thread safety: the builders are pure functions returning Figure values; safe to call from any
+// thread (writing: report/plot.h).
 #pragma once
 
 #include <filesystem>

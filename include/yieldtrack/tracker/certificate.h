@@ -25,6 +25,9 @@
 //   kappa_V(z) = z^2 + alpha1 sqrt(kappa_Q) + alpha2 kappa_Q,
 //   kappa_Q(z) = (K2 + M/2)(z + e^{2z}(e^{2z} - 1))^2.
 // kappa is astronomically large (the e^{V0} factor); it is reported as log10.
+//
+// Thread safety: the functions keep no state (their NLopt optimisers are local to each call) and
+// are safe to call from any thread; the results are plain values.
 #pragma once
 
 #include <optional>

@@ -7,6 +7,8 @@
 // With `check_simulation`, the closed loop is run on the exact
 // (characteristics) plant from the scenario's x0 and V is checked along it
 // (tracker/lyapunov_check.h), whatever plant the scenario simulates.
+//
+// Thread safety: the functions keep no state and are safe to call from any thread.
 #pragma once
 
 #include <optional>

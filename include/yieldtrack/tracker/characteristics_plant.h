@@ -15,6 +15,9 @@
 // block. Segments end at t = j A and, when the grid hits them, at t = j A - e
 // for the breakpoints e of x0 (e.g. make_compatible's bump edge). Designed order p + 1 in dt (8 by
 // default); see the convergence test. h between grid points is interpolated the same way.
+//
+// Thread safety: immutable after construction; one plant may drive any number of closed loops on
+// different threads at once.
 #pragma once
 
 #include <memory>

@@ -13,6 +13,10 @@
 //
 // UpwindPlant: advanced step by step (dt <= cfl da, dividing the output
 // step), the controller acting at every plant step (or at each sample).
+//
+// Thread safety: simulate_closed_loop keeps no state: a shared const FactoredPlant and reference
+// may drive many loops on different threads at once; an UpwindPlant is advanced in place and must
+// not be shared.
 #pragma once
 
 #include <vector>

@@ -7,6 +7,8 @@
 // Sampled data (sample_period > 0): e and D_FF are measured at t_k = kT, D is
 // held over [t_k, t_k + T) (zero-order hold), and the observer is the exact
 // discretisation of (z_dot) with its input held: z_{k+1} = Phi z_k + Gamma u_k.
+//
+// Thread safety: plain values and pure functions; safe to use from any thread.
 #pragma once
 
 #include <Eigen/Dense>

@@ -14,6 +14,9 @@
 // (DESIGN §2); it is reported and flagged. Basis "modal": x* and the pairs only,
 // x0 entering through the adjoint (biorthogonal) projection, so the x*
 // coefficient is exactly Pi(x0) and no spurious eigenvalue appears.
+//
+// Thread safety: immutable after construction; one plant may drive any number of closed loops on
+// different threads at once.
 #pragma once
 
 #include <Eigen/Dense>

@@ -21,6 +21,8 @@
 // The observed decay rates of V and of the state deviation of (thm:Linf)
 //   s(t) = ||ln x/x_ref||_inf + |e| = max_a |eta + ln(1 + psi(t - a))| + |e|
 // are least-squares fits of their logarithms on the last part above the noise floor.
+//
+// Thread safety: pure functions of their arguments; safe to call from any thread.
 #pragma once
 
 #include <optional>

@@ -4,6 +4,8 @@
 //   the observed exponential decay rate of |e| (least squares of ln|e| vs t on
 //   the tail, restricted to |e| above a noise floor), and the fraction of time
 //   the dilution sits at a bound.
+//
+// Thread safety: pure functions of their arguments; safe to call from any thread.
 #pragma once
 
 #include <optional>

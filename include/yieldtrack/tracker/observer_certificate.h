@@ -17,6 +17,9 @@
 // The first inequality says p1 in (0, 2 l1 / l2) and p2 in an explicit
 // interval around (2 + l1 p1) / (2 l2); optimise_observer() maximises beta1
 // over that bounded set with NLopt.
+//
+// Thread safety: the functions keep no state (their NLopt optimisers are local to each call) and
+// are safe to call from any thread.
 #pragma once
 
 #include <Eigen/Dense>

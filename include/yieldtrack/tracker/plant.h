@@ -12,6 +12,9 @@
 //
 // Implementations: CharacteristicsPlant (exact, renewal equation; DESIGN
 // "Delay model") and GalerkinPlant (the paper's section 6).
+//
+// Thread safety: implementations are immutable after construction and their const members may be
+// called from many threads at once; both plants of the library are.
 #pragma once
 
 #include <string>

@@ -3,6 +3,9 @@
 // and the controller's saturation), optionally a different plant model that
 // is actually simulated, the initial profile, the reference, the controller,
 // and the simulation settings with each plant's own options.
+//
+// Thread safety: Scenario is a value whose functions and references are immutable; safe to share
+// read-only between threads.
 #pragma once
 
 #include <optional>

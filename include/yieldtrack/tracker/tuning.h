@@ -11,6 +11,9 @@
 // derivative-free LN_SBPLX (Subplex: robust on the non-smooth min of terms).
 // Note: sigma_max does not depend on the gains and mu1 only through min(2, gamma),
 // so once the reference term binds (and gamma >= 2) the guaranteed rate cannot grow.
+//
+// Thread safety: tune_scenario keeps no state (its NLopt optimiser is local to the call) and is
+// safe to call from many threads at once; a GainObjective is called on the calling thread only.
 #pragma once
 
 #include <functional>

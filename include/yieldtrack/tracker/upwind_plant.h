@@ -6,6 +6,9 @@
 // With dt = da the transport is exact (a shift). D enters inside every step,
 // so this plant is NOT a FactoredPlant: the closed loop advances it step by
 // step together with the controller (tracker/closed_loop.h).
+//
+// Thread safety: not thread-safe: step() advances the state in place; one instance per thread
+// (construction is safe from any thread).
 #pragma once
 
 #include <Eigen/Dense>

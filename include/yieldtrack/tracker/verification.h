@@ -7,8 +7,12 @@
 //   4. the metrics; for galerkin the residual series and the spectrum of
 //      M^{-1}N; with `compare`, the characteristics and galerkin plants both
 //      run and the largest difference in y is reported.
+//
+// Thread safety: verify_tracking keeps no state; one Scenario may be verified on many threads at
+// once.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,8 +22,25 @@
 
 namespace yieldtrack {
 
+// What a scenario's plant costs, computed once and shared read-only by many
+// verifications whose scenarios differ only in the controller or the
+// reference (h(t) does not depend on them, DESIGN section 2).
+struct PrecomputedPlant {
+  std::shared_ptr<const Equilibrium> planning;   // of scenario.model
+  std::shared_ptr<const Equilibrium> simulated;  // of scenario.simulated_model()
+  AgeFunction initial_profile;                   // x0, resolved on `simulated`
+  std::shared_ptr<const FactoredPlant> plant;    // scenario.plant.plant; null for upwind
+};
+
+// The shared part of a scenario (whose plant is characteristics or galerkin
+// for a factored plant; upwind keeps only the equilibria and x0).
+PrecomputedPlant precompute_plant(const Scenario& scenario);
+
 struct VerificationOptions {
   bool compare = false;
+  // Built by precompute_plant for a scenario with the same models, x0,
+  // plant settings and horizon (the caller guarantees it); null: computed.
+  std::shared_ptr<const PrecomputedPlant> precomputed;
 };
 
 struct GalerkinDiagnostics {

@@ -1,0 +1,97 @@
+// yieldtrack sweep SWEEP.json --out-dir DIR [--threads N] [--resume] [--quiet]:
+// run every case of a design study and write cases.csv, summary.json,
+// summary.md and figures (MPI: under mpirun, rank 0 writes).
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <string>
+
+#include "cli/commands.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/study/sweep.h>
+
+namespace yieldtrack::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SweepArguments {
+  std::string sweep_file;
+  std::string out_dir;
+  int threads = 1;
+  bool resume = false;
+  bool quiet = false;
+  bool allow_many_cases = false;
+  bool no_figures = false;
+};
+
+bool same_or_inside(const fs::path& file, const fs::path& dir) {
+  std::error_code ec;
+  const fs::path f = fs::weakly_canonical(file, ec), d = fs::weakly_canonical(dir, ec);
+  return f.parent_path() == d || f == d;
+}
+
+// The output folder must not hold the inputs (its files are replaced).
+void check_out_dir(const SweepArguments& args, const study::SweepSpec& spec) {
+  if (same_or_inside(args.sweep_file, args.out_dir))
+    throw InputError("--out-dir", args.out_dir,
+                     "holds the sweep file " + args.sweep_file + "; choose a folder of its own");
+  if (same_or_inside(spec.base_dir / "base", args.out_dir))
+    throw InputError("--out-dir", args.out_dir,
+                     "is the base scenario's folder; choose a folder of its own");
+}
+
+void print_progress(const study::SweepProgress& p) {
+  std::fprintf(stderr, "\rsweep: %ld/%ld cases, %.1f s", p.done, p.total, p.seconds);
+  if (p.eta_seconds >= 0) std::fprintf(stderr, ", about %.0f s left   ", p.eta_seconds);
+  if (p.done == p.total) std::fprintf(stderr, "\n");
+}
+
+int run(const SweepArguments& args) {
+  if (args.threads < 1 || args.threads > 1024)
+    throw InputError("--threads", std::to_string(args.threads), "must be in [1, 1024]");
+  const study::SweepSpec spec = study::load_sweep_file(
+      args.sweep_file,
+      args.allow_many_cases ? std::numeric_limits<long>::max() : study::kDefaultCaseLimit);
+  check_out_dir(args, spec);
+  study::SweepOptions options;
+  options.out_dir = args.out_dir;
+  options.threads = args.threads;
+  options.resume = args.resume;
+  options.figures = !args.no_figures;
+  if (!args.quiet) options.progress = print_progress;
+  const study::SweepSummary summary = study::run_sweep(spec, options);
+  if (!summary.writer) return 0;
+  std::cout << "sweep: " << summary.cases << " cases (" << summary.run << " run, "
+            << summary.resumed << " from the journal) in " << summary.seconds << " s on "
+            << args.threads << " thread(s) x " << summary.ranks << " rank(s); "
+            << summary.plants_built << " plant(s) built\n";
+  for (const auto& [status, count] : summary.by_status)
+    std::cout << "  " << status << ": " << count << "\n";
+  std::cout << "summary: " << (fs::path(args.out_dir) / "summary.md").string() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void add_sweep_command(CLI::App& app, Action& action) {
+  auto args = std::make_shared<SweepArguments>();
+  auto* command = app.add_subcommand(
+      "sweep",
+      "Run a design study: every case of a grid, Monte Carlo or Latin hypercube design over\n"
+      "parameters of a base scenario or pipeline, in parallel, with a SQLite journal\n"
+      "(--resume continues an interrupted sweep). Writes cases.csv, summary.json,\n"
+      "summary.md and SVG figures. Under mpirun the cases are shared by all ranks.\n\n"
+      "Example:\n  yieldtrack sweep examples/sweep/gains.json --out-dir out/gains --threads 2\n");
+  command->add_option("SWEEP", args->sweep_file, "sweep JSON file")->required();
+  command->add_option("--out-dir", args->out_dir, "output folder (created if missing)")->required();
+  command->add_option("--threads", args->threads, "worker threads per process (default 1)");
+  command->add_flag("--resume", args->resume, "continue the sweep journaled in --out-dir");
+  command->add_flag("--quiet", args->quiet, "no progress on stderr");
+  command->add_flag("--allow-many-cases", args->allow_many_cases, "allow more than 100000 cases");
+  command->add_flag("--no-figures", args->no_figures, "write no SVG figures");
+  command->callback([&action, args] { action = [args] { return run(*args); }; });
+}
+
+}  // namespace yieldtrack::cli

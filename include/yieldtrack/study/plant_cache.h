@@ -1,0 +1,38 @@
+// Precomputed plants shared between the cases of a sweep. The plant's free
+// output h(t) depends on the simulated model, x0 and the plant settings only
+// (DESIGN section 2), so cases that differ in the controller or the
+// reference share one PrecomputedPlant: a gain sweep costs one plant and N
+// closed loops. Entries are keyed by the JSON text of what the plant depends
+// on and built once, by the first case that needs them.
+//
+// Thread safety: get() may be called from many threads at once; an entry is
+// built by one of them while the others wait for it, and entries are
+// immutable once built.
+#pragma once
+
+#include <functional>
+#include <future>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include <yieldtrack/tracker/verification.h>
+
+namespace yieldtrack::study {
+
+class PlantCache {
+ public:
+  using Builder = std::function<PrecomputedPlant()>;
+  // The entry for `key`, built by `build` if absent. A build that throws
+  // throws the same error for every case with that key (it is deterministic).
+  std::shared_ptr<const PrecomputedPlant> get(const std::string& key, const Builder& build);
+  std::size_t size() const;  // plants built so far
+
+ private:
+  using Entry = std::shared_future<std::shared_ptr<const PrecomputedPlant>>;
+  mutable std::mutex mutex_;
+  std::map<std::string, Entry> entries_;
+};
+
+}  // namespace yieldtrack::study

@@ -1,0 +1,144 @@
+// Running one case of a sweep (scenario or pipeline) into a CaseResult.
+#include <algorithm>
+#include <cmath>
+
+#include <yieldtrack/io/pipeline_json.h>
+#include <yieldtrack/io/scenario_json.h>
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/report/pipeline.h>
+#include <yieldtrack/study/case_runner.h>
+#include <yieldtrack/study/json_path.h>
+#include <yieldtrack/tracker/certificate_scenario.h>
+
+namespace yieldtrack::study {
+
+namespace {
+
+Json number_or_null(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
+
+Json optional_number(const std::optional<double>& value) {
+  return value ? number_or_null(*value) : Json(nullptr);
+}
+
+void add_tracking_metrics(const VerificationResult& r, Json& metrics) {
+  double max_error = 0;
+  for (double e : r.run.log_error) max_error = std::max(max_error, std::abs(e));
+  metrics["converged"] = r.metrics.settling_time.has_value();
+  metrics["settling_time_1_percent"] = optional_number(r.metrics.settling_time);
+  metrics["max_abs_log_error"] = number_or_null(max_error);
+  metrics["final_abs_log_error"] =
+      r.run.log_error.empty() ? Json(nullptr) : number_or_null(std::abs(r.run.log_error.back()));
+  metrics["integral_squared_log_error"] = number_or_null(r.metrics.integral_squared_log_error);
+  metrics["saturation_fraction"] = number_or_null(r.metrics.saturation_fraction);
+  metrics["decay_rate"] = optional_number(r.metrics.decay_rate);
+}
+
+void add_certificate_metrics(const Scenario& scenario, Json& metrics) {
+  const ScenarioCertificate c = certify_scenario(scenario);
+  metrics["certificate.valid"] = c.certificate.valid;
+  metrics["certificate.rate"] = number_or_null(c.certificate.rate);
+  metrics["certificate.binding"] = c.certificate.binding;
+}
+
+std::string joined(const std::vector<std::string>& lines) {
+  std::string text;
+  for (const std::string& line : lines) text += (text.empty() ? "" : "; ") + line;
+  return text;
+}
+
+// What the plant depends on: the case without the controller, the
+// reference and the other settings that only the closed loop reads.
+std::string plant_key(Json json, const std::string& plant) {
+  for (const char* key :
+       {"controller", "reference", "allow_invalid_reference", "certificate", "plants"})
+    json.erase(key);
+  if (json.contains("plan") && json["plan"].is_object())
+    json["plan"] = json["plan"].value("model", Json());
+  json["plant"] = plant;
+  return json.dump();
+}
+
+void verify_into(const Scenario& scenario, const std::string& key, PlantCache& plants,
+                 CaseResult& result) {
+  VerificationOptions options;
+  options.precomputed = plants.get(key, [&] { return precompute_plant(scenario); });
+  const VerificationResult r = verify_tracking(scenario, options);
+  add_tracking_metrics(r, result.metrics);
+  result.message = joined(r.warnings);
+}
+
+void run_scenario(const SweepSpec& spec, const Json& json, PlantCache& plants, CaseResult& result) {
+  const Scenario scenario = io::parse_scenario(json, spec.base_dir);
+  verify_into(scenario, plant_key(json, scenario.plant.plant), plants, result);
+  if (spec.certify) add_certificate_metrics(scenario, result.metrics);
+}
+
+void run_pipeline_case(const SweepSpec& spec, const Json& json, PlantCache& plants,
+                       CaseResult& result) {
+  const io::PipelineSpec pipeline = io::parse_pipeline(json, spec.base_dir, "sweep case");
+  const PlannedReference planned =
+      plan_reference(pipeline.plan.request, pipeline.plan.model, pipeline.plan_options);
+  result.metrics["plan.ok"] = planned.summary.ok;
+  result.metrics["plan.objective"] = number_or_null(planned.summary.objective);
+  result.metrics["plan.margin"] = number_or_null(planned.summary.margin);
+  planned.summary.require_usable();
+  result.metrics["plan.duration"] = number_or_null(planned.reference->tail().time);
+  const auto& names = pipeline.plants;
+  const std::string plant = std::find(names.begin(), names.end(), "characteristics") != names.end()
+                                ? "characteristics"
+                                : names.front();
+  const Scenario scenario = report::pipeline_scenario(pipeline, planned.reference, plant);
+  verify_into(scenario, plant_key(json, plant), plants, result);
+  if (spec.certify) add_certificate_metrics(scenario, result.metrics);
+}
+
+}  // namespace
+
+std::vector<std::string> metric_names(const SweepSpec& spec) {
+  std::vector<std::string> names;
+  if (spec.pipeline) names = {"plan.ok", "plan.objective", "plan.margin", "plan.duration"};
+  for (const char* name :
+       {"converged", "settling_time_1_percent", "max_abs_log_error", "final_abs_log_error",
+        "integral_squared_log_error", "saturation_fraction", "decay_rate"})
+    names.emplace_back(name);
+  if (spec.certify)
+    for (const char* name : {"certificate.valid", "certificate.rate", "certificate.binding"})
+      names.emplace_back(name);
+  return names;
+}
+
+Json case_json(const SweepSpec& spec, const std::vector<Json>& values) {
+  Json json = spec.base;
+  for (std::size_t j = 0; j < spec.vary.size(); ++j) {
+    const std::string field = "vary[" + std::to_string(j) + "].path";
+    set_at(json, parse_json_path(spec.vary[j].path, field), values[j], spec.vary[j].path, field);
+  }
+  return json;
+}
+
+CaseResult run_case(const SweepSpec& spec, long index, const std::vector<Json>& values,
+                    PlantCache& plants) {
+  CaseResult result;
+  result.index = index;
+  result.values = values;
+  result.status = "ok";
+  try {
+    const Json json = case_json(spec, values);
+    if (spec.pipeline)
+      run_pipeline_case(spec, json, plants, result);
+    else
+      run_scenario(spec, json, plants, result);
+  } catch (const InputError& e) {
+    result.status = "input_error";
+    result.message = e.what();
+  } catch (const NumericalError& e) {
+    result.status = "numerical_error";
+    result.message = e.what();
+  } catch (const std::exception& e) {
+    result.status = "numerical_error";
+    result.message = e.what();
+  }
+  return result;
+}
+
+}  // namespace yieldtrack::study

@@ -1,0 +1,257 @@
+// The sweep JSON reader (include/yieldtrack/study/sweep_spec.h).
+#include <cmath>
+
+#include <yieldtrack/io/pipeline_json.h>
+#include <yieldtrack/io/scenario_json.h>
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/study/json_path.h>
+#include <yieldtrack/study/sweep_spec.h>
+
+namespace yieldtrack::study {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string quoted(const Json& value) { return io::brief(value); }
+
+std::pair<double, double> number_pair(const Json& json, const std::string& field) {
+  const std::vector<double> pair = io::as_numbers(json, field);
+  if (pair.size() != 2) throw InputError(field, quoted(json), "must be a pair of numbers [a, b]");
+  for (double v : pair)
+    if (!std::isfinite(v)) throw InputError(field, quoted(json), "must be finite numbers");
+  return {pair[0], pair[1]};
+}
+
+long positive_integer(const Json& json, const std::string& field) {
+  const double value = io::as_number(json, field);
+  if (!(value >= 1) || value != std::floor(value) || value > 1e12)
+    throw InputError(field, quoted(json), "must be a positive integer");
+  return static_cast<long>(value);
+}
+
+void read_range(io::ObjectReader& r, Parameter& p, const std::string& field) {
+  const auto [lo, hi] = number_pair(r.required("range"), field + ".range");
+  if (!(lo < hi))
+    throw InputError(field + ".range", quoted(r.required("range")),
+                     "an empty range: needs lo < hi");
+  const long count = positive_integer(r.required("count"), field + ".count");
+  if (count < 2)
+    throw InputError(field + ".count", std::to_string(count),
+                     "a range needs at least 2 points (use \"values\" for one)");
+  const bool log = r.optional_bool("log", false);
+  if (log && !(lo > 0))
+    throw InputError(field + ".range", quoted(r.required("range")), "a log range needs lo > 0");
+  p.kind = Parameter::Kind::kRange;
+  for (long i = 0; i < count; ++i) {
+    const double s = static_cast<double>(i) / static_cast<double>(count - 1);
+    double v = log ? lo * std::pow(hi / lo, s) : lo + (hi - lo) * s;
+    if (i == count - 1) v = hi;
+    p.values.emplace_back(v);
+  }
+}
+
+void read_distribution(io::ObjectReader& r, Parameter& p, const std::string& field,
+                       const std::string& name) {
+  const auto [a, b] = number_pair(r.required(name), field + "." + name);
+  const Json& given = r.required(name);
+  if (name == "uniform") {
+    if (!(a < b)) throw InputError(field + ".uniform", quoted(given), "needs lo < hi");
+    p.kind = Parameter::Kind::kUniform;
+  } else if (name == "normal") {
+    if (!(b > 0))
+      throw InputError(field + ".normal", quoted(given), "needs a standard deviation sd > 0");
+    p.kind = Parameter::Kind::kNormal;
+  } else {
+    if (!(b > 0)) throw InputError(field + ".lognormal", quoted(given), "needs sigma > 0");
+    p.kind = Parameter::Kind::kLognormal;
+  }
+  p.first = a;
+  p.second = b;
+}
+
+Parameter read_parameter(const Json& json, const std::string& field) {
+  if (!json.is_object())
+    throw InputError(field, quoted(json),
+                     "must be an object {\"path\": ..., and one of values, range, uniform, "
+                     "normal, lognormal}");
+  io::ObjectReader r(json, field);
+  Parameter p;
+  p.path = r.required_string("path");
+  int given = 0;
+  for (const char* key : {"values", "range", "uniform", "normal", "lognormal"}) given += r.has(key);
+  if (given != 1)
+    throw InputError(field, quoted(json),
+                     "needs exactly one of \"values\", \"range\" (with \"count\"), \"uniform\", "
+                     "\"normal\", \"lognormal\"");
+  if (const Json* values = r.optional("values")) {
+    if (!values->is_array() || values->empty())
+      throw InputError(field + ".values", quoted(*values), "must be a non-empty array");
+    p.values.assign(values->begin(), values->end());
+  } else if (r.has("range")) {
+    read_range(r, p, field);
+  } else {
+    for (const char* name : {"uniform", "normal", "lognormal"})
+      if (r.has(name)) read_distribution(r, p, field, name);
+  }
+  r.finish();
+  return p;
+}
+
+Design read_design(const std::string& name) {
+  if (name == "grid") return Design::kGrid;
+  if (name == "monte_carlo") return Design::kMonteCarlo;
+  if (name == "latin_hypercube") return Design::kLatinHypercube;
+  throw InputError("design", "\"" + name + "\"",
+                   "must be \"grid\", \"monte_carlo\" or \"latin_hypercube\"");
+}
+
+// The base: inline, or a file (then its folder resolves its relative paths).
+Json read_base(const Json& base, const fs::path& base_dir, fs::path& resolved_dir) {
+  resolved_dir = base_dir;
+  if (base.is_object()) return base;
+  if (!base.is_string())
+    throw InputError("base", quoted(base), "must be a scenario or pipeline object or a file name");
+  const fs::path file = base_dir / base.get<std::string>();
+  resolved_dir = file.parent_path();
+  return io::read_json_file(file);
+}
+
+// The base with `value` at the parameter's path must still be readable; an
+// error at that path means the path or the value does not fit the base.
+void check_substitution(const SweepSpec& spec, const Parameter& p, const Json& value,
+                        const std::string& field) {
+  Json trial = spec.base;
+  set_at(trial, parse_json_path(p.path, field + ".path"), value, p.path, field + ".path");
+  try {
+    if (spec.pipeline)
+      io::parse_pipeline(trial, spec.base_dir, "sweep base");
+    else
+      io::parse_scenario(trial, spec.base_dir);
+  } catch (const InputError& e) {
+    const std::string& at = e.field();
+    const bool here = at == p.path || at.ends_with("." + p.path) ||
+                      (at.starts_with(p.path) && at.size() > p.path.size() &&
+                       (at[p.path.size()] == '.' || at[p.path.size()] == '['));
+    if (here) throw InputError(field, p.path + " = " + quoted(value), e.rule());
+  }
+}
+
+// A typical value of a distribution: its median.
+double median(const Parameter& p) {
+  switch (p.kind) {
+    case Parameter::Kind::kUniform:
+      return 0.5 * (p.first + p.second);
+    case Parameter::Kind::kLognormal:
+      return std::exp(p.first);
+    default:
+      return p.first;
+  }
+}
+
+// Every listed value must have the JSON type of the value it replaces.
+void check_value_types(const SweepSpec& spec, const Parameter& p, const std::string& field) {
+  const Json* existing = find_at(spec.base, parse_json_path(p.path, field + ".path"));
+  const Json sample = p.is_distribution() ? Json(median(p)) : p.values.front();
+  for (std::size_t i = 0; existing && i < p.values.size(); ++i) {
+    const bool numbers = existing->is_number() && p.values[i].is_number();
+    if (!numbers && existing->type() != p.values[i].type())
+      throw InputError(
+          field + ".values[" + std::to_string(i) + "]", quoted(p.values[i]),
+          "has the wrong type for " + p.path + " (the base holds " + quoted(*existing) + ")");
+  }
+  if (existing && p.is_distribution() && !existing->is_number())
+    throw InputError(field, p.path,
+                     "a distribution gives numbers, but the base holds " + quoted(*existing));
+  check_substitution(spec, p, sample, field);
+}
+
+// The base alone must be readable; its errors name "base.<field>".
+void check_base(const SweepSpec& spec) {
+  try {
+    if (spec.pipeline)
+      io::parse_pipeline(spec.base, spec.base_dir, "sweep base");
+    else
+      io::parse_scenario(spec.base, spec.base_dir);
+  } catch (const InputError& e) {
+    throw InputError(e.field().empty() ? "base" : "base." + e.field(), e.value(), e.rule());
+  }
+}
+
+void check_case_count(const SweepSpec& spec, long case_limit) {
+  const long count = spec.case_count();
+  if (count > case_limit)
+    throw InputError(spec.design == Design::kGrid ? "vary" : "samples", std::to_string(count),
+                     "more cases than the limit " + std::to_string(case_limit) +
+                         " (raise it with --allow-many-cases)");
+}
+
+}  // namespace
+
+long SweepSpec::case_count() const {
+  if (design != Design::kGrid) return samples;
+  long count = 1;
+  for (const Parameter& p : vary) {
+    count *= static_cast<long>(p.values.size());
+    if (count > 1'000'000'000L) return count;
+  }
+  return count;
+}
+
+std::string design_name(Design design) {
+  switch (design) {
+    case Design::kGrid:
+      return "grid";
+    case Design::kMonteCarlo:
+      return "monte_carlo";
+    case Design::kLatinHypercube:
+      return "latin_hypercube";
+  }
+  return "grid";
+}
+
+SweepSpec parse_sweep_spec(const Json& json, const fs::path& base_dir, long case_limit) {
+  if (!json.is_object()) throw InputError("sweep", quoted(json), "must be a JSON object");
+  io::ObjectReader r(json, "");
+  SweepSpec spec;
+  spec.base = read_base(r.required("base"), base_dir, spec.base_dir);
+  if (!spec.base.is_object())
+    throw InputError("base", quoted(spec.base), "must be a scenario or pipeline object");
+  spec.pipeline = spec.base.contains("plan");
+  spec.design = read_design(r.optional_string("design", "grid"));
+  const Json& vary = r.required("vary");
+  if (!vary.is_array() || vary.empty())
+    throw InputError("vary", quoted(vary), "must be a non-empty array of parameters");
+  for (std::size_t i = 0; i < vary.size(); ++i) {
+    const std::string field = "vary[" + std::to_string(i) + "]";
+    spec.vary.push_back(read_parameter(vary[i], field));
+    inline_files_along(spec.base, parse_json_path(spec.vary.back().path, field + ".path"),
+                       spec.base_dir);
+    if (spec.design == Design::kGrid && spec.vary.back().is_distribution())
+      throw InputError(field, spec.vary.back().path,
+                       "a distribution needs \"design\": \"monte_carlo\" or \"latin_hypercube\"");
+  }
+  if (spec.design != Design::kGrid) {
+    spec.samples = positive_integer(r.required("samples"), "samples");
+    const double seed = r.optional_number("seed", 0);
+    if (!(seed >= 0) || seed != std::floor(seed) || seed > 9.0e15)
+      throw InputError("seed", io::brief(r.required("seed")), "must be a non-negative integer");
+    spec.seed = static_cast<std::uint64_t>(seed);
+  } else if (r.has("samples") || r.has("seed")) {
+    throw InputError(r.has("samples") ? "samples" : "seed", "",
+                     "only monte_carlo and latin_hypercube designs draw samples");
+  }
+  spec.certify = r.optional_bool("certify", false);
+  r.finish();
+  check_case_count(spec, case_limit);
+  check_base(spec);
+  for (std::size_t i = 0; i < spec.vary.size(); ++i)
+    check_value_types(spec, spec.vary[i], "vary[" + std::to_string(i) + "]");
+  return spec;
+}
+
+SweepSpec load_sweep_file(const fs::path& file, long case_limit) {
+  return parse_sweep_spec(io::read_json_file(file), file.parent_path(), case_limit);
+}
+
+}  // namespace yieldtrack::study
