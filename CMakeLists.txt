@@ -92,7 +92,7 @@ yieldtrack_precompile(yieldtrack_report <nlohmann/json.hpp>)
 # Design studies (yieldtrack sweep): SQLite journal; MPI in one translation
 # unit, compiled only when MPI is found (otherwise a one-process stand-in).
 find_package(SQLite3 REQUIRED)
-option(YIELDTRACK_MPI "Build the sweep with MPI when MPI is found" ON)
+option(YIELDTRACK_MPI "Build the sweep with MPI when MPI is found (experimental)" OFF)
 if(YIELDTRACK_MPI)
   find_package(MPI COMPONENTS CXX QUIET)
 endif()

@@ -82,7 +82,7 @@ void add_sweep_command(CLI::App& app, Action& action) {
       "Run a design study: every case of a grid, Monte Carlo or Latin hypercube design over\n"
       "parameters of a base scenario or pipeline, in parallel, with a SQLite journal\n"
       "(--resume continues an interrupted sweep). Writes cases.csv, summary.json,\n"
-      "summary.md and SVG figures. Under mpirun the cases are shared by all ranks.\n\n"
+      "summary.md and SVG figures. Built with MPI, mpirun shares the cases among ranks.\n\n"
       "Example:\n  yieldtrack sweep examples/sweep/gains.json --out-dir out/gains --threads 2\n");
   command->add_option("SWEEP", args->sweep_file, "sweep JSON file")->required();
   command->add_option("--out-dir", args->out_dir, "output folder (created if missing)")->required();

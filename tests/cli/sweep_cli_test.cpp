@@ -18,14 +18,14 @@ namespace {
 namespace fs = std::filesystem;
 using testing::read_text;
 
-struct Run {
+struct CommandRun {
   int exit_code = -1;
   std::string output;
 };
 
-Run run(const std::string& arguments, const std::string& prefix = "") {
+CommandRun run(const std::string& arguments, const std::string& prefix = "") {
   const std::string command = prefix + YIELDTRACK_CLI + std::string(" ") + arguments + " 2>&1";
-  Run result;
+  CommandRun result;
   FILE* pipe = ::popen(command.c_str(), "r");
   char buffer[4096];
   std::size_t n = 0;
@@ -86,14 +86,14 @@ TEST(SweepCli, BadInputExitsTwoNamingTheFieldAndWritesNothing) {
     io::Json json = io::Json::parse(R"({"vary": )" + vary + "}");
     json["base"] = testing::small_scenario();
     testing::write_text(dir.path / "bad.json", json.dump());
-    const Run r =
+    const CommandRun r =
         run((dir.path / "bad.json").string() + " --out-dir " + (dir.path / "out").string());
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find(field), std::string::npos) << field << ": " << r.output;
     EXPECT_FALSE(fs::exists(dir.path / "out")) << field;
   }
-  const Run threads = run((dir.path / "bad.json").string() + " --out-dir " +
-                          (dir.path / "out").string() + " --threads 0");
+  const CommandRun threads = run((dir.path / "bad.json").string() + " --out-dir " +
+                                 (dir.path / "out").string() + " --threads 0");
   EXPECT_EQ(threads.exit_code, 2);
   EXPECT_NE(threads.output.find("--threads"), std::string::npos) << threads.output;
 }
@@ -121,7 +121,7 @@ TEST(SweepCli, KilledWithSigkillAndResumedGivesTheUninterruptedFiles) {
   ASSERT_TRUE(WIFSIGNALED(status)) << "the sweep finished before it could be killed";
   EXPECT_GE(done, 3);
   EXPECT_LT(done, total);
-  const Run resumed =
+  const CommandRun resumed =
       run(sweep.string() + " --out-dir " + killed.string() + " --resume --no-figures");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_NE(resumed.output.find(std::to_string(done) + " from the journal"), std::string::npos)
@@ -139,7 +139,7 @@ TEST(SweepCli, ThreadsAndMpiRanksGiveTheSameFiles) {
   ASSERT_EQ(run(args + (dir.path / "two").string() + " --threads 2").exit_code, 0);
   expect_same_outputs(dir.path / "one", dir.path / "two");
   if (!YIELDTRACK_HAVE_MPI) GTEST_SKIP() << "built without MPI";
-  const Run mpi =
+  const CommandRun mpi =
       run(args + (dir.path / "mpi").string(),
           std::string(YIELDTRACK_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 ");
   ASSERT_EQ(mpi.exit_code, 0) << mpi.output;

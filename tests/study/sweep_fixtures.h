@@ -15,16 +15,17 @@ namespace yieldtrack::testing {
 
 namespace fs = std::filesystem;
 
+// clang-format off
 inline io::Json small_scenario() {
-  return io::Json::parse(R"({
-    "model": ")" + std::string(YIELDTRACK_SOURCE_DIR) + R"(/examples/paper/model.json",
+  return io::Json::parse(R"json({
+    "model": ")json" + std::string(YIELDTRACK_SOURCE_DIR) + R"json(/examples/paper/model.json",
     "initial_profile": "1.24810534099089 * exp(-1.3 * a) + 0.0834207165420619 * a * (2 - a)",
     "reference": {"type": "polynomial_transition", "from": 1, "to": 2, "duration": 4},
     "controller": {"gamma": 2, "observer_gains": [4, 8], "observer_initial": [0, 0.5]},
-    "simulation": {
-  "plant" : "characteristics", "horizon" : 6, "output_step" : 0.05}
-  })");
+    "simulation": {"plant": "characteristics", "horizon": 6, "output_step": 0.05}
+  })json");
 }
+// clang-format on
 
 // A fresh folder removed on destruction.
 struct ScratchDir {

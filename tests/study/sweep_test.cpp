@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "tests/study/sweep_fixtures.h"
@@ -16,6 +17,8 @@
 
 namespace yieldtrack::study {
 namespace {
+
+namespace fs = std::filesystem;
 
 SweepSpec gain_sweep() {
   Json json = Json::parse(R"({"vary": [

@@ -40,7 +40,7 @@ struct VerificationOptions {
   bool compare = false;
   // Built by precompute_plant for a scenario with the same models, x0,
   // plant settings and horizon (the caller guarantees it); null: computed.
-  std::shared_ptr<const PrecomputedPlant> precomputed;
+  std::shared_ptr<const PrecomputedPlant> precomputed = nullptr;
 };
 
 struct GalerkinDiagnostics {
