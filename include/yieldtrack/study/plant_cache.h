@@ -1,6 +1,6 @@
 // Precomputed plants shared between the cases of a sweep. The plant's free
 // output h(t) depends on the simulated model, x0 and the plant settings only
-// (DESIGN section 2), so cases that differ in the controller or the
+// (tracker/plant.h), so cases that differ in the controller or the
 // reference share one PrecomputedPlant: a gain sweep costs one plant and N
 // closed loops. Entries are keyed by the JSON text of what the plant depends
 // on and built once, by the first case that needs them.

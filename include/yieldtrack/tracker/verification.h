@@ -24,7 +24,7 @@ namespace yieldtrack {
 
 // What a scenario's plant costs, computed once and shared read-only by many
 // verifications whose scenarios differ only in the controller or the
-// reference (h(t) does not depend on them, DESIGN section 2).
+// reference (h(t) does not depend on them, tracker/plant.h).
 struct PrecomputedPlant {
   std::shared_ptr<const Equilibrium> planning;   // of scenario.model
   std::shared_ptr<const Equilibrium> simulated;  // of scenario.simulated_model()
