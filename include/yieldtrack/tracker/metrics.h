@@ -9,12 +9,12 @@
 // of the run (rounding and solver noise are rough, the error's modes smooth).
 // The window [t_a, t_b]: t_b is the last time the envelope max_{s >= t} |e(s)|
 // is above the floor, t_a starts the last `tail_fraction` of the span since D
-// last left a bound. ln|e| is fitted by least squares at the interior vertices
-// of its upper hull on the window (the peaks that carry the envelope), or at
-// every point above the floor when there are fewer than two (a non-oscillating
-// decay). Null when the envelope falls by less than `min_decades` over the
+// last left a bound. The slope of ln|e| is the length-weighted median of the
+// slopes of the edges of its upper hull on the window (the long edges join the
+// tops of successive lobes). Null when the envelope falls by less than `min_decades` over the
 // window or fewer than `min_fit_points` samples lie above the floor.
-// Thread-safety: plain functions on values.
+//
+// Thread safety: pure functions of their arguments; safe to call from any thread.
 #pragma once
 
 #include <optional>
