@@ -27,6 +27,15 @@ Json gains_to_json(const ControllerGains& gains) {
   return {{"gamma", gains.gamma}, {"l1", gains.l1}, {"l2", gains.l2}};
 }
 
+Json asymptotic_rate_to_json(const AsymptoticRate& r) {
+  return {{"value", number(r.value)},
+          {"limited_by", r.limited_by},
+          {"spectral_gap", r.spectral_gap ? number(*r.spectral_gap) : Json(nullptr)},
+          {"controller_rate", number(r.controller_rate)},
+          {"sample_period", r.sample_period},
+          {"note", r.note}};
+}
+
 Json certificate_to_json(const Certificate& c) {
   Json tradeoff = Json::array();
   for (const auto& row : c.tradeoff) {
@@ -75,6 +84,8 @@ Json certificate_to_json(const Certificate& c) {
       {"tradeoff", tradeoff},
       {"gains", gains_to_json(c.gains)},
       {"validity", reference_validity_to_json(c.reference)},
+      {"asymptotic_rate",
+       c.asymptotic_rate ? asymptotic_rate_to_json(*c.asymptotic_rate) : Json(nullptr)},
       {"model",
        {{"equilibrium_dilution", number(c.equilibrium_dilution)},
         {"dilution_bounds", {c.dilution_min, c.dilution_max}},

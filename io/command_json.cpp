@@ -1,6 +1,7 @@
 #include <yieldtrack/io/certificate_json.h>
 #include <yieldtrack/io/command_json.h>
 #include <yieldtrack/io/result_json.h>
+#include <yieldtrack/io/scenario_blocks.h>
 
 namespace yieldtrack::io {
 
@@ -25,6 +26,7 @@ Json certify_output_json(const ScenarioCertificate& result, const std::string& s
 Json tuning_output_json(const TuningResult& result, const std::string& source) {
   Json json;
   json["tuning"] = tuning_to_json(result);
+  json["controller"] = controller_to_json(result.tuned_controller);
   json["scenario"] = source;
   return json;
 }

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include <yieldtrack/io/certificate_json.h>
 #include <yieldtrack/io/result_json.h>
 
 namespace yieldtrack::io {
@@ -83,6 +84,7 @@ Json metrics_to_json(const TrackingMetrics& m) {
           {"decay_rate", optional_number(m.decay_rate)},
           {"decay_fit",
            {{"points", m.decay_fit_points}, {"from", m.decay_fit_start}, {"to", m.decay_fit_end}}},
+          {"last_saturated", m.last_saturated},
           {"saturation_fraction", m.saturation_fraction}};
 }
 
@@ -108,6 +110,7 @@ Json verification_to_json(const VerificationResult& r, const Scenario& s) {
                       {"max_abs_difference_y", r.comparison->max_abs_difference_y},
                       {"at_time", r.comparison->at_time}};
   }
+  out["asymptotic_rate"] = asymptotic_rate_to_json(r.asymptotic_rate);
   out["certificate"] = nullptr;
   return out;
 }

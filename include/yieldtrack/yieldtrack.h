@@ -13,6 +13,10 @@
 //   ScenarioCertificate c = certify_scenario(scenario);           // L(y_ref), (def_L(yref))
 // Errors: InputError (names the JSON path, value and rule) and NumericalError
 // (<yieldtrack/model/errors.h>). The docs tests compile this example.
+//
+// Thread safety: each header states the thread-safety of its types; in short, values and models are
+// immutable and shareable, Ipopt solves and PLplot drawing are serialised behind library-wide
+// locks.
 #pragma once
 
 #include <yieldtrack/io/analysis_json.h>
@@ -53,6 +57,17 @@
 #include <yieldtrack/report/summary.h>
 #include <yieldtrack/report/tracking_figures.h>
 #include <yieldtrack/report/verification_figures.h>
+#include <yieldtrack/study/case_runner.h>
+#include <yieldtrack/study/design.h>
+#include <yieldtrack/study/distribution.h>
+#include <yieldtrack/study/journal.h>
+#include <yieldtrack/study/json_path.h>
+#include <yieldtrack/study/plant_cache.h>
+#include <yieldtrack/study/sweep.h>
+#include <yieldtrack/study/sweep_figures.h>
+#include <yieldtrack/study/sweep_outputs.h>
+#include <yieldtrack/study/sweep_spec.h>
+#include <yieldtrack/tracker/asymptotic_rate.h>
 #include <yieldtrack/tracker/certificate.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
 #include <yieldtrack/tracker/characteristics_plant.h>

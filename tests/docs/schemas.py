@@ -39,6 +39,7 @@ EXAMPLES = [
     ("examples/paper/*.json", "scenario"),
     ("examples/planner/*.json", "plan"),
     ("examples/pipeline/*.json", "pipeline"),
+    ("examples/sweep/*_reference.json", "reference"),
     ("examples/sweep/*.json", "sweep"),
 ]
 TIMEOUT = 120
@@ -95,7 +96,7 @@ class Checker:
         elif fmt == "pipeline":
             command = [self.cli, "pipeline", path, "--out-dir", out, "--quiet"]
         elif fmt == "sweep":
-            command = [self.cli, "sweep", path, "--output", out]
+            command = [self.cli, "sweep", path, "--out-dir", out, "--quiet", "--no-figures"]
         elif fmt == "reference":
             scenario = {
                 "model": os.path.join(self.root, "examples", "paper", "model.json"),

@@ -25,6 +25,9 @@
 //   kappa_V(z) = z^2 + alpha1 sqrt(kappa_Q) + alpha2 kappa_Q,
 //   kappa_Q(z) = (K2 + M/2)(z + e^{2z}(e^{2z} - 1))^2.
 // kappa is astronomically large (the e^{V0} factor); it is reported as log10.
+//
+// Thread safety: the functions keep no state (their NLopt optimisers are local to each call) and
+// are safe to call from any thread; the results are plain values.
 #pragma once
 
 #include <limits>
@@ -34,6 +37,7 @@
 
 #include <yieldtrack/model/equilibrium.h>
 #include <yieldtrack/model/validity.h>
+#include <yieldtrack/tracker/asymptotic_rate.h>
 #include <yieldtrack/tracker/controller.h>
 #include <yieldtrack/tracker/observer_certificate.h>
 
@@ -110,6 +114,9 @@ struct Certificate {
   double overshoot_deviation = 0, log10_overshoot = 0;  // z0 and log10 kappa(z0)
   std::vector<CertificateTradeoff> tradeoff;
   ControllerGains gains;
+  // The sharp rate of the error once D stays unsaturated, beside L (filled by
+  // certify_scenario; the spectrum is not part of the theorem's constants).
+  std::optional<AsymptoticRate> asymptotic_rate;
   double equilibrium_dilution = 0, dilution_min = 0, dilution_max = 0, age_max = 0;
   CertificateReference reference;  // the B2 data the certificate used
 };

@@ -13,7 +13,7 @@
 // a sample period > 0 (zero-order hold) is not covered: the summary line says
 // so instead of a bare VALID, and certificate_contradiction() flags a run that
 // a VALID certificate says should converge but does not.
-// Thread-safety: plain functions of their arguments (no shared state).
+// Thread safety: the functions keep no state and are safe to call from any thread.
 #pragma once
 
 #include <optional>

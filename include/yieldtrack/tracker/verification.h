@@ -4,22 +4,45 @@
 //   2. the validity class Y (B2) for the planning model's D* and bounds
 //      (InputError unless allow_invalid_reference, then a warning);
 //   3. the plant (characteristics, galerkin or upwind) and the closed loop;
-//   4. the metrics; for galerkin the residual series and the spectrum of
+//   4. the metrics and the sharp asymptotic rate (tracker/asymptotic_rate.h); for galerkin the
+//   residual series and the spectrum of
 //      M^{-1}N; with `compare`, the characteristics and galerkin plants both
 //      run and the largest difference in y is reported.
+//
+// Thread safety: verify_tracking keeps no state; one Scenario may be verified on many threads at
+// once.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <yieldtrack/model/initial_profile.h>
+#include <yieldtrack/tracker/asymptotic_rate.h>
 #include <yieldtrack/tracker/scenario.h>
 
 namespace yieldtrack {
 
+// What a scenario's plant costs, computed once and shared read-only by many
+// verifications whose scenarios differ only in the controller or the
+// reference (h(t) does not depend on them, tracker/plant.h).
+struct PrecomputedPlant {
+  std::shared_ptr<const Equilibrium> planning;   // of scenario.model
+  std::shared_ptr<const Equilibrium> simulated;  // of scenario.simulated_model()
+  AgeFunction initial_profile;                   // x0, resolved on `simulated`
+  std::shared_ptr<const FactoredPlant> plant;    // scenario.plant.plant; null for upwind
+};
+
+// The shared part of a scenario (whose plant is characteristics or galerkin
+// for a factored plant; upwind keeps only the equilibria and x0).
+PrecomputedPlant precompute_plant(const Scenario& scenario);
+
 struct VerificationOptions {
   bool compare = false;
+  // Built by precompute_plant for a scenario with the same models, x0,
+  // plant settings and horizon (the caller guarantees it); null: computed.
+  std::shared_ptr<const PrecomputedPlant> precomputed = nullptr;
 };
 
 struct GalerkinDiagnostics {
@@ -47,6 +70,7 @@ struct VerificationResult {
   std::vector<std::string> warnings;
   std::optional<GalerkinDiagnostics> galerkin;
   std::optional<PlantComparison> comparison;
+  AsymptoticRate asymptotic_rate;  // of the simulated model, beside metrics.decay_rate (observed)
 };
 
 // The initial profile of a scenario on the simulated model's equilibrium.
