@@ -52,8 +52,12 @@ include(GNUInstallDirs)
 # include/yieldtrack/<folder>/ and are included everywhere as
 # <yieldtrack/<folder>/name.h>; headers private to a folder stay beside its
 # sources and are included as "folder/name.h" from the project root.
+# Files named in ARGN (relative to the folder) are left out (they go into a module).
 function(yieldtrack_library name folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  foreach(excluded ${ARGN})
+    list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/${excluded})
+  endforeach()
   add_library(${name} ${sources})
   add_library(yieldtrack::${name} ALIAS ${name})
   target_include_directories(${name}
@@ -64,13 +68,36 @@ function(yieldtrack_library name folder)
 endfunction()
 
 yieldtrack_library(yieldtrack_model model)
-target_link_libraries(yieldtrack_model PUBLIC Eigen3::Eigen PRIVATE muparser::muparser Boost::headers)
+target_link_libraries(yieldtrack_model PUBLIC Eigen3::Eigen ${CMAKE_DL_LIBS}
+                      PRIVATE muparser::muparser Boost::headers)
+
+# Ipopt (with MUMPS, BLAS, LAPACK) and PLplot live in modules opened at first
+# use (include/yieldtrack/model/module_loader.h): a command that neither plans
+# nor plots does not load them at start-up.
+set(yieldtrack_module_dir ${CMAKE_INSTALL_LIBDIR}/yieldtrack)
+file(RELATIVE_PATH yieldtrack_module_relative ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
+     ${CMAKE_INSTALL_PREFIX}/${yieldtrack_module_dir})
+set_source_files_properties(model/module_loader.cpp PROPERTIES COMPILE_DEFINITIONS
+  "YIELDTRACK_MODULE_RELATIVE_DIR=\"${yieldtrack_module_relative}\";YIELDTRACK_MODULE_INSTALL_DIR=\"${CMAKE_INSTALL_PREFIX}/${yieldtrack_module_dir}\";YIELDTRACK_MODULE_BUILD_DIR=\"${CMAKE_CURRENT_BINARY_DIR}\"")
+function(yieldtrack_module name)
+  add_library(${name} MODULE ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
+                             ${CMAKE_CURRENT_SOURCE_DIR})
+  set_target_properties(${name} PROPERTIES CXX_VISIBILITY_PRESET hidden
+                        VISIBILITY_INLINES_HIDDEN ON)
+  target_link_options(${name} PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+endfunction()
+yieldtrack_module(yieldtrack_ipopt planner/ipopt_adapter.cpp planner/ipopt_module.cpp)
+target_link_libraries(yieldtrack_ipopt PRIVATE yieldtrack_model PkgConfig::IPOPT)
+yieldtrack_module(yieldtrack_plplot report/plot.cpp report/plot_module.cpp)
+target_link_libraries(yieldtrack_plplot PRIVATE yieldtrack_model PkgConfig::PLPLOT)
 
 yieldtrack_library(yieldtrack_tracker tracker)
 target_link_libraries(yieldtrack_tracker PUBLIC yieldtrack_model PRIVATE NLopt::nlopt Boost::headers)
 
-yieldtrack_library(yieldtrack_planner planner)
-target_link_libraries(yieldtrack_planner PUBLIC yieldtrack_model PRIVATE PkgConfig::IPOPT)
+yieldtrack_library(yieldtrack_planner planner ipopt_adapter.cpp ipopt_module.cpp)
+target_link_libraries(yieldtrack_planner PUBLIC yieldtrack_model)
+add_dependencies(yieldtrack_planner yieldtrack_ipopt)
 
 yieldtrack_precompile(yieldtrack_model)
 yieldtrack_precompile(yieldtrack_tracker)
@@ -80,8 +107,9 @@ target_link_libraries(yieldtrack_io PUBLIC yieldtrack_model yieldtrack_tracker y
                       nlohmann_json::nlohmann_json)
 
 yieldtrack_precompile(yieldtrack_io <nlohmann/json.hpp>)
-yieldtrack_library(yieldtrack_report report)
-target_link_libraries(yieldtrack_report PUBLIC yieldtrack_io PRIVATE PkgConfig::PLPLOT)
+yieldtrack_library(yieldtrack_report report plot.cpp plot_module.cpp)
+target_link_libraries(yieldtrack_report PUBLIC yieldtrack_io)
+add_dependencies(yieldtrack_report yieldtrack_plplot)
 yieldtrack_precompile(yieldtrack_report <nlohmann/json.hpp>)
 
 # The umbrella target users link: yieldtrack::yieldtrack.
@@ -136,8 +164,13 @@ if(YIELDTRACK_BUILD_BENCH)
     target_include_directories(${bench_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${bench_name} PRIVATE
       YIELDTRACK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-      YIELDTRACK_CLI="$<TARGET_FILE:yieldtrack_cli>")
+      YIELDTRACK_CLI="$<TARGET_FILE:yieldtrack_cli>"
+      YIELDTRACK_PROCESS_FLOOR="$<TARGET_FILE:yieldtrack_process_floor>")
+    add_dependencies(${bench_name} yieldtrack_cli)
   endforeach()
+  # The process floor of bench_process: an empty program linked like the CLI.
+  add_executable(yieldtrack_process_floor bench/floor/process_floor.cpp)
+  target_link_libraries(yieldtrack_process_floor PRIVATE yieldtrack CLI11::CLI11)
 endif()
 
 # --- install ---
@@ -148,8 +181,9 @@ endif()
 #   find_package(yieldtrack REQUIRED)
 #   target_link_libraries(app PRIVATE yieldtrack::yieldtrack)
 # The libraries are static by default; their private dependencies (muparser,
-# NLopt, Boost headers, Ipopt and PLplot via pkg-config) are found again by
-# yieldtrackConfig.cmake because a static library's consumer links them.
+# NLopt, Boost headers) are found again by yieldtrackConfig.cmake because a
+# static library's consumer links them. Ipopt and PLplot are linked only into
+# the modules lib/yieldtrack/libyieldtrack_{ipopt,plplot}.so, opened at first use.
 include(CMakePackageConfigHelpers)
 target_include_directories(yieldtrack INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -162,6 +196,7 @@ install(TARGETS yieldtrack_model yieldtrack_tracker yieldtrack_planner yieldtrac
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS yieldtrack_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS yieldtrack_ipopt yieldtrack_plplot LIBRARY DESTINATION ${yieldtrack_module_dir})
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/yieldtrack
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 install(EXPORT yieldtrackTargets NAMESPACE yieldtrack:: DESTINATION ${yieldtrack_package_dir})
@@ -173,13 +208,6 @@ find_dependency(nlohmann_json 3.10)
 find_dependency(muparser)
 find_dependency(NLopt)
 find_dependency(Boost 1.74)
-find_dependency(PkgConfig)
-if(NOT TARGET PkgConfig::IPOPT)
-  pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-endif()
-if(NOT TARGET PkgConfig::PLPLOT)
-  pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
-endif()
 include(${CMAKE_CURRENT_LIST_DIR}/yieldtrackTargets.cmake)
 check_required_components(yieldtrack)
 ]=])

@@ -4,7 +4,11 @@
 //   galerkin with 2 pairs (closed-form propagation),
 //   upwind baseline at the cell count that reaches 1e-4 relative in y against
 //   the exact plant (found at start-up, first-order extrapolation then checked).
-// The accuracy of every plant against a much finer exact run is printed.
+// Every benchmark carries its accuracy as the counter rel_error_y: the largest
+// relative error in y against a much finer exact run (48 steps per unit age,
+// tolerance 1e-13). closed_loop/characteristics_reused_plant is a closed loop
+// alone on a plant precomputed once (what a gain or reference sweep pays per
+// case); plant/characteristics is the precompute alone.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -99,16 +103,37 @@ int upwind_cells_for(double target) {
   return cells;
 }
 
+ClosedLoopResult run_on(const FactoredPlant& plant) {
+  Setup& s = setup();
+  return simulate_closed_loop(plant, s.reference, s.controller, s.bounds, s.options);
+}
+
 void BM_Characteristics(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(run_characteristics().y.back());
+  state.counters["rel_error_y"] = error_vs_truth(run_characteristics());
+}
+void BM_CharacteristicsReusedPlant(benchmark::State& state) {
+  Setup& s = setup();
+  const CharacteristicsPlant plant(s.eq, s.x0, s.options.horizon);
+  for (auto _ : state) benchmark::DoNotOptimize(run_on(plant).y.back());
+  state.counters["rel_error_y"] = error_vs_truth(run_on(plant));
+}
+void BM_CharacteristicsPlant(benchmark::State& state) {
+  Setup& s = setup();
+  for (auto _ : state) {
+    const CharacteristicsPlant plant(s.eq, s.x0, s.options.horizon);
+    benchmark::DoNotOptimize(plant.free_output(1.0));
+  }
 }
 void BM_Galerkin2Pairs(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(run_galerkin().y.back());
+  state.counters["rel_error_y"] = error_vs_truth(run_galerkin());
 }
 void BM_UpwindAt1em4(benchmark::State& state) {
   int cells = static_cast<int>(state.range(0));
   for (auto _ : state) benchmark::DoNotOptimize(run_upwind(cells).y.back());
   state.counters["cells"] = cells;
+  state.counters["rel_error_y"] = error_vs_truth(run_upwind(cells));
 }
 
 }  // namespace
@@ -121,6 +146,11 @@ int main(int argc, char** argv) {
               error_vs_truth(run_galerkin()));
   int cells = upwind_cells_for(1e-4);
   benchmark::RegisterBenchmark("closed_loop/characteristics", BM_Characteristics)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("closed_loop/characteristics_reused_plant",
+                               BM_CharacteristicsReusedPlant)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("plant/characteristics", BM_CharacteristicsPlant)
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("closed_loop/galerkin_2_pairs", BM_Galerkin2Pairs)
       ->Unit(benchmark::kMillisecond);

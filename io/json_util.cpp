@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
+#include <iomanip>
 #include <sstream>
 
 #include <yieldtrack/io/json_util.h>
@@ -49,7 +51,8 @@ Json read_json_file(const std::filesystem::path& path) {
   return parse_json_text(buffer.str(), path.string());
 }
 
-void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
+void write_stream_atomically(const std::filesystem::path& path,
+                             const std::function<void(std::ostream&)>& write) {
   namespace fs = std::filesystem;
   fs::path target = path;
   if (target.has_parent_path() && !fs::exists(target.parent_path())) {
@@ -58,11 +61,15 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
   fs::path temporary = target;
   temporary += ".tmp" + std::to_string(::getpid());
   {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    std::vector<char> buffer(1 << 16);
+    std::ofstream out;
+    out.rdbuf()->pubsetbuf(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    out.open(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw InputError(path.string(), "", "cannot write the output file");
-    out << text;
+    write(out);
     out.flush();
     if (!out) {
+      out.close();
       fs::remove(temporary);
       throw InputError(path.string(), "", "writing the output file failed");
     }
@@ -75,8 +82,13 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
   }
 }
 
+void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
+  write_stream_atomically(path, [&](std::ostream& out) { out << text; });
+}
+
 void write_json_atomically(const std::filesystem::path& path, const Json& json) {
-  write_file_atomically(path, json.dump(2) + "\n");
+  // Serialised straight into the file (no intermediate string), as dump(2).
+  write_stream_atomically(path, [&](std::ostream& out) { out << std::setw(2) << json << '\n'; });
 }
 
 ObjectReader::ObjectReader(const Json& json, std::string path)

@@ -342,11 +342,4 @@ std::string PlanSummary::full_report() const {
   return o.str();
 }
 
-void PlanSummary::require_usable() const {
-  if (ok) return;
-  if (verdict == Verdict::kInfeasibleRequest)
-    throw InputError(shortest_duration ? "horizon" : "margin", "", message);
-  throw NumericalError(message);
-}
-
 }  // namespace yieldtrack

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/quadrature.h>
@@ -8,14 +9,31 @@
 namespace yieldtrack {
 namespace {
 
-// Lagrange basis weights on nodes 0..p at local abscissa x.
-void lagrange_weights(int p, double x, double* w) {
+// 1 / prod_{s != r} (r - s) for the nodes 0..p.
+std::vector<double> lagrange_scales(int p) {
+  std::vector<double> scale(p + 1);
   for (int r = 0; r <= p; ++r) {
-    double value = 1.0;
+    double denominator = 1.0;
     for (int s = 0; s <= p; ++s) {
-      if (s != r) value *= (x - s) / static_cast<double>(r - s);
+      if (s != r) denominator *= r - s;
     }
-    w[r] = value;
+    scale[r] = 1.0 / denominator;
+  }
+  return scale;
+}
+
+// Lagrange basis weights on nodes 0..p at local abscissa x, in O(p) without
+// divisions: w_r = scale_r prod_{s < r} (x - s) prod_{s > r} (x - s).
+void lagrange_weights(int p, const double* scale, double x, double* w) {
+  double left = 1.0;
+  for (int r = 0; r <= p; ++r) {
+    w[r] = scale[r] * left;
+    left *= x - r;
+  }
+  double right = 1.0;
+  for (int r = p; r >= 0; --r) {
+    w[r] *= right;
+    right *= x - r;
   }
 }
 
@@ -59,9 +77,8 @@ CharacteristicsPlant::CharacteristicsPlant(const Equilibrium& equilibrium, const
   }
   find_segments(x0);
   precompute_panels(equilibrium, x0);
-  precompute_weights();
-  solve_renewal();
-  compute_output();
+  precompute_stencils();
+  solve();
 }
 
 void CharacteristicsPlant::find_segments(const AgeFunction& x0) {
@@ -87,11 +104,6 @@ void CharacteristicsPlant::find_segments(const AgeFunction& x0) {
   if (boundaries_.back() != nodes_) boundaries_.back() = nodes_;
 }
 
-std::pair<int, int> CharacteristicsPlant::segment(int interval) const {
-  auto it = std::upper_bound(boundaries_.begin(), boundaries_.end(), interval);
-  return {*(it - 1), *it};
-}
-
 void CharacteristicsPlant::precompute_panels(const Equilibrium& equilibrium,
                                              const AgeFunction& x0) {
   QuadratureRule unit = gauss_legendre_rule(0.0, 1.0, 1, q_);
@@ -100,34 +112,110 @@ void CharacteristicsPlant::precompute_panels(const Equilibrium& equilibrium,
   kernel_.resize(m_ * q_);
   output_kernel_.resize(m_ * q_);
   psi0_.resize(m_ * q_);
+  // One survival S(a) per node: k~ = k S, x* = S / <p, S>, g = x* p.
+  const AgeModel& model = equilibrium.model();
+  const double normalise = equilibrium.profile(0.0) / equilibrium.survival(0.0);
   for (int j = 0; j < m_; ++j) {
     for (int k = 0; k < q_; ++k) {
       double a = (j + gauss_x_[k]) * dt_;
       int idx = j * q_ + k;
-      kernel_[idx] = equilibrium.normalised_kernel(a);
-      output_kernel_[idx] = equilibrium.output_kernel(a);
-      psi0_[idx] = x0(a) / (equilibrium.profile(a) * projection_) - 1.0;
+      double survival = equilibrium.survival(a), profile = survival * normalise;
+      kernel_[idx] = model.birth_kernel(a) * survival;
+      output_kernel_[idx] = profile * model.output_weight(a);
+      psi0_[idx] = x0(a) / (profile * projection_) - 1.0;
     }
   }
 }
 
-void CharacteristicsPlant::precompute_weights() {
+void CharacteristicsPlant::precompute_stencils() {
   // Panel j at Gauss node k evaluates psi at (i + 1 - xi_k) dt, i = n - j - 1.
+  lagrange_scale_ = lagrange_scales(p_);
   lagrange_.resize(p_ * q_ * (p_ + 1));
   for (int offset = 0; offset < p_; ++offset) {
     for (int k = 0; k < q_; ++k) {
-      lagrange_weights(p_, offset + 1.0 - gauss_x_[k], &lagrange_[(offset * q_ + k) * (p_ + 1)]);
+      lagrange_weights(p_, lagrange_scale_.data(), offset + 1.0 - gauss_x_[k],
+                       &lagrange_[(offset * q_ + k) * (p_ + 1)]);
+    }
+  }
+  // Interpolation stencil of each grid interval, inside its segment.
+  start_.resize(nodes_);
+  for (std::size_t s = 0; s + 1 < boundaries_.size(); ++s) {
+    for (int i = boundaries_[s]; i < boundaries_[s + 1]; ++i) {
+      start_[i] = std::clamp(i - (p_ - 1) / 2, boundaries_[s], boundaries_[s + 1] - p_);
     }
   }
 }
 
-CharacteristicsPlant::Stencil CharacteristicsPlant::stencil(int interval, int k, int hi) const {
-  auto [lo, end] = segment(interval);
-  int top = std::min(end, hi);
-  int start = std::clamp(interval - (p_ - 1) / 2, lo, top - p_);
-  int offset = interval - start;
-  return {start, &lagrange_[(offset * q_ + k) * (p_ + 1)]};
-}
+// The rows of int_0^A kernel(a) psi(t_n - a) da over computed psi. Panel j of
+// row n covers the grid interval i = n - j - 1; its stencil starts at
+// clamp(i - (p-1)/2, lo, min(end, hi) - p) for i's segment [lo, end) and the
+// last usable node hi, i.e. at offset o = i - start in [0, p). The Gauss points
+// of panel j collapse into W[j][o][r] = dt sum_k w_k kernel_jk L_{o,k,r}, and a
+// row is fixed by its panels' offsets, which depend on n only through the
+// nearby segment boundaries: rows are assembled once per distinct signature.
+class CharacteristicsPlant::RowCache {
+ public:
+  RowCache(const CharacteristicsPlant& plant, const std::vector<double>& kernel)
+      : plant_(plant), width_(plant.m_ + 2 * plant.p_ - 1), shift_(plant.m_ + plant.p_ - 1) {
+    const int m = plant.m_, p = plant.p_, q = plant.q_;
+    collapsed_.assign(static_cast<std::size_t>(m) * p * (p + 1), 0.0);
+    for (int j = 0; j < m; ++j) {
+      for (int o = 0; o < p; ++o) {
+        double* w = &collapsed_[(j * p + o) * (p + 1)];
+        for (int k = 0; k < q; ++k) {
+          double c = plant.dt_ * plant.gauss_w_[k] * kernel[j * q + k];
+          const double* l = &plant.lagrange_[(o * q + k) * (p + 1)];
+          for (int r = 0; r <= p; ++r) w[r] += c * l[r];
+        }
+      }
+    }
+  }
+
+  int shift() const { return shift_; }
+
+  // Coefficients of psi_{n+e} at index e + shift(); stencils end at node hi.
+  const double* row(int n, int hi) {
+    signature(n, hi);
+    auto [it, inserted] = rows_.try_emplace(key_);
+    if (inserted) assemble(n, hi, it->second);
+    return it->second.data();
+  }
+
+ private:
+  // What row n depends on, relative to n: its number of panels min(n, m), the
+  // segment boundaries within [n - m - p, n + p] and hi - n (up to p + 1). A
+  // boundary farther away never binds a clamp of an interval in [n - m, n - 1].
+  void signature(int n, int hi) {
+    const std::vector<int>& b = plant_.boundaries_;
+    const int m = plant_.m_, p = plant_.p_;
+    key_.assign({std::min(n, m), std::min(hi - n, p + 1)});
+    auto it = std::lower_bound(b.begin(), b.end(), n - m - p);
+    for (; it != b.end() && *it <= n + p; ++it) key_.push_back(*it - n);
+  }
+  // Panel j covers interval n - j - 1; its stencil offset o, then W[j][o] in place.
+  void assemble(int n, int hi, std::vector<double>& row) const {
+    const std::vector<int>& b = plant_.boundaries_;
+    const int p = plant_.p_, panels = std::min(n, plant_.m_);
+    row.assign(width_, 0.0);
+    if (panels == 0) return;
+    std::size_t s = std::upper_bound(b.begin(), b.end(), n - 1) - b.begin() - 1;
+    for (int j = 0; j < panels; ++j) {
+      int interval = n - j - 1;
+      while (interval < b[s]) --s;
+      int top = std::min(b[s + 1], hi);
+      int o = interval - std::clamp(interval - (p - 1) / 2, b[s], top - p);
+      const double* w = &collapsed_[(j * p + o) * (p + 1)];
+      double* target = &row[shift_ - j - 1 - o];
+      for (int r = 0; r <= p; ++r) target[r] += w[r];
+    }
+  }
+
+  const CharacteristicsPlant& plant_;
+  int width_, shift_;
+  std::vector<double> collapsed_;  // W[j][o][r]
+  std::vector<int> key_;           // signature of the current row
+  std::map<std::vector<int>, std::vector<double>> rows_;
+};
 
 double CharacteristicsPlant::history_integral(const std::vector<double>& kernel, int n) const {
   double sum = 0.0;
@@ -139,54 +227,42 @@ double CharacteristicsPlant::history_integral(const std::vector<double>& kernel,
   return sum * dt_;
 }
 
-void CharacteristicsPlant::accumulate_row(const std::vector<double>& kernel, int n, int hi,
-                                          std::vector<double>& row) const {
-  int panels = std::min(n, m_);
-  for (int j = 0; j < panels; ++j) {
-    int interval = n - j - 1;
-    for (int k = 0; k < q_; ++k) {
-      double c = dt_ * gauss_w_[k] * kernel[j * q_ + k];
-      Stencil s = stencil(interval, k, hi);
-      for (int r = 0; r <= p_; ++r) row[s.start + r] += c * s.weights[r];
-    }
-  }
-}
-
-void CharacteristicsPlant::solve_renewal() {
+void CharacteristicsPlant::solve_renewal(RowCache& rows) {
   psi_.assign(nodes_ + 1, 0.0);
   psi_[0] = history_integral(kernel_, 0);  // psi(0+) = int k~ psi0 (= psi0(0) under A3)
-  std::vector<double> row(nodes_ + 1, 0.0);
-  auto clear = [&](int from, int to) {
-    std::fill(row.begin() + std::max(0, from), row.begin() + to + 1, 0.0);
+  const int shift = rows.shift();
+  // sum of row[idx] psi[idx] over first <= idx <= last (idx = node + e).
+  auto known = [&](const double* row, int node, int last) {
+    double sum = 0.0;
+    for (int idx = std::max(0, node - shift); idx <= last; ++idx) {
+      sum += row[idx - node + shift] * psi_[idx];
+    }
+    return sum;
   };
+  std::size_t next_block = 0;  // boundaries_[next_block]: start of the next block
   int n = 1;
   while (n <= nodes_) {
-    bool block_start = std::binary_search(boundaries_.begin(), boundaries_.end() - 1, n - 1);
-    if (block_start) {
+    while (next_block + 1 < boundaries_.size() && boundaries_[next_block] < n - 1) ++next_block;
+    if (next_block + 1 < boundaries_.size() && boundaries_[next_block] == n - 1) {
+      ++next_block;
       // Unknowns psi_n .. psi_{n+p-1}, stencils closed at hi = n - 1 + p.
       int s = n - 1, hi = s + p_;
       Eigen::MatrixXd matrix = Eigen::MatrixXd::Identity(p_, p_);
       Eigen::VectorXd rhs(p_);
       for (int r = 0; r < p_; ++r) {
         int node = n + r;
-        clear(node - m_ - p_ - 1, hi);
-        accumulate_row(kernel_, node, hi, row);
-        rhs(r) = history_integral(kernel_, node);
-        for (int idx = std::max(0, node - m_ - p_ - 1); idx <= s; ++idx) {
-          rhs(r) += row[idx] * psi_[idx];
-        }
-        for (int c = 0; c < p_; ++c) matrix(r, c) -= row[s + 1 + c];
+        const double* row = rows.row(node, hi);
+        rhs(r) = history_integral(kernel_, node) + known(row, node, s);
+        for (int c = 0; c < p_; ++c) matrix(r, c) -= row[s + 1 + c - node + shift];
       }
       Eigen::VectorXd solution = matrix.partialPivLu().solve(rhs);
       for (int r = 0; r < p_; ++r) psi_[n + r] = solution(r);
       n += p_;
       continue;
     }
-    clear(n - m_ - p_ - 1, n);
-    accumulate_row(kernel_, n, n, row);
-    double value = history_integral(kernel_, n);
-    for (int idx = std::max(0, n - m_ - p_ - 1); idx < n; ++idx) value += row[idx] * psi_[idx];
-    psi_[n] = value / (1.0 - row[n]);
+    const double* row = rows.row(n, n);
+    double value = history_integral(kernel_, n) + known(row, n, n - 1);
+    psi_[n] = value / (1.0 - row[shift]);
     ++n;
   }
   for (double v : psi_) {
@@ -194,15 +270,21 @@ void CharacteristicsPlant::solve_renewal() {
   }
 }
 
-void CharacteristicsPlant::compute_output() {
+void CharacteristicsPlant::solve() {
+  RowCache renewal_rows(*this, kernel_);
+  solve_renewal(renewal_rows);
+  RowCache output_rows(*this, output_kernel_);
+  compute_output(output_rows);
+}
+
+void CharacteristicsPlant::compute_output(RowCache& rows) {
   h_.assign(nodes_ + 1, 0.0);
-  std::vector<double> row(nodes_ + 1, 0.0);
+  const int shift = rows.shift(), last = shift + p_ - 1;
   for (int n = 0; n <= nodes_; ++n) {
-    int from = std::max(0, n - m_ - p_ - 1);
-    std::fill(row.begin() + from, row.end(), 0.0);
-    accumulate_row(output_kernel_, n, nodes_, row);
+    const double* row = rows.row(n, nodes_);
     double integral = history_integral(output_kernel_, n);
-    for (int idx = from; idx <= nodes_; ++idx) integral += row[idx] * psi_[idx];
+    int from = std::max(0, n - shift), to = std::min(nodes_, n - shift + last);
+    for (int idx = from; idx <= to; ++idx) integral += row[idx - n + shift] * psi_[idx];
     h_[n] = projection_ * (1.0 + integral);
   }
 }
@@ -210,10 +292,9 @@ void CharacteristicsPlant::compute_output() {
 double CharacteristicsPlant::interpolate(const std::vector<double>& values, double t) const {
   double x = t / dt_;
   int interval = std::clamp(static_cast<int>(std::floor(x)), 0, nodes_ - 1);
-  auto [lo, top] = segment(interval);
-  int start = std::clamp(interval - (p_ - 1) / 2, lo, top - p_);
+  int start = start_[interval];
   double w[16];
-  lagrange_weights(p_, x - start, w);
+  lagrange_weights(p_, lagrange_scale_.data(), x - start, w);
   double sum = 0.0;
   for (int r = 0; r <= p_; ++r) sum += w[r] * values[start + r];
   return sum;

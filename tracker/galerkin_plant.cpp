@@ -10,7 +10,9 @@
 //   lambda_s(t) = Re sum_i V_i (V^{-1} lambda0)_i e^{(nu_i - D*) t},
 //   h(t) = p^T lambda_s(t),   r_free(t)^2 = lambda_s^T G lambda_s,
 // with G the Gram matrix of the residual columns phi_j' + mu phi_j + (phi^T K)_j.
-// An ill-conditioned V falls back to the matrix exponential.
+// An ill-conditioned V falls back to the matrix exponential. h(t) is then
+// evaluated from a table of its Taylor coefficients at t_j = j step (tabulate()),
+// with no complex exponential per call.
 #include <algorithm>
 #include <cmath>
 #include <unsupported/Eigen/MatrixFunctions>
@@ -180,10 +182,28 @@ struct GalerkinPlant::Impl {
     if (!diagonal) return std::exp(-dilution * t) * ((dynamics * t).exp() * lambda0);
     return (weight_modes * (rates * t).array().exp().matrix()).real();
   }
-  double output_at(double t) const {
-    if (!diagonal) return output.dot(weights(t));
+  // h(t) = Re sum_i b_i e^{r_i t} (b = output_amplitudes, r = rates): without
+  // a complex exponential per call, from the Taylor table of tabulate().
+  double modal_sum(double t) const {
     return (output_amplitudes.array() * (rates * t).array().exp()).sum().real();
   }
+  double output_at(double t) const {
+    if (!diagonal) return output.dot(weights(t));
+    const long j = std::lround(t / table_step);
+    if (j < 0 || j >= table_points) return modal_sum(t);
+    const double delta = t - j * table_step;
+    const double* c = &taylor[j * (table_order + 1)];
+    double sum = c[table_order];
+    for (int n = table_order - 1; n >= 0; --n) sum = sum * delta + c[n];
+    return sum;
+  }
+  void tabulate();
+
+  // Taylor coefficients of h at t_j = j table_step: [j][n] = h^(n)(t_j) / n!.
+  double table_step = 0;
+  long table_points = 0;
+  int table_order = 0;
+  std::vector<double> taylor;
 
   void build_paper(const PanelRule& panels, const TrialFunctions& modes, const Eigen::VectorXd& x0,
                    const Eigen::VectorXd& x0_slope, const std::string& x0_text,
@@ -267,6 +287,37 @@ void GalerkinPlant::Impl::diagonalise() {
     return x.value.real() != y.value.real() ? x.value.real() > y.value.real()
                                             : x.value.imag() > y.value.imag();
   });
+}
+
+// Around t_j, h(t_j + d) = sum_n d^n Re sum_i b_i r_i^n e^{r_i t_j} / n!, |d| <=
+// step / 2. With step <= 1 / max|r_i| each term is below (1/2)^n / n! of the
+// size of the modes, so order 15 leaves a truncation error below 3e-17 of it.
+// e^{r_i t_j} advances by exact rotations e^{r_i step}, restarted from a direct
+// exponential every 8 points (rounding stays at a few ulp).
+void GalerkinPlant::Impl::tabulate() {
+  constexpr int kOrder = 15, kRestart = 8;
+  const double fastest = rates.cwiseAbs().maxCoeff();
+  table_step = std::min(0.125, fastest > 0 ? 1.0 / fastest : 0.125);
+  table_points = static_cast<long>(std::ceil(horizon / table_step)) + 2;
+  table_order = kOrder;
+  taylor.assign(table_points * (kOrder + 1), 0.0);
+  const Eigen::Index modes = rates.size();
+  const Eigen::ArrayXcd rotation = (rates * table_step).array().exp();
+  double inverse[kOrder + 1];
+  for (int n = 0; n <= kOrder; ++n) inverse[n] = 1.0 / (n + 1);
+  Eigen::ArrayXcd phase;
+  for (long j = 0; j < table_points; ++j) {
+    phase = j % kRestart == 0 ? (rates * (j * table_step)).array().exp().eval()
+                              : (phase * rotation).eval();
+    double* c = &taylor[j * (kOrder + 1)];
+    for (Eigen::Index i = 0; i < modes; ++i) {
+      Complex term = output_amplitudes(i) * phase(i);  // b_i r_i^n e^{r_i t_j} / n!
+      for (int n = 0; n <= kOrder; ++n) {
+        c[n] += term.real();
+        term *= rates(i) * inverse[n];
+      }
+    }
+  }
 }
 
 // Marks every eigenvalue that matches no D* + s (s = 0, the used roots and their
@@ -364,6 +415,7 @@ GalerkinPlant::GalerkinPlant(const Equilibrium& equilibrium, const Spectrum& spe
   impl->assemble(panels, basis, nodes.mortality, nodes.weight);
   impl->diagonalise();
   impl->classify(used, all, basis.value.cols() == modes.value.cols() + 1);
+  if (impl->diagonal) impl->tabulate();
   if (!std::isfinite(impl->output_at(horizon)))
     throw NumericalError("galerkin: the free output is not finite at the horizon t = " +
                          format_number(horizon));

@@ -38,12 +38,17 @@ void UpwindPlant::step(double dt, double dilution) {
   if (dt > max_time_step() * (1 + 1e-12)) {
     throw NumericalError("upwind plant: time step above the CFL limit");
   }
-  double ratio = dt / da_;
-  double inflow = birth_.dot(x_) * da_;
-  for (Eigen::Index i = 0; i < x_.size(); ++i) {
-    double upstream = i == 0 ? inflow : x_(i - 1);
-    next_(i) = (x_(i) - ratio * (x_(i) - upstream)) * std::exp(-dt * (mortality_(i) + dilution));
+  if (dt != decay_step_) {  // exp(-dt mu_i), recomputed only when dt changes
+    decay_ = (-dt * mortality_.array()).exp().matrix();
+    decay_step_ = dt;
   }
+  const double ratio = dt / da_, keep = 1.0 - ratio, common = std::exp(-dt * dilution);
+  const double inflow = birth_.dot(x_) * da_;
+  const Eigen::Index n = x_.size();
+  // exp(-dt (mu_i + D)) = exp(-dt mu_i) exp(-dt D): one exp per step, not per cell.
+  next_(0) = (keep * x_(0) + ratio * inflow) * decay_(0) * common;
+  next_.tail(n - 1).array() = (keep * x_.tail(n - 1).array() + ratio * x_.head(n - 1).array()) *
+                              decay_.tail(n - 1).array() * common;
   x_.swap(next_);
   time_ += dt;
 }

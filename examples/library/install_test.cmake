@@ -31,7 +31,9 @@ run("configure examples/library" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/libr
     -B ${WORK_DIR}/build -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix}
     -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF ${flags})
 run("build examples/library" ${CMAKE_COMMAND} --build ${WORK_DIR}/build -j 2)
-run("run the example" ${WORK_DIR}/build/yieldtrack_library_example
+# The modules (Ipopt, PLplot) are taken from the installation, not the build tree.
+run("run the example" ${CMAKE_COMMAND} -E env YIELDTRACK_MODULE_DIR=${prefix}/lib/yieldtrack
+    ${WORK_DIR}/build/yieldtrack_library_example
     ${SOURCE_DIR}/examples/paper/model.json)
 message(STATUS "example output:\n${run_output}")
 if(NOT run_output MATCHES "certified rate L\\(y_ref\\) = [0-9]")

@@ -31,6 +31,7 @@
 #include <yieldtrack/model/equilibrium.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/initial_profile.h>
+#include <yieldtrack/model/module_loader.h>
 #include <yieldtrack/model/number_text.h>
 #include <yieldtrack/model/quadrature.h>
 #include <yieldtrack/model/reference.h>

@@ -7,9 +7,11 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,9 @@ Json parse_json_text(const std::string& text, const std::string& what);
 // Writes `text` to `path` atomically: a temporary file in the same folder,
 // then a rename, so a reader never sees half a file and a failure loses nothing.
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);
+// The same for text produced by `write` straight into the temporary file.
+void write_stream_atomically(const std::filesystem::path& path,
+                             const std::function<void(std::ostream&)>& write);
 void write_json_atomically(const std::filesystem::path& path, const Json& json);
 
 // A view of one JSON object with its path, that rejects unknown keys.

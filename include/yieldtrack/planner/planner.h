@@ -22,6 +22,7 @@
 #include <yieldtrack/model/age_function.h>
 #include <yieldtrack/model/age_model.h>
 #include <yieldtrack/model/bspline_reference.h>
+#include <yieldtrack/model/errors.h>
 #include <yieldtrack/planner/plan_problem.h>
 
 namespace yieldtrack {
@@ -79,8 +80,14 @@ struct PlanSummary {
   std::string one_line() const;
   std::string full_report() const;
   // Throws InputError (an infeasible request, naming the nearest feasible one)
-  // or NumericalError (Ipopt failed) unless ok.
-  void require_usable() const;
+  // or NumericalError (Ipopt failed) unless ok. Inline: readers and writers of
+  // plan files (io/) use it without linking the planner.
+  void require_usable() const {
+    if (ok) return;
+    if (verdict == Verdict::kInfeasibleRequest)
+      throw InputError(shortest_duration ? "horizon" : "margin", "", message);
+    throw NumericalError(message);
+  }
 };
 
 struct PlannedReference {

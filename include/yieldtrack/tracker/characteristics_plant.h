@@ -15,6 +15,14 @@
 // block. Segments end at t = j A and, when the grid hits them, at t = j A - e
 // for the breakpoints e of x0 (e.g. make_compatible's bump edge). Designed order p + 1 in dt (8 by
 // default); see the convergence test. h between grid points is interpolated the same way.
+//
+// Cost: the Gauss points of a panel are collapsed once into weights per (panel,
+// stencil offset); a row of the discrete equation depends on n only through the
+// stencil offsets of its panels, so each distinct row is assembled once and then
+// applied as one dot product over its m + 2p - 1 coefficients.
+//
+// Thread safety: immutable after construction; const members may be called
+// concurrently.
 #pragma once
 
 #include <memory>
@@ -51,22 +59,17 @@ class CharacteristicsPlant : public FactoredPlant {
   int steps_per_age() const { return m_; }
 
  private:
-  struct Stencil {
-    int start;
-    const double* weights;  // p + 1 Lagrange weights
-  };
+  // Rows of the discrete equation for one kernel, relative to their node n:
+  // coefficient of psi_{n+e} at index e + m + p - 1, e in [-(m + p - 1), p - 1].
+  class RowCache;
   void find_segments(const AgeFunction& x0);
-  std::pair<int, int> segment(int interval) const;  // [start, end) nodes of its segment
   void precompute_panels(const Equilibrium& equilibrium, const AgeFunction& x0);
-  void precompute_weights();
-  void solve_renewal();
-  void compute_output();
+  void precompute_stencils();
+  void solve();  // psi on the grid, then h
+  void solve_renewal(RowCache& rows);
+  void compute_output(RowCache& rows);
   // Constant part (psi0 history) of int_0^A kernel psi(t_n - a) da.
   double history_integral(const std::vector<double>& kernel, int n) const;
-  // Row of the discrete equation: coefficients of psi_0..psi_hi for node n.
-  void accumulate_row(const std::vector<double>& kernel, int n, int hi,
-                      std::vector<double>& row) const;
-  Stencil stencil(int interval, int k, int hi) const;
   double interpolate(const std::vector<double>& values, double t) const;
 
   double age_max_ = 0, dilution_ = 0, horizon_ = 0, projection_ = 0, dt_ = 0;
@@ -75,8 +78,10 @@ class CharacteristicsPlant : public FactoredPlant {
   std::shared_ptr<const Equilibrium> equilibrium_;
   std::vector<double> gauss_x_, gauss_w_;
   std::vector<double> kernel_, output_kernel_, psi0_, profile_;  // at panel Gauss nodes
+  std::vector<double> lagrange_scale_;                           // 1 / prod_{s != r} (r - s)
   std::vector<double> lagrange_;  // [offset][k][r]: weights at node k of interval `offset`
   std::vector<int> boundaries_;   // segment ends (grid nodes), 0 first, nodes_ last
+  std::vector<int> start_;        // interpolation stencil start of each grid interval
   std::vector<double> psi_, h_;   // at grid nodes 0..nodes_
 };
 

@@ -6,6 +6,11 @@
 // With dt = da the transport is exact (a shift). D enters inside every step,
 // so this plant is NOT a FactoredPlant: the closed loop advances it step by
 // step together with the controller (tracker/closed_loop.h).
+// Cost per step: two passes over the cells and one exp (exp(-dt mu_i) is kept
+// for the last dt).
+//
+// Thread safety: a stateful simulator; one instance per thread (const members
+// may be called concurrently while no thread steps it).
 #pragma once
 
 #include <Eigen/Dense>
@@ -34,8 +39,9 @@ class UpwindPlant {
   double cell_width() const { return da_; }
 
  private:
-  double da_ = 0, cfl_ = 1, time_ = 0;
+  double da_ = 0, cfl_ = 1, time_ = 0, decay_step_ = -1;
   Eigen::VectorXd ages_, x_, mortality_, birth_, weight_, next_;
+  Eigen::VectorXd decay_;  // exp(-decay_step_ mu_i)
 };
 
 }  // namespace yieldtrack

@@ -1,0 +1,27 @@
+// Optional modules loaded at first use.
+//
+// The parts of yieldtrack whose third-party libraries are expensive to load at
+// process start (Ipopt with MUMPS, BLAS and LAPACK for planning; PLplot with
+// its drivers for figures) are built as separate shared modules,
+// lib<module>.so, and opened with dlopen the first time they are needed, so a
+// command that neither plans nor plots starts without them.
+//
+// module_symbol() looks for lib<module>.so in, in this order:
+//   1. the directory named by the environment variable YIELDTRACK_MODULE_DIR;
+//   2. the directory of the program or shared object that holds this code;
+//   3. the installed module directory relative to that one (bin/../lib/yieldtrack);
+//   4. the module directory of the installation prefix;
+//   5. the build tree the library was built in.
+// NumericalError (exit code 1) names every file tried and the loader's message.
+//
+// Thread safety: may be called concurrently (dlopen and dlsym are thread-safe;
+// modules are never unloaded, so returned symbols stay valid).
+#pragma once
+
+#include <string>
+
+namespace yieldtrack {
+
+void* module_symbol(const std::string& module, const std::string& symbol);
+
+}  // namespace yieldtrack
