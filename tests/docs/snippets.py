@@ -9,6 +9,11 @@ follows a run is found in that run's output.
                                                  one C++ file with every cpp block
   snippets.py run PAGE --root DIR --cli PROGRAM --snippets PROGRAM
                                                  run the page's sh and cpp blocks
+  snippets.py names PAGE --root DIR              the functions a page's tables name exist
+  snippets.py commands --root DIR --cli PROGRAM  the README lists every command
+  snippets.py ci --root DIR                      CI runs the README's test command
+  snippets.py links PAGE...                      relative links and their anchors resolve
+  snippets.py internal --root DIR                no machine paths or internal references
 
 Conventions (CONTRIBUTING.md, "Documentation"):
   ```sh       run by bash -e in a fresh temporary directory holding a copy of
@@ -27,6 +32,7 @@ Conventions (CONTRIBUTING.md, "Documentation"):
   ```json ```python ```cmake   shown (```python blocks are run by the Python tests).
 """
 import argparse
+import glob
 import os
 import re
 import shutil
@@ -224,6 +230,114 @@ def run_page(page, root, cli, snippets):
     return failures
 
 
+def check_names(root, page):
+    """Every identifier in the last column of the page's tables (the code that
+    implements an equation) is declared in a public header."""
+    headers = ""
+    for path in glob.glob(os.path.join(root, "include", "yieldtrack", "**", "*.h"), recursive=True):
+        with open(path, encoding="utf-8") as f:
+            headers += f.read()
+    missing = []
+    with open(page, encoding="utf-8") as f:
+        for number, line in enumerate(f, 1):
+            cells = [c.strip() for c in line.strip().strip("|").split("|")]
+            if not line.startswith("|") or len(cells) < 3 or set(cells[-1]) <= set("-: "):
+                continue
+            for name in re.findall(r"`([A-Za-z_][A-Za-z0-9_]*(?:::[A-Za-z_][A-Za-z0-9_]*)*)`",
+                                   cells[-1]):
+                last = name.split("::")[-1]
+                if not re.search(r"\b" + re.escape(last) + r"\b", headers):
+                    missing.append(f"{page}:{number}: {name} is not declared in a public header")
+    print("\n".join(missing) if missing else f"{page}: every name is declared")
+    return 1 if missing else 0
+
+
+def check_commands(root, cli):
+    """The README's command table lists exactly the commands the program has."""
+    done = subprocess.run([cli, "--help"], capture_output=True, text=True, timeout=60)
+    listed = done.stdout.split("Subcommands:", 1)[-1]
+    program = set(re.findall(r"(?m)^  ([a-z][a-z-]*)\s{2,}", listed))
+    with open(os.path.join(root, "README.md"), encoding="utf-8") as f:
+        readme = set(re.findall(r"(?m)^\| `yieldtrack ([a-z][a-z-]*)", f.read()))
+    if not program or program != readme:
+        print(f"yieldtrack --help lists {sorted(program)}, the README's command table "
+              f"{sorted(readme)}")
+        return 1
+    print(f"the README lists every command: {', '.join(sorted(program))}")
+    return 0
+
+
+def anchors(page):
+    """The anchors GitHub makes for a page's headings."""
+    with open(page, encoding="utf-8") as f:
+        text = re.sub(r"(?ms)^```.*?^```", "", f.read())
+    slugs = set()
+    for heading in re.findall(r"(?m)^#+ (.*)$", text):
+        slug = re.sub(r"[^\w\- ]", "", heading.strip().lower()).replace(" ", "-")
+        slugs.add(slug)
+    return slugs
+
+
+def check_links(pages):
+    """Every relative link of the pages names a file that exists (and a
+    heading of it, for a link with #anchor)."""
+    broken = []
+    for page in pages:
+        with open(page, encoding="utf-8") as f:
+            text = re.sub(r"(?ms)^```.*?^```", "", f.read())
+        for target in re.findall(r"\]\(([^)\s]+)\)", text):
+            if re.match(r"[a-z]+:", target):
+                continue  # an absolute URL
+            path, _, anchor = target.partition("#")
+            file = os.path.normpath(os.path.join(os.path.dirname(page), path)) if path else page
+            if not os.path.exists(file):
+                broken.append(f"{page}: link to {target}: no such file")
+            elif anchor and file.endswith(".md") and anchor not in anchors(file):
+                broken.append(f"{page}: link to {target}: no such heading")
+    print("\n".join(broken) if broken else f"{len(pages)} pages: every link resolves")
+    return 1 if broken else 0
+
+
+# Spelled in pieces so that this file does not match itself.
+INTERNAL = re.compile("|".join([r"/" + "work/", r"\b" + "DES" + r"IGN\b", r"\b" + "TE" + r"AM\.md\b",
+                                r"\b" + "iss" + r"ues? #?\d+\b"]))
+SOURCES = (".h", ".cpp", ".md", ".json", ".py", ".cmake", ".txt", ".in")
+
+
+def check_internal(root):
+    """The repository speaks to users and contributors: no machine paths and
+    no references to internal notes or trackers, in code, docs or scripts."""
+    found = []
+    for folder, dirs, files in os.walk(root):
+        dirs[:] = [d for d in dirs if not d.startswith((".", "build", "out"))]
+        for name in files:
+            path = os.path.join(folder, name)
+            if not (name.endswith(SOURCES) or os.path.relpath(folder, root) in ("scripts", ".ci")):
+                continue
+            with open(path, encoding="utf-8", errors="replace") as f:
+                for number, line in enumerate(f, 1):
+                    if INTERNAL.search(line):
+                        found.append(f"{os.path.relpath(path, root)}:{number}: {line.strip()}")
+    print("\n".join(found) if found else "no machine paths or internal references")
+    return 1 if found else 0
+
+
+def check_ci(root):
+    """CI runs exactly the test command of the README's set-up block."""
+    blocks, _ = parse(os.path.join(root, "README.md"))
+    setup = next((b for b in blocks if b.tag == "console"), None)
+    commands = [l.split("#")[0].strip() for l in setup.text.split("\n")] if setup else []
+    tests = [c for c in commands if c.startswith("scripts/test")]
+    with open(os.path.join(root, ".ci", "run"), encoding="utf-8") as f:
+        ci = [l.strip() for l in f if l.strip() and not l.startswith("#")]
+    runs = [l.removeprefix("exec ").strip() for l in ci]
+    if len(tests) != 1 or tests[0] not in runs:
+        print(f"README's test command {tests} is not what .ci/run runs: {ci}")
+        return 1
+    print(f"CI runs the README's test command: {tests[0]}")
+    return 0
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -234,6 +348,18 @@ def main():
     extract.add_argument("--output", required=True)
     extract.add_argument("--umbrella")
     extract.add_argument("pages", nargs="+")
+    names = sub.add_parser("names")
+    names.add_argument("page")
+    names.add_argument("--root", required=True)
+    commands = sub.add_parser("commands")
+    commands.add_argument("--root", required=True)
+    commands.add_argument("--cli", required=True)
+    links = sub.add_parser("links")
+    links.add_argument("pages", nargs="+")
+    internal = sub.add_parser("internal")
+    internal.add_argument("--root", required=True)
+    ci = sub.add_parser("ci")
+    ci.add_argument("--root", required=True)
     run = sub.add_parser("run")
     run.add_argument("page")
     run.add_argument("--root", required=True)
@@ -245,6 +371,16 @@ def main():
         errors = [e for page in args.pages for e in parse(page)[1]]
         print("\n".join(errors) if errors else f"{len(args.pages)} pages: every fence is tagged")
         return 1 if errors else 0
+    if args.command == "names":
+        return check_names(args.root, args.page)
+    if args.command == "commands":
+        return check_commands(args.root, args.cli)
+    if args.command == "links":
+        return check_links(args.pages)
+    if args.command == "internal":
+        return check_internal(args.root)
+    if args.command == "ci":
+        return check_ci(args.root)
     if args.command == "extract-cpp":
         text = generated_cpp(args.root, args.pages, args.umbrella)
         old = open(args.output).read() if os.path.exists(args.output) else None
