@@ -17,6 +17,7 @@ option(YIELDTRACK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(YIELDTRACK_BUILD_TESTS "Build the tests" ON)
 option(YIELDTRACK_BUILD_BENCH "Build the benchmarks" ON)
 option(YIELDTRACK_PCH "Precompile the heavy third-party headers (faster builds)" ON)
+option(YIELDTRACK_TSAN "Build with ThreadSanitizer (CI builds only the concurrency tests so)" OFF)
 
 # Precompiled third-party headers for a target (no effect on the code).
 function(yieldtrack_precompile target)
@@ -34,6 +35,10 @@ if(YIELDTRACK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(YIELDTRACK_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -112,11 +117,56 @@ target_link_libraries(yieldtrack_report PUBLIC yieldtrack_io)
 add_dependencies(yieldtrack_report yieldtrack_plplot)
 yieldtrack_precompile(yieldtrack_report <nlohmann/json.hpp>)
 
+# Design studies (yieldtrack sweep): SQLite journal; MPI in one translation
+# unit, compiled only when MPI is found (otherwise a one-process stand-in).
+find_package(SQLite3 REQUIRED)
+option(YIELDTRACK_MPI "Build the sweep with MPI when MPI is found (experimental)" OFF)
+if(YIELDTRACK_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
+yieldtrack_library(yieldtrack_study study)
+target_link_libraries(yieldtrack_study PUBLIC yieldtrack_report PRIVATE SQLite::SQLite3
+                      Boost::headers)
+if(MPI_CXX_FOUND)
+  target_sources(yieldtrack_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/mpi_distribution.cpp)
+  target_link_libraries(yieldtrack_study PRIVATE MPI::MPI_CXX)
+  set(YIELDTRACK_HAVE_MPI ON)
+else()
+  target_sources(yieldtrack_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/no_mpi.cpp)
+  set(YIELDTRACK_HAVE_MPI OFF)
+endif()
+yieldtrack_precompile(yieldtrack_study <nlohmann/json.hpp>)
+
 # The umbrella target users link: yieldtrack::yieldtrack.
 add_library(yieldtrack INTERFACE)
 add_library(yieldtrack::yieldtrack ALIAS yieldtrack)
 target_link_libraries(yieldtrack INTERFACE yieldtrack_model yieldtrack_tracker yieldtrack_planner
-                      yieldtrack_io yieldtrack_report)
+                      yieldtrack_io yieldtrack_report yieldtrack_study)
+
+# The Python module (python/): ON when pybind11 and a Python 3 with numpy are found.
+# The interpreter is the first python3 on PATH that imports numpy (or -DPython3_EXECUTABLE).
+if(NOT DEFINED Python3_EXECUTABLE)
+  find_program(yieldtrack_path_python3 NAMES python3)
+  foreach(candidate ${yieldtrack_path_python3} /usr/bin/python3)
+    execute_process(COMMAND ${candidate} -c "import numpy" RESULT_VARIABLE numpy_missing
+                    OUTPUT_QUIET ERROR_QUIET)
+    if(numpy_missing EQUAL 0)
+      set(Python3_EXECUTABLE ${candidate} CACHE FILEPATH "Python 3 for the yieldtrack module")
+      break()
+    endif()
+  endforeach()
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+set(PYBIND11_FINDPYTHON ON)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(pybind11_FOUND)
+  set(yieldtrack_python_default ON)
+else()
+  set(yieldtrack_python_default OFF)
+endif()
+option(YIELDTRACK_PYTHON "Build the Python module (python/)" ${yieldtrack_python_default})
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(yieldtrack_cli ${cli_sources})
@@ -124,6 +174,7 @@ yieldtrack_precompile(yieldtrack_cli <CLI/CLI.hpp> <nlohmann/json.hpp>)
 set_target_properties(yieldtrack_cli PROPERTIES OUTPUT_NAME yieldtrack)
 target_link_libraries(yieldtrack_cli PRIVATE yieldtrack CLI11::CLI11)
 target_include_directories(yieldtrack_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(yieldtrack_cli PRIVATE YIELDTRACK_VERSION="${PROJECT_VERSION}")
 
 if(YIELDTRACK_BUILD_TESTS)
   enable_testing()
@@ -137,19 +188,25 @@ if(YIELDTRACK_BUILD_TESTS)
   set(test_library_io yieldtrack_io)
   set(test_library_report yieldtrack_report)
   set(test_library_cli yieldtrack)
-  foreach(folder model tracker planner io report cli)
+  set(test_library_study yieldtrack_study)
+  set(test_library_concurrency yieldtrack_report)  # thread-safety tests, also under TSan
+  foreach(folder model tracker planner io report study cli concurrency)
     file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${folder}/*.cpp)
     if(test_sources)
       add_executable(test_${folder} ${test_sources})
       target_link_libraries(test_${folder} PRIVATE ${test_library_${folder}} GTest::gtest_main)
       target_include_directories(test_${folder} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
       yieldtrack_precompile(test_${folder} <gtest/gtest.h> <nlohmann/json.hpp>)
-      add_dependencies(test_${folder} yieldtrack_cli)
+      if(NOT folder STREQUAL "concurrency")
+        add_dependencies(test_${folder} yieldtrack_cli)
+      endif()
       target_compile_definitions(test_${folder} PRIVATE
         YIELDTRACK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-        YIELDTRACK_CLI="$<TARGET_FILE:yieldtrack_cli>")
+        YIELDTRACK_CLI="$<TARGET_FILE:yieldtrack_cli>"
+        YIELDTRACK_HAVE_MPI=$<BOOL:${YIELDTRACK_HAVE_MPI}>
+        YIELDTRACK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
       gtest_discover_tests(test_${folder} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-                           DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+                           DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS ${folder})
     endif()
   endforeach()
 endif()
@@ -173,6 +230,10 @@ if(YIELDTRACK_BUILD_BENCH)
   target_link_libraries(yieldtrack_process_floor PRIVATE yieldtrack CLI11::CLI11)
 endif()
 
+if(YIELDTRACK_PYTHON)
+  add_subdirectory(python)
+endif()
+
 # --- install ---
 # `cmake --install` puts the libraries, the public headers
 # include/yieldtrack/<folder>/*.h, the umbrella header
@@ -190,7 +251,7 @@ target_include_directories(yieldtrack INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set(yieldtrack_package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/yieldtrack)
 install(TARGETS yieldtrack_model yieldtrack_tracker yieldtrack_planner yieldtrack_io
-                yieldtrack_report yieldtrack
+                yieldtrack_report yieldtrack_study yieldtrack
         EXPORT yieldtrackTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -208,6 +269,11 @@ find_dependency(nlohmann_json 3.10)
 find_dependency(muparser)
 find_dependency(NLopt)
 find_dependency(Boost 1.74)
+find_dependency(PkgConfig)
+find_dependency(SQLite3)
+if(@YIELDTRACK_HAVE_MPI@)
+  find_dependency(MPI COMPONENTS CXX)
+endif()
 include(${CMAKE_CURRENT_LIST_DIR}/yieldtrackTargets.cmake)
 check_required_components(yieldtrack)
 ]=])
@@ -219,6 +285,11 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/yieldtrackConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/yieldtrackConfigVersion.cmake
         DESTINATION ${yieldtrack_package_dir})
 
+# Test-only: the study and CLI tests read and edit a journal with SQLite.
+if(YIELDTRACK_BUILD_TESTS AND TARGET test_study)
+  target_link_libraries(test_study PRIVATE SQLite::SQLite3)
+  target_link_libraries(test_cli PRIVATE SQLite::SQLite3)
+endif()
 # Test-only: the report tests decode the PNG that rsvg-convert renders, with zlib.
 find_package(ZLIB)
 if(YIELDTRACK_BUILD_TESTS AND TARGET test_report AND ZLIB_FOUND)

@@ -13,15 +13,24 @@
 //   ScenarioCertificate c = certify_scenario(scenario);           // L(y_ref), (def_L(yref))
 // Errors: InputError (names the JSON path, value and rule) and NumericalError
 // (<yieldtrack/model/errors.h>). The docs tests compile this example.
+//
+// Thread safety: each header states the thread-safety of its types; in short, values and models are
+// immutable and shareable, Ipopt solves and PLplot drawing are serialised behind library-wide
+// locks.
 #pragma once
 
+#include <yieldtrack/io/analysis_json.h>
 #include <yieldtrack/io/certificate_json.h>
+#include <yieldtrack/io/command_json.h>
+#include <yieldtrack/io/input_files.h>
 #include <yieldtrack/io/json_util.h>
 #include <yieldtrack/io/model_json.h>
 #include <yieldtrack/io/pipeline_json.h>
 #include <yieldtrack/io/plan_json.h>
 #include <yieldtrack/io/reference_json.h>
+#include <yieldtrack/io/resource_estimate.h>
 #include <yieldtrack/io/result_json.h>
+#include <yieldtrack/io/scenario_blocks.h>
 #include <yieldtrack/io/scenario_json.h>
 #include <yieldtrack/model/age_function.h>
 #include <yieldtrack/model/age_model.h>
@@ -31,6 +40,7 @@
 #include <yieldtrack/model/equilibrium.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/initial_profile.h>
+#include <yieldtrack/model/model_analysis.h>
 #include <yieldtrack/model/module_loader.h>
 #include <yieldtrack/model/number_text.h>
 #include <yieldtrack/model/quadrature.h>
@@ -47,6 +57,16 @@
 #include <yieldtrack/report/summary.h>
 #include <yieldtrack/report/tracking_figures.h>
 #include <yieldtrack/report/verification_figures.h>
+#include <yieldtrack/study/case_runner.h>
+#include <yieldtrack/study/design.h>
+#include <yieldtrack/study/distribution.h>
+#include <yieldtrack/study/journal.h>
+#include <yieldtrack/study/json_path.h>
+#include <yieldtrack/study/plant_cache.h>
+#include <yieldtrack/study/sweep.h>
+#include <yieldtrack/study/sweep_figures.h>
+#include <yieldtrack/study/sweep_outputs.h>
+#include <yieldtrack/study/sweep_spec.h>
 #include <yieldtrack/tracker/certificate.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
 #include <yieldtrack/tracker/characteristics_plant.h>

@@ -4,6 +4,10 @@
 //
 // ModelSpec is what the user wrote (formulas with constants, an optional
 // calibration); AgeModel is the resolved model the numerics use.
+//
+// Thread safety: the specs and AgeModel are values whose functions are immutable
+// (model/age_function.h); safe to share read-only. build_model keeps no state and is safe to call
+// from any thread.
 #pragma once
 
 #include <optional>
@@ -62,5 +66,7 @@ std::vector<double> breakpoints(const AgeModel& model);
 // A formula or table function from its spec (variable "a" for ages, "t" for times).
 AgeFunction make_function(const FunctionSpec& spec, const Constants& constants,
                           const std::string& variable = "a");
+// InputError at `spec.field`.a[i] when a table age lies outside [0, A].
+void check_table_ages(const FunctionSpec& spec, double age_max);
 
 }  // namespace yieldtrack

@@ -21,8 +21,8 @@
 // stencil offsets of its panels, so each distinct row is assembled once and then
 // applied as one dot product over its m + 2p - 1 coefficients.
 //
-// Thread safety: immutable after construction; const members may be called
-// concurrently.
+// Thread safety: immutable after construction; one plant may drive any number of closed loops on
+// different threads at once.
 #pragma once
 
 #include <memory>

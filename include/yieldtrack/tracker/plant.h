@@ -10,8 +10,11 @@
 // driven by h (tracker/closed_loop.h). D* here is the plant model's own
 // equilibrium dilution; it only scales, the controller never sees it.
 //
-// Implementations: CharacteristicsPlant (exact, renewal equation; DESIGN
+// Implementations: CharacteristicsPlant (exact, renewal equation; the paper's
 // "Delay model") and GalerkinPlant (the paper's section 6).
+//
+// Thread safety: implementations are immutable after construction and their const members may be
+// called from many threads at once; both plants of the library are.
 #pragma once
 
 #include <string>

@@ -9,8 +9,8 @@
 // Cost per step: two passes over the cells and one exp (exp(-dt mu_i) is kept
 // for the last dt).
 //
-// Thread safety: a stateful simulator; one instance per thread (const members
-// may be called concurrently while no thread steps it).
+// Thread safety: not thread-safe: step() advances the state in place; one instance per thread
+// (construction is safe from any thread).
 #pragma once
 
 #include <Eigen/Dense>
