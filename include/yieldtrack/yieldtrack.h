@@ -67,6 +67,7 @@
 #include <yieldtrack/study/sweep_figures.h>
 #include <yieldtrack/study/sweep_outputs.h>
 #include <yieldtrack/study/sweep_spec.h>
+#include <yieldtrack/tracker/asymptotic_rate.h>
 #include <yieldtrack/tracker/certificate.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
 #include <yieldtrack/tracker/characteristics_plant.h>

@@ -3,7 +3,7 @@
 //   verify-tracking --output: the result JSON (io/result_json.h) with the
 //     certificate of Theorem 1 in "certificate";
 //   certify --output: {"certificate", "scenario", "validity", "warnings", "lyapunov_check"};
-//   tune --output: {"tuning", "scenario"}.
+//   tune --output: {"tuning", "controller" (the tuned block to paste into a scenario), "scenario"}.
 // `source` is what the file names as "scenario" (the CLI: the scenario path).
 // Thread-safety: pure functions of their arguments.
 #pragma once
