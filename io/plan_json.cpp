@@ -76,8 +76,10 @@ PlanSpec parse_plan(const Json& json, const std::filesystem::path& base_dir,
   q.kind = kind == "transition" ? PlanKind::kTransition : PlanKind::kPeriodic;
   q.horizon = r.optional_number("horizon", 0.0);
   if (q.kind == PlanKind::kTransition) {
-    q.from = r.required_number("from");
+    const Json& from = r.required("from");
     q.to = r.required_number("to");
+    spec.from_initial = from.is_string() && from.get<std::string>() == "initial";
+    q.from = spec.from_initial ? q.to : as_number(from, r.child_path("from"));
   } else {
     for (const char* key : {"from", "to"})
       if (r.has(key)) throw InputError(r.child_path(key), "", "is for transitions only");
@@ -117,6 +119,11 @@ PlanSpec load_plan_file(const std::filesystem::path& file) {
 
 PlannedReference plan_from_spec(const PlanSpec& spec, const PlanOptions& options,
                                 const std::string& path) {
+  if (spec.from_initial) {
+    throw InputError(path.empty() ? "from" : path + ".from", "initial",
+                     "\"initial\" takes y(0) = <p, x0> of a pipeline's initial_profile; "
+                     "give a number here");
+  }
   try {
     return plan_reference(spec.request, spec.model, options);
   } catch (const InputError& e) {

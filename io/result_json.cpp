@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include <yieldtrack/io/loop_json.h>
 #include <yieldtrack/io/result_json.h>
 
 namespace yieldtrack::io {
@@ -104,6 +105,8 @@ Json verification_to_json(const VerificationResult& r, const Scenario& s) {
                       {"max_abs_difference_y", r.comparison->max_abs_difference_y},
                       {"at_time", r.comparison->at_time}};
   }
+  out["production"] = production_to_json(r.production);
+  out["loop"] = loop_to_json(s.controller, s.simulation);
   out["certificate"] = nullptr;
   return out;
 }

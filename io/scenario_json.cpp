@@ -1,3 +1,4 @@
+#include <yieldtrack/io/loop_json.h>
 #include <yieldtrack/io/model_json.h>
 #include <yieldtrack/io/reference_json.h>
 #include <yieldtrack/io/scenario_json.h>
@@ -71,9 +72,16 @@ InitialProfileSpec parse_initial_profile(const Json& json, const Constants& cons
   return spec;
 }
 
-ControllerOptions parse_controller(const Json& json) {
+ControllerOptions parse_controller(const Json& json, const Constants& constants) {
   ObjectReader r(json, "controller");
   ControllerOptions c;
+  const std::string type = r.optional_string("type", "feedback");
+  if (type == "open_loop") {
+    c.open_loop =
+        parse_open_loop_dilution(r.required("dilution"), r.child_path("dilution"), constants);
+  } else if (type != "feedback") {
+    throw InputError(r.child_path("type"), type, "must be \"feedback\" or \"open_loop\"");
+  }
   c.gains.gamma = r.optional_number("gamma", c.gains.gamma);
   if (const Json* l = r.optional("observer_gains")) {
     std::vector<double> v = as_numbers(*l, r.child_path("observer_gains"));
@@ -173,8 +181,13 @@ Scenario parse_scenario(const Json& json, const std::filesystem::path& base_dir)
   s.initial_profile =
       parse_initial_profile(r.required("initial_profile"), s.simulated_model().constants);
   s.reference = parse_reference(r.required("reference"), base_dir, "reference");
-  if (const Json* c = r.optional("controller")) s.controller = parse_controller(*c);
+  if (const Json* c = r.optional("controller"))
+    s.controller = parse_controller(*c, s.model.constants);
   parse_simulation(r.required("simulation"), s);
+  if (const Json* m = r.optional("measurement")) parse_measurement(*m, s.simulation, s.controller);
+  if (const Json* a = r.optional("actuator")) s.simulation.actuator = parse_actuator(*a);
+  if (const Json* p = r.optional("production"))
+    s.simulation.production = parse_production(*p, s.model.constants);
   s.allow_invalid_reference = r.optional_bool("allow_invalid_reference", false);
   r.finish();
   return s;

@@ -43,6 +43,27 @@ class Progress {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
+double planned_from(const PipelineSpec& spec, const PipelineResult& result) {
+  return spec.plan.from_initial ? result.plan.reference->value(0.0) : spec.plan.request.from;
+}
+
+// What the plan promises to produce: its price (harvest), demand (demand) and
+// capacity bounds (transitions default to [min(from, to), max(from, to)]).
+ProductionOptions plan_production(const PipelineSpec& spec, const PipelineResult& result) {
+  const PlanRequest& q = spec.plan.request;
+  ProductionOptions p;
+  if (q.objective == PlanObjectiveType::kHarvest) p.weight = q.weight;
+  if (q.objective == PlanObjectiveType::kDemand) p.demand = q.demand;
+  p.y_min = q.y_min;
+  p.y_max = q.y_max;
+  if (q.kind == PlanKind::kTransition) {
+    const double from = planned_from(spec, result);
+    if (!p.y_min) p.y_min = std::min(from, q.to);
+    if (!p.y_max) p.y_max = std::max(from, q.to);
+  }
+  return p;
+}
+
 // The verify-tracking scenario of one plant: the plan's model and reference.
 Scenario plant_scenario(const PipelineSpec& spec, const PipelineResult& result,
                         const std::string& plant) {
@@ -56,6 +77,7 @@ Scenario plant_scenario(const PipelineSpec& spec, const PipelineResult& result,
   scenario.plant.plant = plant;
   scenario.plant.galerkin = spec.galerkin;
   scenario.plant.characteristics = spec.characteristics;
+  scenario.simulation.production = plan_production(spec, result);
   return scenario;
 }
 
@@ -73,13 +95,27 @@ ReferencePlot reference_plot(const PipelineSpec& spec, const PipelineResult& res
   plot.equilibrium_dilution = result.plan.dilution;
   plot.limits = {spec.plan.model.dilution_min, spec.plan.model.dilution_max};
   plot.margin = result.plan.summary.required_margin;
-  plot.y_min = spec.plan.request.y_min;
-  plot.y_max = spec.plan.request.y_max;
-  if (spec.plan.request.kind == PlanKind::kTransition) {
-    if (!plot.y_min) plot.y_min = std::min(spec.plan.request.from, spec.plan.request.to);
-    if (!plot.y_max) plot.y_max = std::max(spec.plan.request.from, spec.plan.request.to);
-  }
+  const ProductionOptions bounds = plan_production(spec, result);
+  plot.y_min = bounds.y_min;
+  plot.y_max = bounds.y_max;
   return plot;
+}
+
+// "from": "initial": the transition starts at y(0) = <p, x0> (the projection
+// onto the A3-compatible set keeps <p, x0>).
+io::PlanSpec plan_spec_from_initial(const PipelineSpec& spec, const Equilibrium& equilibrium,
+                                    PipelineResult& result) {
+  io::PlanSpec plan = spec.plan;
+  if (!plan.from_initial) return plan;
+  plan.request.from = check_a3(equilibrium, spec.initial_profile).output;
+  plan.from_initial = false;
+  if (!(plan.request.from > 0)) {
+    throw InputError("plan.from", "initial",
+                     "<p, x0> = " + format_number(plan.request.from) + " is not positive");
+  }
+  result.summary.notes.push_back("the transition starts from y(0) = <p, x0> = " +
+                                 format_number(plan.request.from) + " (\"from\": \"initial\")");
+  return plan;
 }
 
 PlanOutcome plan_outcome(const PipelineSpec& spec, const PipelineResult& result) {
@@ -88,7 +124,7 @@ PlanOutcome plan_outcome(const PipelineSpec& spec, const PipelineResult& result)
   p.kind = spec.plan.request.kind == PlanKind::kTransition ? "transition" : "periodic";
   p.objective = s.objective_name;
   p.horizon = result.plan.reference->tail().time;
-  p.from = spec.plan.request.from;
+  p.from = planned_from(spec, result);
   p.to = spec.plan.request.to;
   p.objective_value = s.objective;
   p.objective_steady_state = s.objective_steady_state;
@@ -125,6 +161,21 @@ double time_mean(const std::vector<double>& t, const std::vector<double>& v) {
   for (std::size_t k = 1; k < t.size(); ++k)
     integral += 0.5 * (v[k] + v[k - 1]) * (t[k] - t[k - 1]);
   return integral / (t.back() - t.front());
+}
+
+ProductionFigures production_figures(const ProductionReport& r) {
+  return {r.harvest, r.revenue, r.demand_misfit, r.capacity_violations};
+}
+
+ProductionOutcome production_outcome(const Scenario& scenario, const PipelineResult& result,
+                                     std::size_t i) {
+  ProductionOutcome out;
+  out.plant = result.runs[i].plant;
+  out.planned = production_figures(planned_production(*result.plan.reference, result.plan.dilution,
+                                                      scenario.simulation.production,
+                                                      scenario.simulation.horizon));
+  out.achieved = production_figures(result.verifications[i].production);
+  return out;
 }
 
 PlantOutcome plant_outcome(const ClosedLoopResult& run, const TrackingMetrics& metrics) {
@@ -225,7 +276,8 @@ PipelineResult run_pipeline(const PipelineSpec& spec, const PipelineOptions& opt
   const Equilibrium equilibrium = Equilibrium::compute(spec.plan.model);
   const double d_star = equilibrium.dilution();
   progress.step("planning (" + objective_name(spec.plan.request.objective) + ") with Ipopt");
-  result.plan = io::plan_from_spec(spec.plan, spec.plan_options, "plan");
+  result.plan = io::plan_from_spec(plan_spec_from_initial(spec, equilibrium, result),
+                                   spec.plan_options, "plan");
   result.plan.summary.require_usable();  // a failed plan is never passed on
   io::write_reference_file(options.out_dir / "reference.json", result.plan);
   result.files.push_back("reference.json");
@@ -263,6 +315,7 @@ PipelineResult run_pipeline(const PipelineSpec& spec, const PipelineOptions& opt
         p.mean_residual = time_mean(result.runs[i].t, *result.galerkin_residual);
     }
     result.summary.plants.push_back(p);
+    result.summary.production.push_back(production_outcome(scenarios[i], result, i));
   }
   if (spec.project_initial_profile) {
     result.summary.notes.push_back("x0 = " + spec.initial_profile.description() +

@@ -150,6 +150,7 @@ std::string summary_markdown(const SummaryInput& input) {
       for (const std::string& w : p.warnings) out << "- " << p.plant << ": " << w << "\n";
     }
   }
+  out << production_markdown(input.production);
   for (const std::string& note : input.notes) out << "- " << note << "\n";
   if (!input.notes.empty()) out << "\n";
   if (!input.figures.empty()) out << "## Figures\n\n";
@@ -176,6 +177,7 @@ nlohmann::json summary_json(const SummaryInput& input) {
           {"certificate",
            input.certificate ? certificate_json(*input.certificate) : nlohmann::json(nullptr)},
           {"plants", plants},
+          {"production", production_summary_json(input.production)},
           {"figures", figures},
           {"files", input.files},
           {"notes", input.notes}};

@@ -1,43 +1,26 @@
 #include <algorithm>
-#include <array>
 #include <cmath>
+#include <limits>
 
+#include "tracker/dopri5.h"
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/tracker/closed_loop.h>
 
 namespace yieldtrack {
 namespace {
 
-using State = Eigen::Vector3d;  // theta~, z1, z2
-
-// Dormand-Prince 5(4) tableau.
-constexpr double kC[7] = {0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1, 1};
-constexpr double kA[7][7] = {
-    {0, 0, 0, 0, 0, 0},
-    {1.0 / 5, 0, 0, 0, 0, 0},
-    {3.0 / 40, 9.0 / 40, 0, 0, 0, 0},
-    {44.0 / 45, -56.0 / 15, 32.0 / 9, 0, 0, 0},
-    {19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729, 0, 0},
-    {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656, 0},
-    {35.0 / 384, 0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84}};
-constexpr double kE[7] = {71.0 / 57600,      0,          -71.0 / 16695, 71.0 / 1920,
-                          -17253.0 / 339200, 22.0 / 525, -1.0 / 40};
+// theta~, z1, z2, applied D (with an actuator), int D y, int w D y, int (D y - d)^2
+using State = Eigen::Matrix<double, 7, 1>;
+enum : int { kTheta, kZ1, kZ2, kPump, kHarvest, kRevenue, kMisfit };
 
 struct Sample {
-  double y, y_ref, ff, e, dilution;
+  double y, y_ref, ff, e, measured, command, dilution;  // e: truth, measured: e_m
 };
 
-// Everything the controller sees at time t for plant output y.
-Sample measure(const YieldReference& reference, const ControllerOptions& c,
-               const DilutionBounds& bounds, double t, double log_y, double z2) {
-  Sample s;
-  s.y = std::exp(log_y);
-  s.y_ref = reference.value(t);
-  s.ff = feedforward(reference, t);
-  s.e = log_y - std::log(s.y_ref);
-  s.dilution = dilution_command(c.gains, bounds, s.ff, z2, s.e);
-  return s;
-}
+// The controller's input held over one sampling period.
+struct Held {
+  double e = 0, ff = 0, command = 0;
+};
 
 void record(ClosedLoopResult& r, double t, const Sample& s, const Eigen::Vector2d& z,
             double theta) {
@@ -66,131 +49,266 @@ void check_finite(const Sample& s, double t) {
   }
 }
 
+double open_loop_command(const ControllerOptions& c, const DilutionBounds& bounds, double t) {
+  return std::clamp((*c.open_loop->dilution)(t), bounds.min, bounds.max);
+}
+
+// theta~ on the accepted steps so far (the dense output of each step).
+class History {
+ public:
+  void add(double t0, double h, const std::array<State, 5>& dense) {
+    starts_.push_back(t0);
+    steps_.push_back(h);
+    coefficients_.push_back(
+        {dense[0](kTheta), dense[1](kTheta), dense[2](kTheta), dense[3](kTheta), dense[4](kTheta)});
+  }
+  double theta(double t) const {  // 0 <= t <= end of the last step
+    auto it = std::upper_bound(starts_.begin(), starts_.end(), t);
+    std::size_t i = it == starts_.begin() ? 0 : static_cast<std::size_t>(it - starts_.begin()) - 1;
+    double s = std::clamp((t - starts_[i]) / steps_[i], 0.0, 1.0);
+    return dopri5::interpolate(coefficients_[i], s);
+  }
+
+ private:
+  std::vector<double> starts_, steps_;
+  std::vector<std::array<double, 5>> coefficients_;
+};
+
 class FactoredLoop {
  public:
   FactoredLoop(const FactoredPlant& plant, const YieldReference& reference,
-               const ControllerOptions& controller, const DilutionBounds& bounds)
-      : plant_(plant), reference_(reference), controller_(controller), bounds_(bounds) {}
+               const ControllerOptions& controller, const DilutionBounds& bounds,
+               const ClosedLoopOptions& options)
+      : plant_(plant),
+        reference_(reference),
+        c_(controller),
+        bounds_(bounds),
+        o_(options),
+        noise_(options.measurement.seed) {}
 
+  bool sampled() const { return c_.sample_period > 0; }
+  const History& history() const { return history_; }
+  History& history() { return history_; }
+
+  // The plant output and the signals at time t in state w.
   Sample at(double t, const State& w) {
+    Sample s;
+    double log_y = log_output(t, w(kTheta));
+    s.y = std::exp(log_y);
+    s.y_ref = reference_.value(t);
+    s.ff = feedforward(reference_, t);
+    s.e = log_y - std::log(s.y_ref);
+    s.measured = sampled() ? held_.e : measured_error(t, w);
+    if (c_.is_open_loop()) {
+      s.command = open_loop_command(c_, bounds_, t);
+    } else if (sampled()) {
+      s.command = held_.command;
+    } else {
+      s.command = dilution_command(c_.gains, bounds_, s.ff, w(kZ2), s.measured);
+    }
+    s.dilution = o_.actuator.active() ? w(kPump) : s.command;
+    return s;
+  }
+
+  State rhs(double t, const State& w) {
+    Sample s = at(t, w);
+    State dw = State::Zero();
+    dw(kTheta) = s.dilution - plant_.scaling_dilution();
+    if (!sampled()) {
+      dw.segment<2>(kZ1) =
+          observer_derivative(c_.gains, w.segment<2>(kZ1), s.measured, s.ff, s.command);
+    }
+    dw(kPump) = actuator_rate(o_.actuator, s.command, w(kPump));
+    double rate = s.dilution * s.y;
+    dw(kHarvest) = rate;
+    if (o_.production.weight) dw(kRevenue) = (*o_.production.weight)(t)*rate;
+    if (o_.production.demand) dw(kMisfit) = std::pow(rate - (*o_.production.demand)(t), 2);
+    return dw;
+  }
+
+  // Sampled data at t_k = t: the observer steps over the past period with the
+  // held input, then the new reading is taken and the new command held.
+  void sample(double t, State& w, bool first) {
+    Eigen::Vector2d z = w.segment<2>(kZ1);
+    if (!first) z = observer_.step(c_.gains, z, held_.e, held_.ff, held_.command);
+    w.segment<2>(kZ1) = z;
+    held_.e = measured_error(t, w);
+    if (o_.measurement.noisy()) held_.e += o_.measurement.relative_sd * noise_.next();
+    held_.ff = feedforward(reference_, t);
+    held_.command = c_.is_open_loop()
+                        ? open_loop_command(c_, bounds_, t)
+                        : dilution_command(c_.gains, bounds_, held_.ff, z(1), held_.e);
+  }
+  void prepare_sampling() { observer_ = discretise_observer(c_.gains, c_.sample_period); }
+
+  long evaluations() const { return evaluations_; }
+
+ private:
+  double log_output(double t, double theta) {
     ++evaluations_;
     double h = plant_.free_output(t);
     if (!(h > 0)) {
       throw NumericalError("closed loop: plant output not positive at t = " + format_number(t));
     }
-    return measure(reference_, controller_, bounds_, t, std::log(h) - w(0), w(2));
+    return std::log(h) - theta;
   }
-  State rhs(double t, const State& w) {
-    Sample s = at(t, w);
-    Eigen::Vector2d dz = observer_derivative(controller_.gains, w.tail<2>(), s.e, s.ff, s.dilution);
-    return {s.dilution - plant_.scaling_dilution(), dz(0), dz(1)};
+  // e_m = ln y(t - delay) - ln y_ref(t - delay), without the noise.
+  double measured_error(double t, const State& w) {
+    double delay = o_.measurement.delay;
+    double s = std::max(t - delay, 0.0);
+    double theta = delay > 0 ? (s > 0 ? history_.theta(s) : 0.0) : w(kTheta);
+    return log_output(s, theta) - std::log(reference_.value(s));
   }
-  long evaluations() const { return evaluations_; }
 
- private:
   const FactoredPlant& plant_;
   const YieldReference& reference_;
-  const ControllerOptions& controller_;
+  const ControllerOptions& c_;
   DilutionBounds bounds_;
+  const ClosedLoopOptions& o_;
+  History history_;
+  NoiseSequence noise_;
+  DiscreteObserver observer_;
+  Held held_;
   long evaluations_ = 0;
 };
 
-// One DOPRI5 step; returns the new state and the scaled error norm.
-std::pair<State, double> dopri_step(FactoredLoop& loop, double t, const State& w, double h,
-                                    const State& k1, double tolerance, State& k_last) {
-  std::array<State, 7> k;
-  k[0] = k1;
-  for (int s = 1; s < 7; ++s) {
-    State stage = w;
-    for (int j = 0; j < s; ++j) stage += h * kA[s][j] * k[j];
-    k[s] = loop.rhs(t + kC[s] * h, stage);
+// Where steps must land: sampling instants, the delay, open-loop table nodes.
+class Breakpoints {
+ public:
+  Breakpoints(const ControllerOptions& c, const ClosedLoopOptions& o) : period_(c.sample_period) {
+    if (o.measurement.delay > 0) fixed_.push_back(o.measurement.delay);
+    if (c.is_open_loop()) {
+      for (double b : c.open_loop->dilution->breakpoints()) fixed_.push_back(b);
+    }
+    fixed_.push_back(o.horizon);
+    std::sort(fixed_.begin(), fixed_.end());
   }
-  State next = w;
-  State error = State::Zero();
-  for (int j = 0; j < 7; ++j) {
-    next += h * kA[6][j] * k[j];
-    error += h * kE[j] * k[j];
+  // The first breakpoint after t.
+  double after(double t) const {
+    double eps = 1e-12 * (1 + std::abs(t));
+    double next = *std::upper_bound(fixed_.begin(), fixed_.end(), t + eps);
+    if (period_ > 0) next = std::min(next, (std::floor((t + eps) / period_) + 1) * period_);
+    return next;
   }
-  k_last = k[6];
-  double norm = 0;
-  for (int i = 0; i < 3; ++i) {
-    double scale = tolerance * (1.0 + std::max(std::abs(w(i)), std::abs(next(i))));
-    norm = std::max(norm, std::abs(error(i)) / scale);
+  bool is_sample(double t) const {
+    if (!(period_ > 0)) return false;
+    double k = std::round(t / period_);
+    return std::abs(t - k * period_) <= 1e-12 * (1 + std::abs(t));
   }
-  return {next, norm};
+
+ private:
+  double period_;
+  std::vector<double> fixed_;
+};
+
+State initial_state(FactoredLoop& loop, const ControllerOptions& c, const ClosedLoopOptions& o) {
+  State w = State::Zero();
+  w.segment<2>(kZ1) = c.observer_initial;
+  if (loop.sampled()) {
+    loop.prepare_sampling();
+    loop.sample(0.0, w, true);
+  }
+  if (o.actuator.active()) w(kPump) = loop.at(0.0, w).command;
+  return w;
 }
 
-ClosedLoopResult continuous_factored(const FactoredPlant& plant, const YieldReference& reference,
-                                     const ControllerOptions& controller,
-                                     const DilutionBounds& bounds,
-                                     const ClosedLoopOptions& options) {
+double max_step(const ControllerOptions& c, const ClosedLoopOptions& o) {
+  bool delayed = o.measurement.delay > 0 && !(c.sample_period > 0);
+  return delayed ? o.measurement.delay : std::numeric_limits<double>::infinity();
+}
+
+void finish_production(ClosedLoopResult& r, const State& w, const ClosedLoopOptions& o) {
+  r.harvest = w(kHarvest);
+  if (o.production.weight) r.revenue = w(kRevenue);
+  if (o.production.demand) r.demand_misfit = w(kMisfit);
+}
+
+ClosedLoopResult factored_loop(const FactoredPlant& plant, const YieldReference& reference,
+                               const ControllerOptions& controller, const DilutionBounds& bounds,
+                               const ClosedLoopOptions& options) {
   ClosedLoopResult r;
-  FactoredLoop loop(plant, reference, controller, bounds);
-  double dstar = plant.scaling_dilution();
-  State w(0.0, controller.observer_initial(0), controller.observer_initial(1));
-  std::vector<double> times = output_times(options);
-  record(r, 0.0, loop.at(0.0, w), w.tail<2>(), 0.0);
-  double t = 0, h = std::min(options.output_step, 1e-3);
-  State k1 = loop.rhs(t, w);
-  for (std::size_t i = 1; i < times.size(); ++i) {
-    while (t < times[i]) {
-      double step = std::min(h, times[i] - t);
-      bool lands = step >= times[i] - t;
-      State k_last;
-      auto [next, err] = dopri_step(loop, t, w, step, k1, options.tolerance, k_last);
-      if (!next.allFinite()) throw NumericalError("closed loop: non-finite state");
-      double factor = err > 0 ? 0.9 * std::pow(err, -0.2) : 5.0;
-      if (err <= 1.0) {
-        t = lands ? times[i] : t + step;
-        w = next;
-        k1 = k_last;
-        ++r.steps;
-        h = step * std::clamp(factor, 0.2, 5.0);
-      } else {
-        ++r.rejected_steps;
-        h = step * std::clamp(factor, 0.1, 0.9);
-        if (h < 1e-14 * (1 + t)) throw NumericalError("closed loop: step size underflow");
-      }
-    }
+  FactoredLoop loop(plant, reference, controller, bounds, options);
+  const double dstar = plant.scaling_dilution(), h_max = max_step(controller, options);
+  const Breakpoints breaks(controller, options);
+  const std::vector<double> times = output_times(options);
+  auto rhs = [&](double t, const State& w) { return loop.rhs(t, w); };
+  auto output = [&](double t, const State& w) {
     Sample s = loop.at(t, w);
     check_finite(s, t);
-    record(r, t, s, w.tail<2>(), w(0) + dstar * t);
+    record(r, t, s, w.segment<2>(kZ1), w(kTheta) + dstar * t);
+  };
+  State w = initial_state(loop, controller, options);
+  output(0.0, w);
+  std::size_t next_out = 1;
+  double t = 0, h = std::min({options.output_step, 1e-3, h_max});
+  State k1 = rhs(t, w);
+  while (next_out < times.size() && t < options.horizon) {
+    double target = breaks.after(t), step = std::min({h, target - t, h_max});
+    bool lands = step >= target - t;
+    auto s = dopri5::step(rhs, t, w, step, k1, options.tolerance);
+    if (!s.next.allFinite()) throw NumericalError("closed loop: non-finite state");
+    double factor = s.error_norm > 0 ? 0.9 * std::pow(s.error_norm, -0.2) : 5.0;
+    if (s.error_norm > 1.0) {
+      ++r.rejected_steps;
+      h = step * std::clamp(factor, 0.1, 0.9);
+      if (h < 1e-14 * (1 + t)) throw NumericalError("closed loop: step size underflow");
+      continue;
+    }
+    double t_new = lands ? target : t + step;
+    loop.history().add(t, step, s.dense);
+    while (next_out < times.size() && times[next_out] < t_new - 1e-12 * (1 + t_new)) {
+      output(times[next_out], dopri5::interpolate(s.dense, (times[next_out] - t) / step));
+      ++next_out;
+    }
+    t = t_new;
+    w = s.next;
+    k1 = s.k_last;
+    if (lands && breaks.is_sample(t)) loop.sample(t, w, false);
+    if (lands) k1 = rhs(t, w);  // the right-hand side may jump at a breakpoint
+    if (next_out < times.size() && times[next_out] <= t + 1e-12 * (1 + t)) {
+      output(times[next_out], w);
+      ++next_out;
+    }
+    ++r.steps;
+    h = step * std::clamp(factor, 0.2, 5.0);
   }
+  for (; next_out < times.size(); ++next_out) output(times[next_out], w);  // round-off at T
+  finish_production(r, w, options);
   r.output_evaluations = loop.evaluations();
   return r;
 }
 
-ClosedLoopResult sampled_factored(const FactoredPlant& plant, const YieldReference& reference,
-                                  const ControllerOptions& controller, const DilutionBounds& bounds,
-                                  const ClosedLoopOptions& options) {
-  ClosedLoopResult r;
-  double period = controller.sample_period, dstar = plant.scaling_dilution();
-  DiscreteObserver observer = discretise_observer(controller.gains, period);
-  std::vector<double> times = output_times(options);
-  Eigen::Vector2d z = controller.observer_initial;
-  double theta_k = 0, t_k = 0;  // theta~ at the current sample
-  auto log_y = [&](double t, double theta) { return std::log(plant.free_output(t)) - theta; };
-  Sample held = measure(reference, controller, bounds, 0.0, log_y(0.0, 0.0), z(1));
-  std::size_t i = 0;
-  long k = 0;
-  while (i < times.size()) {
-    double t_next = (k + 1) * period;
-    while (i < times.size() && times[i] < t_next - 1e-12 * period) {
-      double theta = theta_k + (held.dilution - dstar) * (times[i] - t_k);
-      Sample s = measure(reference, controller, bounds, times[i], log_y(times[i], theta), z(1));
-      s.dilution = held.dilution;  // the held command, not a new one
-      check_finite(s, times[i]);
-      record(r, times[i], s, z, theta + dstar * times[i]);
-      ++i;
-    }
-    theta_k += (held.dilution - dstar) * (t_next - t_k);
-    z = observer.step(controller.gains, z, held.e, held.ff, held.dilution);
-    t_k = t_next;
-    ++k;
-    ++r.steps;
-    held = measure(reference, controller, bounds, t_k, log_y(t_k, theta_k), z(1));
+// Upwind: the production integrals by the scheme's own left-point rule.
+struct UpwindProduction {
+  const ProductionOptions& options;
+  State sums = State::Zero();
+  void add(double t, double h, double dilution, double y) {
+    double rate = dilution * y;
+    sums(kHarvest) += h * rate;
+    if (options.weight) sums(kRevenue) += h * (*options.weight)(t)*rate;
+    if (options.demand) sums(kMisfit) += h * std::pow(rate - (*options.demand)(t), 2);
   }
-  return r;
+};
+
+void require_plain_sensor_and_pump(const ClosedLoopOptions& o) {
+  if (o.measurement.noisy() || o.measurement.delay > 0) {
+    throw InputError("measurement", "",
+                     "the upwind plant runs with an ideal sensor; use the "
+                     "characteristics or galerkin plant for noise or delay");
+  }
+  if (o.actuator.active()) {
+    throw InputError("actuator.slew", format_number(o.actuator.slew),
+                     "the upwind plant runs with an ideal pump; use the characteristics or "
+                     "galerkin plant for a slew limit");
+  }
+}
+
+void validate_open_loop(const ControllerOptions& c) {
+  if (c.is_open_loop() && !c.open_loop->dilution) {
+    throw InputError("controller.dilution", "reference",
+                     "the reference's dilution needs the planning model's D*: resolve it with "
+                     "reference_dilution() first");
+  }
 }
 
 }  // namespace
@@ -209,6 +327,7 @@ void validate_closed_loop(const ClosedLoopOptions& o) {
   if (!(o.tolerance > 0) || o.tolerance >= 1e-2) {
     throw InputError("simulation.tolerance", format_number(o.tolerance), "must be in (0, 0.01)");
   }
+  if (!(o.actuator.slew == ActuatorOptions{}.slew)) validate_actuator(o.actuator);
 }
 
 ClosedLoopResult simulate_closed_loop(const FactoredPlant& plant, const YieldReference& reference,
@@ -217,12 +336,12 @@ ClosedLoopResult simulate_closed_loop(const FactoredPlant& plant, const YieldRef
                                       const ClosedLoopOptions& options) {
   validate_closed_loop(options);
   validate_controller(controller);
+  validate_measurement(options.measurement, controller.sample_period);
+  validate_open_loop(controller);
   if (plant.horizon() < options.horizon * (1 - 1e-12)) {
     throw NumericalError("closed loop: plant prepared for a shorter horizon");
   }
-  ClosedLoopResult r = controller.sample_period > 0
-                           ? sampled_factored(plant, reference, controller, bounds, options)
-                           : continuous_factored(plant, reference, controller, bounds, options);
+  ClosedLoopResult r = factored_loop(plant, reference, controller, bounds, options);
   r.plant = plant.name();
   r.plant_dilution = plant.scaling_dilution();
   return r;
@@ -234,6 +353,8 @@ ClosedLoopResult simulate_closed_loop(UpwindPlant& plant, const YieldReference& 
                                       const ClosedLoopOptions& options) {
   validate_closed_loop(options);
   validate_controller(controller);
+  validate_open_loop(controller);
+  require_plain_sensor_and_pump(options);
   ClosedLoopResult r;
   r.plant = "upwind";
   long substeps = static_cast<long>(std::ceil(options.output_step / plant.max_time_step() - 1e-9));
@@ -244,19 +365,32 @@ ClosedLoopResult simulate_closed_loop(UpwindPlant& plant, const YieldReference& 
   std::vector<double> times = output_times(options);
   Eigen::Vector2d z = controller.observer_initial;
   double t = 0, theta = 0, next_sample = 0, eps = 1e-9 * dt;
+  UpwindProduction production{options.production};
+  auto measure = [&](double time) {
+    Sample s{};
+    s.y = plant.output();
+    s.y_ref = reference.value(time);
+    s.ff = feedforward(reference, time);
+    s.e = s.measured = std::log(s.y) - std::log(s.y_ref);
+    s.command = controller.is_open_loop()
+                    ? open_loop_command(controller, bounds, time)
+                    : dilution_command(controller.gains, bounds, s.ff, z(1), s.e);
+    s.dilution = s.command;
+    return s;
+  };
   Sample held{};
   std::size_t i = 0;
   while (true) {
-    Sample s = measure(reference, controller, bounds, t, std::log(plant.output()), z(1));
+    Sample s = measure(t);
     if (sampled && t >= next_sample - eps) {
       if (t > 0) {
-        z = per_sample.step(controller.gains, z, held.e, held.ff, held.dilution);
-        s = measure(reference, controller, bounds, t, std::log(plant.output()), z(1));
+        z = per_sample.step(controller.gains, z, held.e, held.ff, held.command);
+        s = measure(t);
       }
       held = s;
       next_sample += period;
     }
-    if (sampled) s.dilution = held.dilution;
+    if (sampled && !controller.is_open_loop()) s.dilution = s.command = held.command;
     check_finite(s, t);
     if (t >= times[i] - eps) {
       record(r, times[i], s, z, theta);
@@ -268,11 +402,13 @@ ClosedLoopResult simulate_closed_loop(UpwindPlant& plant, const YieldReference& 
                         : discretise_observer(controller.gains, h)
                               .step(controller.gains, z, s.e, s.ff, s.dilution);
     }
+    production.add(t, h, s.dilution, s.y);
     plant.step(h, s.dilution);
     theta += h * s.dilution;
     t = std::abs(t + h - times[i]) <= eps ? times[i] : t + h;
     ++r.steps;
   }
+  finish_production(r, production.sums, options);
   return r;
 }
 

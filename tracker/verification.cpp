@@ -90,6 +90,12 @@ PlantComparison compare_runs(const ClosedLoopResult& a, const ClosedLoopResult& 
   return c;
 }
 
+Scenario with_resolved_open_loop(const Scenario& s, double planning_dilution) {
+  Scenario out = s;
+  out.controller = resolve_open_loop(s.controller, s.reference, planning_dilution);
+  return out;
+}
+
 }  // namespace
 
 AgeFunction resolve_initial_profile(const InitialProfileSpec& spec, const Equilibrium& plant) {
@@ -123,15 +129,17 @@ VerificationResult verify_tracking(const Scenario& s, const VerificationOptions&
                               format_number(result.plant_dilution) + " (plant) vs " +
                               format_number(result.planning_dilution) + " (planning)");
   }
-  PlantRun main = run_plant(s.plant.plant, s, plant_eq, x0);
+  const Scenario resolved = with_resolved_open_loop(s, planning.dilution());
+  PlantRun main = run_plant(s.plant.plant, resolved, plant_eq, x0);
   result.run = std::move(main.run);
   result.initial_projection = main.initial_projection;
   result.galerkin = std::move(main.galerkin);
   for (auto& w : main.warnings) result.warnings.push_back("galerkin: " + w);
   result.metrics = compute_metrics(result.run, controller_bounds(s.model), s.metrics);
+  result.production = production_report(result.run, s.simulation.production);
   if (options.compare) {
     auto other = [&](const std::string& name) {
-      return name == result.run.plant ? result.run : run_plant(name, s, plant_eq, x0).run;
+      return name == result.run.plant ? result.run : run_plant(name, resolved, plant_eq, x0).run;
     };
     result.comparison = compare_runs(other("characteristics"), other("galerkin"));
     if (result.comparison->max_relative_difference_y > 1e-3) {

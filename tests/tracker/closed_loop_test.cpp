@@ -3,6 +3,7 @@
 // wrong planning model, saturation, sampled data and the upwind baseline.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -38,22 +39,68 @@ double max_relative(const std::vector<double>& a, const std::vector<double>& b) 
   return worst;
 }
 
-TEST(ClosedLoop, IntegratorAndPlantReachTheAccuracyTarget) {
+// From x0 = y0 x* the free output is h = y0 for all t, so the loop reduces to
+// the ODE  (ln y)' = D* - D,  z' = (z_dot),  D = sat(D_FF + z2 + gamma e),
+// integrated here independently by classical RK4 with a fixed small step.
+struct Rk4Truth {
+  std::vector<double> t, y;
+};
+Rk4Truth equilibrium_start_rk4(const YieldReference& ref, double y0, double dstar, double horizon,
+                               double every, int substeps) {
+  ControllerGains g = paper_controller().gains;
+  auto rhs = [&](double t, const Eigen::Vector3d& w) {  // ln y, z1, z2
+    double e = w(0) - std::log(ref.value(t)), ff = -ref.log_derivative(t);
+    double d = std::clamp(ff + w(2) + g.gamma * e, kBounds.min, kBounds.max);
+    return Eigen::Vector3d(dstar - d, -g.l1 * w(1) + w(2) + g.l1 * e + ff - d,
+                           -g.l2 * w(1) + g.l2 * e);
+  };
+  Rk4Truth out;
+  Eigen::Vector3d w(std::log(y0), 0.0, 0.5);
+  double h = every / substeps;
+  long outputs = std::lround(horizon / every);
+  for (long i = 0; i <= outputs; ++i) {
+    out.t.push_back(i * every);
+    out.y.push_back(std::exp(w(0)));
+    for (int k = 0; k < substeps; ++k) {
+      double t = i * every + k * h;
+      Eigen::Vector3d k1 = rhs(t, w), k2 = rhs(t + h / 2, w + h / 2 * k1),
+                      k3 = rhs(t + h / 2, w + h / 2 * k2), k4 = rhs(t + h, w + h * k3);
+      w += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    }
+  }
+  return out;
+}
+
+TEST(ClosedLoop, DenseOutputAgreesWithAnIndependentIntegrator) {
   Loop l;
   PolynomialTransitionReference ref(1, 3, 5);
-  ClosedLoopOptions options{20, 0.01, 1e-11};
-  CharacteristicsPlant plant(l.eq, l.x0, 20);
-  ClosedLoopResult run = simulate_closed_loop(plant, ref, paper_controller(), kBounds, options);
-  CharacteristicsPlant fine_plant(l.eq, l.x0, 20, {48, 7, 8});
-  ClosedLoopOptions fine = options;
-  fine.tolerance = 1e-13;
-  ClosedLoopResult truth = simulate_closed_loop(fine_plant, ref, paper_controller(), kBounds, fine);
-  ASSERT_EQ(run.t.size(), 2001u);
+  AgeFunction x0 = AgeFunction::callable([&](double a) { return 0.8 * l.eq.profile(a); }, "0.8 x*");
+  CharacteristicsPlant plant(l.eq, x0, 20);
+  ClosedLoopResult run =
+      simulate_closed_loop(plant, ref, paper_controller(), kBounds, {20, 0.01, 1e-11});
+  Rk4Truth truth = equilibrium_start_rk4(ref, 0.8, l.eq.dilution(), 20, 0.01, 40);
+  ASSERT_EQ(run.t.size(), truth.t.size());
   double error = max_relative(run.y, truth.y);
-  std::printf("closed loop: max rel difference in y vs much finer run %.2e (%ld steps)\n", error,
-              run.steps);
+  std::printf("closed loop from 0.8 x*: max rel error in y vs RK4 %.2e (%ld steps, %ld rejected)\n",
+              error, run.steps, run.rejected_steps);
   EXPECT_LT(error, 1e-8);
-  EXPECT_GT(error, 0.0);
+  // The steps follow the error control, not the 2,000 output times.
+  EXPECT_LT(run.steps, 800);
+}
+
+TEST(ClosedLoop, StepsDoNotDependOnTheOutputGrid) {
+  Loop l;
+  PolynomialTransitionReference ref(1, 3, 5);
+  CharacteristicsPlant plant(l.eq, l.x0, 20);
+  ClosedLoopResult coarse =
+      simulate_closed_loop(plant, ref, paper_controller(), kBounds, {20, 0.5, 1e-11});
+  ClosedLoopResult fine =
+      simulate_closed_loop(plant, ref, paper_controller(), kBounds, {20, 0.002, 1e-11});
+  EXPECT_EQ(coarse.steps, fine.steps);
+  ASSERT_EQ(coarse.t.size(), 41u);
+  for (std::size_t i = 0; i < coarse.t.size(); ++i) {
+    EXPECT_NEAR(coarse.y[i] / fine.y[250 * i], 1.0, 1e-14) << coarse.t[i];
+  }
 }
 
 TEST(ClosedLoop, DelayModelIdentities) {

@@ -33,6 +33,10 @@ struct PlanSpec {
   std::string source;  // where it came from
   AgeModel model;
   PlanRequest request;
+  // "from": "initial" (transitions): y(0) = <p, x0> of the pipeline's initial
+  // profile, filled in by the pipeline before planning (request.from holds `to`
+  // until then).
+  bool from_initial = false;
 };
 
 // `path` is the JSON path of the plan object ("" for a plan file, "plan" in a pipeline).

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace yieldtrack::report {
@@ -56,6 +57,18 @@ struct PlantOutcome {
   std::vector<std::string> warnings;
 };
 
+// Production of one plant over the simulated horizon, as planned (the
+// reference: int D_ref y_ref, D_ref = D* - y_ref'/y_ref) and as achieved.
+struct ProductionFigures {
+  double harvest = 0.0;
+  std::optional<double> revenue, demand_misfit;
+  std::optional<std::vector<std::pair<double, double>>> capacity_violations;
+};
+struct ProductionOutcome {
+  std::string plant;
+  ProductionFigures planned, achieved;
+};
+
 struct FigureLink {
   std::string caption;
   std::string file;  // relative to summary.md
@@ -67,12 +80,16 @@ struct SummaryInput {
   std::optional<PlanOutcome> plan;
   std::optional<CertificateOutcome> certificate;
   std::vector<PlantOutcome> plants;
+  std::vector<ProductionOutcome> production;  // planned vs achieved, per plant
   std::vector<FigureLink> figures;
   std::vector<std::string> files;  // other outputs written alongside
   std::vector<std::string> notes;
 };
 
 std::string summary_markdown(const SummaryInput& input);
+// The "Production, planned vs achieved" section (empty without production).
+std::string production_markdown(const std::vector<ProductionOutcome>& production);
+nlohmann::json production_summary_json(const std::vector<ProductionOutcome>& production);
 nlohmann::json summary_json(const SummaryInput& input);
 
 }  // namespace yieldtrack::report

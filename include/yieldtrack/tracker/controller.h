@@ -7,11 +7,16 @@
 // Sampled data (sample_period > 0): e and D_FF are measured at t_k = kT, D is
 // held over [t_k, t_k + T) (zero-order hold), and the observer is the exact
 // discretisation of (z_dot) with its input held: z_{k+1} = Phi z_k + Gamma u_k.
+// Open loop (open_loop set, tracker/open_loop.h): D = clip(D_ol(t)) replaces
+// (D_CL); the observer still runs, driven by the applied D.
+// Thread-safety: value types and pure functions.
 #pragma once
 
 #include <Eigen/Dense>
+#include <optional>
 
 #include <yieldtrack/model/reference.h>
+#include <yieldtrack/tracker/open_loop.h>
 
 namespace yieldtrack {
 
@@ -24,6 +29,9 @@ struct ControllerOptions {
   ControllerGains gains;
   Eigen::Vector2d observer_initial{0.0, 0.5};  // z0; z0[1] is the initial guess of D*
   double sample_period = 0.0;                  // 0 = continuous time
+  std::optional<OpenLoopOptions> open_loop;    // empty: the feedback law (D_CL)
+
+  bool is_open_loop() const { return open_loop.has_value(); }
 };
 
 struct DilutionBounds {

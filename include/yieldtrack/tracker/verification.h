@@ -6,7 +6,9 @@
 //   3. the plant (characteristics, galerkin or upwind) and the closed loop;
 //   4. the metrics; for galerkin the residual series and the spectrum of
 //      M^{-1}N; with `compare`, the characteristics and galerkin plants both
-//      run and the largest difference in y is reported.
+//      run and the largest difference in y is reported;
+//   5. what the plant produced (tracker/production.h). An open-loop schedule
+//      "reference" is resolved with the planning model's D* first.
 #pragma once
 
 #include <optional>
@@ -47,6 +49,7 @@ struct VerificationResult {
   std::vector<std::string> warnings;
   std::optional<GalerkinDiagnostics> galerkin;
   std::optional<PlantComparison> comparison;
+  ProductionReport production;  // of `run`, against the noise-free output
 };
 
 // The initial profile of a scenario on the simulated model's equilibrium.
