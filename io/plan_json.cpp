@@ -102,6 +102,7 @@ PlanSpec parse_plan(const Json& json, const std::filesystem::path& base_dir,
   r.finish();
   // The planner's rules (interval orders, knot counts, admissible slopes for
   // the model's D*, ...), reported with full paths.
+  if (spec.from_initial) return spec;  // checked when the pipeline has set `from`
   try {
     steady_state_objective(q, equilibrium_dilution(spec.model), spec.model.dilution_min,
                            spec.model.dilution_max);

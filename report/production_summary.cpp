@@ -30,7 +30,7 @@ std::string intervals(const std::optional<std::vector<std::pair<double, double>>
 
 void row(std::ostringstream& out, const std::string& plant, const std::string& what,
          const std::string& planned, const std::string& achieved) {
-  out << "| " << plant << " | " << what << " | " << planned << " | " << achieved << " |\n";
+  out << "| " << what << " | " << plant << " | " << planned << " | " << achieved << " |\n";
 }
 
 nlohmann::json figures_json(const ProductionFigures& f) {
@@ -56,7 +56,7 @@ std::string production_markdown(const std::vector<ProductionOutcome>& production
   out << "## Production, planned vs achieved\n\n"
       << "Planned: the reference itself (D_ref y_ref, D_ref = D* - y_ref'/y_ref); achieved: the "
          "simulated plant (D y), over the simulated horizon.\n\n"
-      << "| plant | quantity | planned | achieved |\n|---|---|---|---|\n";
+      << "| quantity | plant | planned | achieved |\n|---|---|---|---|\n";
   for (const ProductionOutcome& p : production) {
     row(out, p.plant, "harvest int D y dt", number(p.planned.harvest), number(p.achieved.harvest));
     if (p.achieved.revenue) {

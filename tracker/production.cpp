@@ -6,11 +6,12 @@
 namespace yieldtrack {
 namespace {
 
-// Signed distance outside the band (> 0 outside).
+// Signed distance outside the band (> 0 outside); a relative 1e-9 of the bound
+// is round-off (a plan may touch its bounds), not a violation.
 double excess(double y, std::optional<double> lo, std::optional<double> hi) {
   double e = -1e300;
-  if (lo) e = std::max(e, *lo - y);
-  if (hi) e = std::max(e, y - *hi);
+  if (lo) e = std::max(e, *lo * (1 - 1e-9) - y);
+  if (hi) e = std::max(e, y - *hi * (1 + 1e-9));
   return e;
 }
 

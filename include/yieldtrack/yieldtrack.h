@@ -17,6 +17,7 @@
 
 #include <yieldtrack/io/certificate_json.h>
 #include <yieldtrack/io/json_util.h>
+#include <yieldtrack/io/loop_json.h>
 #include <yieldtrack/io/model_json.h>
 #include <yieldtrack/io/pipeline_json.h>
 #include <yieldtrack/io/plan_json.h>
@@ -46,6 +47,7 @@
 #include <yieldtrack/report/summary.h>
 #include <yieldtrack/report/tracking_figures.h>
 #include <yieldtrack/report/verification_figures.h>
+#include <yieldtrack/tracker/actuator.h>
 #include <yieldtrack/tracker/certificate.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
 #include <yieldtrack/tracker/characteristics_plant.h>
@@ -53,9 +55,12 @@
 #include <yieldtrack/tracker/controller.h>
 #include <yieldtrack/tracker/galerkin_plant.h>
 #include <yieldtrack/tracker/lyapunov_check.h>
+#include <yieldtrack/tracker/measurement.h>
 #include <yieldtrack/tracker/metrics.h>
 #include <yieldtrack/tracker/observer_certificate.h>
+#include <yieldtrack/tracker/open_loop.h>
 #include <yieldtrack/tracker/plant.h>
+#include <yieldtrack/tracker/production.h>
 #include <yieldtrack/tracker/scenario.h>
 #include <yieldtrack/tracker/tuning.h>
 #include <yieldtrack/tracker/upwind_plant.h>

@@ -37,6 +37,7 @@ EXAMPLES = [
     ("examples/paper/model*.json", "model"),
     ("examples/*/model*.json", "model"),
     ("examples/paper/*.json", "scenario"),
+    ("examples/loop/*.json", "scenario"),
     ("examples/planner/*.json", "plan"),
     ("examples/pipeline/*.json", "pipeline"),
     ("examples/sweep/*.json", "sweep"),
