@@ -1,4 +1,5 @@
 #include <yieldtrack/io/loop_json.h>
+#include <yieldtrack/io/scenario_blocks.h>
 #include <yieldtrack/model/age_model.h>
 
 namespace yieldtrack::io {
@@ -29,6 +30,30 @@ OpenLoopOptions parse_open_loop_dilution(const Json& json, const std::string& pa
                      "must be a formula in t, {\"t\": [...], \"D\": [...]} or \"reference\"");
   }
   return {time_function(json, path, constants), false};
+}
+
+ControllerOptions parse_loop_controller(const Json& json, const Constants& constants) {
+  Json feedback = json;
+  std::optional<OpenLoopOptions> open_loop;
+  if (json.is_object()) {
+    const std::string type = json.contains("type") ? as_string(json["type"], "controller.type")
+                                                   : std::string("feedback");
+    if (type == "open_loop") {
+      if (!json.contains("dilution"))
+        throw InputError("controller.dilution", "", "is required for an open-loop controller");
+      open_loop = parse_open_loop_dilution(json["dilution"], "controller.dilution", constants);
+    } else if (type != "feedback") {
+      throw InputError("controller.type", type, "must be \"feedback\" or \"open_loop\"");
+    } else if (json.contains("dilution")) {
+      throw InputError("controller.dilution", brief(json["dilution"]),
+                       "is for \"type\": \"open_loop\" only");
+    }
+    feedback.erase("type");
+    feedback.erase("dilution");
+  }
+  ControllerOptions c = parse_controller(feedback, "controller");
+  c.open_loop = open_loop;
+  return c;
 }
 
 void parse_measurement(const Json& json, ClosedLoopOptions& options,

@@ -69,14 +69,14 @@ Scenario plant_scenario(const PipelineSpec& spec, const PipelineResult& result,
                         const std::string& plant) {
   Scenario scenario;
   scenario.model = spec.plan.model;
-  scenario.initial_profile.function = spec.initial_profile;
-  scenario.initial_profile.make_compatible = spec.project_initial_profile;
+  scenario.plant_model = spec.plant_model;
+  scenario.initial_profile = spec.initial_profile;
   scenario.reference = result.plan.reference;
   scenario.controller = spec.controller;
   scenario.simulation = spec.simulation;
+  scenario.plant = spec.plant_options;
   scenario.plant.plant = plant;
-  scenario.plant.galerkin = spec.galerkin;
-  scenario.plant.characteristics = spec.characteristics;
+  scenario.metrics = spec.metrics;
   scenario.simulation.production = plan_production(spec, result);
   return scenario;
 }
@@ -107,7 +107,8 @@ io::PlanSpec plan_spec_from_initial(const PipelineSpec& spec, const Equilibrium&
                                     PipelineResult& result) {
   io::PlanSpec plan = spec.plan;
   if (!plan.from_initial) return plan;
-  plan.request.from = check_a3(equilibrium, spec.initial_profile).output;
+  plan.request.from =
+      check_a3(equilibrium, resolve_initial_profile(spec.initial_profile, equilibrium)).output;
   plan.from_initial = false;
   if (!(plan.request.from > 0)) {
     throw InputError("plan.from", "initial",
@@ -317,8 +318,8 @@ PipelineResult run_pipeline(const PipelineSpec& spec, const PipelineOptions& opt
     result.summary.plants.push_back(p);
     result.summary.production.push_back(production_outcome(scenarios[i], result, i));
   }
-  if (spec.project_initial_profile) {
-    result.summary.notes.push_back("x0 = " + spec.initial_profile.description() +
+  if (spec.initial_profile.make_compatible && spec.initial_profile.function) {
+    result.summary.notes.push_back("x0 = " + spec.initial_profile.function->description() +
                                    " was projected onto the A3-compatible set (same <p, x0>)");
   }
   progress.step("figures and summary");

@@ -22,6 +22,9 @@
 
 namespace yieldtrack::io {
 
+// The scenario's "controller" block: the feedback keys (io/scenario_blocks.h)
+// plus "type" and, for open_loop, "dilution".
+ControllerOptions parse_loop_controller(const Json& json, const Constants& constants);
 // The open-loop schedule ("dilution" of an open-loop controller at `path`).
 OpenLoopOptions parse_open_loop_dilution(const Json& json, const std::string& path,
                                          const Constants& constants);
