@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   cli::add_tune_command(app, action);
   cli::add_plan_reference_command(app, action);
   cli::add_pipeline_command(app, action);
+  cli::add_sweep_command(app, action);
   if (argc > 1 && argv[1][0] != '-') {  // name the unknown command, suggest the nearest
     std::vector<std::string> names;
     for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());

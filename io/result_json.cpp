@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include <yieldtrack/io/certificate_json.h>
 #include <yieldtrack/io/loop_json.h>
 #include <yieldtrack/io/result_json.h>
 
@@ -80,6 +81,7 @@ Json metrics_to_json(const TrackingMetrics& m) {
           {"decay_rate", optional_number(m.decay_rate)},
           {"decay_fit",
            {{"points", m.decay_fit_points}, {"from", m.decay_fit_start}, {"to", m.decay_fit_end}}},
+          {"last_saturated", m.last_saturated},
           {"saturation_fraction", m.saturation_fraction}};
 }
 
@@ -107,6 +109,7 @@ Json verification_to_json(const VerificationResult& r, const Scenario& s) {
   }
   out["production"] = production_to_json(r.production);
   out["loop"] = loop_to_json(s.controller, s.simulation);
+  out["asymptotic_rate"] = asymptotic_rate_to_json(r.asymptotic_rate);
   out["certificate"] = nullptr;
   return out;
 }

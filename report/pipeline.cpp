@@ -64,23 +64,6 @@ ProductionOptions plan_production(const PipelineSpec& spec, const PipelineResult
   return p;
 }
 
-// The verify-tracking scenario of one plant: the plan's model and reference.
-Scenario plant_scenario(const PipelineSpec& spec, const PipelineResult& result,
-                        const std::string& plant) {
-  Scenario scenario;
-  scenario.model = spec.plan.model;
-  scenario.plant_model = spec.plant_model;
-  scenario.initial_profile = spec.initial_profile;
-  scenario.reference = result.plan.reference;
-  scenario.controller = spec.controller;
-  scenario.simulation = spec.simulation;
-  scenario.plant = spec.plant_options;
-  scenario.plant.plant = plant;
-  scenario.metrics = spec.metrics;
-  scenario.simulation.production = plan_production(spec, result);
-  return scenario;
-}
-
 ReferencePlot reference_plot(const PipelineSpec& spec, const PipelineResult& result) {
   ReferencePlot plot;
   const YieldReference& reference = *result.plan.reference;
@@ -264,6 +247,21 @@ void write_summary(const SummaryInput& input, const fs::path& out_dir) {
   io::write_json_atomically(out_dir / "summary.json", summary_json(input));
 }
 
+Scenario pipeline_scenario(const PipelineSpec& spec, ReferencePtr reference,
+                           const std::string& plant) {
+  Scenario scenario;
+  scenario.model = spec.plan.model;
+  scenario.plant_model = spec.plant_model;
+  scenario.initial_profile = spec.initial_profile;
+  scenario.reference = std::move(reference);
+  scenario.controller = spec.controller;
+  scenario.simulation = spec.simulation;
+  scenario.plant = spec.plant_options;
+  scenario.plant.plant = plant;
+  scenario.metrics = spec.metrics;
+  return scenario;
+}
+
 PipelineResult run_pipeline(const PipelineSpec& spec, const PipelineOptions& options) {
   if (!fs::is_directory(options.out_dir)) {
     throw InputError("--out-dir", options.out_dir.string(), "must be an existing folder");
@@ -289,7 +287,8 @@ PipelineResult run_pipeline(const PipelineSpec& spec, const PipelineOptions& opt
   std::vector<Scenario> scenarios;
   for (const std::string& plant : spec.plants) {
     progress.step("closed loop on the " + plant + " plant");
-    scenarios.push_back(plant_scenario(spec, result, plant));
+    scenarios.push_back(pipeline_scenario(spec, result.plan.reference, plant));
+    scenarios.back().simulation.production = plan_production(spec, result);
     result.verifications.push_back(verify_tracking(scenarios.back()));
     const VerificationResult& v = result.verifications.back();
     result.runs.push_back(v.run);

@@ -11,6 +11,9 @@
 //   "simulation": see io/scenario_blocks.h ("horizon" is required here),
 //   "allow_invalid_reference": false }
 // Unknown keys and bad values are InputErrors naming the JSON path.
+//
+// Thread safety: the readers keep no state and are safe to call from any thread; the Scenario they
+// return is safe to share read-only.
 #pragma once
 
 #include <filesystem>

@@ -26,8 +26,9 @@
 // step), the controller acting at every plant step (or at each sample); the
 // plain feedback law or an open-loop schedule, with an ideal sensor and pump.
 //
-// Thread-safety: simulate_closed_loop on a FactoredPlant only reads the plant
-// and may run concurrently on one plant; the UpwindPlant overload mutates it.
+// Thread safety: simulate_closed_loop keeps no state: a shared const FactoredPlant and reference
+// may drive many loops on different threads at once; an UpwindPlant is advanced in place and must
+// not be shared.
 #pragma once
 
 #include <optional>

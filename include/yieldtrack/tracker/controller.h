@@ -9,7 +9,8 @@
 // discretisation of (z_dot) with its input held: z_{k+1} = Phi z_k + Gamma u_k.
 // Open loop (open_loop set, tracker/open_loop.h): D = clip(D_ol(t)) replaces
 // (D_CL); the observer still runs, driven by the applied D.
-// Thread-safety: value types and pure functions.
+//
+// Thread safety: plain values and pure functions; safe to use from any thread.
 #pragma once
 
 #include <Eigen/Dense>
