@@ -24,7 +24,7 @@ struct CommandRun {
 };
 
 CommandRun run(const std::string& arguments, const std::string& prefix = "") {
-  const std::string command = prefix + YIELDTRACK_CLI + std::string(" ") + arguments + " 2>&1";
+  const std::string command = prefix + YIELDTRACK_CLI + std::string(" sweep ") + arguments + " 2>&1";
   CommandRun result;
   FILE* pipe = ::popen(command.c_str(), "r");
   char buffer[4096];
