@@ -24,6 +24,7 @@
 #include <yieldtrack/io/command_json.h>
 #include <yieldtrack/io/input_files.h>
 #include <yieldtrack/io/json_util.h>
+#include <yieldtrack/io/loop_json.h>
 #include <yieldtrack/io/model_json.h>
 #include <yieldtrack/io/pipeline_json.h>
 #include <yieldtrack/io/plan_json.h>
@@ -67,6 +68,7 @@
 #include <yieldtrack/study/sweep_figures.h>
 #include <yieldtrack/study/sweep_outputs.h>
 #include <yieldtrack/study/sweep_spec.h>
+#include <yieldtrack/tracker/actuator.h>
 #include <yieldtrack/tracker/asymptotic_rate.h>
 #include <yieldtrack/tracker/certificate.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
@@ -75,9 +77,12 @@
 #include <yieldtrack/tracker/controller.h>
 #include <yieldtrack/tracker/galerkin_plant.h>
 #include <yieldtrack/tracker/lyapunov_check.h>
+#include <yieldtrack/tracker/measurement.h>
 #include <yieldtrack/tracker/metrics.h>
 #include <yieldtrack/tracker/observer_certificate.h>
+#include <yieldtrack/tracker/open_loop.h>
 #include <yieldtrack/tracker/plant.h>
+#include <yieldtrack/tracker/production.h>
 #include <yieldtrack/tracker/scenario.h>
 #include <yieldtrack/tracker/tuning.h>
 #include <yieldtrack/tracker/upwind_plant.h>
