@@ -19,29 +19,6 @@ void record(InequalityCheck& check, double lhs, double rhs, double scale, double
   if (lhs - rhs > tolerance * scale + 1e-14) ++check.violations;
 }
 
-// Least-squares slope of ln v as a decay rate, on [fraction t_last, t_last]
-// where t_last is the last time v is above the floor: fit_floor v(0), and 100
-// times the smallest v (the plateau left by the plant's accuracy).
-std::optional<double> fit_decay(const std::vector<double>& t, const std::vector<double>& v,
-                                const LyapunovCheckOptions& options) {
-  double floor =
-      std::max(options.fit_floor * v.front(), 100 * *std::min_element(v.begin(), v.end()));
-  double last = 0;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    if (v[i] > floor) last = t[i];
-  }
-  double start = last * options.fit_start_fraction;
-  double n = 0, st = 0, sy = 0, stt = 0, sty = 0;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    if (t[i] < start || t[i] > last || !(v[i] > floor)) continue;
-    double y = std::log(v[i]);
-    n += 1, st += t[i], sy += y, stt += t[i] * t[i], sty += t[i] * y;
-  }
-  double denominator = n * stt - st * st;
-  if (n < 3 || !(denominator > 0)) return std::nullopt;
-  return -(n * sty - st * sy) / denominator;
-}
-
 struct Profile {
   double W, C;             // ||e^{-sigma a} psi(t-a)||_inf and min{1, 1 + min_a psi(t-a)}
   double lowest, highest;  // min and max of psi(t - a) over a
@@ -198,8 +175,8 @@ LyapunovCheck check_lyapunov(const CharacteristicsPlant& plant, const ClosedLoop
   evaluate_functionals(out, plant, run, certificate, options);
   check_bounds(out, certificate, options);
   check_lemmas(out, certificate, options);
-  out.observed_V_decay = fit_decay(out.t, out.V, options);
-  out.observed_state_decay = fit_decay(out.t, out.state, options);
+  out.observed_V_decay = fit_decay(out.t, out.V, 0, options.decay_fit).rate;
+  out.observed_state_decay = fit_decay(out.t, out.state, 0, options.decay_fit).rate;
   out.guaranteed_state_decay = certificate.rate / 4;
   out.ok = out.ges.violations + out.comparison.violations + out.observer.violations +
                out.scalar.violations + out.internal.violations ==

@@ -6,12 +6,14 @@
 namespace yieldtrack {
 namespace {
 
-// Signed distance outside the band (> 0 outside); a relative 1e-9 of the bound
-// is round-off (a plan may touch its bounds), not a violation.
+// Signed distance outside the band (> 0 outside). A plan may touch its bounds,
+// and the exact plant at its default tolerance is accurate to about 1e-9
+// relative, so an excursion below kAccuracy of the bound is not a violation.
+constexpr double kAccuracy = 1e-6;
 double excess(double y, std::optional<double> lo, std::optional<double> hi) {
   double e = -1e300;
-  if (lo) e = std::max(e, *lo * (1 - 1e-9) - y);
-  if (hi) e = std::max(e, y - *hi * (1 + 1e-9));
+  if (lo) e = std::max(e, *lo * (1 - kAccuracy) - y);
+  if (hi) e = std::max(e, y - *hi * (1 + kAccuracy));
   return e;
 }
 

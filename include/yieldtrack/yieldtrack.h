@@ -75,6 +75,7 @@
 #include <yieldtrack/tracker/characteristics_plant.h>
 #include <yieldtrack/tracker/closed_loop.h>
 #include <yieldtrack/tracker/controller.h>
+#include <yieldtrack/tracker/decay_fit.h>
 #include <yieldtrack/tracker/galerkin_plant.h>
 #include <yieldtrack/tracker/lyapunov_check.h>
 #include <yieldtrack/tracker/measurement.h>

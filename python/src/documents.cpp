@@ -28,6 +28,13 @@ void model_slots(std::vector<Slot>& slots, const std::string& prefix, AgeModel& 
   slots.push_back({p + "output_weight", &model.output_weight, model.age_max});
 }
 
+// x0 given as a function (not the equilibrium) may be replaced by a callable.
+void initial_profile_slots(std::vector<Slot>& slots, InitialProfileSpec& x0, double age_max) {
+  if (!x0.function) return;
+  slots.push_back({"initial_profile", &*x0.function, age_max});
+  slots.push_back({"initial_profile.formula", &*x0.function, age_max});
+}
+
 // A model cannot be calibrated once a callable replaced one of its functions.
 void reject_calibration(const io::Json& json, const CallableInput& c) {
   const auto dot = c.path.rfind('.');
@@ -83,11 +90,7 @@ std::vector<Slot> slots(ScenarioDocument& d) {
   Scenario& s = d.value;
   model_slots(out, "model", s.model);
   if (s.plant_model) model_slots(out, "plant_model", *s.plant_model);
-  if (s.initial_profile.function) {
-    const double A = s.simulated_model().age_max;
-    out.push_back({"initial_profile", &*s.initial_profile.function, A});
-    out.push_back({"initial_profile.formula", &*s.initial_profile.function, A});
-  }
+  initial_profile_slots(out, s.initial_profile, s.simulated_model().age_max);
   return out;
 }
 std::vector<Slot> slots(PlanDocument& d) {
@@ -98,7 +101,7 @@ std::vector<Slot> slots(PlanDocument& d) {
 std::vector<Slot> slots(PipelineDocument& d) {
   std::vector<Slot> out;
   model_slots(out, "plan.model", d.value.plan.model);
-  out.push_back({"initial_profile", &d.value.initial_profile, d.value.plan.model.age_max});
+  initial_profile_slots(out, d.value.initial_profile, d.value.plan.model.age_max);
   return out;
 }
 

@@ -47,9 +47,12 @@ TEST_P(PlanTracking, PlannedReferenceIsTrackedOnTheExactPlant) {
   EXPECT_LT(after[1].second, 1e-2);  // and converged
   // Between 0.5 H and 0.9 H the error decays exponentially: with the default
   // gains the sharp asymptotic rate is min(|Re s1|, gamma, observer) = 2 on
-  // the paper's model; half of it is a safe bound (down to the noise floor).
+  // the paper's model; half of it is a safe bound, down to the plant's accuracy:
+  // at the default tolerance 1e-11 the exact plant's y is within about 1e-9 of
+  // a run at 1e-13 over these horizons (the global error of the solver), so
+  // the error stops decaying there.
   const double span = after[2].first - after[1].first;
-  EXPECT_LT(after[2].second, std::max(after[1].second * std::exp(-1.0 * span), 1e-9));
+  EXPECT_LT(after[2].second, std::max(after[1].second * std::exp(-1.0 * span), 1e-8));
   EXPECT_LT(after[2].second, 1e-3);
   std::printf("%s: max|ln(y/y_ref)| after t = %.1f: %.3g, after t = %.1f: %.3g\n",
               GetParam().c_str(), after[1].first, after[1].second, after[2].first, after[2].second);

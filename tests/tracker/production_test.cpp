@@ -66,8 +66,10 @@ TEST(Production, NoPriceOrDemandMeansNoRevenueOrMisfit) {
 }
 
 TEST(Production, CapacityViolationStartsAtTheClosedFormCrossing) {
-  // y = 2 e^{-0.05 t}: below y_min = 1.5 from t = ln(4/3)/0.05 on; above
-  // y_max = 1.9 until t = ln(2/1.9)/0.05.
+  // y = 2 e^{-0.05 t}: below y_min = 1.5 from t = ln(2/(1.5 (1 - tol)))/0.05 on;
+  // above y_max = 1.9 until t = ln(2/(1.9 (1 + tol)))/0.05, tol = 1e-6 the
+  // relative accuracy below which an excursion is not a violation.
+  const double tol = 1e-6;
   std::vector<double> t, y;
   for (int i = 0; i <= 1000; ++i) {
     t.push_back(0.01 * i);
@@ -76,10 +78,20 @@ TEST(Production, CapacityViolationStartsAtTheClosedFormCrossing) {
   auto v = capacity_violations(t, y, 1.5, 1.9);
   ASSERT_EQ(v.size(), 2u);
   EXPECT_DOUBLE_EQ(v[0].first, 0.0);
-  EXPECT_NEAR(v[0].second, std::log(2 / 1.9) / 0.05, 1e-6);
-  EXPECT_NEAR(v[1].first, std::log(4.0 / 3) / 0.05, 1e-6);
+  EXPECT_NEAR(v[0].second, std::log(2 / (1.9 * (1 + tol))) / 0.05,
+              1e-6);  // linear interpolation: dt^2 r / 8
+  EXPECT_NEAR(v[1].first, std::log(2 / (1.5 * (1 - tol))) / 0.05,
+              1e-6);  // linear interpolation: dt^2 r / 8
   EXPECT_DOUBLE_EQ(v[1].second, 10.0);
   EXPECT_TRUE(capacity_violations(t, y, 0.5, 3.0).empty());
+}
+
+TEST(Production, ExcursionWithinThePlantAccuracyIsNoViolation) {
+  // a plan that touches y_max = 3, tracked to 3e-9 (the exact plant's accuracy)
+  std::vector<double> t{0, 1, 2, 3}, y{2.9, 3 * (1 + 3e-9), 3 * (1 + 2e-9), 2.95};
+  EXPECT_TRUE(capacity_violations(t, y, 1.0, 3.0).empty());
+  y[2] = 3 * (1 + 1e-4);  // a real overshoot
+  EXPECT_EQ(capacity_violations(t, y, 1.0, 3.0).size(), 1u);
 }
 
 }  // namespace

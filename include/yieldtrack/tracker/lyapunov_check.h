@@ -32,6 +32,7 @@
 #include <yieldtrack/tracker/certificate.h>
 #include <yieldtrack/tracker/characteristics_plant.h>
 #include <yieldtrack/tracker/closed_loop.h>
+#include <yieldtrack/tracker/decay_fit.h>
 
 namespace yieldtrack {
 
@@ -39,8 +40,7 @@ struct LyapunovCheckOptions {
   int age_samples_per_unit = 32;      // age samples for the sup and min over [0, A], then refined
   double bound_tolerance = 1e-9;      // relative slack for V <= bound
   double increment_tolerance = 0.05;  // relative slack for the integrated lemma inequalities
-  double fit_start_fraction = 0.5;    // fit ln V on t >= this fraction of the horizon
-  double fit_floor = 1e-14;           // leave V below fit_floor * V0 out of the fit
+  DecayFitOptions decay_fit;          // the observed rates of V and of the state deviation
 };
 
 struct InequalityCheck {

@@ -3,16 +3,8 @@
 //   settling time to 1 % (first t after which |y/y_ref - 1| <= 0.01 stays),
 //   the observed exponential decay rate of |e|, and the fraction of time the
 //   dilution sits at a bound.
-// The observed decay rate fits the envelope of |e| (the modes of the error loop
-// may oscillate). The noise floor is the larger of `noise_floor` and
-// `noise_factor` times the largest second difference of e over the last tenth
-// of the run (rounding and solver noise are rough, the error's modes smooth).
-// The window [t_a, t_b]: t_b is the last time the envelope max_{s >= t} |e(s)|
-// is above the floor, t_a starts the last `tail_fraction` of the span since D
-// last left a bound. The slope of ln|e| is the length-weighted median of the
-// slopes of the edges of its upper hull on the window (the long edges join the
-// tops of successive lobes). Null when the envelope falls by less than `min_decades` over the
-// window or fewer than `min_fit_points` samples lie above the floor.
+// The observed decay rate fits the envelope of |e| above the run's noise floor,
+// on the part of the run after D last left a bound (tracker/decay_fit.h).
 //
 // Thread safety: pure functions of their arguments; safe to call from any thread.
 #pragma once
@@ -22,17 +14,14 @@
 
 #include <yieldtrack/tracker/closed_loop.h>
 #include <yieldtrack/tracker/controller.h>
+#include <yieldtrack/tracker/decay_fit.h>
 
 namespace yieldtrack {
 
 struct MetricsOptions {
   std::vector<double> max_after = {0, 5, 10, 15};  // times t0 for max_{t >= t0} |e|
   double settling_band = 0.01;                     // relative band for the settling time
-  double tail_fraction = 0.7;  // the fit window: this last part of the unsaturated span
-  double noise_floor = 1e-14;  // |e| at or below this is never fitted
-  double noise_factor = 10;    // the floor: this times the noise measured on the tail
-  double min_decades = 1.0;    // the envelope must fall by this many decades over the window
-  int min_fit_points = 10;     // samples above the floor needed for a rate
+  DecayFitOptions decay_fit;  // the observed rate of |e|, fitted after the last saturation
 };
 
 struct TrackingMetrics {
