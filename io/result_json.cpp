@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include <yieldtrack/io/certificate_json.h>
+#include <yieldtrack/io/loop_json.h>
 #include <yieldtrack/io/result_json.h>
 
 namespace yieldtrack::io {
@@ -110,6 +111,8 @@ Json verification_to_json(const VerificationResult& r, const Scenario& s) {
                       {"max_abs_difference_y", r.comparison->max_abs_difference_y},
                       {"at_time", r.comparison->at_time}};
   }
+  out["production"] = production_to_json(r.production);
+  out["loop"] = loop_to_json(s.controller, s.simulation);
   out["asymptotic_rate"] = asymptotic_rate_to_json(r.asymptotic_rate);
   out["certificate"] = nullptr;
   return out;

@@ -1,3 +1,4 @@
+#include <yieldtrack/io/loop_json.h>
 #include <yieldtrack/io/model_json.h>
 #include <yieldtrack/io/reference_json.h>
 #include <yieldtrack/io/scenario_blocks.h>
@@ -90,11 +91,16 @@ Scenario parse_scenario(const Json& json, const std::filesystem::path& base_dir)
   s.initial_profile =
       parse_initial_profile(r.required("initial_profile"), s.simulated_model(), "initial_profile");
   s.reference = parse_reference(r.required("reference"), base_dir, "reference");
-  if (const Json* c = r.optional("controller")) s.controller = parse_controller(*c, "controller");
+  if (const Json* c = r.optional("controller"))
+    s.controller = parse_loop_controller(*c, s.model.constants);
   SimulationBlock simulation = parse_simulation(r.required("simulation"), "simulation", true);
   s.simulation = simulation.run;
   s.plant = simulation.plant;
   s.metrics = simulation.metrics;
+  if (const Json* m = r.optional("measurement")) parse_measurement(*m, s.simulation, s.controller);
+  if (const Json* a = r.optional("actuator")) s.simulation.actuator = parse_actuator(*a);
+  if (const Json* p = r.optional("production"))
+    s.simulation.production = parse_production(*p, s.model.constants);
   s.allow_invalid_reference = r.optional_bool("allow_invalid_reference", false);
   r.finish();
   return s;

@@ -7,7 +7,9 @@
 //   4. the metrics and the sharp asymptotic rate (tracker/asymptotic_rate.h); for galerkin the
 //   residual series and the spectrum of
 //      M^{-1}N; with `compare`, the characteristics and galerkin plants both
-//      run and the largest difference in y is reported.
+//      run and the largest difference in y is reported;
+//   5. what the plant produced (tracker/production.h). An open-loop schedule
+//      "reference" is resolved with the planning model's D* first.
 //
 // Thread safety: verify_tracking keeps no state; one Scenario may be verified on many threads at
 // once.
@@ -70,6 +72,7 @@ struct VerificationResult {
   std::vector<std::string> warnings;
   std::optional<GalerkinDiagnostics> galerkin;
   std::optional<PlantComparison> comparison;
+  ProductionReport production;     // of `run`, against the noise-free output
   AsymptoticRate asymptotic_rate;  // of the simulated model, beside metrics.decay_rate (observed)
 };
 
