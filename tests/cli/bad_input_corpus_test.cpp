@@ -8,13 +8,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -24,6 +24,16 @@ namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
+
+// `word` occurs in `text` with no letter, digit or '_' on either side.
+bool contains_word(const std::string& text, const std::string& word) {
+  auto inner = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) {
+    const std::size_t end = at + word.size();
+    if ((at == 0 || !inner(text[at - 1])) && (end == text.size() || !inner(text[end]))) return true;
+  }
+  return false;
+}
 
 const fs::path kSource = YIELDTRACK_SOURCE_DIR;
 
@@ -165,7 +175,7 @@ TEST_P(BadInput, ExitsTwoNamingFieldAndValueWritingNothing) {
         << out.stderr_text;
   }
   EXPECT_EQ(out.stderr_text.find("internal error"), std::string::npos) << out.stderr_text;
-  EXPECT_FALSE(std::regex_search(out.stderr_text, std::regex(R"(\bnan\b)"))) << out.stderr_text;
+  EXPECT_FALSE(contains_word(out.stderr_text, "nan")) << out.stderr_text;
   fs::remove_all(dir);
 }
 

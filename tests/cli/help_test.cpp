@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -92,10 +91,11 @@ std::string project_version() {
   std::ifstream in(std::string(YIELDTRACK_SOURCE_DIR) + "/CMakeLists.txt");
   std::stringstream text;
   text << in.rdbuf();
-  std::smatch m;
-  const std::string s = text.str();
-  if (!std::regex_search(s, m, std::regex(R"(project\(yieldtrack VERSION ([0-9.]+))"))) return "?";
-  return m[1];
+  const std::string s = text.str(), key = "project(yieldtrack VERSION ";
+  const std::size_t at = s.find(key);
+  if (at == std::string::npos) return "?";
+  const std::size_t from = at + key.size(), to = s.find_first_not_of("0123456789.", from);
+  return to == from ? "?" : s.substr(from, to - from);
 }
 
 TEST(ProgramHelp, VersionIsTheProjectVersion) {

@@ -117,8 +117,12 @@ TEST(BsplineLogReference, ValueDerivativeAndTails) {
   const BsplineBasis basis = BsplineBasis::clamped(3, 4, 2.0);
   const Eigen::VectorXd p = random_vector(basis.num_parameters(), 2);
   const BsplineLogReference ref(basis, p);
+  const Eigen::VectorXd c = basis.expansion() * p;
   for (double t : {0.3, 1.1, 1.9}) {
-    EXPECT_NEAR(ref.value(t), std::exp(basis.evaluate(p, t)), 1e-14);
+    double v = 0.0;  // ln y_ref by the textbook recursion
+    for (int i = 0; i < basis.num_basis(); ++i)
+      v += c[i] * cox_de_boor(basis.knots(), i, basis.degree(), t);
+    EXPECT_NEAR(ref.value(t), std::exp(v), 1e-13 * std::exp(v));
     // Against central differences of the value and of its logarithm (step
     // 1e-4: truncation ~1e-8 times the third derivative, far below 1e-6).
     const double h = 1e-4;
