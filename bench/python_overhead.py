@@ -8,6 +8,7 @@
    document converted to Python values, the numpy views, the result object).
 2. A model written as numpy callables against the same model as formulas: building the
    model (the callables are sampled) and the closed loop on it.
+3. Four simulations on four Python threads against the same run one after another.
 
     scripts/python bench/python_overhead.py [repeats]
 """
@@ -15,6 +16,7 @@
 import pathlib
 import statistics
 import sys
+import threading
 import time
 
 import numpy as np
@@ -59,3 +61,20 @@ for name, model in (("formulas", formulas), ("numpy callables", callables)):
     s = yt.Scenario.from_dict(run)
     loop, _, _ = best(lambda: yt.simulate(s))
     print(f"{name:>16}: Model.from_dict {build * 1e3:.2f} ms, simulate {loop * 1e3:.1f} ms")
+
+# 3. Threads: four simulations of the transition on four Python threads against the same
+# four one after another (the computations release the GIL and run in parallel; the
+# speed-up is bounded by the machine's free cores).
+
+def four_on_threads():
+    threads = [threading.Thread(target=yt.simulate, args=(scenario,)) for _ in range(4)]
+    for th in threads:
+        th.start()
+    for th in threads:
+        th.join()
+
+
+serial, _, _ = best(lambda: [yt.simulate(scenario) for _ in range(4)])
+parallel, _, _ = best(four_on_threads)
+print(f"4 x simulate(transition): one after another {serial * 1e3:.0f} ms, on 4 threads "
+      f"{parallel * 1e3:.0f} ms (speed-up {serial / parallel:.2f})")

@@ -113,20 +113,28 @@ class Builder {
   int splits_left_ = options_.max_panels - 1;
 };
 
-}  // namespace
-
-AgeFunction chebyshev_function(const VectorisedSampler& sampler, double lo, double hi,
-                               const std::string& description, const std::string& field,
-                               const ChebyshevOptions& options, ChebyshevSummary* summary) {
-  if (!(lo < hi) || !std::isfinite(lo) || !std::isfinite(hi)) {
-    throw InputError(field, "[" + format_number(lo) + ", " + format_number(hi) + "]",
-                     "the interval must be finite with lo < hi");
+// The derivative of a panel's interpolant, as values at the same nodes: the
+// differentiation matrix D_ij = (w_j / w_i) / (x_i - x_j), D_ii = -sum_{j != i} D_ij.
+// The derivative has degree n - 1, so the barycentric formula on the nodes is exact.
+Panel derivative(const Panel& p) {
+  Panel d = p;
+  const std::size_t n = p.x.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    double sum = 0, diagonal = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j == i) continue;
+      const double dij = p.w[j] / p.w[i] / (p.x[i] - p.x[j]);
+      sum += dij * p.f[j];
+      diagonal -= dij;
+    }
+    d.f[i] = sum + diagonal * p.f[i];
   }
-  Builder builder(sampler, options, field);
-  builder.build(lo, hi);
-  builder.summary.panels = static_cast<int>(builder.panels.size());
-  if (summary) *summary = builder.summary;
-  auto panels = std::make_shared<const std::vector<Panel>>(std::move(builder.panels));
+  return d;
+}
+
+AgeFunction from_panels(std::vector<Panel> built, double lo, double hi,
+                        const std::string& description) {
+  auto panels = std::make_shared<const std::vector<Panel>>(std::move(built));
   std::vector<double> breaks;
   for (std::size_t i = 1; i < panels->size(); ++i) breaks.push_back((*panels)[i].lo);
   auto evaluate = [panels, lo, hi](double t) {
@@ -136,6 +144,40 @@ AgeFunction chebyshev_function(const VectorisedSampler& sampler, double lo, doub
     return (it == panels->end() ? panels->back() : *it)(t);
   };
   return AgeFunction::callable(evaluate, description, breaks);
+}
+
+std::vector<Panel> panels_of(const VectorisedSampler& sampler, double lo, double hi,
+                             const std::string& field, const ChebyshevOptions& options,
+                             ChebyshevSummary* summary) {
+  if (!(lo < hi) || !std::isfinite(lo) || !std::isfinite(hi)) {
+    throw InputError(field, "[" + format_number(lo) + ", " + format_number(hi) + "]",
+                     "the interval must be finite with lo < hi");
+  }
+  Builder builder(sampler, options, field);
+  builder.build(lo, hi);
+  builder.summary.panels = static_cast<int>(builder.panels.size());
+  if (summary) *summary = builder.summary;
+  return std::move(builder.panels);
+}
+
+}  // namespace
+
+AgeFunction chebyshev_function(const VectorisedSampler& sampler, double lo, double hi,
+                               const std::string& description, const std::string& field,
+                               const ChebyshevOptions& options, ChebyshevSummary* summary) {
+  return from_panels(panels_of(sampler, lo, hi, field, options, summary), lo, hi, description);
+}
+
+ChebyshevPair chebyshev_function_and_derivative(const VectorisedSampler& sampler, double lo,
+                                                double hi, const std::string& description,
+                                                const std::string& field,
+                                                const ChebyshevOptions& options,
+                                                ChebyshevSummary* summary) {
+  std::vector<Panel> panels = panels_of(sampler, lo, hi, field, options, summary);
+  std::vector<Panel> derivatives;
+  for (const Panel& p : panels) derivatives.push_back(derivative(p));
+  return {from_panels(std::move(panels), lo, hi, description),
+          from_panels(std::move(derivatives), lo, hi, "d/dt " + description)};
 }
 
 }  // namespace yieldtrack

@@ -38,6 +38,7 @@
 #include <yieldtrack/model/assumptions.h>
 #include <yieldtrack/model/bspline_basis.h>
 #include <yieldtrack/model/bspline_reference.h>
+#include <yieldtrack/model/chebyshev_function.h>
 #include <yieldtrack/model/equilibrium.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/initial_profile.h>
@@ -47,6 +48,7 @@
 #include <yieldtrack/model/quadrature.h>
 #include <yieldtrack/model/reference.h>
 #include <yieldtrack/model/references.h>
+#include <yieldtrack/model/sampled_reference.h>
 #include <yieldtrack/model/spectrum.h>
 #include <yieldtrack/model/validity.h>
 #include <yieldtrack/planner/nlp_problem.h>

@@ -5,8 +5,8 @@
 #include <chrono>
 #include <optional>
 
+#include "compute.h"
 #include "documents.h"
-#include "library_lock.h"
 #include <yieldtrack/io/analysis_json.h>
 #include <yieldtrack/io/command_json.h>
 #include <yieldtrack/io/reference_json.h>
@@ -76,6 +76,11 @@ py::tuple analyze(const ModelDocument& model, const py::object& x0, bool make_co
   return py::make_tuple(from_json(io::analysis_to_json(r, model.value, model.source)), py::dict());
 }
 
+// Seconds on the steady clock (CLOCK_MONOTONIC on Linux, the clock of time.monotonic()).
+double steady_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 struct Simulation {
   Scenario scenario;
   VerificationResult result;
@@ -92,16 +97,19 @@ py::tuple simulate(const ScenarioDocument& doc, const std::optional<std::string>
     }
     s->scenario.plant.plant = *plant;
   }
-  const auto start = std::chrono::steady_clock::now();
+  double started = 0, finished = 0;  // inside the computation, without the GIL
   const io::Json json = compute([&] {
+    started = steady_seconds();
     s->result = verify_tracking(s->scenario, {compare});
     s->certificate = certify_scenario(s->scenario).certificate;  // Theorem 1
-    return io::verification_output_json(s->result, s->scenario, s->certificate);
+    io::Json out = io::verification_output_json(s->result, s->scenario, s->certificate);
+    finished = steady_seconds();
+    return out;
   });
-  const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - start;
   py::capsule keep = owner(s);
   py::dict series = run_series(s->result.run, keep);
-  series["compute_seconds"] = seconds.count();
+  series["compute_seconds"] = finished - started;
+  series["compute_interval"] = py::make_tuple(started, finished);
   if (s->result.galerkin) {
     series["residual"] = view(s->result.galerkin->residual, keep);
     series["residual_relative"] = view(s->result.galerkin->residual_relative, keep);
@@ -261,11 +269,6 @@ py::tuple pipeline(const PipelineDocument& doc, const py::object& out_dir, bool 
 }
 
 }  // namespace
-
-std::mutex& library_mutex() {
-  static std::mutex mutex;
-  return mutex;
-}
 
 void register_commands(py::module_& m) {
   using namespace pybind11::literals;

@@ -2,6 +2,9 @@
 
 #include <pybind11/stl.h>
 
+#include <limits>
+
+#include "callable_reference.h"
 #include <yieldtrack/io/model_json.h>
 #include <yieldtrack/io/scenario_json.h>
 #include <yieldtrack/model/chebyshev_function.h>
@@ -10,16 +13,49 @@
 namespace yieldtrack::python {
 namespace {
 
-constexpr const char* kCallableRule =
-    "a Python callable is accepted for mortality, birth_kernel, output_weight and "
-    "initial_profile";
+template <class D>
+const char* callable_rule(const D&) {
+  return "a Python callable is accepted for mortality, birth_kernel, output_weight, "
+         "initial_profile, a formula reference's y and derivative, and a plan's weight and "
+         "demand";
+}
+const char* callable_rule(const SweepDocument&) {
+  return "a sweep's cases are built from JSON on worker threads: give formulas, not Python "
+         "callables";
+}
 
 // Where a callable of a document goes: the JSON path and the function it replaces.
 struct Slot {
   std::string path;
   AgeFunction* function;
-  double age_max;  // the callable is sampled on [0, A]
+  double age_max;            // the callable is sampled on [0, A] (a plan's: [0, horizon])
+  bool nonnegative = false;  // a demand (a product outflow)
 };
+
+// Where a callable reference goes: the reference at `path`, covering [0, end].
+struct ReferenceSlot {
+  std::string path;
+  ReferencePtr* reference = nullptr;
+  double end = 0;
+};
+
+// The plan's time functions: weight w(t) and demand d(t) on [0, horizon].
+void plan_slots(std::vector<Slot>& slots, const std::string& prefix, PlanRequest& request) {
+  const std::string p = prefix.empty() ? "objective." : prefix + ".objective.";
+  slots.push_back({p + "weight", &request.weight, request.horizon});
+  slots.push_back({p + "demand", &request.demand, request.horizon, true});
+}
+
+// A demand is a product outflow: >= 0 on the reader's 1001 samples of [0, horizon].
+void require_nonnegative(const AgeFunction& f, double horizon, const std::string& field) {
+  for (int i = 0; i <= 1000; ++i) {
+    const double t = horizon * i / 1000;
+    if (f(t) < 0)
+      throw InputError(field, "<callable>",
+                       "is " + format_number(f(t)) + " at t = " + format_number(t) +
+                           " (a demand is a product outflow and must be >= 0)");
+  }
+}
 
 void model_slots(std::vector<Slot>& slots, const std::string& prefix, AgeModel& model) {
   const std::string p = prefix.empty() ? "" : prefix + ".";
@@ -54,13 +90,29 @@ void reject_calibration(const io::Json& json, const CallableInput& c) {
   }
 }
 
-void substitute(const JsonInput& input, const std::vector<Slot>& slots) {
+void substitute(const JsonInput& input, const std::vector<Slot>& slots, const char* rule) {
   for (const CallableInput& c : input.callables) {
     auto slot =
         std::find_if(slots.begin(), slots.end(), [&](const Slot& s) { return s.path == c.path; });
-    if (slot == slots.end()) throw InputError(c.path, "<callable>", kCallableRule);
+    if (slot == slots.end()) throw InputError(c.path, "<callable>", rule);
+    if (!(slot->age_max > 0))
+      throw InputError(c.path, "<callable>",
+                       "is sampled on [0, horizon]: give the plan a horizon > 0");
     *slot->function = sample_callable(c.function, slot->age_max, c.path);
+    if (slot->nonnegative) require_nonnegative(*slot->function, slot->age_max, c.path);
   }
+}
+
+// The reference callables go to their reference; the others to their slots.
+void substitute(const JsonInput& input, const std::vector<Slot>& slots,
+                const ReferenceSlot& reference, const char* rule) {
+  JsonInput rest;
+  for (const CallableInput& c : input.callables)
+    if (!reference.reference || !is_reference_callable(c.path, reference.path))
+      rest.callables.push_back(c);
+  substitute(rest, slots, rule);
+  if (reference.reference)
+    substitute_reference(input.callables, reference.path, *reference.reference, reference.end);
 }
 
 void check_callables(const JsonInput& input) {
@@ -79,6 +131,10 @@ void parse(const io::Json& json, PlanDocument& d) {
 void parse(const io::Json& json, PipelineDocument& d) {
   d.value = io::parse_pipeline(json, d.base_dir, d.source);
 }
+// The case limit is checked by sweep() (allow_many_cases), not when the document is read.
+void parse(const io::Json& json, SweepDocument& d) {
+  d.value = study::parse_sweep_spec(json, d.base_dir, std::numeric_limits<long>::max());
+}
 
 std::vector<Slot> slots(ModelDocument& d) {
   std::vector<Slot> out;
@@ -96,14 +152,34 @@ std::vector<Slot> slots(ScenarioDocument& d) {
 std::vector<Slot> slots(PlanDocument& d) {
   std::vector<Slot> out;
   model_slots(out, "model", d.value.model);
+  plan_slots(out, "", d.value.request);
   return out;
 }
 std::vector<Slot> slots(PipelineDocument& d) {
   std::vector<Slot> out;
   model_slots(out, "plan.model", d.value.plan.model);
+  plan_slots(out, "plan", d.value.plan.request);
   initial_profile_slots(out, d.value.initial_profile, d.value.plan.model.age_max);
   return out;
 }
+
+// Only a scenario holds a reference that may be a formula.
+template <class D>
+ReferenceSlot reference_slot(D&) {
+  return {};
+}
+ReferenceSlot reference_slot(ScenarioDocument& d) {
+  return {"reference", &d.value.reference, d.value.simulation.horizon};
+}
+template <class D>
+void placeholders(D&, JsonInput&) {}
+void placeholders(ScenarioDocument&, JsonInput& input) {
+  if (input.json.is_object() && input.json.contains("reference"))
+    reference_placeholders(input.json["reference"], "reference", input.callables);
+}
+
+// A sweep's cases are built from JSON on worker threads: no slot for a callable.
+std::vector<Slot> slots(SweepDocument&) { return {}; }
 
 std::string fspath(const py::handle& path) {
   return py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
@@ -119,10 +195,11 @@ std::shared_ptr<D> make_document(const py::object& dict, std::filesystem::path b
   doc->document = py::module_::import("copy").attr("deepcopy")(dict);
   doc->source = std::move(source);
   doc->base_dir = std::move(base_dir);
-  const JsonInput input = to_json(doc->document);
+  JsonInput input = to_json(doc->document);
   check_callables(input);
+  placeholders(*doc, input);
   parse(input.json, *doc);
-  substitute(input, slots(*doc));
+  substitute(input, slots(*doc), reference_slot(*doc), callable_rule(*doc));
   return doc;
 }
 
@@ -163,9 +240,9 @@ void bind_document(py::module_& m, const char* name, const char* doc) {
 
 }  // namespace
 
-AgeFunction sample_callable(const py::object& function, double age_max, const std::string& field) {
+VectorisedSampler python_sampler(const py::object& function, const std::string& field) {
   py::module_ numpy = py::module_::import("numpy");
-  VectorisedSampler sampler = [&](const std::vector<double>& x) {
+  return [function, field, numpy](const std::vector<double>& x) {
     py::array_t<double> a(static_cast<py::ssize_t>(x.size()), x.data());
     py::object result = function(a);  // the callable's own exceptions propagate
     py::array_t<double> values;
@@ -174,10 +251,14 @@ AgeFunction sample_callable(const py::object& function, double age_max, const st
           numpy.attr("asarray")(result, "float64"), py::make_tuple(x.size())));
     } catch (const py::error_already_set&) {
       throw InputError(field, brief_repr(result),
-                       "must return one number per age (an array shaped like its argument)");
+                       "must return one number per point (an array shaped like its argument)");
     }
     return std::vector<double>(values.data(), values.data() + values.size());
   };
+}
+
+AgeFunction sample_callable(const py::object& function, double age_max, const std::string& field) {
+  const VectorisedSampler sampler = python_sampler(function, field);
   const std::string name = py::str(py::getattr(function, "__name__", py::str("callable")));
   return chebyshev_function(sampler, 0.0, age_max, "python:" + name, field);
 }
@@ -200,6 +281,12 @@ void register_documents(py::module_& m) {
   bind_document<PipelineDocument>(m, "Pipeline",
                                   "A pipeline: plan, verify on the plants, certify (the pipeline "
                                   "JSON format).");
+  bind_document<SweepDocument>(
+      m, "Sweep",
+      "A design study (the sweep JSON format of `yieldtrack sweep`): a base scenario or\n"
+      "pipeline, the parameters to vary (values, range, uniform, normal, lognormal) and the\n"
+      "design (grid, monte_carlo, latin_hypercube). Its cases are built from JSON, so the\n"
+      "base holds formulas, not Python callables.");
 }
 
 }  // namespace yieldtrack::python

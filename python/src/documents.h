@@ -1,4 +1,4 @@
-// The input documents of the Python module: Model, Scenario, Plan, Pipeline.
+// The input documents of the Python module: Model, Scenario, Plan, Pipeline, Sweep.
 // Each is read from a dict (the JSON format's Python spelling) or a file
 // through the io/ readers, so that there is one schema with two spellings;
 // Python callables stand where a formula is accepted (mortality, birth_kernel,
@@ -14,6 +14,8 @@
 #include "convert.h"
 #include <yieldtrack/io/pipeline_json.h>
 #include <yieldtrack/io/plan_json.h>
+#include <yieldtrack/model/chebyshev_function.h>
+#include <yieldtrack/study/sweep_spec.h>
 #include <yieldtrack/tracker/scenario.h>
 
 namespace yieldtrack::python {
@@ -30,7 +32,11 @@ using ModelDocument = Document<AgeModel>;
 using ScenarioDocument = Document<Scenario>;
 using PlanDocument = Document<io::PlanSpec>;
 using PipelineDocument = Document<io::PipelineSpec>;
+using SweepDocument = Document<study::SweepSpec>;
 
+// A Python callable of a numpy array (numpy in, numpy out) as the library's sampler;
+// the sampler calls Python: use it with the GIL held and do not keep it.
+VectorisedSampler python_sampler(const py::object& function, const std::string& field);
 // A Python callable of age (numpy in, numpy out) as a function on [0, age_max].
 AgeFunction sample_callable(const py::object& function, double age_max, const std::string& field);
 

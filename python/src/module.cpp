@@ -13,4 +13,5 @@ PYBIND11_MODULE(_yieldtrack, m) {
   yieldtrack::python::register_documents(m);
   yieldtrack::python::register_objects(m);
   yieldtrack::python::register_commands(m);
+  yieldtrack::python::register_sweep(m);
 }

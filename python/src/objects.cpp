@@ -1,9 +1,10 @@
 // References y_ref(t) and plants h(t), usable directly and vectorised over numpy arrays.
 #include <pybind11/stl.h>
 
+#include "callable_reference.h"
 #include "commands.h"
+#include "compute.h"
 #include "documents.h"
-#include "library_lock.h"
 #include <yieldtrack/io/scenario_json.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/spectrum.h>
@@ -39,17 +40,21 @@ py::object scalar_or_array(const py::handle& t, py::array_t<double> values) {
 
 std::shared_ptr<YieldReference> reference_from_dict(const py::object& d,
                                                     const py::object& base_dir) {
-  const JsonInput input = to_json(d, "reference");
-  if (!input.callables.empty()) {
-    throw InputError(input.callables.front().path, "<callable>",
-                     "a reference is given by a formula, a type or a file, not a callable");
+  JsonInput input = to_json(d, "reference");
+  for (const CallableInput& c : input.callables) {
+    if (!is_reference_callable(c.path, "reference"))
+      throw InputError(c.path, "<callable>",
+                       "a callable is accepted for a formula reference's y and derivative");
   }
+  reference_placeholders(input.json, "reference", input.callables);
   const std::filesystem::path dir =
       base_dir.is_none()
           ? std::filesystem::current_path()
           : std::filesystem::path(
                 py::str(py::module_::import("os").attr("fspath")(base_dir)).cast<std::string>());
-  return std::const_pointer_cast<YieldReference>(io::parse_reference(input.json, dir, "reference"));
+  ReferencePtr reference = io::parse_reference(input.json, dir, "reference");
+  substitute_reference(input.callables, "reference", reference, 0.0);
+  return std::const_pointer_cast<YieldReference>(reference);
 }
 
 // A reference's member function of t >= 0, vectorised.

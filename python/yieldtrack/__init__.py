@@ -4,12 +4,15 @@ The McKendrick-von Foerster chemostat x_t + x_a = -(mu(a) + D(t)) x, x(0,t) = <k
 y = <p, x[t]>, controlled by the paper's output feedback (D_FF)-(D_CL).
 
 Inputs are the JSON formats of the command-line program, as dicts or files:
-``Model``, ``Scenario``, ``Plan``, ``Pipeline`` (``from_dict`` / ``load``); a function
+``Model``, ``Scenario``, ``Plan``, ``Pipeline``, ``Sweep`` (``from_dict`` / ``load``); a function
 that accepts a file name or a dict accepts those objects too. Where a formula is accepted
 for mortality, birth_kernel, output_weight or initial_profile, a vectorised Python callable
-of a numpy array of ages may stand instead; it is sampled once (piecewise Chebyshev).
+of a numpy array of ages may stand instead; so may a callable of a numpy array of times
+for a formula reference's ``y`` and ``derivative`` and a plan's ``weight`` and ``demand``.
+Each is sampled once, when the document is built (piecewise Chebyshev, to about 1e-14 of
+its largest value; a reference's y' is the interpolant's derivative when not given).
 
-Functions: analyze, plan, simulate, certify, tune, pipeline. Every result has ``to_dict()``
+Functions: analyze, plan, simulate, certify, tune, pipeline, sweep. Every result has ``to_dict()``
 equal to the JSON file the command-line program writes for the same input; its series are
 read-only numpy arrays (``result.t``, ``result.y``, ...) and its other sections attributes
 (``result.metrics.settling_time``, ``result.certificate.rate``).
@@ -17,8 +20,8 @@ read-only numpy arrays (``result.t``, ``result.y``, ...) and its other sections 
 Errors: ``InputError`` (a ValueError with ``.field``, ``.value``, ``.rule``) for bad input,
 ``NumericalError`` (a RuntimeError) for a computation that failed.
 
-Threads: computations release the GIL; they run one at a time (the library is serialised
-by one lock), so other Python threads keep running but simulations do not run in parallel.
+Threads: computations release the GIL and the library is thread-safe, so Python threads
+run simulations in parallel (``sweep(..., threads=N)`` does it on C++ threads).
 """
 
 import copy as _copy
@@ -34,13 +37,14 @@ from ._yieldtrack import (
     Plant,
     Reference,
     Scenario,
+    Sweep,
     __version__,
 )
 
 __all__ = [
-    "InputError", "NumericalError", "Model", "Scenario", "Plan", "Pipeline", "Reference",
-    "Plant", "Record", "Result", "analyze", "plan", "simulate", "certify", "tune", "pipeline",
-    "__version__",
+    "InputError", "NumericalError", "Model", "Scenario", "Plan", "Pipeline", "Sweep",
+    "Reference", "Plant", "Record", "Result", "analyze", "plan", "simulate", "certify", "tune",
+    "pipeline", "sweep", "__version__",
 ]
 
 
@@ -124,6 +128,12 @@ class PipelineResult(Result):
     """pipeline(): summary.json (to_dict), ``runs`` {plant: series}, ``files``, ``reference``."""
 
 
+class SweepResult(Result):
+    """sweep(): summary.json (to_dict: cases, design, parameters, by_status, metrics), and
+    ``run``, ``resumed`` (case counts), ``seconds``, ``plants_built``, ``files`` (the paths
+    written: cases.csv, summary.json, summary.md, figures), ``out_dir``."""
+
+
 def _document(kind, value, name):
     if isinstance(value, kind):
         return value
@@ -157,7 +167,9 @@ def simulate(scenario, *, plant=None, compare=False):
     (``yieldtrack verify-tracking``): A3 and the validity class Y (ValidYref) are checked
     first; ``plant`` overrides simulation.plant ('characteristics', 'galerkin', 'upwind');
     ``compare`` also runs the characteristics and galerkin plants and reports the difference.
-    The result carries the certificate of Theorem 1 like the CLI's result JSON."""
+    The result carries the certificate of Theorem 1 like the CLI's result JSON;
+    ``compute_seconds`` and ``compute_interval`` (start, end on the steady clock) time the
+    C++ computation, which runs without the GIL (threads simulate in parallel)."""
     s = _document(Scenario, scenario, "scenario")
     return SimulationResult(*_c._simulate(s, plant, compare))
 
@@ -186,7 +198,9 @@ def plan(plan, *, samples=201, max_iterations=500, tolerance=1e-9):
     """Plan an optimal yield reference with Ipopt (``yieldtrack plan-reference``): ln y_ref
     a B-spline, inside the validity class Y (ValidYref) for every t >= 0. Raises InputError
     for an infeasible request (naming the nearest feasible one), NumericalError when Ipopt
-    fails. ``to_dict()`` is the reference JSON with ``samples`` samples."""
+    fails. ``to_dict()`` is the reference JSON with ``samples`` samples. The objective's
+    ``weight`` w(t) (harvest, yield) and ``demand`` d(t) may be callables of a numpy array
+    of times, sampled once on [0, horizon]."""
     p = _document(Plan, plan, "plan")
     return PlanResult(*_c._plan(p, samples, max_iterations, tolerance))
 
@@ -197,3 +211,30 @@ def pipeline(pipeline, out_dir, *, csv=False, progress=None):
     ``out_dir`` (``yieldtrack pipeline``). ``to_dict()`` is summary.json."""
     p = _document(Pipeline, pipeline, "pipeline")
     return PipelineResult(*_c._pipeline(p, out_dir, csv, progress))
+
+
+def sweep(sweep, out_dir, *, threads=1, on_case=None, progress=None, resume=False,
+          figures=True, allow_many_cases=False):
+    """Run a design study (``yieldtrack sweep``): every case of a grid, Monte Carlo or Latin
+    hypercube design over parameters of a base scenario or pipeline, on ``threads`` C++
+    threads without the GIL; writes cases.csv, summary.json, summary.md, SVG figures and
+    the journal (journal.sqlite) into ``out_dir``, as the command does.
+
+    ``sweep``: a Sweep, a dict in the sweep JSON format or a file name. Each case is the
+    base with the case's values at the parameters' JSON paths; a gain or reference study
+    shares one plant h(t) among its cases (the input factors out).
+
+    ``on_case(case)`` is called once per finished case, in the order cases finish, on the
+    calling thread with the GIL held, with a dict ``{"case": index, "values": {path:
+    value}, "status": "ok" | "input_error" | "numerical_error", "message": str, "metrics":
+    {name: value}}`` (the row of cases.csv). ``progress(p)`` receives ``{"done", "total",
+    "seconds", "eta_seconds"}`` after each batch. An exception raised by either stops the
+    sweep: the running cases finish, no summary files are written, the exception reaches
+    the caller; the journal keeps the finished cases, so ``resume=True`` continues.
+
+    ``resume``: run only the cases missing from the journal in ``out_dir``. ``figures``:
+    write the SVG figures. More than 100000 cases need ``allow_many_cases=True``.
+    Returns a SweepResult whose ``to_dict()`` is summary.json."""
+    s = _document(Sweep, sweep, "sweep")
+    return SweepResult(*_c._sweep(s, out_dir, threads, resume, figures, on_case, progress,
+                                  allow_many_cases))

@@ -9,6 +9,8 @@ __version__: str
 
 Path = Union[str, os.PathLike]
 AgeCallable = Callable[[npt.NDArray[np.float64]], npt.ArrayLike]
+# y(t), y'(t), w(t), d(t): called with a numpy array of times, sampled once.
+TimeCallable = Callable[[npt.NDArray[np.float64]], npt.ArrayLike]
 Times = Union[float, npt.ArrayLike]
 
 class InputError(ValueError):
@@ -52,8 +54,17 @@ class Pipeline(_Document):
     @staticmethod
     def load(path: Path) -> Pipeline: ...
 
+class Sweep(_Document):
+    """A design study (sweep JSON): base scenario or pipeline, vary, design, samples, seed,
+    certify. The base holds formulas, not callables (its cases are built from JSON)."""
+    @staticmethod
+    def from_dict(document: Mapping[str, Any], base_dir: Optional[Path] = ...) -> Sweep: ...
+    @staticmethod
+    def load(path: Path) -> Sweep: ...
+
 class Reference:
-    """y_ref(t) > 0 for t >= 0; value/derivative/log_derivative are vectorised."""
+    """y_ref(t) > 0 for t >= 0; value/derivative/log_derivative are vectorised.
+    A formula reference's y and derivative may be TimeCallables (sampled once)."""
     type: str
     @staticmethod
     def from_dict(reference: Mapping[str, Any], base_dir: Optional[Path] = ...) -> Reference: ...
@@ -107,6 +118,8 @@ class SimulationResult(Result):
     log_error: npt.NDArray[np.float64]
     theta: npt.NDArray[np.float64]
     feedforward: npt.NDArray[np.float64]
+    compute_seconds: float
+    compute_interval: tuple[float, float]  # (start, end) on the steady clock
     metrics: Record
     validity: Record
     certificate: Record
@@ -128,6 +141,25 @@ class PipelineResult(Result):
     files: list
     reference: Reference
 
+class SweepResult(Result):
+    """summary.json as to_dict(); cases, design, parameters, by_status, metrics."""
+    cases: int
+    by_status: Record
+    metrics: Record
+    run: int
+    resumed: int
+    seconds: float
+    ranks: int
+    plants_built: int
+    files: list[str]
+    out_dir: str
+
+# The case given to sweep()'s on_case: {"case": int, "values": {path: value},
+# "status": "ok" | "input_error" | "numerical_error", "message": str, "metrics": {name: value}}
+SweepCase = dict[str, Any]
+# progress of sweep(): {"done": int, "total": int, "seconds": float, "eta_seconds": float}
+SweepProgress = dict[str, Any]
+
 ModelLike = Union[Model, Mapping[str, Any], Path]
 ScenarioLike = Union[Scenario, Mapping[str, Any], Path]
 
@@ -146,3 +178,7 @@ def plan(plan: Union[Plan, Mapping[str, Any], Path], *, samples: int = ..., max_
          tolerance: float = ...) -> PlanResult: ...
 def pipeline(pipeline: Union[Pipeline, Mapping[str, Any], Path], out_dir: Path, *, csv: bool = ...,
              progress: Optional[Callable[[str], None]] = ...) -> PipelineResult: ...
+def sweep(sweep: Union[Sweep, Mapping[str, Any], Path], out_dir: Path, *, threads: int = ...,
+          on_case: Optional[Callable[[SweepCase], None]] = ...,
+          progress: Optional[Callable[[SweepProgress], None]] = ..., resume: bool = ...,
+          figures: bool = ..., allow_many_cases: bool = ...) -> SweepResult: ...

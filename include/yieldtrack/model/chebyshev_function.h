@@ -43,4 +43,18 @@ AgeFunction chebyshev_function(const VectorisedSampler& sampler, double lo, doub
                                const ChebyshevOptions& options = {},
                                ChebyshevSummary* summary = nullptr);
 
+// The interpolant above and its exact derivative (each panel's polynomial
+// differentiated by the differentiation matrix on its nodes): for a function
+// given without its derivative, e.g. a reference y(t). Outside [lo, hi] both
+// hold their end values. The derivative loses about log10(n^2 / panel width)
+// digits against the interpolant's accuracy.
+struct ChebyshevPair {
+  AgeFunction value, derivative;
+};
+ChebyshevPair chebyshev_function_and_derivative(const VectorisedSampler& sampler, double lo,
+                                                double hi, const std::string& description,
+                                                const std::string& field,
+                                                const ChebyshevOptions& options = {},
+                                                ChebyshevSummary* summary = nullptr);
+
 }  // namespace yieldtrack

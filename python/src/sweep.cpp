@@ -1,0 +1,118 @@
+// sweep(): study::run_sweep from Python. The cases run on C++ worker threads
+// without the GIL; on_case and progress are called on the calling thread
+// with the GIL taken back, and an exception they raise stops the sweep (the
+// workers finish their running cases and are joined) and reaches the caller.
+#include <pybind11/stl.h>
+
+#include <filesystem>
+
+#include "commands.h"
+#include "compute.h"
+#include "documents.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/study/sweep.h>
+
+namespace yieldtrack::python {
+namespace {
+
+namespace fs = std::filesystem;
+
+// One finished case as the row of cases.csv: case, values by path, status, message, metrics.
+py::dict case_dict(const study::SweepSpec& spec, const study::CaseResult& c) {
+  py::dict values;
+  for (std::size_t i = 0; i < spec.vary.size() && i < c.values.size(); ++i)
+    values[py::str(spec.vary[i].path)] = from_json(c.values[i]);
+  py::dict d;
+  d["case"] = c.index;
+  d["values"] = values;
+  d["status"] = c.status;
+  d["message"] = c.message;
+  d["metrics"] = from_json(c.metrics);
+  return d;
+}
+
+// A callback option: None, or a callable (InputError naming the option otherwise).
+std::shared_ptr<py::object> callback(const py::object& f, const char* field) {
+  if (f.is_none()) return nullptr;
+  if (!PyCallable_Check(f.ptr())) throw InputError(field, brief_repr(f), "must be a callable");
+  return std::make_shared<py::object>(f);
+}
+
+// The outputs replace files in out_dir: it must be neither the sweep's folder
+// (its file's, or base_dir of a dict) nor the base scenario's.
+void check_out_dir(const SweepDocument& doc, const fs::path& out_dir) {
+  std::error_code ec;
+  const fs::path out = fs::weakly_canonical(fs::absolute(out_dir), ec);
+  for (const fs::path& input : {doc.base_dir, doc.value.base_dir}) {
+    if (out == fs::weakly_canonical(fs::absolute(input), ec))
+      throw InputError("out_dir", out_dir.string(),
+                       "is the folder of the sweep's inputs; choose a folder of its own");
+  }
+}
+
+study::SweepOptions sweep_options(const SweepDocument& doc, const py::object& out_dir, int threads,
+                                  bool resume, bool figures) {
+  if (threads < 1 || threads > 1024)
+    throw InputError("threads", std::to_string(threads), "must be in [1, 1024]");
+  study::SweepOptions o;
+  o.out_dir = py::str(py::module_::import("os").attr("fspath")(out_dir)).cast<std::string>();
+  check_out_dir(doc, o.out_dir);
+  o.threads = threads;
+  o.resume = resume;
+  o.figures = figures;
+  return o;
+}
+
+void check_case_limit(const study::SweepSpec& spec, bool allow_many_cases) {
+  const long cases = spec.case_count();
+  if (!allow_many_cases && cases > study::kDefaultCaseLimit)
+    throw InputError(spec.design == study::Design::kGrid ? "vary" : "samples",
+                     std::to_string(cases),
+                     "more than " + std::to_string(study::kDefaultCaseLimit) +
+                         " cases; pass allow_many_cases=True to run them");
+}
+
+py::tuple sweep(const SweepDocument& doc, const py::object& out_dir, int threads, bool resume,
+                bool figures, const py::object& on_case, const py::object& progress,
+                bool allow_many_cases) {
+  check_case_limit(doc.value, allow_many_cases);
+  study::SweepOptions o = sweep_options(doc, out_dir, threads, resume, figures);
+  const study::SweepSpec& spec = doc.value;
+  if (auto f = callback(on_case, "on_case")) {
+    o.on_case = [f, &spec](const study::CaseResult& c) {
+      py::gil_scoped_acquire gil;
+      (*f)(case_dict(spec, c));
+    };
+  }
+  if (auto f = callback(progress, "progress")) {
+    o.progress = [f](const study::SweepProgress& p) {
+      py::gil_scoped_acquire gil;
+      using namespace pybind11::literals;
+      (*f)(py::dict("done"_a = p.done, "total"_a = p.total, "seconds"_a = p.seconds,
+                    "eta_seconds"_a = p.eta_seconds));
+    };
+  }
+  const study::SweepSummary s = compute([&] { return study::run_sweep(spec, o); });
+  py::dict extra;
+  extra["run"] = s.run;
+  extra["resumed"] = s.resumed;
+  extra["seconds"] = s.seconds;
+  extra["ranks"] = s.ranks;
+  extra["plants_built"] = s.plants_built;
+  py::list files;
+  for (const std::string& name : s.files) files.append((o.out_dir / name).string());
+  extra["files"] = files;
+  extra["out_dir"] = o.out_dir.string();
+  return py::make_tuple(from_json(io::read_json_file(o.out_dir / "summary.json")), extra);
+}
+
+}  // namespace
+
+void register_sweep(py::module_& m) {
+  using namespace pybind11::literals;
+  m.def("_sweep", &sweep, "sweep"_a, "out_dir"_a, "threads"_a = 1, "resume"_a = false,
+        "figures"_a = true, "on_case"_a = py::none(), "progress"_a = py::none(),
+        "allow_many_cases"_a = false);
+}
+
+}  // namespace yieldtrack::python
