@@ -181,6 +181,24 @@ void placeholders(ScenarioDocument&, JsonInput& input) {
 // A sweep's cases are built from JSON on worker threads: no slot for a callable.
 std::vector<Slot> slots(SweepDocument&) { return {}; }
 
+// A copy of a document's containers (dicts, lists, tuples, numpy arrays); any
+// other value, a callable in particular, is kept by reference: the callable
+// the user gave is the one called (its state, e.g. a call counter, is theirs).
+py::object copy_document(const py::handle& value) {
+  if (py::isinstance<py::dict>(value)) {
+    py::dict copy;
+    for (auto item : value.cast<py::dict>()) copy[item.first] = copy_document(item.second);
+    return copy;
+  }
+  if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
+    py::list copy;
+    for (auto element : value) copy.append(copy_document(element));
+    return py::isinstance<py::tuple>(value) ? py::object(py::tuple(copy)) : py::object(copy);
+  }
+  if (py::isinstance<py::array>(value)) return value.attr("copy")();
+  return py::reinterpret_borrow<py::object>(value);
+}
+
 std::string fspath(const py::handle& path) {
   return py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
 }
@@ -192,7 +210,7 @@ std::shared_ptr<D> make_document(const py::object& dict, std::filesystem::path b
     throw InputError("", brief_repr(dict), "must be a dict");
   }
   auto doc = std::make_shared<D>();
-  doc->document = py::module_::import("copy").attr("deepcopy")(dict);
+  doc->document = copy_document(dict);
   doc->source = std::move(source);
   doc->base_dir = std::move(base_dir);
   JsonInput input = to_json(doc->document);
@@ -229,8 +247,7 @@ void bind_document(py::module_& m, const char* name, const char* doc) {
           py::arg("path"), "From a JSON file (the format of the command-line program).")
       .def_readonly("source", &D::source, "the file it was read from, or '<dict>'")
       .def(
-          "to_dict",
-          [](const D& d) { return py::module_::import("copy").attr("deepcopy")(d.document); },
+          "to_dict", [](const D& d) { return copy_document(d.document); },
           "The document as given (a copy; callables kept).")
       .def("_yieldtrack_document", [](const D& d, const std::string& path) {
         (void)path;

@@ -23,7 +23,7 @@ namespace yieldtrack::python {
 template <class Typed>
 struct Document {
   Typed value;                     // what the io/ reader built (callables substituted)
-  py::object document;             // a deep copy of the dict given (callables kept)
+  py::object document;             // a copy of the dict given (its callables shared)
   std::string source;              // the file it came from, or "<dict>"
   std::filesystem::path base_dir;  // resolves relative paths inside
 };

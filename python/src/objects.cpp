@@ -97,7 +97,10 @@ void register_objects(py::module_& m) {
       "or a planned B-spline in ln y_ref). Vectorised: t may be a number or an array.")
       .def_static("from_dict", &reference_from_dict, "reference"_a, "base_dir"_a = py::none(),
                   "From the scenario JSON's reference object, e.g. {'type': 'constant', "
-                  "'value': 1}.")
+                  "'value': 1}.\nA formula reference's y and derivative may be callables of a "
+                  "numpy array of times,\nsampled once on [0, T] (T: the period, the switch "
+                  "time or tail_time); without\na derivative, y_ref' is the derivative of y's "
+                  "interpolant.")
       .def_static(
           "load",
           [](const py::object& path) {

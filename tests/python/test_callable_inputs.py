@@ -79,12 +79,28 @@ def test_callable_weight_gives_the_formula_plan(workdir):
     np.testing.assert_allclose(c["samples"]["y"], f["samples"]["y"], rtol=1e-7)
 
 
+class Counted:
+    """A vectorised function that counts its calls and the times it was given."""
+
+    def __init__(self, f):
+        self.f, self.calls, self.points = f, 0, 0
+
+    def __call__(self, t):
+        assert isinstance(t, np.ndarray)
+        self.calls += 1
+        self.points += t.size
+        return self.f(t)
+
+
 def test_callable_demand_gives_the_formula_plan(workdir):
     plan = yt.Plan.load("examples/planner/seasonal_demand.json").to_dict()
     f = yt.plan("examples/planner/seasonal_demand.json").to_dict()
-    plan["objective"]["demand"] = lambda t: (2 + 0.6 * np.sin(2 * np.pi * t / 12)
-                                             + 0.2 * np.cos(2 * np.pi * t / 4))
+    demand = Counted(lambda t: 2 + 0.6 * np.sin(2 * np.pi * t / 12) + 0.2 * np.cos(2 * np.pi * t / 4))
+    plan["objective"]["demand"] = demand
     c = yt.plan(yt.Plan.from_dict(plan, base_dir="examples/planner")).to_dict()
+    # sampled once when the plan was built (the callable given is the one called), not
+    # once per quadrature point of the planner
+    assert 1 <= demand.calls <= 4 and demand.points <= 300
     assert c["report"]["objective"] == pytest.approx(f["report"]["objective"], rel=1e-8)
     np.testing.assert_allclose(c["samples"]["y"], f["samples"]["y"], rtol=1e-7)
 
