@@ -1,7 +1,8 @@
 // sweep(): study::run_sweep from Python. The cases run on C++ worker threads
 // without the GIL; on_case and progress are called on the calling thread
 // with the GIL taken back, and an exception they raise stops the sweep (the
-// workers finish their running cases and are joined) and reaches the caller.
+// workers finish their running cases and are joined) and reaches the caller;
+// so does Ctrl-C (KeyboardInterrupt), checked after each batch of cases.
 #include <pybind11/stl.h>
 
 #include <filesystem>
@@ -84,14 +85,16 @@ py::tuple sweep(const SweepDocument& doc, const py::object& out_dir, int threads
       (*f)(case_dict(spec, c));
     };
   }
-  if (auto f = callback(progress, "progress")) {
-    o.progress = [f](const study::SweepProgress& p) {
-      py::gil_scoped_acquire gil;
-      using namespace pybind11::literals;
+  // After each batch of cases: a pending signal (Ctrl-C) stops the sweep like an
+  // exception of a callback, then the user's progress callback, if any.
+  o.progress = [f = callback(progress, "progress")](const study::SweepProgress& p) {
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    using namespace pybind11::literals;
+    if (f)
       (*f)(py::dict("done"_a = p.done, "total"_a = p.total, "seconds"_a = p.seconds,
                     "eta_seconds"_a = p.eta_seconds));
-    };
-  }
+  };
   const study::SweepSummary s = compute([&] { return study::run_sweep(spec, o); });
   py::dict extra;
   extra["run"] = s.run;

@@ -231,6 +231,7 @@ def sweep(sweep, out_dir, *, threads=1, on_case=None, progress=None, resume=Fals
     "seconds", "eta_seconds"}`` after each batch. An exception raised by either stops the
     sweep: the running cases finish, no summary files are written, the exception reaches
     the caller; the journal keeps the finished cases, so ``resume=True`` continues.
+    Ctrl-C (KeyboardInterrupt, checked after each batch of cases) stops it the same way.
 
     ``resume``: run only the cases missing from the journal in ``out_dir``. ``figures``:
     write the SVG figures. More than 100000 cases need ``allow_many_cases=True``.

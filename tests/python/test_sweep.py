@@ -2,9 +2,11 @@
 every case seen by the callback (with the values and metrics of its row), a callback's
 exception stopping the sweep cleanly, and bad options as InputErrors."""
 
+import _thread
 import csv
 import json
 import pathlib
+import threading
 
 import pytest
 
@@ -83,6 +85,17 @@ def test_an_exception_in_the_callback_stops_the_sweep_and_resume_completes_it(cl
     result = yt.sweep("examples/sweep/small.json", "py", resume=True, figures=False)
     assert result.resumed >= 2 and result.resumed + result.run == 4
     assert pathlib.Path("py/cases.csv").read_bytes() == (cli_sweep / "cases.csv").read_bytes()
+
+
+def test_ctrl_c_stops_a_sweep(workdir):
+    # KeyboardInterrupt reaches a sweep that runs without Python callbacks
+    timer = threading.Timer(0.2, _thread.interrupt_main)
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        yt.sweep("examples/sweep/gains.json", "out", figures=False)
+    timer.join()
+    assert pathlib.Path("out/journal.sqlite").exists()  # it was inside the sweep
+    assert not pathlib.Path("out/cases.csv").exists()
 
 
 def test_bad_sweep_inputs(workdir):
