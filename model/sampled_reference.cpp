@@ -22,11 +22,8 @@ double sampled_end(const SampledReferenceOptions& o) {
 
 // f on [0, T] extended beyond T as the tail says; `rate` marks a derivative.
 AgeFunction extended(AgeFunction f, const ReferenceTail& tail, double end, bool rate) {
+  if (tail.kind == ReferenceTail::Kind::kPeriodic) return periodic_extension(f, end);
   const std::string description = f.description();
-  if (tail.kind == ReferenceTail::Kind::kPeriodic) {
-    return AgeFunction::callable([f, end](double t) { return f(t - end * std::floor(t / end)); },
-                                 description);
-  }
   const bool zero_after = rate && tail.kind == ReferenceTail::Kind::kConstantAfter;
   return AgeFunction::callable(
       [f, end, zero_after](double t) { return zero_after && t > end ? 0.0 : f(t); }, description);
@@ -43,6 +40,11 @@ void require_positive(const AgeFunction& y, double end, const std::string& field
 }
 
 }  // namespace
+
+AgeFunction periodic_extension(const AgeFunction& f, double period) {
+  return AgeFunction::callable(
+      [f, period](double t) { return f(t - period * std::floor(t / period)); }, f.description());
+}
 
 ReferencePtr sampled_reference(const VectorisedSampler& value, const VectorisedSampler& derivative,
                                const SampledReferenceOptions& options) {

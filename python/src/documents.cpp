@@ -9,6 +9,7 @@
 #include <yieldtrack/io/scenario_json.h>
 #include <yieldtrack/model/chebyshev_function.h>
 #include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/sampled_reference.h>
 
 namespace yieldtrack::python {
 namespace {
@@ -28,8 +29,9 @@ const char* callable_rule(const SweepDocument&) {
 struct Slot {
   std::string path;
   AgeFunction* function;
-  double age_max;            // the callable is sampled on [0, A] (a plan's: [0, horizon])
+  double age_max;            // the callable is sampled on [0, A] (a plan's: see plan_slots)
   bool nonnegative = false;  // a demand (a product outflow)
+  double period = 0;         // > 0: repeated with this period beyond [0, period)
 };
 
 // Where a callable reference goes: the reference at `path`, covering [0, end].
@@ -39,11 +41,17 @@ struct ReferenceSlot {
   double end = 0;
 };
 
-// The plan's time functions: weight w(t) and demand d(t) on [0, horizon].
-void plan_slots(std::vector<Slot>& slots, const std::string& prefix, PlanRequest& request) {
+// The plan's time functions: weight w(t) and demand d(t). A periodic plan's are
+// sampled on its period and repeated; a transition's on [0, max(horizon, cover)]
+// (cover: a pipeline's simulation horizon, where production is measured).
+void plan_slots(std::vector<Slot>& slots, const std::string& prefix, PlanRequest& request,
+                double cover = 0) {
   const std::string p = prefix.empty() ? "objective." : prefix + ".objective.";
-  slots.push_back({p + "weight", &request.weight, request.horizon});
-  slots.push_back({p + "demand", &request.demand, request.horizon, true});
+  const bool periodic = request.kind == PlanKind::kPeriodic;
+  const double end = periodic ? request.horizon : std::max(request.horizon, cover);
+  const double period = periodic ? request.horizon : 0;
+  slots.push_back({p + "weight", &request.weight, end, false, period});
+  slots.push_back({p + "demand", &request.demand, end, true, period});
 }
 
 // A demand is a product outflow: >= 0 on the reader's 1001 samples of [0, horizon].
@@ -100,6 +108,7 @@ void substitute(const JsonInput& input, const std::vector<Slot>& slots, const ch
                        "is sampled on [0, horizon]: give the plan a horizon > 0");
     *slot->function = sample_callable(c.function, slot->age_max, c.path);
     if (slot->nonnegative) require_nonnegative(*slot->function, slot->age_max, c.path);
+    if (slot->period > 0) *slot->function = periodic_extension(*slot->function, slot->period);
   }
 }
 
@@ -158,7 +167,7 @@ std::vector<Slot> slots(PlanDocument& d) {
 std::vector<Slot> slots(PipelineDocument& d) {
   std::vector<Slot> out;
   model_slots(out, "plan.model", d.value.plan.model);
-  plan_slots(out, "plan", d.value.plan.request);
+  plan_slots(out, "plan", d.value.plan.request, d.value.simulation.horizon);
   initial_profile_slots(out, d.value.initial_profile, d.value.plan.model.age_max);
   return out;
 }

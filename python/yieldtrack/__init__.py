@@ -200,7 +200,8 @@ def plan(plan, *, samples=201, max_iterations=500, tolerance=1e-9):
     for an infeasible request (naming the nearest feasible one), NumericalError when Ipopt
     fails. ``to_dict()`` is the reference JSON with ``samples`` samples. The objective's
     ``weight`` w(t) (harvest, yield) and ``demand`` d(t) may be callables of a numpy array
-    of times, sampled once on [0, horizon]."""
+    of times, sampled once: a periodic plan's on the period (then repeated), a
+    transition's on [0, horizon] (held beyond)."""
     p = _document(Plan, plan, "plan")
     return PlanResult(*_c._plan(p, samples, max_iterations, tolerance))
 

@@ -126,3 +126,19 @@ def test_bad_callable_time_functions(workdir):
     with pytest.raises(yt.InputError) as e:
         yt.Plan.from_dict(plan, base_dir="examples/planner")
     assert e.value.field == "objective.demand"
+
+
+def test_callable_weight_prices_a_periodic_pipelines_production(workdir):
+    # The price w(t) of a periodic plan repeats with the period, so the revenue over the
+    # simulation horizon (20, ten periods) is the formula's.
+    plan = yt.Plan.load("examples/planner/periodic_harvest.json").to_dict()
+    plan["objective"]["weight"] = lambda t: 1 + 0.8 * np.sin(np.pi * t)
+    pipeline = yt.Pipeline.load("examples/pipeline/harvest_production.json").to_dict()
+    pipeline["plan"] = yt.Plan.from_dict(plan, base_dir="examples/planner")
+    c = yt.pipeline(yt.Pipeline.from_dict(pipeline, base_dir="examples/pipeline"), "c")
+    f = yt.pipeline("examples/pipeline/harvest_production.json", "f")
+    for key in ("planned", "achieved"):
+        for value in ("revenue", "harvest"):
+            assert c.production[0][key][value] == pytest.approx(
+                f.production[0][key][value], rel=1e-8), (key, value)
+    assert c.certificate.rate == pytest.approx(f.certificate.rate, rel=1e-9)

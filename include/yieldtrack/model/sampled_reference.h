@@ -28,6 +28,10 @@ struct SampledReferenceOptions {
   std::string description = "sampled";
 };
 
+// f on [0, period) repeated: f(t - period floor(t / period)) (period > 0); for
+// a periodic reference, or a periodic plan's weight and demand.
+AgeFunction periodic_extension(const AgeFunction& f, double period);
+
 // `derivative` may be empty (no sampler): y_ref' is then the interpolant's derivative.
 ReferencePtr sampled_reference(const VectorisedSampler& value, const VectorisedSampler& derivative,
                                const SampledReferenceOptions& options);
