@@ -60,6 +60,7 @@ def test_callable_reference_gives_the_formula_closed_loop(workdir, derivative):
     np.testing.assert_allclose(c.dilution, f.dilution, rtol=1e-8, atol=1e-9)
     assert c.validity.in_class == f.validity.in_class
     assert c.validity.sup_ratio == pytest.approx(f.validity.sup_ratio, abs=1e-9)
+    assert c.certificate.rate == pytest.approx(f.certificate.rate, rel=1e-8)
 
 
 def test_unbounded_callable_reference_covers_the_horizon(workdir):
@@ -119,6 +120,9 @@ def test_bad_callable_time_functions(workdir):
         yt.Reference.from_dict(periodic(lambda t: np.sin(t)))  # y_ref must be > 0
     assert e.value.field == "reference.y"
     with pytest.raises(yt.InputError) as e:
+        yt.Reference.from_dict(periodic(lambda t: 2 + t[:3]))  # not one value per time
+    assert e.value.field == "reference.y"
+    with pytest.raises(yt.InputError) as e:
         yt.simulate(scenario({"type": "constant", "value": lambda t: 1}))
     assert e.value.field == "reference.value"
     plan = yt.Plan.load("examples/planner/seasonal_demand.json").to_dict()
@@ -126,6 +130,11 @@ def test_bad_callable_time_functions(workdir):
     with pytest.raises(yt.InputError) as e:
         yt.Plan.from_dict(plan, base_dir="examples/planner")
     assert e.value.field == "objective.demand"
+    plan = yt.Plan.load("examples/planner/periodic_harvest.json").to_dict()
+    plan["objective"]["weight"] = lambda t: np.full_like(t, np.nan)
+    with pytest.raises(yt.InputError) as e:
+        yt.Plan.from_dict(plan, base_dir="examples/planner")
+    assert e.value.field == "objective.weight"
 
 
 def test_callable_weight_prices_a_periodic_pipelines_production(workdir):
