@@ -7,6 +7,7 @@ import csv
 import json
 import pathlib
 import threading
+import time
 
 import pytest
 
@@ -88,14 +89,21 @@ def test_an_exception_in_the_callback_stops_the_sweep_and_resume_completes_it(cl
 
 
 def test_ctrl_c_stops_a_sweep(workdir):
-    # KeyboardInterrupt reaches a sweep that runs without Python callbacks
-    timer = threading.Timer(0.2, _thread.interrupt_main)
-    timer.start()
+    # KeyboardInterrupt reaches a sweep that runs without Python callbacks: Ctrl-C is
+    # sent once the sweep has opened its journal (it is running its 25 cases then)
+    journal = pathlib.Path("out/journal.sqlite")
+
+    def interrupt_when_running():
+        while not journal.exists():
+            time.sleep(0.001)
+        _thread.interrupt_main()
+
+    thread = threading.Thread(target=interrupt_when_running)
+    thread.start()
     with pytest.raises(KeyboardInterrupt):
         yt.sweep("examples/sweep/gains.json", "out", figures=False)
-    timer.join()
-    assert pathlib.Path("out/journal.sqlite").exists()  # it was inside the sweep
-    assert not pathlib.Path("out/cases.csv").exists()
+    thread.join()
+    assert not pathlib.Path("out/cases.csv").exists()  # stopped before the end
 
 
 def test_bad_sweep_inputs(workdir):
