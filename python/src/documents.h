@@ -2,7 +2,9 @@
 // Each is read from a dict (the JSON format's Python spelling) or a file
 // through the io/ readers, so that there is one schema with two spellings;
 // Python callables stand where a formula is accepted (mortality, birth_kernel,
-// output_weight, initial_profile) and are sampled once (model/chebyshev_function.h).
+// output_weight, initial_profile; a formula reference's y and derivative, a
+// plan's weight and demand) and are sampled once, when the document is built
+// (model/chebyshev_function.h, model/sampled_reference.h). A Sweep takes none.
 // Thread-safety: a document is immutable after construction; its typed value
 // may be read from several threads; `document` (a Python dict) needs the GIL.
 #pragma once
