@@ -53,3 +53,14 @@ def test_numpy_model(tmp_path):
     assert float(d["numpy"]) == pytest.approx(float(d["formula"]), rel=1e-13)
     gap = float(re.search(r"max \|y_numpy / y_formula - 1\| = (\S+)", out).group(1))
     assert gap < 1e-9
+
+
+def test_gain_sweep(tmp_path):
+    out = run_example("gain_sweep.py", tmp_path)
+    assert png(tmp_path / "gain_sweep.png")
+    assert (tmp_path / "gain_sweep" / "cases.csv").exists()
+    assert "by status {'ok': 25}" in out
+    # the fitted decay of every case is the closed form min(|Re s1|, gamma, observer pole)
+    # of the exactly linear loop, within 7 % (coincident poles add a factor t: slower fits)
+    low, high = map(float, re.search(r"from (\S+) to (\S+),", out).groups())
+    assert 0.93 < low <= high < 1.02
