@@ -1,8 +1,10 @@
-// The input documents of the Python module: Model, Scenario, Plan, Pipeline.
+// The input documents of the Python module: Model, Scenario, Plan, Pipeline, Sweep.
 // Each is read from a dict (the JSON format's Python spelling) or a file
 // through the io/ readers, so that there is one schema with two spellings;
 // Python callables stand where a formula is accepted (mortality, birth_kernel,
-// output_weight, initial_profile) and are sampled once (model/chebyshev_function.h).
+// output_weight, initial_profile; a formula reference's y and derivative, a
+// plan's weight and demand) and are sampled once, when the document is built
+// (model/chebyshev_function.h, model/sampled_reference.h). A Sweep takes none.
 // Thread-safety: a document is immutable after construction; its typed value
 // may be read from several threads; `document` (a Python dict) needs the GIL.
 #pragma once
@@ -14,6 +16,8 @@
 #include "convert.h"
 #include <yieldtrack/io/pipeline_json.h>
 #include <yieldtrack/io/plan_json.h>
+#include <yieldtrack/model/chebyshev_function.h>
+#include <yieldtrack/study/sweep_spec.h>
 #include <yieldtrack/tracker/scenario.h>
 
 namespace yieldtrack::python {
@@ -21,7 +25,7 @@ namespace yieldtrack::python {
 template <class Typed>
 struct Document {
   Typed value;                     // what the io/ reader built (callables substituted)
-  py::object document;             // a deep copy of the dict given (callables kept)
+  py::object document;             // a copy of the dict given (its callables shared)
   std::string source;              // the file it came from, or "<dict>"
   std::filesystem::path base_dir;  // resolves relative paths inside
 };
@@ -30,7 +34,11 @@ using ModelDocument = Document<AgeModel>;
 using ScenarioDocument = Document<Scenario>;
 using PlanDocument = Document<io::PlanSpec>;
 using PipelineDocument = Document<io::PipelineSpec>;
+using SweepDocument = Document<study::SweepSpec>;
 
+// A Python callable of a numpy array (numpy in, numpy out) as the library's sampler;
+// the sampler calls Python: use it with the GIL held and do not keep it.
+VectorisedSampler python_sampler(const py::object& function, const std::string& field);
 // A Python callable of age (numpy in, numpy out) as a function on [0, age_max].
 AgeFunction sample_callable(const py::object& function, double age_max, const std::string& field);
 
