@@ -14,8 +14,10 @@
 #include <yieldtrack/io/result_json.h>
 #include <yieldtrack/io/scenario_blocks.h>
 #include <yieldtrack/io/scenario_json.h>
+#include <yieldtrack/io/table_reference.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/report/verification_figures.h>
+#include <yieldtrack/tracker/certificate_coverage.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
 #include <yieldtrack/tracker/verification.h>
 
@@ -51,6 +53,8 @@ void print_summary(const VerificationResult& r, const Scenario& s) {
             << ", horizon " << num(s.simulation.horizon) << "\n";
   std::cout << "  D* planning " << num(r.planning_dilution) << ", plant " << num(r.plant_dilution)
             << "; Pi(x0) = " << num(r.initial_projection) << "\n";
+  if (const auto* table = dynamic_cast<const TableReference*>(s.reference.get()))
+    std::cout << "  reference " << io::table_fit_summary(table->fit()) << "\n";
   std::cout << "  validity: " << r.validity.message << "\n";
   for (auto [t0, value] : m.max_abs_log_error_after) {
     std::cout << "  max |ln(y/y_ref)| for t >= " << num(t0) << ": " << num(value) << "\n";
@@ -94,7 +98,7 @@ int run(const Options& o) {
   if (!o.csv.empty()) io::write_file_atomically(o.csv, io::series_to_csv(result));
   io::write_json_atomically(o.output, json);
   print_summary(result, scenario);
-  std::cout << "  " << certificate_summary(certificate) << "\n";
+  std::cout << "  " << certificate_summary(certificate, certificate_coverage(scenario)) << "\n";
   std::cout << "  wrote " << o.output << (o.csv.empty() ? "" : " and " + o.csv) << "\n";
   if (!o.plots.empty()) {
     for (const auto& file :

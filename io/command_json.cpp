@@ -2,13 +2,25 @@
 #include <yieldtrack/io/command_json.h>
 #include <yieldtrack/io/result_json.h>
 #include <yieldtrack/io/scenario_blocks.h>
+#include <yieldtrack/tracker/certificate_coverage.h>
 
 namespace yieldtrack::io {
+
+Json certificate_coverage_to_json(const CertificateCoverage& coverage) {
+  return {{"run", coverage.covers_run},
+          {"law", "feedback"},
+          {"not_covered", coverage.not_covered},
+          {"note", coverage.covers_run
+                       ? "the certificate is about this run"
+                       : "the certificate is about the feedback law on this reference and plant, "
+                         "not about this run"}};
+}
 
 Json verification_output_json(const VerificationResult& result, const Scenario& scenario,
                               const Certificate& certificate) {
   Json json = verification_to_json(result, scenario);
   add_certificate(json, certificate_to_json(certificate));
+  json["certificate_covers"] = certificate_coverage_to_json(certificate_coverage(scenario));
   return json;
 }
 

@@ -5,6 +5,7 @@
 #include <yieldtrack/io/certificate_json.h>
 #include <yieldtrack/io/loop_json.h>
 #include <yieldtrack/io/result_json.h>
+#include <yieldtrack/io/table_reference.h>
 
 namespace yieldtrack::io {
 namespace {
@@ -54,6 +55,13 @@ Json galerkin_to_json(const GalerkinDiagnostics& g) {
 
 }  // namespace
 
+Json reference_to_result_json(const YieldReference& reference) {
+  Json out = {{"type", reference.type()}};
+  if (const auto* table = dynamic_cast<const TableReference*>(&reference))
+    out["fit"] = table_fit_to_json(table->fit());
+  return out;
+}
+
 Json validity_to_json(const ValidityReport& v) {
   Json violations = Json::array();
   for (auto [a, b] : v.violations) violations.push_back({a, time_or_null(b)});
@@ -98,7 +106,7 @@ Json verification_to_json(const VerificationResult& r, const Scenario& s) {
                             {"a3_message", r.a3.message},
                             {"output", r.a3.output},
                             {"minimum", r.a3.minimum}};
-  out["reference"] = {{"type", s.reference->type()}};
+  out["reference"] = reference_to_result_json(*s.reference);
   out["warnings"] = r.warnings;
   if (r.galerkin) out["galerkin"] = galerkin_to_json(*r.galerkin);
   if (r.comparison) {

@@ -3,6 +3,7 @@
 #include <yieldtrack/io/reference_json.h>
 #include <yieldtrack/io/scenario_blocks.h>
 #include <yieldtrack/io/scenario_json.h>
+#include <yieldtrack/io/table_reference.h>
 #include <yieldtrack/model/references.h>
 
 namespace yieldtrack::io {
@@ -71,10 +72,12 @@ ReferencePtr parse_reference(const Json& json, const std::filesystem::path& base
     } else if (type == "file") {
       std::filesystem::path file = r.required_string("path");
       ref = load_reference_file(file.is_absolute() ? file : base_dir / file);
+    } else if (type == "table") {
+      ref = parse_table_reference(r, base_dir);
     } else {
       throw InputError(r.child_path("type"), type,
                        "unknown reference type; use constant, ramp, paper_periodic, "
-                       "polynomial_transition, formula or file");
+                       "polynomial_transition, formula, file or table");
     }
     return 0;
   });

@@ -33,6 +33,7 @@
 #include <yieldtrack/io/result_json.h>
 #include <yieldtrack/io/scenario_blocks.h>
 #include <yieldtrack/io/scenario_json.h>
+#include <yieldtrack/io/table_reference.h>
 #include <yieldtrack/model/age_function.h>
 #include <yieldtrack/model/age_model.h>
 #include <yieldtrack/model/assumptions.h>
@@ -48,6 +49,7 @@
 #include <yieldtrack/model/reference.h>
 #include <yieldtrack/model/references.h>
 #include <yieldtrack/model/spectrum.h>
+#include <yieldtrack/model/table_reference.h>
 #include <yieldtrack/model/validity.h>
 #include <yieldtrack/planner/nlp_problem.h>
 #include <yieldtrack/planner/plan_problem.h>
@@ -71,6 +73,7 @@
 #include <yieldtrack/tracker/actuator.h>
 #include <yieldtrack/tracker/asymptotic_rate.h>
 #include <yieldtrack/tracker/certificate.h>
+#include <yieldtrack/tracker/certificate_coverage.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
 #include <yieldtrack/tracker/characteristics_plant.h>
 #include <yieldtrack/tracker/closed_loop.h>

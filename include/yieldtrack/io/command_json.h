@@ -1,7 +1,10 @@
 // The JSON files the commands write, assembled in one place so that the CLI
 // and the Python module write the same document for the same inputs:
 //   verify-tracking --output: the result JSON (io/result_json.h) with the
-//     certificate of Theorem 1 in "certificate";
+//     certificate of Theorem 1 in "certificate" and what it covers in
+//     "certificate_covers": {"run": bool, "law": "feedback", "not_covered": [...], "note"}
+//     (tracker/certificate_coverage.h: an open-loop, sampled, noisy, late or
+//     slew-limited run is not the system Theorem 1 is about);
 //   certify --output: {"certificate", "scenario", "validity", "warnings", "lyapunov_check"};
 //   tune --output: {"tuning", "controller" (the tuned block to paste into a scenario), "scenario"}.
 // `source` is what the file names as "scenario" (the CLI: the scenario path).
@@ -11,12 +14,14 @@
 #include <string>
 
 #include <yieldtrack/io/json_util.h>
+#include <yieldtrack/tracker/certificate_coverage.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
 #include <yieldtrack/tracker/tuning.h>
 #include <yieldtrack/tracker/verification.h>
 
 namespace yieldtrack::io {
 
+Json certificate_coverage_to_json(const CertificateCoverage& coverage);
 Json verification_output_json(const VerificationResult& result, const Scenario& scenario,
                               const Certificate& certificate);
 // `series`: also the V series of the Lyapunov check.

@@ -1,6 +1,7 @@
 // The result JSON of verify-tracking:
 // { "plant": {...}, "series": {"t", "y", "y_ref", "dilution", "z1", "z2", "log_error"},
 //   "metrics": {...}, "validity": {...}, "initial_profile": {...}, "warnings": [...],
+//   "reference": {"type", "fit": {...} (a table reference, io/table_reference.h)},
 //   "galerkin": {"residual": [...], "residual_relative": [...], "eigenvalues": [...]},  (galerkin)
 //   "compare": {...},                                                                  (--compare)
 //   "asymptotic_rate": {...},            (io/certificate_json.h; the observed one is
@@ -20,6 +21,8 @@
 namespace yieldtrack::io {
 
 Json validity_to_json(const ValidityReport& report);
+// {"type"} and, for a table reference, "fit" (io/table_reference.h).
+Json reference_to_result_json(const YieldReference& reference);
 Json metrics_to_json(const TrackingMetrics& metrics);
 Json verification_to_json(const VerificationResult& result, const Scenario& scenario);
 // The place for the certificate section (another module computes it).

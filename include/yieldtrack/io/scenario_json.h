@@ -6,7 +6,8 @@
 //              | {"type": "paper_periodic", "mean", "amplitude", "omega"}
 //              | {"type": "polynomial_transition", "from", "to", "duration"}
 //              | {"type": "formula", "y", "derivative", "constants", "tail", "tail_time"}
-//              | {"type": "file", "path"},
+//              | {"type": "file", "path"}
+//              | {"type": "table", "path", "knots", "smoothing"} (io/table_reference.h),
 //   "controller": see io/scenario_blocks.h (gamma, l1, l2 or observer_gains, ...),
 //   "simulation": see io/scenario_blocks.h ("horizon" is required here),
 //   "allow_invalid_reference": false }

@@ -1,0 +1,47 @@
+#include <cstdio>
+
+#include <yieldtrack/tracker/certificate_coverage.h>
+
+namespace yieldtrack {
+namespace {
+
+std::string number(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", value);
+  return buffer;
+}
+
+std::string joined(const std::vector<std::string>& parts) {
+  std::string out;
+  for (const std::string& p : parts) out += (out.empty() ? "" : ", ") + p;
+  return out;
+}
+
+}  // namespace
+
+CertificateCoverage certificate_coverage(const Scenario& s) {
+  CertificateCoverage c;
+  const MeasurementOptions& sensor = s.simulation.measurement;
+  if (s.controller.is_open_loop()) c.not_covered.push_back("open loop");
+  if (s.controller.sample_period > 0)
+    c.not_covered.push_back("sampled data (T = " + number(s.controller.sample_period) + ")");
+  if (sensor.noisy()) c.not_covered.push_back("measured with noise");
+  if (sensor.delay > 0)
+    c.not_covered.push_back("measured late (delay " + number(sensor.delay) + ")");
+  if (s.simulation.actuator.active())
+    c.not_covered.push_back("slew-limited (" + number(s.simulation.actuator.slew) + ")");
+  c.covers_run = c.not_covered.empty();
+  return c;
+}
+
+std::string certificate_summary(const Certificate& c, const CertificateCoverage& coverage) {
+  std::string text = certificate_summary(c);
+  if (coverage.covers_run) return text;
+  const std::string scope = " (feedback law on this reference; this run is " +
+                            joined(coverage.not_covered) + ", not covered)";
+  const std::string head = "certificate";
+  if (text.compare(0, head.size(), head) != 0) return head + scope + ": " + text;
+  return text.insert(head.size(), scope);
+}
+
+}  // namespace yieldtrack
