@@ -23,6 +23,20 @@ Constants parse_constants(const Json& json, const std::string& path) {
   return constants;
 }
 
+// {"time": "h", "biomass": "g/L"}: both optional, non-empty strings.
+ModelUnits parse_units(const Json& json, const std::string& path) {
+  ObjectReader reader(json, path);
+  auto unit = [&reader](const std::string& key) {
+    const std::string value = reader.optional_string(key, "");
+    if (reader.has(key) && value.empty())
+      throw InputError(reader.child_path(key), "\"\"", "must be a non-empty unit name, e.g. \"h\"");
+    return value;
+  };
+  ModelUnits units{unit("time"), unit("biomass")};
+  reader.finish();
+  return units;
+}
+
 }  // namespace
 
 FunctionSpec parse_function_spec(const Json& json, const std::string& path) {
@@ -69,8 +83,25 @@ ModelSpec parse_model_spec(const Json& json, const std::string& path) {
   spec.dilution_max = bounds[1];
   if (const Json* calibrate = reader.optional("calibrate"))
     spec.calibrate = parse_calibration(*calibrate, reader.child_path("calibrate"));
+  if (const Json* units = reader.optional("units"))
+    spec.units = parse_units(*units, reader.child_path("units"));
   reader.finish();
   return spec;
+}
+
+Json units_to_json(const ModelUnits& units) {
+  auto text = [](const std::string& unit) { return unit.empty() ? Json(nullptr) : Json(unit); };
+  return {{"time", text(units.time)}, {"biomass", text(units.biomass)}};
+}
+
+void check_same_units(const ModelUnits& model, const ModelUnits& plant, const std::string& path) {
+  auto check = [&](const std::string& a, const std::string& b, const std::string& key) {
+    if (!a.empty() && !b.empty() && a != b)
+      throw InputError(path + ".units." + key, "\"" + b + "\"",
+                       "must be the planning model's unit \"" + a + "\" (units are labels only)");
+  };
+  check(model.time, plant.time, "time");
+  check(model.biomass, plant.biomass, "biomass");
 }
 
 AgeModel load_model_file(const std::filesystem::path& file) {

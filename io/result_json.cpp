@@ -4,6 +4,7 @@
 
 #include <yieldtrack/io/certificate_json.h>
 #include <yieldtrack/io/loop_json.h>
+#include <yieldtrack/io/model_json.h>
 #include <yieldtrack/io/result_json.h>
 #include <yieldtrack/io/table_reference.h>
 
@@ -107,6 +108,7 @@ Json verification_to_json(const VerificationResult& r, const Scenario& s) {
                             {"output", r.a3.output},
                             {"minimum", r.a3.minimum}};
   out["reference"] = reference_to_result_json(*s.reference);
+  out["units"] = units_to_json(s.model.units);
   out["warnings"] = r.warnings;
   if (r.galerkin) out["galerkin"] = galerkin_to_json(*r.galerkin);
   if (r.comparison) {

@@ -89,8 +89,10 @@ Scenario parse_scenario(const Json& json, const std::filesystem::path& base_dir)
   ObjectReader r(json, "");
   Scenario s;
   s.model = load_model(r.required("model"), base_dir, "model");
-  if (const Json* p = r.optional("plant_model"))
+  if (const Json* p = r.optional("plant_model")) {
     s.plant_model = load_model(*p, base_dir, "plant_model");
+    check_same_units(s.model.units, s.plant_model->units, "plant_model");
+  }
   s.initial_profile =
       parse_initial_profile(r.required("initial_profile"), s.simulated_model(), "initial_profile");
   s.reference = parse_reference(r.required("reference"), base_dir, "reference");

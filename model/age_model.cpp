@@ -135,9 +135,10 @@ std::vector<double> breakpoints(const AgeModel& model) {
 
 AgeModel build_model(const ModelSpec& spec) {
   check_buildable(spec);
-  if (!spec.calibrate) return resolve(spec, spec.constants);
-  AgeModel model = resolve(spec, calibrate(spec, *spec.calibrate));
+  AgeModel model =
+      resolve(spec, spec.calibrate ? calibrate(spec, *spec.calibrate) : spec.constants);
   model.calibration = spec.calibrate;
+  model.units = spec.units;
   return model;
 }
 

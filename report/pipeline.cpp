@@ -81,6 +81,7 @@ ReferencePlot reference_plot(const PipelineSpec& spec, const PipelineResult& res
   const ProductionOptions bounds = plan_production(spec, result);
   plot.y_min = bounds.y_min;
   plot.y_max = bounds.y_max;
+  plot.units = spec.plan.model.units;
   return plot;
 }
 
@@ -177,10 +178,13 @@ PlantOutcome plant_outcome(const ClosedLoopResult& run, const TrackingMetrics& m
 void write_figures(const PipelineSpec& spec, PipelineResult& result, const fs::path& out_dir) {
   std::vector<TrackingRun> runs;
   for (const ClosedLoopResult& run : result.runs) runs.push_back(tracking_run(run));
-  std::optional<DecayBound> bound;
-  if (result.certificate.valid) bound = decay_bound(result.certificate);
-  const DilutionLimits limits{spec.plan.model.dilution_min, spec.plan.model.dilution_max};
-  write_svg(tracking_figure(runs, limits, bound), out_dir / "tracking.svg");
+  TrackingFigureOptions options;
+  if (result.certificate.valid) options.bound = decay_bound(result.certificate);
+  options.limits = {spec.plan.model.dilution_min, spec.plan.model.dilution_max};
+  options.equilibrium_dilution = result.plan.dilution;
+  options.production = plan_production(spec, result);
+  options.units = spec.plan.model.units;
+  write_svg(tracking_figure(runs, options), out_dir / "tracking.svg");
   result.summary.figures.push_back({"Closed-loop tracking on each plant", "tracking.svg"});
   write_svg(reference_figure(reference_plot(spec, result)), out_dir / "reference.svg");
   result.summary.figures.push_back({"Planned reference and its dilution", "reference.svg"});
@@ -191,6 +195,7 @@ void write_figures(const PipelineSpec& spec, PipelineResult& result, const fs::p
     ResidualRun residual;
     residual.t = found->t;
     residual.residual = *result.galerkin_residual;
+    residual.units = spec.plan.model.units;
     write_svg(residual_figure(residual), out_dir / "residual.svg");
     result.summary.figures.push_back({"Galerkin residual r(t)", "residual.svg"});
   }

@@ -3,10 +3,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <string>
 
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/report/plot.h>
@@ -20,6 +24,11 @@ constexpr int kBackground = 0;
 constexpr int kBlack = 1;
 constexpr int kGrid = 2;
 constexpr int kFirstItem = 3;
+// The plot area of a panel, as fractions of its subpage: full width, the
+// legend under the axes (its rows push the bottom up).
+constexpr double kPlotLeft = 0.085, kPlotRight = 0.98, kPlotTop = 0.90;
+constexpr double kPlotWidth = kPlotRight - kPlotLeft, kPlotHeight = 0.55;  // thinning scale
+constexpr double kCharacterMm = 4.6;  // text height (PLplot mm)
 
 Color lighten(Color c, double amount) {
   auto mix = [amount](int v) { return static_cast<int>(std::lround(v + (255 - v) * amount)); };
@@ -165,6 +174,52 @@ void pad_range(double& low, double& high, double minimum_half_width) {
   high += pad;
 }
 
+// Douglas-Peucker in pixel units: drops the points of a polyline that lie
+// within `tolerance` pixels of the line through the points kept around them.
+std::vector<std::size_t> simplified(const Series& s, double x_scale, double y_scale,
+                                    double tolerance) {
+  const std::size_t n = s.x.size();
+  std::vector<bool> keep(n, false);
+  keep.front() = keep.back() = true;
+  std::vector<std::pair<std::size_t, std::size_t>> stack{{0, n - 1}};
+  while (!stack.empty()) {
+    const auto [a, b] = stack.back();
+    stack.pop_back();
+    const double ax = s.x[a] * x_scale, ay = s.y[a] * y_scale;
+    const double dx = s.x[b] * x_scale - ax, dy = s.y[b] * y_scale - ay;
+    const double length = std::hypot(dx, dy);
+    double worst = -1.0;
+    std::size_t at = a;
+    for (std::size_t k = a + 1; k < b; ++k) {
+      const double px = s.x[k] * x_scale - ax, py = s.y[k] * y_scale - ay;
+      const double d = length > 0 ? std::abs(px * dy - py * dx) / length : std::hypot(px, py);
+      if (d > worst) worst = d, at = k;
+    }
+    if (worst > tolerance) {
+      keep[at] = true;
+      stack.push_back({a, at});
+      stack.push_back({at, b});
+    }
+  }
+  std::vector<std::size_t> out;
+  for (std::size_t k = 0; k < n; ++k)
+    if (keep[k]) out.push_back(k);
+  return out;
+}
+
+// Thins every line series to what a screen resolves (a quarter pixel).
+void thin(PreparedPanel& p, const Figure& figure) {
+  const double x_scale = kPlotWidth * figure.width / (p.x_max - p.x_min);
+  const double y_scale = kPlotHeight * figure.panel_height / (p.y_max - p.y_min);
+  for (Series& s : p.panel.series) {
+    if (s.markers || s.x.size() < 3) continue;
+    const std::vector<std::size_t> kept = simplified(s, x_scale, y_scale, 0.25);
+    std::vector<double> x, y;
+    for (std::size_t k : kept) x.push_back(s.x[k]), y.push_back(s.y[k]);
+    s.x = std::move(x), s.y = std::move(y);
+  }
+}
+
 PreparedPanel prepare(const Panel& input, int index, std::vector<std::string>& warnings) {
   check_structure(input, index);
   PreparedPanel out{input};
@@ -208,14 +263,59 @@ struct LegendEntry {
   PLFLT width = 1.0;
 };
 
+// The legend under the plot: columns by the longest text, rows to hold every entry.
+struct LegendLayout {
+  int columns = 1, rows = 0;
+  double plot_bottom = 0.15;  // fraction of the subpage
+};
+
+// Entries with a symbol; notes are written inside the plot, top right.
+std::size_t legend_entries(const Panel& panel) {
+  std::size_t n = 0;
+  for (const Series& s : panel.series) n += !s.label.empty();
+  for (const Band& b : panel.bands) n += !b.label.empty();
+  for (const HLine& h : panel.hlines) n += !h.label.empty();
+  return n;
+}
+
+std::size_t longest_label(const Panel& panel) {
+  std::size_t longest = 0;
+  for (const Series& s : panel.series) longest = std::max(longest, s.label.size());
+  for (const Band& b : panel.bands) longest = std::max(longest, b.label.size());
+  for (const HLine& h : panel.hlines) longest = std::max(longest, h.label.size());
+  return longest;
+}
+
+// Columns by the panel's longest label (about 9 px per character plus the
+// line sample); the plot's bottom is the same in every panel (the most rows).
+LegendLayout legend_layout(const Panel& panel, const std::vector<PreparedPanel>& panels,
+                           const Figure& figure) {
+  auto columns_of = [&figure](const Panel& p) {
+    const double column_px = 9.0 * static_cast<double>(longest_label(p)) + 70.0;
+    return std::clamp(static_cast<int>(figure.width * 0.95 / column_px), 1, 3);
+  };
+  auto rows_of = [&](const Panel& p) {
+    const int columns = columns_of(p);
+    return static_cast<int>((legend_entries(p) + columns - 1) / columns);
+  };
+  int most = 0;
+  for (const PreparedPanel& p : panels) most = std::max(most, rows_of(p.panel));
+  LegendLayout layout;
+  layout.columns = columns_of(panel);
+  layout.rows = rows_of(panel);
+  const double row = 26.0 / figure.panel_height;  // one legend row
+  layout.plot_bottom = std::min(0.55, 0.19 + row * most);
+  return layout;
+}
+
 class PanelDrawer {
  public:
-  PanelDrawer(plstream& pls, const PreparedPanel& prepared, double right_edge)
-      : pls_(pls), prepared_(prepared), panel_(prepared.panel), right_edge_(right_edge) {}
+  PanelDrawer(plstream& pls, const PreparedPanel& prepared, LegendLayout layout)
+      : pls_(pls), prepared_(prepared), panel_(prepared.panel), layout_(layout) {}
 
   void draw() {
     pls_.adv(0);
-    pls_.vpor(0.08, right_edge_, 0.15, 0.88);
+    pls_.vpor(kPlotLeft, kPlotRight, layout_.plot_bottom, kPlotTop);
     pls_.wind(prepared_.x_min, prepared_.x_max, prepared_.y_min, prepared_.y_max);
     draw_bands();
     draw_axes();
@@ -231,17 +331,33 @@ class PanelDrawer {
     return index;
   }
 
+  // Labels of a log axis (world y = log10 of the value): 10^k at every `step`-th decade.
+  static void log_label(PLINT axis, PLFLT value, char* label, PLINT length, PLPointer data) {
+    const int step = *static_cast<const int*>(data);
+    const long k = std::lround(value);
+    if (axis == PL_Y_AXIS && k % step == 0) {
+      std::snprintf(label, static_cast<std::size_t>(length), "10#u%ld#d", k);
+    } else if (axis == PL_Y_AXIS) {
+      label[0] = '\0';
+    } else {
+      std::snprintf(label, static_cast<std::size_t>(length), "%g", value);
+    }
+  }
+
   void draw_axes() {
     pls_.width(0.6);
     pls_.col0(kGrid);
-    // Log axes (PLplot labels every decade) spanning many decades: no minor ticks.
-    const bool y_minor = !(panel_.log_y && prepared_.y_max - prepared_.y_min > 8.0);
-    pls_.box("g", 0.0, 0, panel_.log_y ? "gl" : "g", 0.0, 0);
+    // A log axis has a tick at every decade and labels every decade, or every
+    // 2nd, 3rd... when there are many (readable fonts leave no room for more).
+    const double decades = prepared_.y_max - prepared_.y_min;
+    log_step_ = std::max(1, static_cast<int>(std::ceil(decades / 6.0)));
+    const double y_tick = panel_.log_y ? 1.0 : 0.0;
+    pls_.box("g", 0.0, 0, "g", y_tick, 0);
     pls_.width(1.2);
     pls_.col0(kBlack);
-    const std::string y_options =
-        std::string(y_minor ? "bcnst" : "bcnt") + (panel_.log_y ? "lv" : "v");
-    pls_.box("bcnst", 0.0, 0, y_options.c_str(), 0.0, 0);
+    if (panel_.log_y) pls_.slabelfunc(&PanelDrawer::log_label, &log_step_);
+    pls_.box("bcnst", 0.0, 0, panel_.log_y ? "bcntov" : "bcnstv", y_tick, 0);
+    if (panel_.log_y) pls_.slabelfunc(nullptr, nullptr);
     pls_.lab(escape_text(panel_.x_label).c_str(), escape_text(panel_.y_label).c_str(),
              escape_text(panel_.title).c_str());
   }
@@ -302,8 +418,17 @@ class PanelDrawer {
     pls_.line(n, x, y);
   }
 
+  // Notes (no symbol) right-aligned inside the plot's top right corner.
+  void draw_notes() {
+    pls_.col0(kBlack);
+    for (std::size_t i = 0; i < panel_.notes.size(); ++i) {
+      pls_.mtex("t", -1.5 - 1.3 * static_cast<double>(i), 0.99, 1.0,
+                escape_text(panel_.notes[i]).c_str());
+    }
+  }
+
   void draw_legend() {
-    for (const std::string& note : panel_.notes) legend_.push_back({PL_LEGEND_NONE, note});
+    draw_notes();
     if (legend_.empty()) return;
     const std::size_t n = legend_.size();
     std::vector<PLINT> options(n), colors(n), styles(n), text_colors(n, kBlack), patterns(n, 0);
@@ -321,35 +446,25 @@ class PanelDrawer {
     PLFLT legend_width = 0, legend_height = 0;
     pls_.width(1.0);
     pls_.lsty(1);
-    pls_.legend(&legend_width, &legend_height, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-                PL_POSITION_SUBPAGE | PL_POSITION_INSIDE | PL_POSITION_RIGHT, 0.01, 0.0, 0.07,
-                kBackground, kBlack, 1, 0, 0, static_cast<PLINT>(n), options.data(), 0.6, 0.75, 1.8,
-                0.0, text_colors.data(), text_pointers.data(), colors.data(), patterns.data(),
-                box_scales.data(), box_widths.data(), colors.data(), styles.data(), widths.data(),
-                nullptr, nullptr, nullptr, nullptr);
+    const PLINT columns = std::min<PLINT>(layout_.columns, static_cast<PLINT>(n));
+    const PLINT rows = static_cast<PLINT>((n + columns - 1) / columns);
+    pls_.legend(&legend_width, &legend_height, PL_LEGEND_ROW_MAJOR,
+                PL_POSITION_SUBPAGE | PL_POSITION_INSIDE | PL_POSITION_BOTTOM, 0.0, 0.01, 0.05,
+                kBackground, kBlack, 1, rows, columns, static_cast<PLINT>(n), options.data(), 0.6,
+                0.9, 1.6, 0.0, text_colors.data(), text_pointers.data(), colors.data(),
+                patterns.data(), box_scales.data(), box_widths.data(), colors.data(), styles.data(),
+                widths.data(), nullptr, nullptr, nullptr, nullptr);
   }
 
   plstream& pls_;
   const PreparedPanel& prepared_;
   const Panel& panel_;
-  double right_edge_;
+  LegendLayout layout_;
+  int log_step_ = 1;
   PLINT next_index_ = kFirstItem;
   int palette_next_ = 0;
   std::vector<LegendEntry> legend_;
 };
-
-// The right edge of every plot: room for the longest legend line (a
-// character-count estimate), the same in all panels so the axes align.
-double plot_right_edge(const std::vector<PreparedPanel>& panels) {
-  std::size_t longest = 0;
-  for (const PreparedPanel& p : panels) {
-    for (const Series& s : p.panel.series) longest = std::max(longest, s.label.size());
-    for (const Band& b : p.panel.bands) longest = std::max(longest, b.label.size());
-    for (const HLine& h : p.panel.hlines) longest = std::max(longest, h.label.size());
-    for (const std::string& n : p.panel.notes) longest = std::max(longest, n.size());
-  }
-  return std::clamp(0.85 - 0.0085 * static_cast<double>(longest), 0.45, 0.68);
-}
 
 int items_in(const Panel& panel) {
   return static_cast<int>(panel.series.size() + panel.bands.size() + panel.hlines.size());
@@ -377,9 +492,73 @@ void render(const std::vector<PreparedPanel>& panels, const Figure& figure, cons
   pls.init();
   pls.scol0(kBlack, 0, 0, 0);
   pls.scol0(kGrid, 225, 225, 225);
-  pls.schr(3.9, 1.0);  // mm; fixed, so text does not grow when there are fewer panels
-  const double right_edge = plot_right_edge(panels);
-  for (const PreparedPanel& p : panels) PanelDrawer(pls, p, right_edge).draw();
+  pls.schr(kCharacterMm, 1.0);  // mm; fixed, so text does not grow when there are fewer panels
+  for (const PreparedPanel& p : panels)
+    PanelDrawer(pls, p, legend_layout(p.panel, panels, figure)).draw();
+}
+
+// PLplot's SVG driver writes every dash of a dashed line as a <polyline> of
+// its own (~150 bytes each). Consecutive polylines with the same stroke are
+// merged into one <path> (one "M" per polyline): the same drawing, a fraction
+// of the size.
+struct Polyline {
+  std::string style, points;  // the attributes before points="..."; the points
+};
+
+std::optional<Polyline> parse_polyline(const std::string& svg, std::size_t at, std::size_t& end) {
+  static const std::string open = "<polyline", key = "points=\"";
+  if (svg.compare(at, open.size(), open) != 0) return std::nullopt;
+  end = svg.find("/>", at);
+  const std::size_t p = svg.find(key, at);
+  if (end == std::string::npos || p == std::string::npos || p > end) return std::nullopt;
+  const std::size_t close = svg.find('"', p + key.size());
+  if (close == std::string::npos || close > end) return std::nullopt;
+  end += 2;
+  return Polyline{svg.substr(at + open.size(), p - at - open.size()),
+                  svg.substr(p + key.size(), close - p - key.size())};
+}
+
+std::string compact_svg(const std::string& svg) {
+  std::string out;
+  out.reserve(svg.size() / 2);
+  std::size_t i = 0;
+  while (i < svg.size()) {
+    const std::size_t at = svg.find("<polyline", i);
+    if (at == std::string::npos) break;
+    out.append(svg, i, at - i);
+    std::size_t end = 0;
+    std::optional<Polyline> first = parse_polyline(svg, at, end);
+    if (!first) {
+      out.append(svg, at, 9);
+      i = at + 9;
+      continue;
+    }
+    std::string d = "M" + first->points;
+    for (;;) {  // the following polylines with the same style
+      const std::size_t next = svg.find_first_not_of(" \t\r\n", end);
+      std::size_t next_end = 0;
+      const std::optional<Polyline> more =
+          next == std::string::npos ? std::nullopt : parse_polyline(svg, next, next_end);
+      if (!more || more->style != first->style) break;
+      d += " M" + more->points;
+      end = next_end;
+    }
+    out += "<path" + first->style + "d=\"" + d + "\"/>";
+    i = end;
+  }
+  out.append(svg, i, std::string::npos);
+  return out;
+}
+
+void compact_svg_file(const fs::path& file) {
+  std::string svg;
+  {
+    std::ifstream in(file, std::ios::binary);
+    svg.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const std::string compact = compact_svg(svg);
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out << compact;
 }
 
 void check_figure_size(const Figure& figure) {
@@ -398,6 +577,7 @@ std::vector<PreparedPanel> prepare_all(const Figure& figure, PlotSummary& summar
   std::vector<PreparedPanel> prepared;
   for (std::size_t i = 0; i < figure.panels.size(); ++i) {
     prepared.push_back(prepare(figure.panels[i], static_cast<int>(i), summary.warnings));
+    thin(prepared.back(), figure);
   }
   return prepared;
 }
@@ -433,6 +613,7 @@ PlotSummary write_svg(const Figure& figure, const fs::path& file) {
     if (!probe) throw InputError(file.string(), "", "cannot write the output file");
   }
   render(prepared, figure, temporary);
+  compact_svg_file(temporary);
   std::error_code ec;
   if (fs::file_size(temporary, ec) == 0 || ec) {
     fs::remove(temporary, ec);

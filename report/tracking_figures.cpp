@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/report/tracking_figures.h>
@@ -72,97 +73,194 @@ std::vector<double> absolute(const std::vector<double>& v) {
   return out;
 }
 
-std::vector<HLine> dilution_lines(const DilutionLimits& limits) {
-  return {HLine{"D_min = " + format_number(limits.min), limits.min, Color{90, 90, 90},
-                LineStyle::kDashed, 1.5},
-          HLine{"D_max = " + format_number(limits.max), limits.max, Color{90, 90, 90},
-                LineStyle::kDotted, 1.5}};
+// A number for a legend: 4 significant digits ("D* = 0.2029").
+std::string short_number(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", value);
+  return buffer;
 }
 
-Panel output_panel(const std::vector<TrackingRun>& runs) {
-  Panel panel = make_panel("(a) Output tracking", "t", "y(t)", false);
+const Color kLimitColor{90, 90, 90};
+const Color kRateColor{44, 160, 44};
+
+std::vector<HLine> dilution_lines(const DilutionLimits& limits) {
+  return {HLine{"D_min = " + short_number(limits.min), limits.min, kLimitColor, LineStyle::kDashed,
+                1.5},
+          HLine{"D_max = " + short_number(limits.max), limits.max, kLimitColor, LineStyle::kDotted,
+                1.5}};
+}
+
+Panel output_panel(const std::vector<TrackingRun>& runs, const TrackingFigureOptions& o) {
+  Panel panel =
+      make_panel("(a) Output tracking", time_label(o.units), biomass_label("y", o.units), false);
   for (std::size_t i = 0; i < runs.size(); ++i) {
     panel.series.push_back(
         make_series("y, " + runs[i].plant, runs[i].t, runs[i].y, plant_color(i), plant_style(i)));
   }
   panel.series.push_back(make_series("y_ref", runs.front().t, runs.front().y_ref, kReferenceColor,
                                      LineStyle::kDashed, 1.5));
+  if (o.production.y_min)
+    panel.hlines.push_back(HLine{"y_min = " + short_number(*o.production.y_min),
+                                 *o.production.y_min, kLimitColor, LineStyle::kDashed, 1.5});
+  if (o.production.y_max)
+    panel.hlines.push_back(HLine{"y_max = " + short_number(*o.production.y_max),
+                                 *o.production.y_max, kLimitColor, LineStyle::kDotted, 1.5});
   return panel;
 }
 
-Panel dilution_panel(const std::vector<TrackingRun>& runs, const DilutionLimits& limits) {
-  Panel panel = make_panel("(b) Dilution rate (input)", "t", "D(t) [1/time]", false);
-  panel.hlines = dilution_lines(limits);
+// D_ref = D* - y_ref'/y_ref = D* + D_FF along the first run's times.
+std::vector<double> reference_dilution(const TrackingRun& run, double equilibrium) {
+  std::vector<double> d(run.feedforward.size());
+  std::transform(run.feedforward.begin(), run.feedforward.end(), d.begin(),
+                 [equilibrium](double ff) { return equilibrium + ff; });
+  return d;
+}
+
+Panel dilution_panel(const std::vector<TrackingRun>& runs, const TrackingFigureOptions& o) {
+  Panel panel =
+      make_panel("(b) Dilution rate (input)", time_label(o.units), rate_label("D", o.units), false);
+  panel.hlines = dilution_lines(o.limits);
   for (std::size_t i = 0; i < runs.size(); ++i) {
     panel.series.push_back(make_series("D, " + runs[i].plant, runs[i].t, runs[i].dilution,
                                        plant_color(i), plant_style(i)));
   }
-  if (!runs.front().feedforward.empty()) {
-    panel.series.push_back(make_series("D_FF = -y_ref'/y_ref", runs.front().t,
-                                       runs.front().feedforward, kReferenceColor,
-                                       LineStyle::kDotted, 1.5));
+  if (o.equilibrium_dilution && !runs.front().feedforward.empty()) {
+    panel.series.push_back(make_series(
+        "D_ref = D* - y_ref'/y_ref (D* = " + short_number(*o.equilibrium_dilution) + ")",
+        runs.front().t, reference_dilution(runs.front(), *o.equilibrium_dilution), kReferenceColor,
+        LineStyle::kDashed, 1.5));
   }
   return panel;
 }
 
-// The certified bound kappa e^{-L t/4}, or its slope through the initial error.
+// The theorem's bound kappa e^{-L t/4} when it comes within two decades of the
+// data by the end of the run; otherwise a note with kappa and L/4 (no line).
 void add_bound(Panel& panel, const std::vector<TrackingRun>& runs, const DecayBound& bound) {
   const std::vector<double>& t = runs.front().t;
-  double initial = 0.0, largest = 0.0;
-  for (const TrackingRun& run : runs) {
-    initial = std::max(initial, std::abs(run.log_error.front()));
+  double largest = 0.0;
+  for (const TrackingRun& run : runs)
     for (double e : run.log_error) largest = std::max(largest, std::abs(e));
-  }
-  const double t_end = t.back();
   const double log10_at_end =
-      bound.log10_kappa - bound.decay_rate * (t_end - t.front()) / std::log(10.0);
-  const std::string rate_text = "L/4 = " + fixed(bound.decay_rate, 4);
-  Series curve{"", t, std::vector<double>(t.size()), kBoundColor, LineStyle::kDashed, 2.0};
-  const bool full =
+      bound.log10_kappa - bound.decay_rate * (t.back() - t.front()) / std::log(10.0);
+  const std::string rate_text = "L/4 = " + short_number(bound.decay_rate);
+  const bool on_scale =
       bound.log10_kappa < 300.0 && largest > 0.0 && log10_at_end <= std::log10(largest) + 2.0;
-  const double anchor_log10 =
-      full ? bound.log10_kappa
-           : std::log10(std::max(initial > 0.0 ? initial : largest, kErrorFloor));
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    curve.y[k] =
-        std::pow(10.0, anchor_log10 - bound.decay_rate * (t[k] - t.front()) / std::log(10.0));
-  }
-  if (full) {
-    curve.label = "bound kappa e^{-Lt/4}, " + rate_text;
+  if (on_scale) {
+    Series curve{"certified bound kappa e^{-Lt/4} (Theorem 1), " + rate_text,
+                 t,
+                 std::vector<double>(t.size()),
+                 kBoundColor,
+                 LineStyle::kDotted,
+                 2.5};
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      curve.y[k] = std::pow(
+          10.0, bound.log10_kappa - bound.decay_rate * (t[k] - t.front()) / std::log(10.0));
+    }
+    panel.series.push_back(curve);
   } else {
-    curve.label = "certified slope, " + rate_text;
-    panel.notes.push_back("kappa(z0=" + format_number(bound.deviation) + ") = 1e" +
-                          fixed(bound.log10_kappa, 1) + " (bound off scale)");
+    panel.notes.push_back(
+        "certified bound kappa e^{-Lt/4}: kappa(z0=" + short_number(bound.deviation) + ") = 1e" +
+        fixed(bound.log10_kappa, 1) + ", " + rate_text + " (above the panel)");
   }
-  panel.notes.push_back("L = " + fixed(bound.rate, 4) + ", limited by " + bound.binding);
-  panel.series.push_back(curve);
+  panel.notes.push_back("L = " + short_number(bound.rate) + ", limited by " + bound.binding);
 }
 
-Panel error_panel(const std::vector<TrackingRun>& runs, const std::optional<DecayBound>& bound) {
-  Panel panel = make_panel("(c) Tracking error", "t", "|ln(y/y_ref)|", true);
+// C e^{-r t} on the fit window, C the smallest with the observed |e| below it there.
+void add_sharp_rate(Panel& panel, const TrackingRun& run, const SharpRateLine& sharp) {
+  double log_c = -INFINITY;
+  for (std::size_t k = 0; k < run.t.size(); ++k) {
+    if (run.t[k] < sharp.from || run.t[k] > sharp.to || run.log_error[k] == 0.0) continue;
+    log_c = std::max(log_c, std::log(std::abs(run.log_error[k])) + sharp.rate * run.t[k]);
+  }
+  if (!std::isfinite(log_c)) return;
+  Series line{"sharp rate r = " + short_number(sharp.rate) + " (" + sharp.limited_by + ")",
+              {},
+              {},
+              kRateColor,
+              LineStyle::kDashed,
+              2.0};
+  for (std::size_t k = 0; k < run.t.size(); ++k) {
+    if (run.t[k] < sharp.from || run.t[k] > sharp.to) continue;
+    line.x.push_back(run.t[k]);
+    line.y.push_back(std::max(std::exp(log_c - sharp.rate * run.t[k]), kErrorFloor));
+  }
+  if (line.x.size() >= 2) panel.series.push_back(line);
+}
+
+Panel error_panel(const std::vector<TrackingRun>& runs, const TrackingFigureOptions& o) {
+  Panel panel = make_panel("(c) Tracking error", time_label(o.units), "|ln(y/y_ref)|", true);
   panel.log_floor = kErrorFloor;
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    panel.series.push_back(make_series("|ln(y/y_ref)|, " + runs[i].plant, runs[i].t,
-                                       absolute(runs[i].log_error), plant_color(i),
-                                       plant_style(i)));
+    panel.series.push_back(make_series("observed |ln(y/y_ref)|, " + runs[i].plant, runs[i].t,
+                                       absolute(runs[i].log_error), plant_color(i), plant_style(i),
+                                       1.5));
   }
-  if (bound) {
-    add_bound(panel, runs, *bound);
+  if (o.sharp_rate) add_sharp_rate(panel, runs.front(), *o.sharp_rate);
+  if (o.bound) {
+    add_bound(panel, runs, *o.bound);
   } else {
-    panel.notes.push_back("no certificate: bound omitted");
+    panel.notes.push_back("no valid certificate: bound omitted");
   }
   return panel;
+}
+
+std::vector<double> sampled(const AgeFunction& f, const std::vector<double>& t) {
+  std::vector<double> out(t.size());
+  std::transform(t.begin(), t.end(), out.begin(), [&f](double time) { return f(time); });
+  return out;
+}
+
+std::vector<double> product(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<double> out(a.size());
+  std::transform(a.begin(), a.end(), b.begin(), out.begin(), std::multiplies<>());
+  return out;
+}
+
+// (d) D y achieved and planned with the demand; (e) the price.
+void add_production_panels(std::vector<Panel>& panels, const std::vector<TrackingRun>& runs,
+                           const TrackingFigureOptions& o) {
+  const ProductionOptions& p = o.production;
+  if (!p.weight && !p.demand) return;
+  const std::vector<double>& t = runs.front().t;
+  Panel harvest = make_panel("(d) Harvest rate", time_label(o.units),
+                             with_unit("D y", flow_unit(o.units)), false);
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    harvest.series.push_back(make_series("achieved D y, " + runs[i].plant, runs[i].t,
+                                         product(runs[i].dilution, runs[i].y), plant_color(i),
+                                         plant_style(i)));
+  if (o.equilibrium_dilution && !runs.front().feedforward.empty())
+    harvest.series.push_back(make_series(
+        "planned D_ref y_ref", t,
+        product(reference_dilution(runs.front(), *o.equilibrium_dilution), runs.front().y_ref),
+        kReferenceColor, LineStyle::kDashed, 1.5));
+  if (p.demand)
+    harvest.series.push_back(make_series("demand d(t)", t, sampled(*p.demand, t),
+                                         Color{255, 127, 14}, LineStyle::kDotted, 2.0));
+  panels.push_back(harvest);
+  if (!p.weight) return;
+  Panel price = make_panel("(e) Price of the harvest", time_label(o.units), "w(t)", false);
+  price.series.push_back(make_series("price w(t)", t, sampled(*p.weight, t), Color{148, 103, 189}));
+  panels.push_back(price);
 }
 
 }  // namespace
 
-Figure tracking_figure(const std::vector<TrackingRun>& runs, const DilutionLimits& limits,
-                       const std::optional<DecayBound>& bound) {
+Figure tracking_figure(const std::vector<TrackingRun>& runs, const TrackingFigureOptions& options) {
   if (runs.empty()) throw InputError("tracking", "[]", "needs at least one closed-loop run");
   for (const TrackingRun& run : runs) check_run(run);
   Figure figure;
-  figure.panels = {output_panel(runs), dilution_panel(runs, limits), error_panel(runs, bound)};
+  figure.panels = {output_panel(runs, options), dilution_panel(runs, options),
+                   error_panel(runs, options)};
+  add_production_panels(figure.panels, runs, options);
   return figure;
+}
+
+Figure tracking_figure(const std::vector<TrackingRun>& runs, const DilutionLimits& limits,
+                       const std::optional<DecayBound>& bound) {
+  TrackingFigureOptions options;
+  options.limits = limits;
+  options.bound = bound;
+  return tracking_figure(runs, options);
 }
 
 Figure reference_figure(const ReferencePlot& reference) {
@@ -171,7 +269,9 @@ Figure reference_figure(const ReferencePlot& reference) {
   }
   require_same_length(reference.t, reference.y_ref, "reference.y_ref");
   require_same_length(reference.t, reference.log_derivative, "reference.log_derivative");
-  Panel yield = make_panel("(a) Planned yield reference", "t", "y_ref(t)", false);
+  const ModelUnits& u = reference.units;
+  Panel yield =
+      make_panel("(a) Planned yield reference", time_label(u), biomass_label("y_ref", u), false);
   if (reference.y_min || reference.y_max) {
     const double low = reference.y_min.value_or(0.0);
     const double high =
@@ -180,15 +280,16 @@ Figure reference_figure(const ReferencePlot& reference) {
   }
   yield.series.push_back(make_series("y_ref", reference.t, reference.y_ref, palette_color(0)));
 
-  Panel dilution = make_panel("(b) Dilution along the reference", "t", "D_ref(t) [1/time]", false);
+  Panel dilution =
+      make_panel("(b) Dilution along the reference", time_label(u), rate_label("D_ref", u), false);
   const double low = reference.limits.min + reference.margin;
   const double high = reference.limits.max - reference.margin;
   if (low <= high) {
-    dilution.bands.push_back(Band{"D_min+m <= D <= D_max-m, m = " + format_number(reference.margin),
+    dilution.bands.push_back(Band{"D_min+m <= D <= D_max-m, m = " + short_number(reference.margin),
                                   low, high, Color{199, 233, 192}});
   }
   dilution.hlines = dilution_lines(reference.limits);
-  dilution.hlines.push_back(HLine{"D* = " + format_number(reference.equilibrium_dilution),
+  dilution.hlines.push_back(HLine{"D* = " + short_number(reference.equilibrium_dilution),
                                   reference.equilibrium_dilution, Color{0, 0, 0}, LineStyle::kSolid,
                                   0.8});
   std::vector<double> d_ref(reference.t.size());
@@ -206,7 +307,8 @@ Figure residual_figure(const ResidualRun& residual) {
     throw InputError("residual.t", std::to_string(residual.t.size()), "needs >= 2 times");
   }
   require_same_length(residual.t, residual.residual, "residual.residual");
-  Panel panel = make_panel("Galerkin residual (section 6)", "t", "r(t) = ||R[t]||_2", true);
+  Panel panel = make_panel("Galerkin residual (section 6)", time_label(residual.units),
+                           "r(t) = ||R[t]||_2", true);
   panel.series.push_back(
       make_series("r(t), " + residual.plant, residual.t, residual.residual, palette_color(0)));
   if (!residual.relative.empty()) {

@@ -1,12 +1,38 @@
 #include <algorithm>
+#include <cmath>
 
 #include <yieldtrack/report/plot.h>
 #include <yieldtrack/report/tracking_figures.h>
 #include <yieldtrack/report/verification_figures.h>
 
 namespace yieldtrack::report {
+namespace {
 
 namespace fs = std::filesystem;
+
+TrackingFigureOptions figure_options(const VerificationResult& result, const Scenario& scenario,
+                                     const Certificate* certificate) {
+  TrackingFigureOptions o;
+  o.limits = {scenario.model.dilution_min, scenario.model.dilution_max};
+  o.equilibrium_dilution = result.planning_dilution;
+  if (certificate != nullptr && certificate->valid) o.bound = decay_bound(*certificate);
+  if (result.metrics.decay_rate && std::isfinite(result.asymptotic_rate.value))
+    o.sharp_rate = SharpRateLine{result.asymptotic_rate.value, result.metrics.decay_fit_start,
+                                 result.metrics.decay_fit_end, result.asymptotic_rate.limited_by};
+  o.production = scenario.simulation.production;
+  o.units = scenario.model.units;
+  return o;
+}
+
+// The runs drawn: both plants with --compare (the scenario's plant first), else the one run.
+std::vector<TrackingRun> drawn_runs(const VerificationResult& result) {
+  std::vector<TrackingRun> runs{tracking_run(result.run)};
+  for (const ClosedLoopResult& other : result.compared_runs)
+    if (other.plant != result.run.plant) runs.push_back(tracking_run(other));
+  return runs;
+}
+
+}  // namespace
 
 std::vector<fs::path> write_verification_figures(const VerificationResult& result,
                                                  const Scenario& scenario,
@@ -14,11 +40,9 @@ std::vector<fs::path> write_verification_figures(const VerificationResult& resul
                                                  const fs::path& dir) {
   fs::create_directories(dir);
   std::vector<fs::path> files;
-  std::optional<DecayBound> bound;
-  if (certificate != nullptr && certificate->valid) bound = decay_bound(*certificate);
-  const DilutionLimits limits{scenario.model.dilution_min, scenario.model.dilution_max};
   files.push_back(dir / "tracking.svg");
-  write_svg(tracking_figure({tracking_run(result.run)}, limits, bound), files.back());
+  write_svg(tracking_figure(drawn_runs(result), figure_options(result, scenario, certificate)),
+            files.back());
 
   ReferencePlot plot;
   const int n = 800;
@@ -30,7 +54,10 @@ std::vector<fs::path> write_verification_figures(const VerificationResult& resul
     plot.log_derivative.push_back(scenario.reference->log_derivative(t));
   }
   plot.equilibrium_dilution = result.planning_dilution;
-  plot.limits = limits;
+  plot.limits = {scenario.model.dilution_min, scenario.model.dilution_max};
+  plot.y_min = scenario.simulation.production.y_min;
+  plot.y_max = scenario.simulation.production.y_max;
+  plot.units = scenario.model.units;
   files.push_back(dir / "reference.svg");
   write_svg(reference_figure(plot), files.back());
 
@@ -39,6 +66,7 @@ std::vector<fs::path> write_verification_figures(const VerificationResult& resul
     residual.t = result.run.t;
     residual.residual = result.galerkin->residual;
     residual.relative = result.galerkin->residual_relative;
+    residual.units = scenario.model.units;
     files.push_back(dir / "residual.svg");
     write_svg(residual_figure(residual), files.back());
   }

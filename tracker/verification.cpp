@@ -173,7 +173,8 @@ VerificationResult verify_tracking(const Scenario& s, const VerificationOptions&
     auto other = [&](const std::string& name) {
       return name == result.run.plant ? result.run : run_plant(name, resolved, plant_eq, x0).run;
     };
-    result.comparison = compare_runs(other("characteristics"), other("galerkin"));
+    result.compared_runs = {other("characteristics"), other("galerkin")};
+    result.comparison = compare_runs(result.compared_runs[0], result.compared_runs[1]);
     if (result.comparison->max_relative_difference_y > 1e-3) {
       result.warnings.push_back(
           "compare: galerkin differs from the exact plant by " +

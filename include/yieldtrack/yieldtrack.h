@@ -50,6 +50,7 @@
 #include <yieldtrack/model/references.h>
 #include <yieldtrack/model/spectrum.h>
 #include <yieldtrack/model/table_reference.h>
+#include <yieldtrack/model/units.h>
 #include <yieldtrack/model/validity.h>
 #include <yieldtrack/planner/nlp_problem.h>
 #include <yieldtrack/planner/plan_problem.h>

@@ -44,31 +44,48 @@ const Series& series_labelled(const Panel& panel, const std::string& prefix) {
   throw std::runtime_error("no series " + prefix);
 }
 
-TEST(TrackingFigure, HasThePanelsLabelsAndLegendOfIssue6) {
+TrackingFigureOptions paper_options() {
+  TrackingFigureOptions o;
+  o.limits = {0.5, 1.5};
+  o.equilibrium_dilution = 0.20292823077327188;
+  o.units = {"h", "g/L"};
+  return o;
+}
+
+TEST(TrackingFigure, BothPlantsUnitsRoundedLegendsAndTheReferenceDilution) {
   testing::TempDir dir;
-  const DecayBound bound{0.4, 0.1, 0.5, 0.1, "reference"};
-  const Figure figure = tracking_figure(
-      {synthetic_run("characteristics", 0.5), synthetic_run("galerkin", 0.6)}, {0.5, 1.5}, bound);
+  TrackingFigureOptions o = paper_options();
+  o.bound = DecayBound{0.4, 0.1, 0.5, 0.1, "reference"};
+  const TrackingRun exact = synthetic_run("characteristics", 0.5);
+  const Figure figure = tracking_figure({exact, synthetic_run("galerkin", 0.6)}, o);
   ASSERT_EQ(figure.panels.size(), 3u);
   EXPECT_TRUE(figure.panels[2].log_y);
+  // (b): D of both plants and D_ref = D* - y_ref'/y_ref = D* + D_FF, not D_FF
+  const Series& d_ref = series_labelled(figure.panels[1], "D_ref = D* - y_ref'/y_ref");
+  for (std::size_t k = 0; k < exact.t.size(); ++k)
+    EXPECT_NEAR(d_ref.y[k], 0.20292823077327188 + exact.feedforward[k], 1e-15);
   const fs::path file = dir.path / "tracking.svg";
   write_svg(figure, file);
   const std::string svg = testing::read_text_file(file);
   ASSERT_TRUE(testing::svg_well_formed(svg));
   const auto texts = testing::svg_texts(svg);
   for (const char* piece :
-       {"y(t)", "D(t) [1/time]", "|ln(y/y_ref)|", "y, characteristics", "y, galerkin", "y_ref",
-        "D_min = 0.5", "D_max = 1.5", "D_FF", "L/4 = 0.1000", "limited by reference"}) {
+       {"t [h]", "y [g/L]", "D [1/h]", "|ln(y/y_ref)|", "y, characteristics", "y, galerkin",
+        "D, galerkin", "observed |ln(y/y_ref)|, galerkin", "y_ref", "D_min = 0.5", "D_max = 1.5",
+        "(D* = 0.2029)", "L/4 = 0.1", "limited by reference"}) {
     EXPECT_TRUE(contains_text(texts, piece)) << piece;
   }
-  EXPECT_GT(testing::count_non_white(testing::render_png(file, dir.path / "t.png")), 10000);
+  EXPECT_FALSE(contains_text(texts, "D_FF"));
+  EXPECT_FALSE(contains_text(texts, "0.20292823"));  // rounded to 4 digits
 }
 
-TEST(TrackingFigure, DrawsTheFullBoundWhenKappaIsOnScale) {
-  const DecayBound bound{0.4, 0.1, std::log10(2.0), 0.1, "observer"};
-  const Figure figure = tracking_figure({synthetic_run("characteristics", 0.5)}, {0.5, 1.5}, bound);
-  const Series& curve = series_labelled(figure.panels[2], "bound kappa");
-  EXPECT_NEAR(curve.y.front(), 2.0, 1e-12);
+TEST(TrackingFigure, DrawsTheTheoremsBoundWhenItComesOnScale) {
+  TrackingFigureOptions o = paper_options();
+  o.bound = DecayBound{0.4, 0.1, std::log10(2.0), 0.1, "observer"};
+  const Figure figure = tracking_figure({synthetic_run("characteristics", 0.5)}, o);
+  const Series& curve = series_labelled(figure.panels[2], "certified bound kappa");
+  EXPECT_EQ(curve.style, LineStyle::kDotted);  // not styled like the data
+  EXPECT_NEAR(curve.y.front(), 2.0, 1e-12);    // kappa, not |e(0)|
   // kappa e^{-L t/4}: the ratio over one output step is e^{-0.1 dt}.
   for (std::size_t k = 1; k < curve.y.size(); ++k) {
     EXPECT_NEAR(curve.y[k] / curve.y[k - 1], std::exp(-0.1 * (curve.x[k] - curve.x[k - 1])), 1e-12);
@@ -78,30 +95,97 @@ TEST(TrackingFigure, DrawsTheFullBoundWhenKappaIsOnScale) {
   for (std::size_t k = 0; k < error.y.size(); ++k) EXPECT_LE(error.y[k], curve.y[k]);
 }
 
-TEST(TrackingFigure, AnAstronomicalKappaGivesTheCertifiedSlopeAndSaysSo) {
-  const DecayBound bound{0.4, 0.1, 57.3, 0.1, "internal"};
-  const Figure figure = tracking_figure({synthetic_run("characteristics", 0.5)}, {0.5, 1.5}, bound);
-  const Series& slope = series_labelled(figure.panels[2], "certified slope");
-  EXPECT_NEAR(slope.y.front(), 0.5, 1e-12);  // through |e(0)|
+TEST(TrackingFigure, AnAstronomicalKappaIsANoteNotALineThroughTheData) {
+  TrackingFigureOptions o = paper_options();
+  o.bound = DecayBound{0.4, 0.1, 2427.0, 0.1, "internal"};
+  const Figure figure = tracking_figure({synthetic_run("characteristics", 0.5)}, o);
+  for (const Series& s : figure.panels[2].series)
+    EXPECT_EQ(s.label.find("certified"), std::string::npos);
   const auto& notes = figure.panels[2].notes;
   EXPECT_TRUE(std::any_of(notes.begin(), notes.end(), [](const std::string& n) {
-    return n.find("1e57.3") != std::string::npos && n.find("bound off scale") != std::string::npos;
+    return n.find("1e2427.0") != std::string::npos &&
+           n.find("above the panel") != std::string::npos;
   }));
 }
 
+TEST(TrackingFigure, SharpRateIsTheSmallestExponentialAboveTheObservedErrorOnTheFitWindow) {
+  TrackingFigureOptions o = paper_options();
+  o.sharp_rate = SharpRateLine{1.0, 1.0, 8.0, "controller"};
+  const TrackingRun run = synthetic_run("characteristics", 0.5);  // |e| = 0.5 e^{-t} |cos 3t|
+  const Figure figure = tracking_figure({run}, o);
+  const Series& line = series_labelled(figure.panels[2], "sharp rate r = 1 (controller)");
+  EXPECT_EQ(line.style, LineStyle::kDashed);
+  EXPECT_GE(line.x.front(), 1.0);
+  EXPECT_LE(line.x.back(), 8.0);
+  double closest = INFINITY;
+  for (std::size_t k = 0; k < line.x.size(); ++k) {
+    const double e = 0.5 * std::exp(-line.x[k]) * std::abs(std::cos(3 * line.x[k]));
+    EXPECT_GE(line.y[k], e * (1 - 1e-12));
+    closest = std::min(closest, line.y[k] / e);
+    // the envelope of 0.5 e^{-t} |cos 3t| at rate 1 is 0.5 e^{-t} (|cos| reaches 1 on the grid)
+    EXPECT_NEAR(line.y[k], 0.5 * std::exp(-line.x[k]), 0.5 * std::exp(-line.x[k]) * 2e-3);
+  }
+  EXPECT_NEAR(closest, 1.0, 1e-12);  // it touches the data
+}
+
 TEST(TrackingFigure, WithoutCertificateTheBoundIsOmittedAndTheLegendSaysSo) {
-  const Figure figure =
-      tracking_figure({synthetic_run("characteristics", 0.5)}, {0.5, 1.5}, std::nullopt);
+  const Figure figure = tracking_figure({synthetic_run("characteristics", 0.5)}, paper_options());
   EXPECT_EQ(figure.panels[2].series.size(), 1u);
   ASSERT_EQ(figure.panels[2].notes.size(), 1u);
-  EXPECT_EQ(figure.panels[2].notes[0], "no certificate: bound omitted");
+  EXPECT_EQ(figure.panels[2].notes[0], "no valid certificate: bound omitted");
+}
+
+TEST(TrackingFigure, DemandAndPricePlansGetProductionPanelsAndCapacityBounds) {
+  TrackingFigureOptions o = paper_options();
+  o.production.demand = AgeFunction::formula("1.2 + 0.1*t", {}, "d", "t");
+  o.production.weight = AgeFunction::formula("1 + 0.8*sin(pi*t)", {}, "w", "t");
+  o.production.y_min = 1.0;
+  o.production.y_max = 3.0;
+  const TrackingRun run = synthetic_run("characteristics", 0.5);
+  const Figure figure = tracking_figure({run}, o);
+  ASSERT_EQ(figure.panels.size(), 5u);
+  const Panel& harvest = figure.panels[3];
+  EXPECT_EQ(harvest.y_label, "D y [g/L/h]");
+  const Series& achieved = series_labelled(harvest, "achieved D y");
+  const Series& planned = series_labelled(harvest, "planned D_ref y_ref");
+  const Series& demand = series_labelled(harvest, "demand d(t)");
+  for (std::size_t k = 0; k < run.t.size(); k += 37) {
+    EXPECT_DOUBLE_EQ(achieved.y[k], run.dilution[k] * run.y[k]);
+    EXPECT_NEAR(planned.y[k], (0.20292823077327188 + run.feedforward[k]) * run.y_ref[k], 1e-15);
+    EXPECT_NEAR(demand.y[k], 1.2 + 0.1 * run.t[k], 1e-12);
+  }
+  EXPECT_NEAR(series_labelled(figure.panels[4], "price w(t)").y[20],
+              1 + 0.8 * std::sin(M_PI * run.t[20]), 1e-12);
+  const auto& lines = figure.panels[0].hlines;
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0].label, "y_min = 1");
+  EXPECT_EQ(lines[1].y, 3.0);
+}
+
+TEST(TrackingFigure, SvgHoldsNoMorePointsThanTheEyeResolves) {
+  // 100001 samples of a smooth curve: thinned to a quarter pixel, the SVG is
+  // a few kB; a curve with 100001 jagged points keeps what is visible.
+  TrackingRun run;
+  run.plant = "characteristics";
+  for (int i = 0; i <= 100000; ++i) {
+    const double t = 1e-4 * i, y_ref = 2 + std::tanh(t - 5);
+    run.t.push_back(t);
+    run.y_ref.push_back(y_ref);
+    run.y.push_back(y_ref);
+    run.log_error.push_back(1e-3 * std::exp(-t));
+    run.feedforward.push_back(0.0);
+    run.dilution.push_back(1.0);
+  }
+  testing::TempDir dir;
+  write_svg(tracking_figure({run}, paper_options()), dir.path / "smooth.svg");
+  EXPECT_LT(fs::file_size(dir.path / "smooth.svg"), 80000u);
 }
 
 TEST(TrackingFigure, RejectsMismatchedRuns) {
   TrackingRun run = synthetic_run("characteristics", 0.5);
   run.dilution.pop_back();
-  EXPECT_THROW(tracking_figure({run}, {0.5, 1.5}, std::nullopt), InputError);
-  EXPECT_THROW(tracking_figure({}, {0.5, 1.5}, std::nullopt), InputError);
+  EXPECT_THROW(tracking_figure({run}, paper_options()), InputError);
+  EXPECT_THROW(tracking_figure({}, paper_options()), InputError);
 }
 
 TEST(ReferenceFigure, DilutionIsDStarMinusLogDerivativeInsideTheMarginBand) {
@@ -117,6 +201,7 @@ TEST(ReferenceFigure, DilutionIsDStarMinusLogDerivativeInsideTheMarginBand) {
   plot.margin = 0.05;
   plot.y_min = 0.7;
   plot.y_max = 1.4;
+  plot.units = {"h", "g/L"};
   const Figure figure = reference_figure(plot);
   ASSERT_EQ(figure.panels.size(), 2u);
   const Band& capacity = figure.panels[0].bands.at(0);
@@ -132,7 +217,7 @@ TEST(ReferenceFigure, DilutionIsDStarMinusLogDerivativeInsideTheMarginBand) {
   testing::TempDir dir;
   write_svg(figure, dir.path / "reference.svg");
   const auto texts = testing::svg_texts(testing::read_text_file(dir.path / "reference.svg"));
-  for (const char* piece : {"y_ref(t)", "D_ref(t) [1/time]", "capacity [y_min, y_max]",
+  for (const char* piece : {"y_ref [g/L]", "D_ref [1/h]", "t [h]", "capacity [y_min, y_max]",
                             "D_ref = D* - y_ref'/y_ref", "m = 0.05", "D* = 1"}) {
     EXPECT_TRUE(contains_text(texts, piece)) << piece;
   }

@@ -16,7 +16,7 @@ AgeModel paper_model() {
   spec.age_max = 2.0;
   spec.mortality.formula = "mu";
   spec.birth_kernel.formula = "k0*a*(2-a)";
-  spec.output_weight.formula = "1";
+  spec.output_weight = FunctionSpec{"1", {}, {}, "output_weight"};
   spec.constants = {{"mu", 0.1}, {"k0", 2.0}};
   spec.dilution_min = 0.5;
   spec.dilution_max = 1.5;
@@ -31,20 +31,24 @@ TEST(VerificationFigures, WritesTrackingReferenceAndResidualFigures) {
   scenario.simulation.horizon = 8.0;
   scenario.simulation.output_step = 0.05;
   scenario.plant.plant = "galerkin";
-  const VerificationResult result = verify_tracking(scenario);
+  scenario.model.units = ModelUnits{std::string("h"), std::string("g/L")};
+  const VerificationResult result = verify_tracking(scenario, {true});  // --compare
   testing::TempDir dir;
   const auto files = write_verification_figures(result, scenario, nullptr, dir.path / "plots");
   ASSERT_EQ(files.size(), 3u);
   for (const auto& file : files) {
     const std::string svg = testing::read_text_file(file);
     EXPECT_TRUE(testing::svg_well_formed(svg)) << file;
-    EXPECT_GT(testing::count_non_white(testing::render_png(file, dir.path / "x.png")), 5000);
+    EXPECT_LT(std::filesystem::file_size(file), 150000u) << file;  // thinned
   }
   const auto texts = testing::svg_texts(testing::read_text_file(files[0]));
-  for (const char* wanted :
-       {"y, galerkin", "D, galerkin", "no certificate: bound omitted", "D_FF = -y_ref'/y_ref"}) {
+  // --compare draws both plants, the scenario's first; axes carry the model's units
+  for (const char* wanted : {"y, galerkin", "D, galerkin", "y, characteristics",
+                             "D, characteristics", "no valid certificate: bound omitted",
+                             "D_ref = D* - y_ref'/y_ref (D* = 1)", "t [h]", "y [g/L]", "D [1/h]"}) {
     EXPECT_NE(std::find(texts.begin(), texts.end(), wanted), texts.end()) << wanted;
   }
+  EXPECT_EQ(std::count(texts.begin(), texts.end(), "t [h]"), 3);  // every panel's axis
 }
 
 }  // namespace

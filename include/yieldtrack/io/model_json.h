@@ -2,7 +2,8 @@
 // { "age_max": 2, "mortality": "mu", "birth_kernel": "k0*a*(2-a)",
 //   "output_weight": "1", "constants": {"mu": 0.1, "k0": 2},
 //   "dilution_bounds": [0.5, 1.5],
-//   "calibrate": {"constant": "k0", "equilibrium_dilution": 1.0} }
+//   "calibrate": {"constant": "k0", "equilibrium_dilution": 1.0},
+//   "units": {"time": "h", "biomass": "g/L"} }   (optional, labels only: model/units.h)
 // A function is a formula string in `a` or {"a": [...], "value": [...]}.
 // Unknown keys are errors.
 //
@@ -24,5 +25,10 @@ AgeModel load_model_file(const std::filesystem::path& file);
 // `json` is either a path string (relative to `base_dir`) or an inline object.
 AgeModel load_model(const Json& json, const std::filesystem::path& base_dir,
                     const std::string& path);
+
+// {"time": "h" | null, "biomass": "g/L" | null} (null: not given).
+Json units_to_json(const ModelUnits& units);
+// InputError at `path`.units.time/biomass when `plant` names another unit than `model`.
+void check_same_units(const ModelUnits& model, const ModelUnits& plant, const std::string& path);
 
 }  // namespace yieldtrack::io

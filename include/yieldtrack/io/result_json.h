@@ -2,6 +2,7 @@
 // { "plant": {...}, "series": {"t", "y", "y_ref", "dilution", "z1", "z2", "log_error"},
 //   "metrics": {...}, "validity": {...}, "initial_profile": {...}, "warnings": [...],
 //   "reference": {"type", "fit": {...} (a table reference, io/table_reference.h)},
+//   "units": {"time", "biomass"} (the planning model's, null when not given),
 //   "galerkin": {"residual": [...], "residual_relative": [...], "eigenvalues": [...]},  (galerkin)
 //   "compare": {...},                                                                  (--compare)
 //   "asymptotic_rate": {...},            (io/certificate_json.h; the observed one is

@@ -14,6 +14,7 @@
 #include <string>
 
 #include <yieldtrack/model/age_function.h>
+#include <yieldtrack/model/units.h>
 
 namespace yieldtrack {
 
@@ -40,6 +41,7 @@ struct ModelSpec {
   double dilution_min = 0;  // D_min
   double dilution_max = 0;  // D_max
   std::optional<Calibration> calibrate;
+  ModelUnits units;  // labels only (model/units.h)
   std::string path;  // JSON path of the model, prefixes non-function fields
 };
 
@@ -52,6 +54,7 @@ struct AgeModel {
   double dilution_max = 0;                 // D_max
   Constants constants;                     // after calibration
   std::optional<Calibration> calibration;  // what was calibrated, if anything
+  ModelUnits units;                        // labels only (model/units.h)
 };
 
 // Builds the functions (InputError on bad formulas/tables) and performs the

@@ -3,9 +3,12 @@
 // A Figure is a column of Panels (PLplot subpages); a Panel holds line
 // Series, horizontal Bands (filled y-ranges such as a capacity band) and
 // horizontal reference lines (D_min, D_max). Every item with a label gets a
-// legend entry; the legend sits to the right of the plot so it never hides
-// data. Style: white background, black axes and text, one colour per item,
-// report-sized lines.
+// legend entry; the legend sits under the axes, in up to three columns, so
+// that it never hides data and the plot uses the full width. Style: white
+// background, black axes and text readable at column width, one colour per
+// item, report-sized lines. Line series are thinned before drawing
+// (Douglas-Peucker, a quarter pixel): the SVG holds no more points than the
+// eye can resolve.
 //
 // Inputs are checked before PLplot sees them (PLplot prints to stderr and may
 // exit on bad input): empty or mismatched series and non-finite values are an

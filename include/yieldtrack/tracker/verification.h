@@ -72,7 +72,8 @@ struct VerificationResult {
   std::vector<std::string> warnings;
   std::optional<GalerkinDiagnostics> galerkin;
   std::optional<PlantComparison> comparison;
-  ProductionReport production;     // of `run`, against the noise-free output
+  std::vector<ClosedLoopResult> compared_runs;  // with compare: both plants' runs, exact first
+  ProductionReport production;                  // of `run`, against the noise-free output
   AsymptoticRate asymptotic_rate;  // of the simulated model, beside metrics.decay_rate (observed)
 };
 
