@@ -310,6 +310,7 @@ PipelineResult run_pipeline(const PipelineSpec& spec, const PipelineOptions& opt
   write_results(scenarios, result, certificate_json, options.out_dir);
 
   result.summary.source = spec.source;
+  result.summary.units = spec.plan.model.units;
   result.summary.plan = plan_outcome(spec, result);
   result.summary.certificate = certificate_outcome(result.certificate);
   for (std::size_t i = 0; i < result.runs.size(); ++i) {

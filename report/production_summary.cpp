@@ -50,7 +50,8 @@ nlohmann::json figures_json(const ProductionFigures& f) {
 
 }  // namespace
 
-std::string production_markdown(const std::vector<ProductionOutcome>& production) {
+std::string production_markdown(const std::vector<ProductionOutcome>& production,
+                                const ModelUnits& units) {
   if (production.empty()) return "";
   std::ostringstream out;
   out << "## Production, planned vs achieved\n\n"
@@ -58,7 +59,8 @@ std::string production_markdown(const std::vector<ProductionOutcome>& production
          "simulated plant (D y), over the simulated horizon.\n\n"
       << "| quantity | plant | planned | achieved |\n|---|---|---|---|\n";
   for (const ProductionOutcome& p : production) {
-    row(out, p.plant, "harvest int D y dt", number(p.planned.harvest), number(p.achieved.harvest));
+    row(out, p.plant, with_unit("harvest int D y dt", units.biomass), number(p.planned.harvest),
+        number(p.achieved.harvest));
     if (p.achieved.revenue) {
       row(out, p.plant, "revenue int w D y dt", optional_number(p.planned.revenue),
           optional_number(p.achieved.revenue));
@@ -68,8 +70,8 @@ std::string production_markdown(const std::vector<ProductionOutcome>& production
           optional_number(p.planned.demand_misfit), optional_number(p.achieved.demand_misfit));
     }
     if (p.achieved.capacity_violations) {
-      row(out, p.plant, "y outside [y_min, y_max]", intervals(p.planned.capacity_violations),
-          intervals(p.achieved.capacity_violations));
+      row(out, p.plant, with_unit("y outside [y_min, y_max], times", units.time),
+          intervals(p.planned.capacity_violations), intervals(p.achieved.capacity_violations));
     }
   }
   out << "\n";

@@ -141,8 +141,9 @@ std::string summary_markdown(const SummaryInput& input) {
   if (input.plants.empty()) {
     out << "No closed-loop simulation was run.\n\n";
   } else {
-    out << "| plant | final abs ln(y/y_ref) | max abs ln(y/y_ref) | settling (1 %) | "
-           "observed decay | time saturated | mean residual |\n";
+    out << "| plant | final abs ln(y/y_ref) | max abs ln(y/y_ref) | "
+        << with_unit("settling (1 %)", input.units.time) << " | "
+        << rate_label("observed decay", input.units) << " | time saturated | mean residual |\n";
     out << "|---|---|---|---|---|---|---|\n";
     for (const PlantOutcome& p : input.plants) out << plant_row(p) << "\n";
     out << "\n";
@@ -150,7 +151,7 @@ std::string summary_markdown(const SummaryInput& input) {
       for (const std::string& w : p.warnings) out << "- " << p.plant << ": " << w << "\n";
     }
   }
-  out << production_markdown(input.production);
+  out << production_markdown(input.production, input.units);
   for (const std::string& note : input.notes) out << "- " << note << "\n";
   if (!input.notes.empty()) out << "\n";
   if (!input.figures.empty()) out << "## Figures\n\n";

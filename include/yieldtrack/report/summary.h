@@ -17,6 +17,8 @@
 #include <utility>
 #include <vector>
 
+#include <yieldtrack/model/units.h>
+
 namespace yieldtrack::report {
 
 struct PlanOutcome {
@@ -86,11 +88,13 @@ struct SummaryInput {
   std::vector<FigureLink> figures;
   std::vector<std::string> files;  // other outputs written alongside
   std::vector<std::string> notes;
+  ModelUnits units;  // of the planning model: table headers "settling (1 %) [h]"
 };
 
 std::string summary_markdown(const SummaryInput& input);
 // The "Production, planned vs achieved" section (empty without production).
-std::string production_markdown(const std::vector<ProductionOutcome>& production);
+std::string production_markdown(const std::vector<ProductionOutcome>& production,
+                                const ModelUnits& units = {});
 nlohmann::json production_summary_json(const std::vector<ProductionOutcome>& production);
 nlohmann::json summary_json(const SummaryInput& input);
 
