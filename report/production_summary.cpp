@@ -70,7 +70,8 @@ std::string production_markdown(const std::vector<ProductionOutcome>& production
           optional_number(p.planned.demand_misfit), optional_number(p.achieved.demand_misfit));
     }
     if (p.achieved.capacity_violations) {
-      row(out, p.plant, with_unit("y outside [y_min, y_max], times", units.time),
+      row(out, p.plant,
+          "y outside [y_min, y_max]" + (units.time.empty() ? "" : ", t in " + units.time),
           intervals(p.planned.capacity_violations), intervals(p.achieved.capacity_violations));
     }
   }
