@@ -16,6 +16,7 @@
 #include <yieldtrack/report/pipeline.h>
 #include <yieldtrack/report/plot.h>
 #include <yieldtrack/report/tracking_figures.h>
+#include <yieldtrack/report/verification_figures.h>
 #include <yieldtrack/tracker/characteristics_plant.h>
 #include <yieldtrack/tracker/galerkin_plant.h>
 
@@ -184,6 +185,7 @@ void write_figures(const PipelineSpec& spec, PipelineResult& result, const fs::p
   options.equilibrium_dilution = result.plan.dilution;
   options.production = plan_production(spec, result);
   options.units = spec.plan.model.units;
+  if (!result.verifications.empty()) options.sharp_rate = sharp_rate_line(result.verifications[0]);
   write_svg(tracking_figure(runs, options), out_dir / "tracking.svg");
   result.summary.figures.push_back({"Closed-loop tracking on each plant", "tracking.svg"});
   write_svg(reference_figure(reference_plot(spec, result)), out_dir / "reference.svg");

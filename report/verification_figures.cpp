@@ -16,9 +16,7 @@ TrackingFigureOptions figure_options(const VerificationResult& result, const Sce
   o.limits = {scenario.model.dilution_min, scenario.model.dilution_max};
   o.equilibrium_dilution = result.planning_dilution;
   if (certificate != nullptr && certificate->valid) o.bound = decay_bound(*certificate);
-  if (result.metrics.decay_rate && std::isfinite(result.asymptotic_rate.value))
-    o.sharp_rate = SharpRateLine{result.asymptotic_rate.value, result.metrics.decay_fit_start,
-                                 result.metrics.decay_fit_end, result.asymptotic_rate.limited_by};
+  o.sharp_rate = sharp_rate_line(result);
   o.production = scenario.simulation.production;
   o.units = scenario.model.units;
   return o;
@@ -33,6 +31,13 @@ std::vector<TrackingRun> drawn_runs(const VerificationResult& result) {
 }
 
 }  // namespace
+
+std::optional<SharpRateLine> sharp_rate_line(const VerificationResult& result) {
+  if (!result.metrics.decay_rate || !std::isfinite(result.asymptotic_rate.value))
+    return std::nullopt;
+  return SharpRateLine{result.asymptotic_rate.value, result.metrics.decay_fit_start,
+                       result.metrics.decay_fit_end, result.asymptotic_rate.limited_by};
+}
 
 std::vector<fs::path> write_verification_figures(const VerificationResult& result,
                                                  const Scenario& scenario,

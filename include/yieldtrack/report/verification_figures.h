@@ -12,11 +12,16 @@
 #include <string>
 #include <vector>
 
+#include <yieldtrack/report/tracking_figures.h>
 #include <yieldtrack/tracker/certificate.h>
 #include <yieldtrack/tracker/scenario.h>
 #include <yieldtrack/tracker/verification.h>
 
 namespace yieldtrack::report {
+
+// The sharp-rate line of the error panel: r on the window of the observed
+// decay fit; empty when no decay was fitted (noise floor) or r is unknown.
+std::optional<SharpRateLine> sharp_rate_line(const VerificationResult& result);
 
 // Writes the figures into `dir` (created if missing) and returns the files
 // written. `certificate` may be null (the bound is then omitted, and the
