@@ -60,6 +60,26 @@ TEST(Summary, MarkdownStatesPlanClassRateAndTracking) {
   }
 }
 
+TEST(Summary, TablesCarryTheModelsUnits) {
+  SummaryInput input = example();
+  ProductionOutcome production;
+  production.plant = "characteristics";
+  production.planned.harvest = 53.67;
+  production.achieved.harvest = 49.53;
+  production.achieved.capacity_violations.emplace();
+  production.planned.capacity_violations.emplace();
+  input.production = {production};
+  const std::string plain = summary_markdown(input);
+  EXPECT_NE(plain.find("| settling (1 %) | observed decay |"), std::string::npos) << plain;
+  EXPECT_NE(plain.find("| harvest int D y dt | characteristics |"), std::string::npos);
+  input.units = {"h", "g/L"};
+  const std::string md = summary_markdown(input);
+  for (const char* piece : {"| settling (1 %) [h] | observed decay [1/h] |",
+                            "| harvest int D y dt [g/L] | characteristics | 53.67 | 49.53 |",
+                            "| y outside [y_min, y_max], t in h | characteristics | none | none |"})
+    EXPECT_NE(md.find(piece), std::string::npos) << piece << "\n" << md;
+}
+
 TEST(Summary, InvalidCertificateGivesItsReasons) {
   SummaryInput input = example();
   input.certificate->valid = false;
