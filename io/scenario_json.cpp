@@ -3,6 +3,7 @@
 #include <yieldtrack/io/reference_json.h>
 #include <yieldtrack/io/scenario_blocks.h>
 #include <yieldtrack/io/scenario_json.h>
+#include <yieldtrack/io/table_reference.h>
 #include <yieldtrack/model/references.h>
 
 namespace yieldtrack::io {
@@ -71,10 +72,12 @@ ReferencePtr parse_reference(const Json& json, const std::filesystem::path& base
     } else if (type == "file") {
       std::filesystem::path file = r.required_string("path");
       ref = load_reference_file(file.is_absolute() ? file : base_dir / file);
+    } else if (type == "table") {
+      ref = parse_table_reference(r, base_dir);
     } else {
       throw InputError(r.child_path("type"), type,
                        "unknown reference type; use constant, ramp, paper_periodic, "
-                       "polynomial_transition, formula or file");
+                       "polynomial_transition, formula, file or table");
     }
     return 0;
   });
@@ -86,8 +89,10 @@ Scenario parse_scenario(const Json& json, const std::filesystem::path& base_dir)
   ObjectReader r(json, "");
   Scenario s;
   s.model = load_model(r.required("model"), base_dir, "model");
-  if (const Json* p = r.optional("plant_model"))
+  if (const Json* p = r.optional("plant_model")) {
     s.plant_model = load_model(*p, base_dir, "plant_model");
+    check_same_units(s.model.units, s.plant_model->units, "plant_model");
+  }
   s.initial_profile =
       parse_initial_profile(r.required("initial_profile"), s.simulated_model(), "initial_profile");
   s.reference = parse_reference(r.required("reference"), base_dir, "reference");

@@ -165,10 +165,13 @@ AgeModel build_model(const ModelSpec& spec) {
   check_buildable(spec);
   AgeModel written = resolve(spec, spec.constants);
   require_finite_functions(spec, written);
-  if (!spec.calibrate) return written;
-  AgeModel model = resolve(spec, calibrate(spec, *spec.calibrate));
-  require_finite_functions(spec, model);
+  AgeModel model = written;
+  if (spec.calibrate) {
+    model = resolve(spec, calibrate(spec, *spec.calibrate));
+    require_finite_functions(spec, model);
+  }
   model.calibration = spec.calibrate;
+  model.units = spec.units;
   return model;
 }
 

@@ -16,6 +16,7 @@
 #include <yieldtrack/report/pipeline.h>
 #include <yieldtrack/report/plot.h>
 #include <yieldtrack/report/tracking_figures.h>
+#include <yieldtrack/report/verification_figures.h>
 #include <yieldtrack/tracker/characteristics_plant.h>
 #include <yieldtrack/tracker/galerkin_plant.h>
 
@@ -81,6 +82,7 @@ ReferencePlot reference_plot(const PipelineSpec& spec, const PipelineResult& res
   const ProductionOptions bounds = plan_production(spec, result);
   plot.y_min = bounds.y_min;
   plot.y_max = bounds.y_max;
+  plot.units = spec.plan.model.units;
   return plot;
 }
 
@@ -177,10 +179,14 @@ PlantOutcome plant_outcome(const ClosedLoopResult& run, const TrackingMetrics& m
 void write_figures(const PipelineSpec& spec, PipelineResult& result, const fs::path& out_dir) {
   std::vector<TrackingRun> runs;
   for (const ClosedLoopResult& run : result.runs) runs.push_back(tracking_run(run));
-  std::optional<DecayBound> bound;
-  if (result.certificate.valid) bound = decay_bound(result.certificate);
-  const DilutionLimits limits{spec.plan.model.dilution_min, spec.plan.model.dilution_max};
-  write_svg(tracking_figure(runs, limits, bound), out_dir / "tracking.svg");
+  TrackingFigureOptions options;
+  if (result.certificate.valid) options.bound = decay_bound(result.certificate);
+  options.limits = {spec.plan.model.dilution_min, spec.plan.model.dilution_max};
+  options.equilibrium_dilution = result.plan.dilution;
+  options.production = plan_production(spec, result);
+  options.units = spec.plan.model.units;
+  if (!result.verifications.empty()) options.sharp_rate = sharp_rate_line(result.verifications[0]);
+  write_svg(tracking_figure(runs, options), out_dir / "tracking.svg");
   result.summary.figures.push_back({"Closed-loop tracking on each plant", "tracking.svg"});
   write_svg(reference_figure(reference_plot(spec, result)), out_dir / "reference.svg");
   result.summary.figures.push_back({"Planned reference and its dilution", "reference.svg"});
@@ -191,6 +197,7 @@ void write_figures(const PipelineSpec& spec, PipelineResult& result, const fs::p
     ResidualRun residual;
     residual.t = found->t;
     residual.residual = *result.galerkin_residual;
+    residual.units = spec.plan.model.units;
     write_svg(residual_figure(residual), out_dir / "residual.svg");
     result.summary.figures.push_back({"Galerkin residual r(t)", "residual.svg"});
   }
@@ -305,6 +312,7 @@ PipelineResult run_pipeline(const PipelineSpec& spec, const PipelineOptions& opt
   write_results(scenarios, result, certificate_json, options.out_dir);
 
   result.summary.source = spec.source;
+  result.summary.units = spec.plan.model.units;
   result.summary.plan = plan_outcome(spec, result);
   result.summary.certificate = certificate_outcome(result.certificate);
   for (std::size_t i = 0; i < result.runs.size(); ++i) {

@@ -6,6 +6,7 @@
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/initial_profile.h>
 #include <yieldtrack/model/spectrum.h>
+#include <yieldtrack/tracker/certificate_coverage.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
 #include <yieldtrack/tracker/verification.h>
 
@@ -94,15 +95,6 @@ ScenarioCertificate certify_scenario(const Scenario& scenario,
 
 namespace yieldtrack {
 
-std::string certificate_scenario_summary(const Certificate& certificate, const Scenario& scenario) {
-  const double h = scenario.controller.sample_period;
-  std::string line = certificate_summary(certificate);
-  if (!certificate.valid || !(h > 0)) return line;
-  const std::string valid = "certificate VALID";
-  return "certificate VALID for the continuous-time controller only" + line.substr(valid.size()) +
-         "; this run samples every " + number(h) + " (zero-order hold): not covered by Theorem 1";
-}
-
 std::string certificate_contradiction(const Certificate& certificate, const Scenario& scenario,
                                       const ClosedLoopResult& run) {
   if (!certificate.valid || run.t.empty()) return {};
@@ -118,6 +110,10 @@ std::string certificate_contradiction(const Certificate& certificate, const Scen
   if (scenario.controller.sample_period > 0)
     return what + "; the sample period " + number(scenario.controller.sample_period) +
            " is outside what Theorem 1 covers (continuous time): shorten it";
+  const CertificateCoverage coverage = certificate_coverage(scenario);
+  if (!coverage.covers_run)
+    return what + "; this run is outside what Theorem 1 covers (" +
+           certificate_coverage_text(coverage) + ")";
   return what +
          "; this contradicts Theorem 1: check the plant's accuracy (--compare) and the "
          "scenario";

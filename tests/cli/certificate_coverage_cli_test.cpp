@@ -102,7 +102,8 @@ TEST(CertificateCoverage, SampledDataIsNotCoveredAndANonConvergingRunIsFlagged) 
   const auto ok =
       run("verify-tracking " + fine.string() + " --output " + (dir() / "fine.json").string());
   ASSERT_EQ(ok.code, 0) << ok.out;
-  EXPECT_NE(ok.out.find("certificate VALID for the continuous-time controller only"),
+  EXPECT_NE(ok.out.find("certificate (feedback law on this reference; this run is sampled data "
+                        "(T = 0.05), not covered) VALID"),
             std::string::npos)
       << ok.out;
   EXPECT_EQ(ok.out.find("DOES NOT CONVERGE"), std::string::npos) << ok.out;

@@ -49,11 +49,6 @@ ScenarioCertificate certify_scenario(const Scenario& scenario,
                                      const ScenarioCertificateOptions& options = {},
                                      const ValidityReport* known_validity = nullptr);
 
-// One line: "certificate VALID: L = ..." for the continuous-time controller,
-// "certificate VALID for the continuous-time controller only: ... this run
-// samples every h s (not covered by Theorem 1)" for sampled data, or NOT VALID.
-std::string certificate_scenario_summary(const Certificate& certificate, const Scenario& scenario);
-
 // Non-empty when the certificate is VALID but the run does not converge:
 // max |ln(y/y_ref)| over the last quarter of the horizon exceeds 1e-3 and is
 // not 10 % below its maximum over the quarter before. Says whether sampled data
