@@ -1,15 +1,12 @@
 #include <cstdio>
 
+#include <yieldtrack/model/number_text.h>
 #include <yieldtrack/tracker/certificate_coverage.h>
 
 namespace yieldtrack {
 namespace {
 
-std::string number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.4g", value);
-  return buffer;
-}
+std::string number(double value) { return significant(value, 4); }
 
 }  // namespace
 

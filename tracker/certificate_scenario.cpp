@@ -5,6 +5,7 @@
 #include <yieldtrack/model/assumptions.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/initial_profile.h>
+#include <yieldtrack/model/number_text.h>
 #include <yieldtrack/model/spectrum.h>
 #include <yieldtrack/tracker/certificate_coverage.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
@@ -40,11 +41,7 @@ double max_log_error(const ClosedLoopResult& run, double from, double to) {
   return m;
 }
 
-std::string number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.4g", value);
-  return buffer;
-}
+std::string number(double value) { return significant(value, 4); }
 
 }  // namespace
 

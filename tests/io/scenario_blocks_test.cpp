@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tests/model/input_error.h"
 #include <yieldtrack/io/model_json.h>
 #include <yieldtrack/io/pipeline_json.h>
 #include <yieldtrack/io/scenario_blocks.h>
@@ -15,16 +16,6 @@ namespace yieldtrack::io {
 namespace {
 
 const std::filesystem::path kExamples = std::filesystem::path(YIELDTRACK_SOURCE_DIR) / "examples";
-
-InputError error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError";
-  return InputError("", "", "");
-}
 
 TEST(ScenarioBlocks, ObserverGainsAndL1L2AreOneThing) {
   const ControllerOptions a =
@@ -35,7 +26,7 @@ TEST(ScenarioBlocks, ObserverGainsAndL1L2AreOneThing) {
   EXPECT_EQ(a.gains.l2, 9.0);
   EXPECT_EQ(b.gains.l1, a.gains.l1);
   EXPECT_EQ(b.gains.l2, a.gains.l2);
-  const InputError both = error_of([] {
+  const InputError both = testing::input_error([] {
     parse_controller(Json::parse(R"({"observer_gains": [5, 9], "l2": 9})"), "controller");
   });
   EXPECT_EQ(both.field(), "controller.observer_gains");
@@ -73,25 +64,26 @@ TEST(ScenarioBlocks, PipelineAcceptsUpwindAndAPlantModel) {
   ASSERT_TRUE(spec.plant_model.has_value());
   EXPECT_TRUE(spec.plant_model->birth_kernel.is_table());
   json["plants"] = {"upwind", "galerkin", "upwind"};
-  EXPECT_EQ(error_of([&] { parse_pipeline(json, kExamples / "pipeline", "x"); }).field(),
-            "plants[2]");
+  EXPECT_EQ(
+      testing::input_error([&] { parse_pipeline(json, kExamples / "pipeline", "x"); }).field(),
+      "plants[2]");
 }
 
 TEST(JsonReader, MisspeltKeySuggestsTheKnownOne) {
   Json model = read_json_file(kExamples / "paper" / "model.json");
   model["mortalty"] = model["mortality"];
   model.erase("mortality");
-  const InputError e = error_of([&] { parse_model_spec(model, "model"); });
+  const InputError e = testing::input_error([&] { parse_model_spec(model, "model"); });
   EXPECT_EQ(e.field(), "model.mortalty");
   EXPECT_EQ(e.rule(), "unknown key mortalty; did you mean mortality?");
   model["mortality"] = "mu";  // both present: the stray key is unknown, with the suggestion
-  EXPECT_EQ(error_of([&] { parse_model_spec(model, "model"); }).rule(),
+  EXPECT_EQ(testing::input_error([&] { parse_model_spec(model, "model"); }).rule(),
             "unknown key mortalty; did you mean mortality?");
   EXPECT_EQ(closest_key("zzz", {"mortality", "age_max"}), "");
 }
 
 TEST(JsonReader, OverflowNamesThePath) {
-  const InputError e = error_of(
+  const InputError e = testing::input_error(
       [] { parse_json_text(R"({"simulation": {"metrics_after": [0, 1e999]}})", "s.json"); });
   EXPECT_EQ(e.field(), "simulation.metrics_after[1]");
   EXPECT_EQ(e.value(), "1e999");
@@ -100,7 +92,7 @@ TEST(JsonReader, OverflowNamesThePath) {
 TEST(ModelTables, AgesOutsideTheAgeAxisAreErrors) {
   Json model = read_json_file(kExamples / "paper" / "model.json");
   model["output_weight"] = {{"a", {0, 1, 2.5}}, {"value", {1, 1, 1}}};
-  const InputError e = error_of([&] { build_model(parse_model_spec(model, "model")); });
+  const InputError e = testing::input_error([&] { build_model(parse_model_spec(model, "model")); });
   EXPECT_EQ(e.field(), "model.output_weight.a[2]");
   EXPECT_EQ(e.value(), "2.5");
 }
