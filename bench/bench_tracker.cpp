@@ -116,7 +116,10 @@ void BM_CharacteristicsReusedPlant(benchmark::State& state) {
   Setup& s = setup();
   const CharacteristicsPlant plant(s.eq, s.x0, s.options.horizon);
   for (auto _ : state) benchmark::DoNotOptimize(run_on(plant).y.back());
-  state.counters["rel_error_y"] = error_vs_truth(run_on(plant));
+  ClosedLoopResult run = run_on(plant);
+  state.counters["rel_error_y"] = error_vs_truth(run);
+  state.counters["steps"] = static_cast<double>(run.steps);
+  state.counters["rejected"] = static_cast<double>(run.rejected_steps);
 }
 void BM_CharacteristicsPlant(benchmark::State& state) {
   Setup& s = setup();

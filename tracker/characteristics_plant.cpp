@@ -1,6 +1,6 @@
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <unordered_map>
 
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/quadrature.h>
@@ -35,6 +35,30 @@ void lagrange_weights(int p, const double* scale, double x, double* w) {
     w[r] *= right;
     right *= x - r;
   }
+}
+
+// Coefficients B[d][r][k] of u^k in the Lagrange basis polynomial L_r of
+// nodes 0..p, as a polynomial in u = x - d - 1/2 (the centre of the grid
+// interval at offset d from the stencil start): L_r = scale_r prod_{s != r} (u - (s - d - 1/2)).
+std::vector<double> centred_basis(int p, const std::vector<double>& scale) {
+  std::vector<double> basis(static_cast<std::size_t>(p) * (p + 1) * (p + 1), 0.0);
+  std::vector<double> poly(p + 1);
+  for (int d = 0; d < p; ++d) {
+    for (int r = 0; r <= p; ++r) {
+      std::fill(poly.begin(), poly.end(), 0.0);
+      poly[0] = scale[r];
+      int degree = 0;
+      for (int s = 0; s <= p; ++s) {
+        if (s == r) continue;
+        double root = s - d - 0.5;
+        for (int k = ++degree; k >= 0; --k) {
+          poly[k] = (k > 0 ? poly[k - 1] : 0.0) - root * poly[k];
+        }
+      }
+      std::copy(poly.begin(), poly.end(), &basis[(d * (p + 1) + r) * (p + 1)]);
+    }
+  }
+  return basis;
 }
 
 void validate(const CharacteristicsOptions& o) {
@@ -73,6 +97,7 @@ CharacteristicsPlant::CharacteristicsPlant(const Equilibrium& equilibrium, const
   m_ = std::max(p_ + 1, static_cast<int>(
                             std::ceil(age_max_ * resolved_steps_per_unit_age(options, age_max_))));
   dt_ = age_max_ / m_;
+  inverse_dt_ = 1.0 / dt_;
   // Whole segments [j A, (j + 1) A], the last one ending beyond the horizon.
   int segments = static_cast<int>(std::ceil((horizon + dt_) / age_max_));
   nodes_ = std::max(segments, 2) * m_;
@@ -220,7 +245,14 @@ class CharacteristicsPlant::RowCache {
   int width_, shift_;
   std::vector<double> collapsed_;  // W[j][o][r]
   std::vector<int> key_;           // signature of the current row
-  std::map<std::vector<int>, std::vector<double>> rows_;
+  struct Hash {
+    std::size_t operator()(const std::vector<int>& key) const {
+      std::size_t h = key.size();
+      for (int v : key) h = h * 1000003u ^ static_cast<std::size_t>(v + 0x9e3779b9);
+      return h;
+    }
+  };
+  std::unordered_map<std::vector<int>, std::vector<double>, Hash> rows_;
 };
 
 double CharacteristicsPlant::history_integral(const std::vector<double>& kernel, int n) const {
@@ -281,6 +313,23 @@ void CharacteristicsPlant::solve() {
   solve_renewal(renewal_rows);
   RowCache output_rows(*this, output_kernel_);
   compute_output(output_rows);
+  precompute_output_polynomials();
+}
+
+void CharacteristicsPlant::precompute_output_polynomials() {
+  const int p = p_;
+  const std::vector<double> basis = centred_basis(p, lagrange_scale_);
+  h_coefficients_.assign(static_cast<std::size_t>(nodes_) * (p + 1), 0.0);
+  for (int i = 0; i < nodes_; ++i) {
+    const int start = start_[i];
+    const double* b = &basis[(i - start) * (p + 1) * (p + 1)];
+    double c[16] = {};
+    for (int r = 0; r <= p; ++r) {
+      const double value = h_[start + r];
+      for (int k = 0; k <= p; ++k) c[k] += b[r * (p + 1) + k] * value;
+    }
+    std::copy(c, c + p + 1, &h_coefficients_[i * (p + 1)]);
+  }
 }
 
 void CharacteristicsPlant::compute_output(RowCache& rows) {
@@ -306,7 +355,15 @@ double CharacteristicsPlant::interpolate(const std::vector<double>& values, doub
   return sum;
 }
 
-double CharacteristicsPlant::free_output(double t) const { return interpolate(h_, t); }
+double CharacteristicsPlant::free_output(double t) const {
+  double x = t * inverse_dt_;
+  int interval = std::clamp(static_cast<int>(std::floor(x)), 0, nodes_ - 1);
+  double u = x - interval - 0.5;
+  const double* c = &h_coefficients_[interval * (p_ + 1)];
+  double sum = c[p_];
+  for (int k = p_ - 1; k >= 0; --k) sum = sum * u + c[k];
+  return sum;
+}
 
 double CharacteristicsPlant::psi(double tau) const {
   if (tau < 0) {

@@ -9,8 +9,9 @@
 namespace yieldtrack {
 namespace {
 
-// theta~, z1, z2, applied D (with an actuator), int D y, int w D y, int (D y - d)^2
-using State = Eigen::Matrix<double, 7, 1>;
+// theta~, z1, z2, applied D (with an actuator), int D y, int w D y, int (D y - d)^2,
+// and one unused entry (always 0) so that the vector operations run in pairs.
+using State = Eigen::Matrix<double, 8, 1>;
 enum : int { kTheta, kZ1, kZ2, kPump, kHarvest, kRevenue, kMisfit };
 
 struct Sample {
@@ -33,6 +34,13 @@ void record(ClosedLoopResult& r, double t, const Sample& s, const Eigen::Vector2
   r.log_error.push_back(s.e);
   r.theta.push_back(theta);
   r.feedforward.push_back(s.ff);
+}
+
+void reserve(ClosedLoopResult& r, std::size_t n) {
+  for (auto* v :
+       {&r.t, &r.y, &r.y_ref, &r.dilution, &r.z1, &r.z2, &r.log_error, &r.theta, &r.feedforward}) {
+    v->reserve(n);
+  }
 }
 
 std::vector<double> output_times(const ClosedLoopOptions& o) {
@@ -93,12 +101,12 @@ class FactoredLoop {
   // The plant output and the signals at time t in state w.
   Sample at(double t, const State& w) {
     Sample s;
-    double log_y = log_output(t, w(kTheta));
-    s.y = std::exp(log_y);
     s.y_ref = reference_.value(t);
+    s.e = log_error(t, w(kTheta), s.y_ref);
+    s.y = s.y_ref * std::exp(s.e);
     s.ff = feedforward(reference_, t);
-    s.e = log_y - std::log(s.y_ref);
-    s.measured = sampled() ? held_.e : measured_error(t, w);
+    // Without delay the sensor reads e itself (noise enters only at samples).
+    s.measured = sampled() ? held_.e : o_.measurement.delay > 0 ? measured_error(t, w) : s.e;
     if (c_.is_open_loop()) {
       s.command = open_loop_command(c_, bounds_, t);
     } else if (sampled()) {
@@ -144,20 +152,21 @@ class FactoredLoop {
   long evaluations() const { return evaluations_; }
 
  private:
-  double log_output(double t, double theta) {
+  // e = ln y - ln y_ref = ln(h(t) / y_ref(t)) - theta~: one logarithm.
+  double log_error(double t, double theta, double y_ref) {
     ++evaluations_;
     double h = plant_.free_output(t);
     if (!(h > 0)) {
       throw NumericalError("closed loop: plant output not positive at t = " + format_number(t));
     }
-    return std::log(h) - theta;
+    return std::log(h / y_ref) - theta;
   }
   // e_m = ln y(t - delay) - ln y_ref(t - delay), without the noise.
   double measured_error(double t, const State& w) {
     double delay = o_.measurement.delay;
     double s = std::max(t - delay, 0.0);
     double theta = delay > 0 ? (s > 0 ? history_.theta(s) : 0.0) : w(kTheta);
-    return log_output(s, theta) - std::log(reference_.value(s));
+    return log_error(s, theta, reference_.value(s));
   }
 
   const FactoredPlant& plant_;
@@ -231,6 +240,7 @@ ClosedLoopResult factored_loop(const FactoredPlant& plant, const YieldReference&
   const double dstar = plant.scaling_dilution(), h_max = max_step(controller, options);
   const Breakpoints breaks(controller, options);
   const std::vector<double> times = output_times(options);
+  reserve(r, times.size());
   auto rhs = [&](double t, const State& w) { return loop.rhs(t, w); };
   auto output = [&](double t, const State& w) {
     Sample s = loop.at(t, w);
@@ -363,6 +373,7 @@ ClosedLoopResult simulate_closed_loop(UpwindPlant& plant, const YieldReference& 
   DiscreteObserver per_step = discretise_observer(controller.gains, dt);
   DiscreteObserver per_sample = discretise_observer(controller.gains, sampled ? period : dt);
   std::vector<double> times = output_times(options);
+  reserve(r, times.size());
   Eigen::Vector2d z = controller.observer_initial;
   double t = 0, theta = 0, next_sample = 0, eps = 1e-9 * dt;
   UpwindProduction production{options.production};

@@ -14,7 +14,8 @@
 // are closed by solving the first p steps of each segment as one linear
 // block. Segments end at t = j A and, when the grid hits them, at t = j A - e
 // for the breakpoints e of x0 (e.g. make_compatible's bump edge). Designed order p + 1 in dt (8 by
-// default); see the convergence test. h between grid points is interpolated the same way.
+// default); see the convergence test. h between grid points is interpolated the same way, the
+// polynomial of each grid interval stored by its coefficients (one Horner evaluation per h(t)).
 //
 // Cost: the Gauss points of a panel are collapsed once into weights per (panel,
 // stencil offset); a row of the discrete equation depends on n only through the
@@ -74,11 +75,12 @@ class CharacteristicsPlant : public FactoredPlant {
   void solve();  // psi on the grid, then h
   void solve_renewal(RowCache& rows);
   void compute_output(RowCache& rows);
+  void precompute_output_polynomials();  // h_coefficients_ from h_ and the stencils
   // Constant part (psi0 history) of int_0^A kernel psi(t_n - a) da.
   double history_integral(const std::vector<double>& kernel, int n) const;
   double interpolate(const std::vector<double>& values, double t) const;
 
-  double age_max_ = 0, dilution_ = 0, horizon_ = 0, projection_ = 0, dt_ = 0;
+  double age_max_ = 0, dilution_ = 0, horizon_ = 0, projection_ = 0, dt_ = 0, inverse_dt_ = 0;
   int m_ = 0, p_ = 0, q_ = 0, nodes_ = 0;
   AgeFunction x0_;
   std::shared_ptr<const Equilibrium> equilibrium_;
@@ -89,6 +91,9 @@ class CharacteristicsPlant : public FactoredPlant {
   std::vector<int> boundaries_;   // segment ends (grid nodes), 0 first, nodes_ last
   std::vector<int> start_;        // interpolation stencil start of each grid interval
   std::vector<double> psi_, h_;   // at grid nodes 0..nodes_
+  // The interpolant of h on grid interval i as sum_k c_k u^k, u = t/dt - i - 1/2
+  // (the same polynomial as the stencil's Lagrange form, evaluated by Horner).
+  std::vector<double> h_coefficients_;
 };
 
 }  // namespace yieldtrack
