@@ -93,8 +93,10 @@ int run(const Options& o) {
   progress.step("closed loop on the " + scenario.plant.plant + " plant");
   VerificationResult result = verify_tracking(scenario, {o.compare});
   progress.step("certificate (Theorem 1) and outputs");
+  ScenarioCertificateOptions certify;
+  certify.known_asymptotic_rate = result.asymptotic_rate;  // its spectrum is searched once
   const Certificate certificate =
-      certify_scenario(scenario, {}, &result.validity).certificate;  // Theorem 1
+      certify_scenario(scenario, certify, &result.validity).certificate;  // Theorem 1
   io::Json json = io::verification_output_json(result, scenario, certificate);
   const std::string contradiction = certificate_contradiction(certificate, scenario, result.run);
   if (!contradiction.empty()) json["warnings"].push_back(contradiction);

@@ -15,8 +15,10 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <vector>
 
 #include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/quadrature.h>
 #include <yieldtrack/model/spectrum.h>
 
 namespace yieldtrack {
@@ -34,11 +36,32 @@ struct Box {
   }
 };
 
-// F(s) and F'(s) from nodes a_i and weights c_i = w_i k~(a_i).
+// F(s) and F'(s) from nodes a_i and weights c_i = w_i k~(a_i). A node of
+// panel j is a_i = o_j + d_k (o_j the panel's centre), so that
+// e^{-s a_i} = e^{-s o_j} e^{-s d_k}: panels of equal width share the d_k, and
+// one evaluation costs one complex exponential per panel and per offset of a
+// width instead of one per node.
 class Characteristic {
  public:
-  Characteristic(Eigen::ArrayXd nodes, Eigen::ArrayXd weights)
-      : a_(std::move(nodes)), c_(std::move(weights)) {}
+  Characteristic(const QuadratureRule& rule, Eigen::ArrayXd weights)
+      : a_(rule.nodes.array()), c_(std::move(weights)) {
+    const bool panels = rule.points > 0 && rule.panel_count() * rule.points == a_.size();
+    const int points = panels ? rule.points : 1, count = static_cast<int>(a_.size()) / points;
+    for (int j = 0; j < count; ++j) {
+      double lo = panels ? rule.edges[j] : a_[j], hi = panels ? rule.edges[j + 1] : a_[j];
+      double centre = 0.5 * (lo + hi), width = hi - lo;
+      auto same = [&](const Group& g) { return std::abs(g.width - width) <= 1e-14 * width; };
+      auto group = std::find_if(groups_.begin(), groups_.end(), same);
+      if (group == groups_.end()) {
+        Group g{width, Eigen::ArrayXd(points), {}};
+        for (int k = 0; k < points; ++k) g.offsets[k] = a_[j * points + k] - centre;
+        groups_.push_back(std::move(g));
+        group = groups_.end() - 1;
+      }
+      group->panels.push_back({j * points, centre});
+    }
+    max_points_ = points;
+  }
 
   Complex value(Complex s) const {
     Complex sum = 0.0;
@@ -48,20 +71,49 @@ class Characteristic {
   // F(s), F'(s) and the size of the terms sum |c_i e^{-s a_i}| in one pass.
   std::pair<Complex, Complex> value_and_slope(Complex s, double* size = nullptr) const {
     double re = 0.0, im = 0.0, dre = 0.0, dim = 0.0, total = 0.0;
-    for (Eigen::Index i = 0; i < a_.size(); ++i) {
-      const double magnitude = c_[i] * std::exp(-s.real() * a_[i]);
-      const double angle = s.imag() * a_[i];
-      const double tr = magnitude * std::cos(angle), ti = -magnitude * std::sin(angle);
-      re += tr, im += ti;
-      dre -= a_[i] * tr, dim -= a_[i] * ti;
-      total += std::abs(magnitude);
+    std::vector<double> scratch(3 * static_cast<std::size_t>(max_points_));
+    double *cr = scratch.data(), *ci = cr + max_points_, *cm = ci + max_points_;
+    for (const Group& g : groups_) {
+      const Eigen::Index points = g.offsets.size();
+      for (Eigen::Index k = 0; k < points; ++k) exponential(s, g.offsets[k], cr[k], ci[k], cm[k]);
+      for (const Panel& panel : g.panels) {
+        double pr, pi, pm;
+        exponential(s, panel.centre, pr, pi, pm);
+        for (Eigen::Index k = 0; k < points; ++k) {
+          const Eigen::Index i = panel.first + k;
+          const double tr = c_[i] * (pr * cr[k] - pi * ci[k]);
+          const double ti = c_[i] * (pr * ci[k] + pi * cr[k]);
+          re += tr, im += ti;
+          dre -= a_[i] * tr, dim -= a_[i] * ti;
+          total += std::abs(c_[i]) * pm * cm[k];
+        }
+      }
     }
     if (size) *size = 1.0 + total;
     return {Complex(re - 1.0, im), Complex(dre, dim)};
   }
 
  private:
+  struct Panel {
+    Eigen::Index first;  // index of its first node
+    double centre;
+  };
+  struct Group {  // panels of one width
+    double width;
+    Eigen::ArrayXd offsets;
+    std::vector<Panel> panels;
+  };
+  // e^{-s x} = (re, im), |e^{-s x}| = magnitude.
+  static void exponential(Complex s, double x, double& re, double& im, double& magnitude) {
+    magnitude = std::exp(-s.real() * x);
+    const double angle = s.imag() * x;
+    re = magnitude * std::cos(angle);
+    im = -magnitude * std::sin(angle);
+  }
+
   Eigen::ArrayXd a_, c_;
+  std::vector<Group> groups_;
+  Eigen::Index max_points_ = 1;
 };
 
 struct Sample {
@@ -336,12 +388,11 @@ Characteristic characteristic(const Equilibrium& equilibrium, const SpectrumBox&
   const int panels = std::max(1, static_cast<int>(needed));
   QuadratureRule own = gauss_legendre_rule(0.0, model.age_max, panels, 20, breakpoints(model));
   if (own.nodes.size() >= rule.nodes.size() && rule.points >= 20)
-    return Characteristic(rule.nodes.array(),
-                          rule.weights.array() * equilibrium.kernel_at_nodes().array());
+    return Characteristic(rule, rule.weights.array() * equilibrium.kernel_at_nodes().array());
   Eigen::ArrayXd weights(own.nodes.size());
   for (Eigen::Index i = 0; i < own.nodes.size(); ++i)
     weights[i] = own.weights[i] * equilibrium.normalised_kernel(own.nodes[i]);
-  return Characteristic(own.nodes.array(), weights);
+  return Characteristic(own, weights);
 }
 
 // The age below which all but 1e-9 of the density k~ lies (A if that is above A/2).
@@ -402,8 +453,7 @@ Spectrum search(const Equilibrium& equilibrium, const SpectrumBox& options, doub
 std::complex<double> characteristic_integral(const Equilibrium& equilibrium,
                                              std::complex<double> s) {
   const QuadratureRule& rule = equilibrium.rule();
-  return Characteristic(rule.nodes.array(),
-                        rule.weights.array() * equilibrium.kernel_at_nodes().array())
+  return Characteristic(rule, rule.weights.array() * equilibrium.kernel_at_nodes().array())
              .value(s) +
          1.0;
 }

@@ -56,8 +56,11 @@ ScenarioCertificate certify_scenario(const Scenario& scenario,
   out.validity = plant_validity(scenario, model, known_validity);
   out.certificate = compute_certificate(model, certificate_reference(out.validity),
                                         scenario.controller.gains, options.certificate);
-  out.certificate.asymptotic_rate = asymptotic_rate(
-      compute_spectrum(plant), scenario.controller.gains, scenario.controller.sample_period);
+  out.certificate.asymptotic_rate =
+      options.known_asymptotic_rate
+          ? *options.known_asymptotic_rate
+          : asymptotic_rate(compute_spectrum(plant), scenario.controller.gains,
+                            scenario.controller.sample_period);
   if (scenario.plant_model) {
     out.warnings.push_back("certified for the simulated plant model (D* = " +
                            format_number(plant.dilution()) + "), not the planning model");

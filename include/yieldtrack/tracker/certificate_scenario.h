@@ -30,6 +30,9 @@ struct ScenarioCertificateOptions {
   CertificateOptions certificate;
   bool check_simulation = false;
   LyapunovCheckOptions lyapunov;
+  // The sharp rate when already computed for this scenario's plant model and
+  // controller (VerificationResult::asymptotic_rate): its spectrum is not searched again.
+  std::optional<AsymptoticRate> known_asymptotic_rate;
 };
 
 struct ScenarioCertificate {
