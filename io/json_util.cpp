@@ -194,8 +194,13 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 }
 
 void write_json_atomically(const std::filesystem::path& path, const Json& json) {
-  // Serialised straight into the file (no intermediate string), as dump(2).
-  write_stream_atomically(path, [&](std::ostream& out) { out << std::setw(2) << json << '\n'; });
+  // dump(2) into one string, then one write: nlohmann's stream adapter costs one
+  // ostream::write (with its sentry) per token, several times the formatting.
+  std::string text = json.dump(2);
+  text += '\n';
+  write_stream_atomically(path, [&](std::ostream& out) {
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  });
 }
 
 ObjectReader::ObjectReader(const Json& json, std::string path)
