@@ -79,7 +79,7 @@ ModelAnalysis analyze(const AgeModel& model, const Options& options) {
 }
 
 void print_report(const ModelAnalysis& r, const AgeModel& model, const Options& options) {
-  std::cout << "yieldtrack analyze-model " << options.model << "\n";
+  std::cout << "yieldtrack analyze-model " << options.model << "\n" << units_note(model.units);
   if (model.calibration) {
     const std::string& name = model.calibration->constant;
     std::cout << "  calibrated " << name << " = " << significant(model.constants.at(name))

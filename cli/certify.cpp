@@ -93,7 +93,7 @@ int run(const Options& o) {
   reject_bad_parameters(o, result.certificate);
 
   std::cout << "yieldtrack certify " << o.scenario << "\n"
-            << certificate_report(result.certificate);
+            << units_note(scenario.model.units) << certificate_report(result.certificate);
   for (const auto& w : result.warnings) std::cout << "  warning: " << w << "\n";
   if (result.lyapunov) {
     std::cout << "  simulation check (exact plant): " << (result.lyapunov->ok ? "OK" : "VIOLATED")

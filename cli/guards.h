@@ -13,6 +13,7 @@
 
 #include <yieldtrack/io/input_files.h>
 #include <yieldtrack/io/resource_estimate.h>
+#include <yieldtrack/model/units.h>
 
 namespace yieldtrack::cli {
 
@@ -24,6 +25,12 @@ inline void add_allow_large_run(CLI::App* command, bool& flag) {
   command->add_flag("--allow-large-run", flag,
                     "run even when the estimated memory (1 GB) or work (1e10 operations) "
                     "limit is exceeded");
+}
+
+// The "units: ..." line under a report's title, when the model names units.
+inline std::string units_note(const ModelUnits& units, const std::string& indent = "  ") {
+  const std::string line = units_line(units);
+  return line.empty() ? "" : indent + line + "\n";
 }
 
 // Progress lines on stderr ("<command>: [1.20 s] <what>") for a run whose

@@ -50,7 +50,7 @@ int run(const PipelineArguments& args) {
     options.progress = [](const std::string& line) { std::cerr << "pipeline: " << line << "\n"; };
   }
   const report::PipelineResult result = report::run_pipeline(spec, options);
-  std::cout << result.plan.summary.one_line() << "\n";
+  std::cout << units_note(spec.plan.model.units, "") << result.plan.summary.one_line() << "\n";
   std::cout << certificate_summary(result.certificate) << "\n";
   for (const report::PlantOutcome& p : result.summary.plants) {
     std::cout << p.plant << ": final |ln(y/y_ref)| = " << p.final_abs_error << "\n";

@@ -33,7 +33,7 @@ int run(const Options& options) {
   progress.step("planning with Ipopt");
   const PlannedReference planned = io::plan_from_spec(spec, options.solver);
   std::cout << "yieldtrack plan-reference " << options.plan << "\n"
-            << planned.summary.full_report();
+            << units_note(spec.model.units) << planned.summary.full_report();
   planned.summary.require_usable();  // throws: nothing is written
   io::write_reference_file(options.output, planned, options.samples);
   std::cout << "  wrote " << options.output << "\n";

@@ -66,6 +66,7 @@ int run_pole_placement(const Options& o) {
   PolePlacementResult r = tune_by_pole_placement(scenario, *o.rate);
   std::printf("yieldtrack tune %s: pole placement for the sharp rate r = %.4g\n",
               o.scenario.c_str(), r.requested_rate);
+  std::cout << units_note(scenario.model.units);
   std::printf("  gains gamma = %.6g, l1 = %.6g, l2 = %.6g (eig M = -r, -r +- j r)\n", r.gains.gamma,
               r.gains.l1, r.gains.l2);
   std::cout << "  " << asymptotic_rate_summary(r.asymptotic_rate) << "\n";
@@ -129,7 +130,8 @@ int run(const Options& o) {
 
   std::cout << "yieldtrack tune " << o.scenario << ": " << r.objective << " ("
             << (r.maximise ? "maximise" : "minimise") << "), " << r.evaluations << " evaluations, "
-            << r.algorithm << ", " << r.stop_reason << "\n";
+            << r.algorithm << ", " << r.stop_reason << "\n"
+            << units_note(scenario.model.units);
   print_row("before", r.initial, r.initial_objective, r.initial_certificate);
   print_row("after", r.best, r.best_objective, r.best_certificate);
   std::cout << "  tuned certificate: " << certificate_summary(r.best_certificate) << "\n";

@@ -16,6 +16,7 @@
 #include <yieldtrack/io/scenario_json.h>
 #include <yieldtrack/io/table_reference.h>
 #include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/units.h>
 #include <yieldtrack/report/verification_figures.h>
 #include <yieldtrack/tracker/certificate_coverage.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
@@ -49,31 +50,36 @@ std::string num(double value) {
 
 void print_summary(const VerificationResult& r, const Scenario& s) {
   const TrackingMetrics& m = r.metrics;
+  const std::string time = s.model.units.time, rate = rate_unit(s.model.units);
+  const auto in_time = [&time](double t) { return value_with_unit(num(t), time); };
+  const auto in_rate = [&rate](double d) { return value_with_unit(num(d), rate); };
   std::cout << "verify-tracking: plant " << r.run.plant << ", reference " << s.reference->type()
-            << ", horizon " << num(s.simulation.horizon) << "\n";
-  std::cout << "  D* planning " << num(r.planning_dilution) << ", plant " << num(r.plant_dilution)
-            << "; Pi(x0) = " << num(r.initial_projection) << "\n";
+            << ", horizon " << in_time(s.simulation.horizon) << "\n";
+  std::cout << units_note(s.model.units);
+  std::cout << "  D* planning " << in_rate(r.planning_dilution) << ", plant "
+            << in_rate(r.plant_dilution) << "; Pi(x0) = " << num(r.initial_projection) << "\n";
   if (const auto* table = dynamic_cast<const TableReference*>(s.reference.get()))
     std::cout << "  reference " << io::table_fit_summary(table->fit()) << "\n";
   std::cout << "  validity: " << r.validity.message << "\n";
   for (auto [t0, value] : m.max_abs_log_error_after) {
-    std::cout << "  max |ln(y/y_ref)| for t >= " << num(t0) << ": " << num(value) << "\n";
+    std::cout << "  max |ln(y/y_ref)| for t >= " << in_time(t0) << ": " << num(value) << "\n";
   }
   std::cout << "  final |ln(y/y_ref)| " << num(std::abs(r.run.log_error.back())) << ", z2 "
-            << num(r.run.z2.back()) << " (D* of the plant " << num(r.plant_dilution) << ")\n";
+            << in_rate(r.run.z2.back()) << " (D* of the plant " << in_rate(r.plant_dilution)
+            << ")\n";
   std::cout << "  settling time (1 %): "
-            << (m.settling_time ? num(*m.settling_time) : std::string("not settled"))
-            << "; decay rate " << (m.decay_rate ? num(*m.decay_rate) : std::string("n/a"))
+            << (m.settling_time ? in_time(*m.settling_time) : std::string("not settled"))
+            << "; decay rate " << (m.decay_rate ? in_rate(*m.decay_rate) : std::string("n/a"))
             << "; time saturated " << num(100 * m.saturation_fraction) << " %\n";
   std::cout << "  " << asymptotic_rate_summary(r.asymptotic_rate) << "; observed decay "
-            << (m.decay_rate ? num(*m.decay_rate) + " on [" + num(m.decay_fit_start) + ", " +
-                                   num(m.decay_fit_end) + "]"
+            << (m.decay_rate ? in_rate(*m.decay_rate) + " on [" + num(m.decay_fit_start) + ", " +
+                                   num(m.decay_fit_end) + "]" + (time.empty() ? "" : " " + time)
                              : std::string("n/a (no decay above the noise floor)"))
             << "\n";
   if (r.comparison) {
     std::cout << "  compare " << r.comparison->plants[0] << " vs " << r.comparison->plants[1]
               << ": max relative difference in y " << num(r.comparison->max_relative_difference_y)
-              << " at t = " << num(r.comparison->at_time) << "\n";
+              << " at t = " << in_time(r.comparison->at_time) << "\n";
   }
   for (const auto& w : r.warnings) std::cout << "  warning: " << w << "\n";
 }

@@ -18,4 +18,17 @@ std::string flow_unit(const ModelUnits& units) {
   return units.biomass + rate.substr(1);      // "g/L" + "/h"
 }
 
+std::string value_with_unit(const std::string& number, const std::string& unit) {
+  return unit.empty() ? number : number + " " + unit;
+}
+
+std::string units_line(const ModelUnits& units) {
+  std::string line;
+  const auto add = [&line](const std::string& part) { line += (line.empty() ? "" : ", ") + part; };
+  if (!units.time.empty()) add("t in " + units.time);
+  if (!units.biomass.empty()) add("y in " + units.biomass);
+  if (!units.time.empty()) add("rates (D, D*, L, r) in " + rate_unit(units));
+  return line.empty() ? line : "units: " + line;
+}
+
 }  // namespace yieldtrack

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/number_text.h>
 #include <yieldtrack/model/validity.h>
 
 namespace yieldtrack {
@@ -125,18 +126,18 @@ std::string describe(const ValidityReport& r) {
   out << (r.in_class ? "in class Y"
           : r.proven ? "NOT in class Y"
                      : "class Y NOT PROVEN")
-      << ": y_ref'/y_ref in [" << format_number(r.inf_ratio) << ", " << format_number(r.sup_ratio)
-      << "], limits (" << format_number(r.limit_lower) << ", " << format_number(r.limit_upper)
-      << "), margins " << format_number(r.margin_lower) << " (upper limit) and "
-      << format_number(r.margin_upper) << " (lower limit)";
+      << ": y_ref'/y_ref in [" << significant(r.inf_ratio) << ", " << significant(r.sup_ratio)
+      << "], limits (" << significant(r.limit_lower) << ", " << significant(r.limit_upper)
+      << "), margins " << significant(r.margin_lower) << " (upper limit) and "
+      << significant(r.margin_upper) << " (lower limit)";
   if (!r.violations.empty()) {
     out << "; violated on";
     for (auto [a, b] : r.violations) {
-      out << " [" << format_number(a) << ", " << (std::isinf(b) ? "inf" : format_number(b)) << "]";
+      out << " [" << significant(a) << ", " << (std::isinf(b) ? "inf" : significant(b)) << "]";
     }
-    out << "; t_crit = " << (std::isinf(r.t_crit) ? "never" : format_number(r.t_crit));
+    out << "; t_crit = " << (std::isinf(r.t_crit) ? "never" : significant(r.t_crit));
   }
-  if (!r.exhaustive) out << "; checked on [0, " << format_number(r.checked_until) << "] only";
+  if (!r.exhaustive) out << "; checked on [0, " << significant(r.checked_until) << "] only";
   if (!r.reason.empty() && !r.violations.empty()) return out.str();  // the intervals say it
   if (!r.reason.empty()) out << "; " << r.reason;
   return out.str();

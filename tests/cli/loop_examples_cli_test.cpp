@@ -92,4 +92,38 @@ TEST(LoopExamplesCli, TableReferenceIsFittedCheckedExactlyAndTracked) {
   EXPECT_LT(std::abs(table.result["series"]["log_error"].back().get<double>()), 1e-6);
 }
 
+// The number printed after `label` in a summary, and the word after it.
+std::pair<double, std::string> printed_quantity(const std::string& text, const std::string& label) {
+  const std::size_t at = text.find(label);
+  if (at == std::string::npos) return {std::nan(""), ""};
+  std::istringstream in(text.substr(at + label.size()));
+  double value = std::nan("");
+  std::string unit;
+  in >> value >> unit;
+  return {value, unit};
+}
+
+TEST(LoopExamplesCli, TerminalSummaryCarriesTheModelsUnits) {
+  // examples/loop/model.json names {"time": "h", "biomass": "g/L"}
+  const CliRun table = verify("table_reference.json");
+  EXPECT_NE(table.stdout_text.find("\n  units: t in h, y in g/L, rates (D, D*, L, r) in 1/h\n"),
+            std::string::npos)
+      << table.stdout_text;
+  // the printed settling time is the result's, in hours; the decay rate is in 1/h
+  const auto [settling, time_unit] = printed_quantity(table.stdout_text, "settling time (1 %): ");
+  EXPECT_EQ(time_unit, "h;");
+  EXPECT_NEAR(settling, table.result["metrics"]["settling_time_1_percent"].get<double>(),
+              1e-3 * settling);
+  const auto [decay, rate_unit] = printed_quantity(table.stdout_text, "; decay rate ");
+  EXPECT_EQ(rate_unit, "1/h;");
+  EXPECT_GT(decay, 0);
+  EXPECT_NE(table.stdout_text.find(", horizon 20 h\n"), std::string::npos);
+
+  // a model without units prints bare numbers and no units line
+  const CliRun bare = verify("feedback_robustness.json");
+  EXPECT_EQ(bare.stdout_text.find("units:"), std::string::npos) << bare.stdout_text;
+  EXPECT_NE(printed_quantity(bare.stdout_text, "; decay rate ").second, "1/h;");
+  EXPECT_NE(bare.stdout_text.find("settling time (1 %): "), std::string::npos);
+}
+
 }  // namespace
