@@ -41,6 +41,7 @@ if(YIELDTRACK_BUILD_TESTS)
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${PROJECT_SOURCE_DIR}/tests/python
            WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
-  set_tests_properties(python_module PROPERTIES TIMEOUT 600
+  # COST: the longest tests start first, so that ctest -j packs them with the short ones
+  set_tests_properties(python_module PROPERTIES TIMEOUT 600 COST 300
                        ENVIRONMENT "${python_test_environment}")
 endif()

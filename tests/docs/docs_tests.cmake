@@ -55,7 +55,8 @@ add_test(NAME docs_ci_runs_readme_test_command
 add_test(NAME docs_compile
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR}
                  --target docs_snippets docs_umbrella_alone docs_headers_alone)
-set_tests_properties(docs_compile PROPERTIES FIXTURES_SETUP docs_programs TIMEOUT 900
+# COST: the longest tests start first, so that ctest -j packs them with the short ones.
+set_tests_properties(docs_compile PROPERTIES FIXTURES_SETUP docs_programs TIMEOUT 900 COST 1000
                      RESOURCE_LOCK build_tree)
 foreach(page ${docs_pages})
   file(RELATIVE_PATH page_name ${PROJECT_SOURCE_DIR} ${page})
@@ -71,4 +72,4 @@ endforeach()
 add_test(NAME docs_schemas
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/docs/schemas.py
                  --root ${PROJECT_SOURCE_DIR} --cli $<TARGET_FILE:yieldtrack_cli>)
-set_tests_properties(docs_schemas PROPERTIES TIMEOUT 900)
+set_tests_properties(docs_schemas PROPERTIES TIMEOUT 900 COST 500)

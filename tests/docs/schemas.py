@@ -24,6 +24,7 @@ import os
 import subprocess
 import sys
 import tempfile
+from concurrent.futures import ThreadPoolExecutor
 
 import jsonschema
 
@@ -80,11 +81,12 @@ class Checker:
         handle, path = tempfile.mkstemp(suffix=".json", dir=base_dir, prefix=".schema-case-")
         with os.fdopen(handle, "w", encoding="utf-8") as f:
             json.dump(document, f)
-        out = os.path.join(self.work, "out")
+        scratch = tempfile.mkdtemp(dir=self.work)  # one per call: calls run in parallel
         try:
-            return self.run_reader(fmt, path, out)
+            return self.run_reader(fmt, path, os.path.join(scratch, "out"))
         finally:
             os.remove(path)
+            subprocess.run(["rm", "-rf", scratch], check=True)
 
     def run_reader(self, fmt, path, out):
         subprocess.run(["rm", "-rf", out], check=True)
@@ -105,7 +107,7 @@ class Checker:
                 "reference": {"type": "file", "path": path},
                 "simulation": {"horizon": 1.0},
             }
-            wrapper = os.path.join(self.work, "reference-scenario.json")
+            wrapper = os.path.join(os.path.dirname(out), "reference-scenario.json")
             with open(wrapper, "w", encoding="utf-8") as f:
                 json.dump(scenario, f)
             command = [self.cli, "verify-tracking", wrapper, "--output", out]
@@ -173,18 +175,22 @@ class Checker:
         return count
 
     def mutations(self, examples):
-        checked, seen = 0, set()
+        cases, seen = [], set()
         for name, fmt, document, base_dir in examples:
             for where, mutated in mutate(document):
                 if (fmt, where) in seen or not self.schema_errors(fmt, mutated):
                     continue  # the same mutation of another example of the format
                 seen.add((fmt, where))
-                checked += 1
-                code, output, written = self.read(fmt, mutated, base_dir)
-                if code != 2:
-                    self.fail(f"{name}, {where}: {fmt}.schema.json rejects it, the reader gave "
-                              f"exit code {code}:\n{output[-2000:]}")
-        return checked
+                cases.append((name, fmt, where, mutated, base_dir))
+        # the reader runs are independent processes: run them on every core,
+        # and report in the order of the cases
+        with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+            runs = list(pool.map(lambda c: self.read(c[1], c[3], c[4]), cases))
+        for (name, fmt, where, _, _), (code, output, _) in zip(cases, runs):
+            if code != 2:
+                self.fail(f"{name}, {where}: {fmt}.schema.json rejects it, the reader gave "
+                          f"exit code {code}:\n{output[-2000:]}")
+        return len(cases)
 
     def schema_key(self, examples):
         quick = {"model", "plan"}
