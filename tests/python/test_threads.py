@@ -10,30 +10,38 @@ import numpy as np
 import yieldtrack as yt
 
 
-def test_simulate_releases_the_gil(workdir):
-    scenario = yt.Scenario.load("examples/paper/transition.json")
-    ticks = []
-    done = threading.Event()
+def ticks_during(scenario, plant):
+    """Runs a simulation while another Python thread ticks; returns the ticks that fall
+    inside the C++ computation (its compute_interval, on time.monotonic()'s clock)."""
+    ticks, done = [], threading.Event()
 
     def ticker():
         while not done.is_set():
-            ticks.append(time.perf_counter())
-            time.sleep(0.001)
+            ticks.append(time.monotonic())
+            time.sleep(0.0005)
 
-    results = []
-    worker = threading.Thread(target=lambda: results.append(yt.simulate(scenario)))
     t = threading.Thread(target=ticker)
     t.start()
-    start = time.perf_counter()
-    worker.start()
-    worker.join()
-    end = time.perf_counter()
-    done.set()
-    t.join()
-    during = [x for x in ticks if start < x < end]
-    # the ticker kept running while the simulation held no GIL (it sleeps 1 ms per tick)
-    assert len(during) >= 0.2 * (end - start) / 0.001 or (end - start) < 0.05
-    assert results and abs(results[0].log_error[-1]) < 1e-3
+    try:
+        result = yt.simulate(scenario, plant=plant)
+    finally:
+        done.set()
+        t.join()
+    begin, end = result.compute_interval
+    assert abs(result.log_error[-1]) < 1e-3
+    return [x for x in ticks if begin < x < end]
+
+
+def test_simulate_releases_the_gil(workdir):
+    # The ticker needs the GIL to append: if the computation held it, no tick could fall
+    # inside its interval. The upwind plant computes long enough (tens of ms) for ticks.
+    scenario = yt.Scenario.load("examples/paper/transition.json")
+    inside = []
+    for _ in range(5):
+        inside = ticks_during(scenario, "upwind")
+        if len(inside) >= 3:
+            break
+    assert len(inside) >= 3, inside
 
 
 def run_in_threads(jobs):
