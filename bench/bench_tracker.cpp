@@ -98,8 +98,8 @@ int upwind_cells_for(double target) {
   double error = error_vs_truth(run_upwind(cells));
   cells = static_cast<int>(std::ceil(cells * error / target * 1.05));
   while ((error = error_vs_truth(run_upwind(cells))) > target) cells = cells * 11 / 10;
-  std::printf("upwind: %d cells reach max rel error %.3e in y (target %.0e)\n", cells, error,
-              target);
+  std::fprintf(stderr, "upwind: %d cells reach max rel error %.3e in y (target %.0e)\n", cells,
+               error, target);
   return cells;
 }
 
@@ -143,10 +143,10 @@ void BM_UpwindAt1em4(benchmark::State& state) {
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  std::printf("characteristics: max rel error in y %.3e vs a finer exact run\n",
-              error_vs_truth(run_characteristics()));
-  std::printf("galerkin (2 pairs): max rel error in y %.3e vs the exact plant\n",
-              error_vs_truth(run_galerkin()));
+  std::fprintf(stderr, "characteristics: max rel error in y %.3e vs a finer exact run\n",
+               error_vs_truth(run_characteristics()));
+  std::fprintf(stderr, "galerkin (2 pairs): max rel error in y %.3e vs the exact plant\n",
+               error_vs_truth(run_galerkin()));
   int cells = upwind_cells_for(1e-4);
   benchmark::RegisterBenchmark("closed_loop/characteristics", BM_Characteristics)
       ->Unit(benchmark::kMillisecond);
