@@ -117,24 +117,29 @@ target_link_libraries(yieldtrack_report PUBLIC yieldtrack_io)
 add_dependencies(yieldtrack_report yieldtrack_plplot)
 yieldtrack_precompile(yieldtrack_report <nlohmann/json.hpp>)
 
-# Design studies (yieldtrack sweep): SQLite journal; MPI in one translation
-# unit, compiled only when MPI is found (otherwise a one-process stand-in).
+# Design studies (yieldtrack sweep): SQLite journal; MPI (study/mpi/) whenever
+# an MPI is found (Open MPI: libopenmpi-dev), otherwise a one-process stand-in
+# that refuses to run under mpirun. -DYIELDTRACK_MPI=OFF builds without MPI.
 find_package(SQLite3 REQUIRED)
-option(YIELDTRACK_MPI "Build the sweep with MPI when MPI is found (experimental)" OFF)
+option(YIELDTRACK_MPI "Build the sweep with MPI when MPI is found (OFF: never)" ON)
 if(YIELDTRACK_MPI)
-  find_package(MPI COMPONENTS CXX QUIET)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only (no MPI-2 C++ bindings)
+  find_package(MPI COMPONENTS CXX)
 endif()
 yieldtrack_library(yieldtrack_study study)
 target_link_libraries(yieldtrack_study PUBLIC yieldtrack_report PRIVATE SQLite::SQLite3
                       Boost::headers)
+target_sources(yieldtrack_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/launcher.cpp)
 if(MPI_CXX_FOUND)
-  target_sources(yieldtrack_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/mpi_distribution.cpp)
+  target_sources(yieldtrack_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/mpi_session.cpp
+                 ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/mpi_distribution.cpp)
   target_link_libraries(yieldtrack_study PRIVATE MPI::MPI_CXX)
   set(YIELDTRACK_HAVE_MPI ON)
 else()
   target_sources(yieldtrack_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/no_mpi.cpp)
   set(YIELDTRACK_HAVE_MPI OFF)
 endif()
+message(STATUS "yieldtrack: sweep with MPI: ${YIELDTRACK_HAVE_MPI}")
 yieldtrack_precompile(yieldtrack_study <nlohmann/json.hpp>)
 
 # The umbrella target users link: yieldtrack::yieldtrack.
@@ -190,6 +195,7 @@ if(YIELDTRACK_BUILD_TESTS)
   set(test_library_cli yieldtrack)
   set(test_library_study yieldtrack_study)
   set(test_library_concurrency yieldtrack_report)  # thread-safety tests, also under TSan
+  set(test_filter_cli "-SweepMpi.*")  # registered below, with their own properties
   foreach(folder model tracker planner io report study cli concurrency)
     file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${folder}/*.cpp)
     if(test_sources)
@@ -205,7 +211,11 @@ if(YIELDTRACK_BUILD_TESTS)
         YIELDTRACK_CLI="$<TARGET_FILE:yieldtrack_cli>"
         YIELDTRACK_HAVE_MPI=$<BOOL:${YIELDTRACK_HAVE_MPI}>
         YIELDTRACK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+      if(NOT DEFINED test_filter_${folder})
+        set(test_filter_${folder} "*")
+      endif()
       gtest_discover_tests(test_${folder} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                           TEST_FILTER ${test_filter_${folder}}
                            DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS ${folder})
     endif()
   endforeach()
@@ -285,6 +295,15 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/yieldtrackConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/yieldtrackConfigVersion.cmake
         DESTINATION ${yieldtrack_package_dir})
 
+# The sweep under mpirun (tests/cli/sweep_mpi_cli_test.cpp): a short timeout,
+# so that a rank waiting forever fails the test instead of the CI run, and
+# Open MPI's own allocations left at exit kept out of LeakSanitizer's report.
+if(YIELDTRACK_BUILD_TESTS AND TARGET test_cli)
+  gtest_discover_tests(test_cli TEST_FILTER "SweepMpi.*" WORKING_DIRECTORY
+                       ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 60 LABELS "cli;mpi" ENVIRONMENT
+                       "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/openmpi.supp")
+endif()
 # Test-only: the study and CLI tests read and edit a journal with SQLite.
 if(YIELDTRACK_BUILD_TESTS AND TARGET test_study)
   target_link_libraries(test_study PRIVATE SQLite::SQLite3)

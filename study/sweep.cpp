@@ -126,10 +126,11 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepOptions& options) {
   SweepSummary summary;
   summary.ranks = mpi.size;
   if (mpi.rank > 0) {
-    work_for_rank_zero(run);
+    work_for_rank_zero(run, options.threads);
     summary.writer = false;
     return summary;
   }
+  RemoteRanks remote;  // released even when this rank fails (no rank waits forever)
   fs::create_directories(options.out_dir);
   Journal journal(options.out_dir / "journal.sqlite", sweep_identity(spec), options.resume);
   std::map<long, CaseResult> results = journal.finished();
@@ -140,7 +141,7 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepOptions& options) {
   {
     Workers workers(options.threads, distribution, run);
     const auto poll = [&] { collector.accept(distribution.take(0)); };
-    serve_remote_ranks(distribution, poll);
+    remote.serve(distribution, poll);
     while (collector.received() < static_cast<long>(distribution.pending()))
       collector.accept(distribution.take(50));
   }

@@ -1,68 +1,46 @@
 // The sweep's MPI layer (built only when MPI is found). Rank 0 owns the
-// pending cases: it runs --threads worker threads itself and, on its main
-// thread, answers the other ranks: each asks for a case (sending back the
-// result of its previous one), runs it and asks again, until rank 0 answers
-// "stop". Cases are handed out one at a time, so ranks that draw expensive
-// cases simply ask less often (dynamic load balancing). Only the main thread
-// of a process calls MPI (MPI_THREAD_FUNNELED).
+// pending cases: it runs --threads worker threads itself and, on its calling
+// thread, answers the other ranks. Each rank runs --threads worker threads
+// too and asks for as many cases as it has free threads plus one (so that a
+// thread never waits for a message), sending back the results it has; rank 0
+// answers with case indices, or with none: stop. Ranks that draw expensive
+// cases simply ask less often (dynamic load balancing). A rank's last
+// message asks for nothing; a rank that fails says so in its last message.
+//
+// Messages (MPI_COMM_WORLD): rank r -> 0, tag 1: JSON text
+//   {"results": [case, ...], "want": n}   or   {"error": "...", "want": 0}
+// 0 -> rank r, tag 2: n' <= n case indices (MPI_LONG); none means stop.
 #include <mpi.h>
 
 #include <chrono>
-#include <cstdlib>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <iostream>
+#include <mutex>
+#include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
-#include <yieldtrack/model/errors.h>
 #include <yieldtrack/study/distribution.h>
 
 namespace yieldtrack::study {
 
 namespace {
 
-constexpr int kRequestTag = 1;  // worker -> 0: the previous result (JSON text, or empty)
-constexpr int kAssignTag = 2;   // 0 -> worker: a case index, or -1 to stop
+constexpr int kRequestTag = 1;
+constexpr int kAssignTag = 2;
 
-// MPI is started only when the process was launched by an MPI starter, so
-// that a plain `yieldtrack sweep` does not need one.
-bool launched_by_mpirun() {
-  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "MPI_LOCALNRANKS"})
-    if (std::getenv(name)) return true;
-  return false;
-}
-
-class MpiSession {
- public:
-  MpiSession() {
-    if (!launched_by_mpirun()) return;
-    int provided = 0;
-    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
-    MPI_Comm_rank(MPI_COMM_WORLD, &context_.rank);
-    MPI_Comm_size(MPI_COMM_WORLD, &context_.size);
-    active_ = true;
-  }
-  ~MpiSession() {
-    if (active_) MPI_Finalize();
-  }
-  MpiSession(const MpiSession&) = delete;
-  MpiSession& operator=(const MpiSession&) = delete;
-  const MpiContext& context() const { return context_; }
-
- private:
-  MpiContext context_;
-  bool active_ = false;
-};
-
-std::string to_text(const CaseResult& r) {
+Json to_json(const CaseResult& r) {
   return Json{{"index", r.index},
               {"values", r.values},
               {"status", r.status},
               {"message", r.message},
-              {"metrics", r.metrics}}
-      .dump();
+              {"metrics", r.metrics}};
 }
 
-CaseResult from_text(const std::string& text) {
-  const Json j = Json::parse(text);
+CaseResult from_json(const Json& j) {
   CaseResult r;
   r.index = j.at("index").get<long>();
   for (const Json& v : j.at("values")) r.values.push_back(v);
@@ -72,53 +50,192 @@ CaseResult from_text(const std::string& text) {
   return r;
 }
 
-std::string receive_text(int source, int tag, MPI_Status& status) {
-  MPI_Probe(source, tag, MPI_COMM_WORLD, &status);
+void send_request(const Json& message) {
+  const std::string text = message.dump();
+  MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, kRequestTag, MPI_COMM_WORLD);
+}
+
+// The next request from any rank (blocking when `wait`), with its sender.
+bool receive_request(bool wait, Json& message, int& rank) {
+  MPI_Status status;
+  int waiting = 1;
+  if (wait)
+    MPI_Probe(MPI_ANY_SOURCE, kRequestTag, MPI_COMM_WORLD, &status);
+  else
+    MPI_Iprobe(MPI_ANY_SOURCE, kRequestTag, MPI_COMM_WORLD, &waiting, &status);
+  if (!waiting) return false;
   int length = 0;
   MPI_Get_count(&status, MPI_CHAR, &length);
   std::string text(static_cast<std::size_t>(length), '\0');
-  MPI_Recv(text.data(), length, MPI_CHAR, status.MPI_SOURCE, tag, MPI_COMM_WORLD,
-           MPI_STATUS_IGNORE);
-  return text;
+  rank = status.MPI_SOURCE;
+  MPI_Recv(text.data(), length, MPI_CHAR, rank, kRequestTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  message = Json::parse(text);
+  return true;
+}
+
+void send_indices(const std::vector<long>& indices, int rank) {
+  MPI_Send(indices.data(), static_cast<int>(indices.size()), MPI_LONG, rank, kAssignTag,
+           MPI_COMM_WORLD);
+}
+
+std::vector<long> receive_indices() {
+  MPI_Status status;
+  MPI_Probe(0, kAssignTag, MPI_COMM_WORLD, &status);
+  int count = 0;
+  MPI_Get_count(&status, MPI_LONG, &count);
+  std::vector<long> indices(static_cast<std::size_t>(count));
+  MPI_Recv(indices.data(), count, MPI_LONG, 0, kAssignTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  return indices;
+}
+
+// The worker threads of a rank > 0: cases in, results (as JSON) out.
+class CaseThreads {
+ public:
+  CaseThreads(int threads, const std::function<CaseResult(long)>& run) {
+    for (int t = 0; t < threads; ++t) threads_.emplace_back([this, &run] { work(run); });
+  }
+  ~CaseThreads() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      closed_ = true;
+    }
+    assigned_.notify_all();
+    for (std::thread& t : threads_) t.join();
+  }
+  CaseThreads(const CaseThreads&) = delete;
+  CaseThreads& operator=(const CaseThreads&) = delete;
+
+  void assign(long index) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      indices_.push_back(index);
+    }
+    assigned_.notify_one();
+  }
+
+  // Waits up to `timeout_ms` for finished cases and takes them; rethrows a
+  // worker's error.
+  std::vector<Json> take(int timeout_ms) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    finished_.wait_for(lock, std::chrono::milliseconds(timeout_ms),
+                       [&] { return !results_.empty() || error_; });
+    if (error_) std::rethrow_exception(error_);
+    std::vector<Json> taken = std::move(results_);
+    results_.clear();
+    return taken;
+  }
+
+ private:
+  void work(const std::function<CaseResult(long)>& run) {
+    for (;;) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      assigned_.wait(lock, [&] { return closed_ || !indices_.empty(); });
+      if (indices_.empty()) return;
+      const long index = indices_.front();
+      indices_.pop_front();
+      lock.unlock();
+      try {
+        Json result = to_json(run(index));
+        lock.lock();
+        results_.push_back(std::move(result));
+      } catch (...) {
+        lock.lock();
+        error_ = std::current_exception();
+      }
+      lock.unlock();
+      finished_.notify_one();
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable assigned_, finished_;
+  std::deque<long> indices_;
+  std::vector<Json> results_;
+  std::exception_ptr error_;
+  bool closed_ = false;
+  std::vector<std::thread> threads_;
+};
+
+// Asks for cases, runs them, sends the results, until rank 0 says stop.
+void work_until_stopped(CaseThreads& workers, int threads) {
+  const long capacity = threads + 1;
+  long outstanding = 0;
+  bool stopped = false;
+  Json results = Json::array();
+  for (;;) {
+    if (!stopped && outstanding < capacity) {
+      send_request({{"results", std::move(results)}, {"want", capacity - outstanding}});
+      results = Json::array();
+      const std::vector<long> indices = receive_indices();
+      stopped = indices.empty();
+      for (long i : indices) workers.assign(i);
+      outstanding += static_cast<long>(indices.size());
+      continue;
+    }
+    if (outstanding == 0) break;
+    for (Json& r : workers.take(50)) {
+      results.push_back(std::move(r));
+      --outstanding;
+    }
+  }
+  send_request({{"results", std::move(results)}, {"want", 0}});
 }
 
 }  // namespace
 
-MpiContext mpi_context() {
-  static const MpiSession session;
-  return session.context();
-}
+RemoteRanks::RemoteRanks() : running_(mpi_context().size - 1) {}
 
-void serve_remote_ranks(LocalDistribution& local, const std::function<void()>& poll) {
-  const MpiContext mpi = mpi_context();
-  int running = mpi.size - 1;
-  while (running > 0) {
-    int waiting = 0;
-    MPI_Status status;
-    MPI_Iprobe(MPI_ANY_SOURCE, kRequestTag, MPI_COMM_WORLD, &waiting, &status);
-    if (!waiting) {
-      poll();
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
-      continue;
+// Tells every rank still running to stop and waits for its last message;
+// an error here (a message that does not parse) aborts the whole job.
+RemoteRanks::~RemoteRanks() {
+  try {
+    while (running_ > 0) {
+      Json message;
+      int rank = 0;
+      receive_request(true, message, rank);
+      if (message.value("want", 0L) > 0)
+        send_indices({}, rank);
+      else
+        --running_;
     }
-    const std::string text = receive_text(status.MPI_SOURCE, kRequestTag, status);
-    if (!text.empty()) local.finish(from_text(text));
-    const std::optional<long> next = local.next();
-    long assign = next ? *next : -1;
-    MPI_Send(&assign, 1, MPI_LONG, status.MPI_SOURCE, kAssignTag, MPI_COMM_WORLD);
-    if (!next) --running;
+  } catch (const std::exception& e) {
+    std::cerr << "yieldtrack: error: stopping the MPI ranks failed: " << e.what() << "\n";
+    MPI_Abort(MPI_COMM_WORLD, 1);
   }
 }
 
-void work_for_rank_zero(const std::function<CaseResult(long)>& run) {
-  std::string result;
-  for (;;) {
-    MPI_Send(result.data(), static_cast<int>(result.size()), MPI_CHAR, 0, kRequestTag,
-             MPI_COMM_WORLD);
-    long index = -1;
-    MPI_Recv(&index, 1, MPI_LONG, 0, kAssignTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    if (index < 0) return;
-    result = to_text(run(index));
+void RemoteRanks::serve(LocalDistribution& local, const std::function<void()>& poll) {
+  while (running_ > 0) {
+    Json message;
+    int rank = 0;
+    if (!receive_request(false, message, rank)) {
+      poll();
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      continue;
+    }
+    for (const Json& r : message.at("results")) local.finish(from_json(r));
+    const long want = message.at("want").get<long>();
+    if (want == 0) --running_;
+    if (message.contains("error"))
+      throw std::runtime_error("MPI rank " + std::to_string(rank) +
+                               " failed: " + message.at("error").get<std::string>());
+    std::vector<long> indices;
+    while (static_cast<long>(indices.size()) < want)
+      if (const std::optional<long> next = local.next())
+        indices.push_back(*next);
+      else
+        break;
+    if (want > 0) send_indices(indices, rank);
+  }
+}
+
+void work_for_rank_zero(const std::function<CaseResult(long)>& run, int threads) {
+  CaseThreads workers(threads, run);
+  try {
+    work_until_stopped(workers, threads);
+  } catch (const std::exception& e) {
+    send_request({{"results", Json::array()}, {"error", e.what()}, {"want", 0}});
+    throw;
   }
 }
 

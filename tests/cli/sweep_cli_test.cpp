@@ -1,6 +1,7 @@
 // `yieldtrack sweep` end to end: bad input exits 2 naming the field and
 // writes nothing; a sweep killed with SIGKILL and resumed ends with the files
-// of an uninterrupted run; --threads and MPI ranks do not change the files.
+// of an uninterrupted run; --threads does not change the files (MPI ranks:
+// sweep_mpi_cli_test.cpp).
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sqlite3.h>
@@ -10,43 +11,18 @@
 #include <chrono>
 #include <thread>
 
-#include "tests/study/sweep_fixtures.h"
+#include "tests/cli/sweep_cli_util.h"
 
 namespace yieldtrack {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::read_text;
 
-struct CommandRun {
-  int exit_code = -1;
-  std::string output;
-};
+using testing::CommandRun;
+using testing::expect_same_outputs;
+using testing::write_model_sweep;
 
-CommandRun run(const std::string& arguments, const std::string& prefix = "") {
-  const std::string command = prefix + YIELDTRACK_CLI + std::string(" sweep ") + arguments + " 2>&1";
-  CommandRun result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
-  const int status = ::pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
-// A model sweep (each case its own plant): slow enough to be interrupted.
-fs::path write_model_sweep(const fs::path& dir, int cases) {
-  io::Json json = io::Json::parse(R"({"design": "monte_carlo", "seed": 3, "vary": [
-      {"path": "plant_model.constants.k0", "uniform": [1.9, 2.1]},
-      {"path": "controller.gamma", "values": [1, 2, 4]}]})");
-  json["samples"] = cases;
-  json["base"] = testing::small_scenario();
-  json["base"]["plant_model"] = json["base"]["model"];
-  const fs::path file = dir / "sweep.json";
-  testing::write_text(file, json.dump(2));
-  return file;
-}
+CommandRun run(const std::string& arguments) { return testing::run_sweep_command(arguments); }
 
 long journal_rows(const fs::path& file) {
   if (!fs::exists(file)) return 0;
@@ -62,11 +38,6 @@ long journal_rows(const fs::path& file) {
   }
   sqlite3_close(db);
   return rows;
-}
-
-void expect_same_outputs(const fs::path& a, const fs::path& b) {
-  for (const char* file : {"cases.csv", "summary.json", "summary.md"})
-    EXPECT_EQ(read_text(a / file), read_text(b / file)) << file;
 }
 
 TEST(SweepCli, BadInputExitsTwoNamingTheFieldAndWritesNothing) {
@@ -131,20 +102,13 @@ TEST(SweepCli, KilledWithSigkillAndResumedGivesTheUninterruptedFiles) {
   EXPECT_EQ(run(sweep.string() + " --out-dir " + killed.string()).exit_code, 2);
 }
 
-TEST(SweepCli, ThreadsAndMpiRanksGiveTheSameFiles) {
-  testing::ScratchDir dir("sweep_cli_ranks");
+TEST(SweepCli, OneAndTwoThreadsGiveTheSameFiles) {
+  testing::ScratchDir dir("sweep_cli_threads");
   const fs::path sweep = write_model_sweep(dir.path, 12);
   const std::string args = sweep.string() + " --quiet --no-figures --out-dir ";
   ASSERT_EQ(run(args + (dir.path / "one").string()).exit_code, 0);
   ASSERT_EQ(run(args + (dir.path / "two").string() + " --threads 2").exit_code, 0);
   expect_same_outputs(dir.path / "one", dir.path / "two");
-  if (!YIELDTRACK_HAVE_MPI) GTEST_SKIP() << "built without MPI";
-  const CommandRun mpi =
-      run(args + (dir.path / "mpi").string(),
-          std::string(YIELDTRACK_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 ");
-  ASSERT_EQ(mpi.exit_code, 0) << mpi.output;
-  EXPECT_NE(mpi.output.find("x 2 rank(s)"), std::string::npos) << mpi.output;
-  expect_same_outputs(dir.path / "one", dir.path / "mpi");
 }
 
 }  // namespace

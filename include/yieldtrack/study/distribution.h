@@ -1,14 +1,20 @@
 // How a sweep's cases are distributed: a source of case indices and a sink
 // for finished cases. The threads of one process share a LocalDistribution;
-// with MPI (study/mpi_distribution.cpp, built only when MPI is found) rank 0
-// also serves the other ranks, which compute and send their results back.
+// with MPI (study/mpi/mpi_distribution.cpp, built when MPI is found) rank 0
+// also serves the other ranks, which run cases on their own threads and send
+// the results back (dynamic load balancing: a rank asks for more as its
+// threads become free).
 //
-// Thread safety: next() and finish() may be called from many threads at once.
+// Thread safety: LocalDistribution's next(), finish() and take() may be
+// called from many threads at once. The MPI functions are called by one
+// thread of a process at a time (the thread that runs run_sweep); every rank
+// of the job must call run_sweep, one sweep at a time.
 #pragma once
 
 #include <atomic>
 #include <condition_variable>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -37,18 +43,38 @@ class LocalDistribution {
   std::deque<CaseResult> results_;
 };
 
-// The MPI layer, when built with it. world_size() is 1 without MPI or when
-// not started by mpirun.
+// The MPI layer, when built with it. size is 1 without MPI or when not
+// started by an MPI launcher (mpirun, mpiexec, srun). A build without MPI
+// started as one of several ranks throws InputError (every rank would run
+// the whole sweep into the same folder), and so does an MPI build whose
+// launcher belongs to another MPI installation (each rank would see size 1).
 struct MpiContext {
   int rank = 0, size = 1;
 };
-MpiContext mpi_context();  // initialises MPI on first use (thread level funneled)
+MpiContext mpi_context();  // initialises MPI on first use (thread level serialized)
 
-// Rank 0: serves case indices from `local` to the other ranks and puts their
-// results into `local`, until every rank has been told to stop; returns when
-// done. `poll` is called between messages (it drains results on rank 0).
-void serve_remote_ranks(LocalDistribution& local, const std::function<void()>& poll);
-// Ranks > 0: asks rank 0 for cases, runs them with `run`, sends the results.
-void work_for_rank_zero(const std::function<CaseResult(long)>& run);
+// Rank 0's side of the other ranks. serve() hands out case indices from
+// `local` on request and puts the results the ranks send back into `local`,
+// until every rank has been told to stop and has sent its last results;
+// `poll` is called between messages (it drains results on rank 0). A rank
+// that reports a failure makes serve() throw. The destructor releases the
+// ranks still running (an exception on rank 0 unwinds through it): each is
+// told to stop and waited for, so that no rank waits forever.
+class RemoteRanks {
+ public:
+  RemoteRanks();
+  ~RemoteRanks();
+  RemoteRanks(const RemoteRanks&) = delete;
+  RemoteRanks& operator=(const RemoteRanks&) = delete;
+  void serve(LocalDistribution& local, const std::function<void()>& poll);
+
+ private:
+  int running_ = 0;  // ranks that have not sent their last message
+};
+
+// Ranks > 0: asks rank 0 for cases, runs them on `threads` threads with
+// `run`, sends the results back, until rank 0 says stop. An error on this
+// rank is reported to rank 0 (which stops the sweep) and rethrown.
+void work_for_rank_zero(const std::function<CaseResult(long)>& run, int threads);
 
 }  // namespace yieldtrack::study

@@ -1,0 +1,46 @@
+// MPI for the sweep (built only when MPI is found): initialised on first use,
+// and only in a process started by an MPI launcher, so that a plain
+// `yieldtrack sweep` needs none; finalised when the program exits.
+#include <mpi.h>
+
+#include "study/mpi/launcher.h"
+#include <yieldtrack/study/distribution.h>
+
+namespace yieldtrack::study {
+
+namespace {
+
+class MpiSession {
+ public:
+  MpiSession() {
+    if (!mpi_launcher().present) return;
+    int provided = 0;
+    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided);
+    MPI_Comm_rank(MPI_COMM_WORLD, &context_.rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &context_.size);
+    active_ = true;
+  }
+  ~MpiSession() {
+    if (active_) MPI_Finalize();
+  }
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+  const MpiContext& context() const { return context_; }
+
+ private:
+  MpiContext context_;
+  bool active_ = false;
+};
+
+}  // namespace
+
+MpiContext mpi_context() {
+  static const MpiSession session;
+  const MpiLauncher launcher = mpi_launcher();
+  // A launcher of another MPI starts N singletons that all see size 1.
+  if (launcher.size > 1 && session.context().size == 1)
+    refuse_ranks(launcher.size, "sees one MPI rank (its MPI is not the launcher's)");
+  return session.context();
+}
+
+}  // namespace yieldtrack::study
