@@ -1,9 +1,11 @@
-// Histograms, metric-versus-parameter plots and grid maps of a sweep.
+// Heat maps, histograms, metric-versus-parameter plots and grid maps of a sweep.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <map>
 
+#include "study/heat_map.h"
+#include <yieldtrack/io/json_util.h>
 #include <yieldtrack/report/plot.h>
 #include <yieldtrack/study/sweep_figures.h>
 
@@ -109,6 +111,47 @@ bool numeric_parameter(const Points& p, std::size_t j) {
                      [j](const std::vector<Json>& v) { return v[j].is_number(); });
 }
 
+bool two_numeric_grid(const SweepSpec& spec) {
+  if (spec.design != Design::kGrid || spec.vary.size() != 2) return false;
+  for (const Parameter& p : spec.vary)
+    for (const Json& v : p.values)
+      if (!v.is_number()) return false;
+  return true;
+}
+
+std::vector<double> axis(const Parameter& p) {
+  std::vector<double> values;
+  for (const Json& v : p.values) values.push_back(v.get<double>());
+  std::sort(values.begin(), values.end());
+  values.erase(std::unique(values.begin(), values.end()), values.end());
+  return values;
+}
+
+std::size_t position(const std::vector<double>& axis, const Json& value) {
+  return static_cast<std::size_t>(std::lower_bound(axis.begin(), axis.end(), value.get<double>()) -
+                                  axis.begin());
+}
+
+// The metric over the grid: the first parameter across, the second up.
+std::optional<HeatMap> heat_map(const std::string& metric, const SweepSpec& spec,
+                                const std::vector<CaseResult>& cases) {
+  HeatMap map{
+      metric, spec.vary[0].path, spec.vary[1].path, axis(spec.vary[0]), axis(spec.vary[1]), {},
+      false};
+  map.cells.resize(map.x.size() * map.y.size());
+  bool any = false;
+  for (const CaseResult& c : cases) {
+    const auto it = c.metrics.find(metric);
+    if (it == c.metrics.end() || !(it->is_number() || it->is_boolean())) continue;
+    map.yes_no = it->is_boolean();
+    const double v = map.yes_no ? (it->get<bool>() ? 1.0 : 0.0) : it->get<double>();
+    map.cells[position(map.y, c.values[1]) * map.x.size() + position(map.x, c.values[0])] = v;
+    any = true;
+  }
+  if (!any) return std::nullopt;
+  return map;
+}
+
 }  // namespace
 
 std::vector<std::string> write_sweep_figures(const SweepSpec& spec,
@@ -119,6 +162,13 @@ std::vector<std::string> write_sweep_figures(const SweepSpec& spec,
     report::write_svg(figure, dir / name);
     files.push_back(name);
   };
+  if (two_numeric_grid(spec))
+    for (const std::string& metric : metric_names(spec))
+      if (const std::optional<HeatMap> map = heat_map(metric, spec, cases)) {
+        const std::string name = "heat_" + file_stem(metric) + ".svg";
+        io::write_file_atomically(dir / name, heat_map_svg(*map));
+        files.push_back(name);
+      }
   for (const std::string& metric : metric_names(spec)) {
     const Points p = points(cases, metric);
     if (p.metric.size() < 2) continue;

@@ -1,9 +1,13 @@
-// The figures of a sweep (SVG, report/plot.h), written beside summary.md:
+// The figures of a sweep (SVG), written beside summary.md:
+//   heat_<metric>.svg              for a grid over two numeric parameters, a
+//                                  heat map of each metric (the first parameter
+//                                  across, the second up; study/heat_map.h);
 //   hist_<metric>.svg              a histogram of each numeric metric;
 //   <metric>_vs_<parameter>.svg    each metric against each varied parameter;
 //   grid_<metric>.svg              for a grid over two parameters, the metric
 //                                  against the first, one line of points per
 //                                  value of the second.
+// The others are drawn with report/plot.h.
 // Names use the metric's and parameter's paths with '.' and '[' ']' as '_'.
 //
 // Thread safety: safe to call from any thread (figure drawing is serialised
