@@ -232,7 +232,8 @@ if(YIELDTRACK_BUILD_BENCH)
     target_compile_definitions(${bench_name} PRIVATE
       YIELDTRACK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
       YIELDTRACK_CLI="$<TARGET_FILE:yieldtrack_cli>"
-      YIELDTRACK_PROCESS_FLOOR="$<TARGET_FILE:yieldtrack_process_floor>")
+      YIELDTRACK_PROCESS_FLOOR="$<TARGET_FILE:yieldtrack_process_floor>"
+      YIELDTRACK_HAVE_MPI=$<BOOL:${YIELDTRACK_HAVE_MPI}> YIELDTRACK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
     add_dependencies(${bench_name} yieldtrack_cli)
   endforeach()
   # The process floor of bench_process: an empty program linked like the CLI.

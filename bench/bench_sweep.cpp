@@ -1,12 +1,18 @@
-// Sweep throughput (closed loops per second, wall time): a gain sweep whose
-// cases share one exact plant, and a model sweep (each case its own plant),
-// each on 1 and 2 threads. The cases are the paper's start-up transition on
-// the exact plant, horizon 20, output step 0.01 (examples/paper/transition.json).
+// Sweep throughput (closed loops per second, wall time): a 1000-case gain
+// sweep whose cases share one exact plant, and a 100-case model sweep (each
+// case its own plant), each on 1 and 2 threads in one process; and the gain
+// sweep run by the program, on 1 process of 2 threads against 2 MPI ranks of
+// one thread (mpirun, when built with MPI). The cases are the paper's start-up
+// transition on the exact plant, horizon 20, output step 0.01
+// (examples/paper/transition.json).
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
+#include <yieldtrack/io/json_util.h>
 #include <yieldtrack/study/sweep.h>
 
 namespace {
@@ -47,23 +53,54 @@ void run(benchmark::State& state, const yieldtrack::study::SweepSpec& sweep) {
       benchmark::Counter(static_cast<double>(cases), benchmark::Counter::kIsRate);
 }
 
-// 100 cases: gamma x l1 on one shared plant.
+const char* const kGainGrid = R"([
+    {"path": "controller.gamma", "range": [1, 4], "count": 40},
+    {"path": "controller.observer_gains[0]", "range": [2, 8], "count": 25}])";
+
+// 1000 cases: gamma x l1 on one shared plant.
 void BM_GainSweepSharedPlant(benchmark::State& state) {
-  static const auto sweep = spec(R"([
-      {"path": "controller.gamma", "range": [1, 4], "count": 10},
-      {"path": "controller.observer_gains[0]", "range": [2, 8], "count": 10}])",
-                                 "grid", 0);
+  static const auto sweep = spec(kGainGrid, "grid", 0);
   run(state, sweep);
 }
 BENCHMARK(BM_GainSweepSharedPlant)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// 20 cases: the mortality varies, so every case builds its own plant.
+// 100 cases: the mortality varies, so every case builds its own plant.
 void BM_ModelSweep(benchmark::State& state) {
   static const auto sweep =
-      spec(R"([{"path": "model.constants.mu", "uniform": [0.05, 0.15]}])", "monte_carlo", 20);
+      spec(R"([{"path": "model.constants.mu", "uniform": [0.05, 0.15]}])", "monte_carlo", 100);
   run(state, sweep);
 }
 BENCHMARK(BM_ModelSweep)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The gain sweep through the program: arg 0 = one process of 2 threads,
+// arg 1 = mpirun -np 2 --threads 1 (process start, MPI start-up and the
+// journal included in both).
+void BM_GainSweepProgram(benchmark::State& state) {
+  const bool mpi = state.range(0) == 1;
+  if (mpi && !YIELDTRACK_HAVE_MPI) return state.SkipWithError("built without MPI");
+  const fs::path dir =
+      fs::temp_directory_path() / ("yieldtrack_bench_sweep_cli_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  Json json = Json::parse(std::string(R"({"vary": )") + kGainGrid + "}");
+  json["base"] = (kPaper / "transition.json").string();
+  std::ofstream(dir / "gains.json") << json.dump();
+  const std::string command =
+      (mpi ? std::string(YIELDTRACK_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 "
+           : std::string()) +
+      YIELDTRACK_CLI + " sweep " + (dir / "gains.json").string() + " --out-dir " +
+      (dir / "out").string() + " --quiet --no-figures --threads " + (mpi ? "1" : "2") +
+      " > /dev/null";
+  long cases = 0;
+  for (auto _ : state) {
+    fs::remove_all(dir / "out");
+    if (std::system(command.c_str()) != 0) return state.SkipWithError("the sweep failed");
+    cases += 1000;
+  }
+  fs::remove_all(dir);
+  state.counters["closed_loops_per_s"] =
+      benchmark::Counter(static_cast<double>(cases), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_GainSweepProgram)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
