@@ -33,8 +33,13 @@ void add_tracking_metrics(const VerificationResult& r, Json& metrics) {
   metrics["decay_rate"] = optional_number(r.metrics.decay_rate);
 }
 
-void add_certificate_metrics(const Scenario& scenario, Json& metrics) {
-  const ScenarioCertificate c = certify_scenario(scenario);
+// The certificate of a verified case: the run's validity report and sharp
+// rate are reused, not computed again.
+void add_certificate_metrics(const Scenario& scenario, const VerificationResult& verified,
+                             Json& metrics) {
+  ScenarioCertificateOptions options;
+  options.known_asymptotic_rate = verified.asymptotic_rate;
+  const ScenarioCertificate c = certify_scenario(scenario, options, &verified.validity);
   metrics["certificate.valid"] = c.certificate.valid;
   metrics["certificate.rate"] = number_or_null(c.certificate.rate);
   metrics["certificate.binding"] = c.certificate.binding;
@@ -58,19 +63,35 @@ std::string plant_key(Json json, const std::string& plant) {
   return json.dump();
 }
 
-void verify_into(const Scenario& scenario, const std::string& key, PlantCache& plants,
-                 CaseResult& result) {
+// What the reference's validity depends on: the case without the controller
+// and the settings that only the plants or the certificate read.
+std::string validity_key(Json json) {
+  for (const char* key : {"controller", "certificate", "plants", "plant_model", "initial_profile"})
+    json.erase(key);
+  return json.dump();
+}
+
+// `reference_key` non-empty: the validity report is shared by the cases with that key.
+VerificationResult verify_into(const Scenario& scenario, const std::string& key, PlantCache& plants,
+                               CaseResult& result, const std::string& reference_key = "") {
   VerificationOptions options;
   options.precomputed = plants.get(key, [&] { return precompute_plant(scenario); });
-  const VerificationResult r = verify_tracking(scenario, options);
+  if (!reference_key.empty()) {
+    const double planning_dilution = options.precomputed->planning->dilution();
+    options.validity = plants.validity(
+        reference_key, [&] { return scenario_validity(scenario, planning_dilution); });
+  }
+  VerificationResult r = verify_tracking(scenario, options);
   add_tracking_metrics(r, result.metrics);
   result.message = joined(r.warnings);
+  return r;
 }
 
 void run_scenario(const SweepSpec& spec, const Json& json, PlantCache& plants, CaseResult& result) {
   const Scenario scenario = io::parse_scenario(json, spec.base_dir);
-  verify_into(scenario, plant_key(json, scenario.plant.plant), plants, result);
-  if (spec.certify) add_certificate_metrics(scenario, result.metrics);
+  const VerificationResult verified = verify_into(scenario, plant_key(json, scenario.plant.plant),
+                                                  plants, result, validity_key(json));
+  if (spec.certify) add_certificate_metrics(scenario, verified, result.metrics);
 }
 
 void run_pipeline_case(const SweepSpec& spec, const Json& json, PlantCache& plants,
@@ -88,8 +109,8 @@ void run_pipeline_case(const SweepSpec& spec, const Json& json, PlantCache& plan
                                 ? "characteristics"
                                 : names.front();
   const Scenario scenario = report::pipeline_scenario(pipeline, planned.reference, plant);
-  verify_into(scenario, plant_key(json, plant), plants, result);
-  if (spec.certify) add_certificate_metrics(scenario, result.metrics);
+  const VerificationResult verified = verify_into(scenario, plant_key(json, plant), plants, result);
+  if (spec.certify) add_certificate_metrics(scenario, verified, result.metrics);
 }
 
 }  // namespace

@@ -3,21 +3,22 @@
 
 namespace yieldtrack::study {
 
-std::shared_ptr<const PrecomputedPlant> PlantCache::get(const std::string& key,
-                                                        const Builder& build) {
-  std::promise<std::shared_ptr<const PrecomputedPlant>> promise;
-  Entry entry;
+template <class T>
+std::shared_ptr<const T> PlantCache::get_or_build(Entries<T>& entries, const std::string& key,
+                                                  const std::function<T()>& build) {
+  std::promise<std::shared_ptr<const T>> promise;
+  std::shared_future<std::shared_ptr<const T>> entry;
   bool builder = false;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
-    auto it = entries_.find(key);
-    builder = it == entries_.end();
-    if (builder) it = entries_.emplace(key, promise.get_future().share()).first;
+    auto it = entries.find(key);
+    builder = it == entries.end();
+    if (builder) it = entries.emplace(key, promise.get_future().share()).first;
     entry = it->second;
   }
   if (builder) {
     try {
-      promise.set_value(std::make_shared<const PrecomputedPlant>(build()));
+      promise.set_value(std::make_shared<const T>(build()));
     } catch (...) {
       promise.set_exception(std::current_exception());
     }
@@ -25,9 +26,19 @@ std::shared_ptr<const PrecomputedPlant> PlantCache::get(const std::string& key,
   return entry.get();  // the builder's exception, if any, for every case of this key
 }
 
+std::shared_ptr<const PrecomputedPlant> PlantCache::get(const std::string& key,
+                                                        const Builder& build) {
+  return get_or_build(plants_, key, build);
+}
+
+std::shared_ptr<const ValidityReport> PlantCache::validity(
+    const std::string& key, const std::function<ValidityReport()>& build) {
+  return get_or_build(validities_, key, build);
+}
+
 std::size_t PlantCache::size() const {
   const std::lock_guard<std::mutex> lock(mutex_);
-  return entries_.size();
+  return plants_.size();
 }
 
 }  // namespace yieldtrack::study

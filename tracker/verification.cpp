@@ -19,9 +19,9 @@ void check_initial_profile(VerificationResult& result, const Equilibrium& plant,
   if (!result.a3.ok) throw InputError("initial_profile", "", "A3 fails: " + result.a3.message);
 }
 
-void check_reference(VerificationResult& result, const Scenario& s, double planning_dilution) {
-  result.validity = check_validity(*s.reference, planning_dilution, s.model.dilution_min,
-                                   s.model.dilution_max, s.validity);
+void check_reference(VerificationResult& result, const Scenario& s, double planning_dilution,
+                     const ValidityReport* known) {
+  result.validity = known ? *known : scenario_validity(s, planning_dilution);
   if (result.validity.in_class) return;
   if (!result.validity.proven) {  // no violation on the window; the certificate says NOT VALID
     result.warnings.push_back("validity not proven: " + result.validity.reason);
@@ -58,18 +58,20 @@ struct PlantRun {
 
 std::shared_ptr<const FactoredPlant> make_factored_plant(const std::string& name, const Scenario& s,
                                                          const Equilibrium& plant_eq,
-                                                         const AgeFunction& x0) {
+                                                         const AgeFunction& x0,
+                                                         const Spectrum& spectrum) {
   if (name == "characteristics")
     return std::make_shared<CharacteristicsPlant>(plant_eq, x0, s.simulation.horizon,
                                                   s.plant.characteristics);
   if (name == "galerkin")
-    return std::make_shared<GalerkinPlant>(plant_eq, compute_spectrum(plant_eq), x0,
-                                           s.simulation.horizon, s.plant.galerkin);
+    return std::make_shared<GalerkinPlant>(plant_eq, spectrum, x0, s.simulation.horizon,
+                                           s.plant.galerkin);
   return nullptr;
 }
 
 PlantRun run_plant(const std::string& name, const Scenario& s, const Equilibrium& plant_eq,
-                   const AgeFunction& x0, std::shared_ptr<const FactoredPlant> plant = nullptr) {
+                   const AgeFunction& x0, const Spectrum& spectrum,
+                   std::shared_ptr<const FactoredPlant> plant = nullptr) {
   PlantRun out;
   DilutionBounds bounds = controller_bounds(s.model);
   out.initial_projection = plant_eq.projection([&](double a) { return x0(a); });
@@ -79,7 +81,7 @@ PlantRun run_plant(const std::string& name, const Scenario& s, const Equilibrium
     out.run.plant_dilution = plant_eq.dilution();
     return out;
   }
-  if (!plant) plant = make_factored_plant(name, s, plant_eq, x0);
+  if (!plant) plant = make_factored_plant(name, s, plant_eq, x0, spectrum);
   if (!plant)
     throw InputError("simulation.plant", name,
                      "unknown plant; use \"characteristics\", \"galerkin\" or \"upwind\"");
@@ -137,13 +139,19 @@ PrecomputedPlant precompute_equilibria(const Scenario& s) {
                     ? std::make_shared<const Equilibrium>(Equilibrium::compute(*s.plant_model))
                     : p.planning;
   p.initial_profile = resolve_initial_profile(s.initial_profile, *p.simulated);
+  p.spectrum = std::make_shared<const Spectrum>(compute_spectrum(*p.simulated));
   return p;
 }
 
 PrecomputedPlant precompute_plant(const Scenario& s) {
   PrecomputedPlant p = precompute_equilibria(s);
-  p.plant = make_factored_plant(s.plant.plant, s, *p.simulated, p.initial_profile);
+  p.plant = make_factored_plant(s.plant.plant, s, *p.simulated, p.initial_profile, *p.spectrum);
   return p;
+}
+
+ValidityReport scenario_validity(const Scenario& s, double planning_dilution) {
+  return check_validity(*s.reference, planning_dilution, s.model.dilution_min, s.model.dilution_max,
+                        s.validity);
 }
 
 VerificationResult verify_tracking(const Scenario& s, const VerificationOptions& options) {
@@ -157,17 +165,20 @@ VerificationResult verify_tracking(const Scenario& s, const VerificationOptions&
   const Equilibrium& planning = *shared.planning;
   const Equilibrium& plant_eq = *shared.simulated;
   const AgeFunction& x0 = shared.initial_profile;
+  const std::shared_ptr<const Spectrum> spectrum =  // null in a PrecomputedPlant built by hand
+      shared.spectrum ? shared.spectrum
+                      : std::make_shared<const Spectrum>(compute_spectrum(plant_eq));
   result.planning_dilution = planning.dilution();
   result.plant_dilution = plant_eq.dilution();
   check_initial_profile(result, plant_eq, x0);
-  check_reference(result, s, planning.dilution());
+  check_reference(result, s, planning.dilution(), options.validity.get());
   if (s.plant_model) {
     result.warnings.push_back("the simulated plant model differs from the planning model: D* = " +
                               format_number(result.plant_dilution) + " (plant) vs " +
                               format_number(result.planning_dilution) + " (planning)");
   }
   const Scenario resolved = with_resolved_open_loop(s, planning.dilution());
-  PlantRun main = run_plant(s.plant.plant, resolved, plant_eq, x0, shared.plant);
+  PlantRun main = run_plant(s.plant.plant, resolved, plant_eq, x0, *spectrum, shared.plant);
   result.run = std::move(main.run);
   result.initial_projection = main.initial_projection;
   result.galerkin = std::move(main.galerkin);
@@ -175,10 +186,11 @@ VerificationResult verify_tracking(const Scenario& s, const VerificationOptions&
   result.metrics = compute_metrics(result.run, controller_bounds(s.model), s.metrics);
   result.production = production_report(result.run, s.simulation.production);
   result.asymptotic_rate =
-      asymptotic_rate(compute_spectrum(plant_eq), s.controller.gains, s.controller.sample_period);
+      asymptotic_rate(*spectrum, s.controller.gains, s.controller.sample_period);
   if (options.compare) {
     auto other = [&](const std::string& name) {
-      return name == result.run.plant ? result.run : run_plant(name, resolved, plant_eq, x0).run;
+      return name == result.run.plant ? result.run
+                                      : run_plant(name, resolved, plant_eq, x0, *spectrum).run;
     };
     result.compared_runs = {other("characteristics"), other("galerkin")};
     result.comparison = compare_runs(result.compared_runs[0], result.compared_runs[1]);

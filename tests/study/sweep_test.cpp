@@ -7,12 +7,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "tests/study/sweep_fixtures.h"
 #include <yieldtrack/io/scenario_json.h>
 #include <yieldtrack/study/case_runner.h>
 #include <yieldtrack/study/design.h>
 #include <yieldtrack/study/sweep.h>
+#include <yieldtrack/tracker/certificate_scenario.h>
 #include <yieldtrack/tracker/verification.h>
 
 namespace yieldtrack::study {
@@ -98,6 +100,36 @@ TEST(Sweep, FailingCasesAreRecordedAndTheSweepGoesOn) {
   EXPECT_EQ(summary.by_status.at("input_error"), 1);
   EXPECT_NE(testing::read_text(dir.path / "cases.csv").find("1,-1,input_error,"),
             std::string::npos);
+}
+
+TEST(Sweep, ReferenceSweepChecksAndCertifiesEachCaseOnItsOwnReference) {
+  // Cases with the same reference share one validity report; each case's
+  // certificate must still be the one of its own reference, as certify_scenario
+  // gives it for the substituted scenario run alone.
+  Json json = Json::parse(R"({"certify": true, "vary": [
+      {"path": "reference.duration", "values": [3, 4]},
+      {"path": "controller.gamma", "values": [2, 3]}]})");
+  json["base"] = testing::small_scenario();
+  json["base"]["simulation"]["horizon"] = 10;
+  const SweepSpec spec = parse_sweep_spec(json, ".");
+  std::map<long, Json> metrics;
+  SweepOptions options;
+  testing::ScratchDir dir("sweep_reference");
+  options.out_dir = dir.path;
+  options.threads = 2;
+  options.figures = false;
+  options.on_case = [&metrics](const CaseResult& c) { metrics[c.index] = c.metrics; };
+  const SweepSummary summary = run_sweep(spec, options);
+  ASSERT_EQ(summary.by_status.at("ok"), 4);
+  for (long index = 0; index < 4; ++index) {
+    const Scenario scenario = io::parse_scenario(case_json(spec, case_values(spec, index)), ".");
+    const ScenarioCertificate direct = certify_scenario(scenario);
+    EXPECT_DOUBLE_EQ(metrics.at(index)["certificate.rate"].get<double>(), direct.certificate.rate)
+        << "case " << index;
+    EXPECT_EQ(metrics.at(index)["certificate.binding"], direct.certificate.binding);
+  }
+  // the reference binds the rate here: the two durations give different rates
+  EXPECT_NE(metrics.at(0)["certificate.rate"], metrics.at(2)["certificate.rate"]);
 }
 
 }  // namespace

@@ -3,7 +3,10 @@
 // (tracker/plant.h), so cases that differ in the controller or the
 // reference share one PrecomputedPlant: a gain sweep costs one plant and N
 // closed loops. Entries are keyed by the JSON text of what the plant depends
-// on and built once, by the first case that needs them.
+// on and built once, by the first case that needs them. The same holds for
+// the validity report (B2) of a reference, which depends on the reference,
+// the planning model and the validity options only: a gain sweep checks its
+// reference once.
 //
 // Thread safety: get() may be called from many threads at once; an entry is
 // built by one of them while the others wait for it, and entries are
@@ -27,12 +30,20 @@ class PlantCache {
   // The entry for `key`, built by `build` if absent. A build that throws
   // throws the same error for every case with that key (it is deterministic).
   std::shared_ptr<const PrecomputedPlant> get(const std::string& key, const Builder& build);
+  // The validity report for `key`, built by `build` if absent (as get()).
+  std::shared_ptr<const ValidityReport> validity(const std::string& key,
+                                                 const std::function<ValidityReport()>& build);
   std::size_t size() const;  // plants built so far
 
  private:
-  using Entry = std::shared_future<std::shared_ptr<const PrecomputedPlant>>;
+  template <class T>
+  using Entries = std::map<std::string, std::shared_future<std::shared_ptr<const T>>>;
+  template <class T>
+  std::shared_ptr<const T> get_or_build(Entries<T>& entries, const std::string& key,
+                                        const std::function<T()>& build);
   mutable std::mutex mutex_;
-  std::map<std::string, Entry> entries_;
+  Entries<PrecomputedPlant> plants_;
+  Entries<ValidityReport> validities_;
 };
 
 }  // namespace yieldtrack::study

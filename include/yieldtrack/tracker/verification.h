@@ -21,6 +21,7 @@
 #include <vector>
 
 #include <yieldtrack/model/initial_profile.h>
+#include <yieldtrack/model/spectrum.h>
 #include <yieldtrack/tracker/asymptotic_rate.h>
 #include <yieldtrack/tracker/scenario.h>
 
@@ -34,6 +35,7 @@ struct PrecomputedPlant {
   std::shared_ptr<const Equilibrium> simulated;  // of scenario.simulated_model()
   AgeFunction initial_profile;                   // x0, resolved on `simulated`
   std::shared_ptr<const FactoredPlant> plant;    // scenario.plant.plant; null for upwind
+  std::shared_ptr<const Spectrum> spectrum;      // of `simulated` (the sharp rate's |Re s1|)
 };
 
 // The shared part of a scenario (whose plant is characteristics or galerkin
@@ -45,7 +47,14 @@ struct VerificationOptions {
   // Built by precompute_plant for a scenario with the same models, x0,
   // plant settings and horizon (the caller guarantees it); null: computed.
   std::shared_ptr<const PrecomputedPlant> precomputed = nullptr;
+  // scenario_validity() of a scenario with the same reference, planning model
+  // and validity options (the caller guarantees it); null: checked.
+  std::shared_ptr<const ValidityReport> validity = nullptr;
 };
+
+// B2 for the scenario's reference: the validity class Y (ValidYref) on the
+// planning model's D* and dilution bounds, with the scenario's validity options.
+ValidityReport scenario_validity(const Scenario& scenario, double planning_dilution);
 
 struct GalerkinDiagnostics {
   std::vector<double> residual;           // r(t) = exp(-int (D - D*)) r_free(t), at run.t
