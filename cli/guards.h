@@ -1,7 +1,8 @@
 // What every command checks before it computes or writes anything: no output
 // overwrites an input (by file identity), output folders exist, and a run
 // beyond the resource limits is refused unless --allow-large-run is given.
-// Long runs report progress on stderr. The checks live in the library
+// Long runs report progress on stderr, and every report says the model's
+// units under its title. The checks live in the library
 // (io/input_files.h, io/resource_estimate.h); this is the CLI glue.
 #pragma once
 
