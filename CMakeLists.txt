@@ -18,6 +18,12 @@ option(YIELDTRACK_BUILD_TESTS "Build the tests" ON)
 option(YIELDTRACK_BUILD_BENCH "Build the benchmarks" ON)
 option(YIELDTRACK_PCH "Precompile the heavy third-party headers (faster builds)" ON)
 option(YIELDTRACK_TSAN "Build with ThreadSanitizer (CI builds only the concurrency tests so)" OFF)
+option(YIELDTRACK_UNITY_BUILD
+       "Compile each target's sources in batches of 8 (a clean build takes about half the time)" OFF)
+if(YIELDTRACK_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 # Precompiled third-party headers for a target (no effect on the code).
 function(yieldtrack_precompile target)

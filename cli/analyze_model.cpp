@@ -24,7 +24,7 @@ namespace yieldtrack::cli {
 
 namespace {
 
-struct Options {
+struct AnalyzeModelArguments {
   std::string model;
   std::string profile;
   bool make_compatible = false;
@@ -62,7 +62,7 @@ std::string root_text(std::complex<double> s) {
   return text + (s.imag() > 0 ? " + " : " - ") + buffer + "j";
 }
 
-ModelAnalysis analyze(const AgeModel& model, const Options& options) {
+ModelAnalysis analyze(const AgeModel& model, const AnalyzeModelArguments& options) {
   ModelAnalysisOptions o;
   o.source = options.model;
   o.spectrum = parse_box(options.box);
@@ -78,7 +78,8 @@ ModelAnalysis analyze(const AgeModel& model, const Options& options) {
   }
 }
 
-void print_report(const ModelAnalysis& r, const AgeModel& model, const Options& options) {
+void print_report(const ModelAnalysis& r, const AgeModel& model,
+                  const AnalyzeModelArguments& options) {
   std::cout << "yieldtrack analyze-model " << options.model << "\n" << units_note(model.units);
   if (model.calibration) {
     const std::string& name = model.calibration->constant;
@@ -104,7 +105,7 @@ void print_report(const ModelAnalysis& r, const AgeModel& model, const Options& 
   }
 }
 
-int run(const Options& options) {
+int run(const AnalyzeModelArguments& options) {
   check_outputs_of(options.model, {{"--output", options.output}});
   const AgeModel model = io::load_model_file(options.model);
   const ModelAnalysis r = analyze(model, options);
@@ -120,7 +121,7 @@ int run(const Options& options) {
 }  // namespace
 
 void add_analyze_model_command(CLI::App& app, Action& action) {
-  auto options = std::make_shared<Options>();
+  auto options = std::make_shared<AnalyzeModelArguments>();
   auto* command = app.add_subcommand(
       "analyze-model",
       "Analyse a model: D* (calibrating a constant if asked), the spectrum, the\n"

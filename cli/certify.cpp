@@ -23,7 +23,7 @@
 namespace yieldtrack::cli {
 namespace {
 
-struct Options {
+struct CertifyArguments {
   std::string scenario, output;
   double target_fraction = 0.9, overshoot_deviation = 0.1, alpha2 = 1.0;
   std::optional<double> overshoot_cap, sigma, M, alpha1;
@@ -38,7 +38,7 @@ void require_positive_option(const std::optional<double>& value, const char* opt
 
 // A fixed analysis parameter outside the range the proof admits is a bad
 // option (exit 2), not a certificate with a meaningless rate.
-void reject_bad_parameters(const Options& o, const Certificate& c) {
+void reject_bad_parameters(const CertifyArguments& o, const Certificate& c) {
   const std::pair<const std::optional<double>*, const char*> fixed[] = {
       {&o.sigma, "sigma"}, {&o.M, "M"}, {&o.alpha1, "alpha1"}};
   for (const auto& [value, name] : fixed) {
@@ -52,7 +52,7 @@ void reject_bad_parameters(const Options& o, const Certificate& c) {
   }
 }
 
-CertificateOptions certificate_options(const Options& o) {
+CertificateOptions certificate_options(const CertifyArguments& o) {
   if (!(o.target_fraction > 0 && o.target_fraction < 1)) {
     throw InputError("--target-fraction", format_number(o.target_fraction), "must be in (0, 1)");
   }
@@ -78,7 +78,7 @@ CertificateOptions certificate_options(const Options& o) {
   return c;
 }
 
-int run(const Options& o) {
+int run(const CertifyArguments& o) {
   check_outputs_of(o.scenario, {{"--output", o.output}});
   ScenarioCertificateOptions options;
   options.certificate = certificate_options(o);
@@ -109,7 +109,7 @@ int run(const Options& o) {
 }  // namespace
 
 void add_certify_command(CLI::App& app, Action& action) {
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<CertifyArguments>();
   auto* command = app.add_subcommand(
       "certify",
       "The certificate of Theorem 1: the guaranteed exponential rate L(y_ref) of V\n"

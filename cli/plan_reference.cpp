@@ -16,7 +16,7 @@ namespace yieldtrack::cli {
 
 namespace {
 
-struct Options {
+struct PlanReferenceArguments {
   std::string plan;
   std::string output;
   int samples = 201;
@@ -24,7 +24,7 @@ struct Options {
   bool allow_large_run = false;
 };
 
-int run(const Options& options) {
+int run(const PlanReferenceArguments& options) {
   check_outputs_of(options.plan, {{"--output", options.output}});
   const io::PlanSpec spec = io::load_plan_file(options.plan);
   const io::ResourceEstimate estimate = io::estimate_plan(spec, options.samples);
@@ -43,7 +43,7 @@ int run(const Options& options) {
 }  // namespace
 
 void add_plan_reference_command(CLI::App& app, Action& action) {
-  auto options = std::make_shared<Options>();
+  auto options = std::make_shared<PlanReferenceArguments>();
   auto* command = app.add_subcommand(
       "plan-reference",
       "Plan an optimal yield reference y_ref (ln y_ref a B-spline) with Ipopt: a transition\n"

@@ -28,7 +28,7 @@
 namespace yieldtrack::cli {
 namespace {
 
-struct Options {
+struct TuneArguments {
   std::string scenario, output, objective = "guaranteed";
   std::string gamma_range, l1_range, l2_range;
   std::optional<int> max_evaluations;  // empty: the objective's default
@@ -61,7 +61,7 @@ io::Json controller_block(const Scenario& scenario, const ControllerGains& gains
   return io::controller_to_json(controller);
 }
 
-int run_pole_placement(const Options& o) {
+int run_pole_placement(const TuneArguments& o) {
   Scenario scenario = io::load_scenario_file(o.scenario);
   PolePlacementResult r = tune_by_pole_placement(scenario, *o.rate);
   std::printf("yieldtrack tune %s: pole placement for the sharp rate r = %.4g\n",
@@ -86,7 +86,7 @@ int run_pole_placement(const Options& o) {
   return 0;
 }
 
-int run(const Options& o) {
+int run(const TuneArguments& o) {
   if (o.rate) return run_pole_placement(o);
   TuningOptions options;
   if (o.objective == "guaranteed") {
@@ -145,7 +145,7 @@ int run(const Options& o) {
 }  // namespace
 
 void add_tune_command(CLI::App& app, Action& action) {
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<TuneArguments>();
   auto* command = app.add_subcommand(
       "tune",
       "Tune the controller gains (gamma, l1, l2) within bounds with NLopt (LN_SBPLX):\n"

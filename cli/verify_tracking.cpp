@@ -25,13 +25,13 @@
 namespace yieldtrack::cli {
 namespace {
 
-struct Options {
+struct VerifyTrackingArguments {
   std::string scenario, output, csv, plant, plots;
   bool compare = false, allow_large_run = false;
 };
 
 // The files verify-tracking writes, checked against its inputs first.
-void check_outputs(const Options& o) {
+void check_outputs(const VerifyTrackingArguments& o) {
   std::vector<io::OutputFile> outputs{{"--output", o.output}, {"--csv", o.csv}};
   if (!o.plots.empty()) {
     io::prepare_output_folder("--plots", o.plots);
@@ -84,7 +84,7 @@ void print_summary(const VerificationResult& r, const Scenario& s) {
   for (const auto& w : r.warnings) std::cout << "  warning: " << w << "\n";
 }
 
-int run(const Options& o) {
+int run(const VerifyTrackingArguments& o) {
   check_outputs(o);
   Scenario scenario = io::load_scenario_file(o.scenario);
   if (!o.plant.empty()) scenario.plant.plant = io::require_plant_name(o.plant, "--plant");
@@ -127,7 +127,7 @@ int run(const Options& o) {
 }  // namespace
 
 void add_verify_tracking_command(CLI::App& app, Action& action) {
-  auto options = std::make_shared<Options>();
+  auto options = std::make_shared<VerifyTrackingArguments>();
   auto* command = app.add_subcommand(
       "verify-tracking",
       "Simulate the paper's controller on a scenario and report tracking metrics.\n\n"

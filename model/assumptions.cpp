@@ -88,11 +88,11 @@ class B3Integral {
   PanelInterpolant kernel_interpolant_, tail_interpolant_;
 };
 
-struct Minimum {
+struct LambdaMinimum {
   double lambda, value;
 };
 
-Minimum minimise_over_lambda(const Equilibrium& e, double sigma) {
+LambdaMinimum minimise_over_lambda(const Equilibrium& e, double sigma) {
   const B3Integral f(e, sigma);
   std::uintmax_t iterations = 200;
   auto [lambda, value] =
@@ -199,7 +199,7 @@ AssumptionCheck check_b1(const AgeModel& model, double equilibrium_dilution) {
 
 B3Check check_b3(const Equilibrium& equilibrium) {
   B3Check check;
-  const Minimum at_zero = minimise_over_lambda(equilibrium, 0.0);
+  const LambdaMinimum at_zero = minimise_over_lambda(equilibrium, 0.0);
   check.lambda = at_zero.lambda;
   check.value = at_zero.value;
   check.ok = at_zero.value < 1.0;

@@ -51,19 +51,19 @@ double bump(double a, double width) {
   return u * u * u * u;
 }
 
-struct Minimum {
+struct ProfileMinimum {
   double value, where;
   double negative_from = 0, negative_to = 0;  // first and last grid point with x0 < 0
 };
 
 // Minimum of x0 on a fine grid (plus breakpoints), refined by Brent's method.
-Minimum minimum_of(const AgeFunction& x0, double age_max) {
+ProfileMinimum minimum_of(const AgeFunction& x0, double age_max) {
   const int n = 2000;
   std::vector<double> grid = x0.breakpoints();
   for (int i = 0; i <= n; ++i) grid.push_back(age_max * i / n);
   std::erase_if(grid, [&](double a) { return a < 0 || a > age_max; });
   std::sort(grid.begin(), grid.end());
-  Minimum m{std::numeric_limits<double>::infinity(), 0.0};
+  ProfileMinimum m{std::numeric_limits<double>::infinity(), 0.0};
   bool negative = false;
   std::size_t best = 0;
   for (std::size_t i = 0; i < grid.size(); ++i) {
@@ -95,7 +95,7 @@ A3Check check_a3(const Equilibrium& equilibrium, const AgeFunction& x0, double t
   require_finite_on_ages(x0, model.age_max, "initial_profile");
   const QuadratureRule rule = profile_rule(equilibrium, x0.breakpoints());
   A3Check check;
-  const Minimum m = minimum_of(x0, model.age_max);
+  const ProfileMinimum m = minimum_of(x0, model.age_max);
   check.minimum = m.value;
   check.argmin = m.where;
   check.boundary_value = x0(0.0);
@@ -135,7 +135,7 @@ A3Check check_a3(const Equilibrium& equilibrium, const AgeFunction& x0, double t
 
 AgeFunction make_compatible(const Equilibrium& equilibrium, const AgeFunction& x0) {
   const AgeModel& model = equilibrium.model();
-  const Minimum m = minimum_of(x0, model.age_max);
+  const ProfileMinimum m = minimum_of(x0, model.age_max);
   if (!(m.value > 0))
     throw InputError("initial_profile", x0.description(),
                      "make_compatible needs x0 > 0 on [0, A]; minimum " + short_number(m.value) +

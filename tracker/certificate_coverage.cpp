@@ -4,11 +4,7 @@
 #include <yieldtrack/tracker/certificate_coverage.h>
 
 namespace yieldtrack {
-namespace {
-
-std::string number(double value) { return significant(value, 4); }
-
-}  // namespace
+namespace {}  // namespace
 
 std::string certificate_coverage_text(const CertificateCoverage& coverage) {
   std::string out;
@@ -21,12 +17,13 @@ CertificateCoverage certificate_coverage(const Scenario& s) {
   const MeasurementOptions& sensor = s.simulation.measurement;
   if (s.controller.is_open_loop()) c.not_covered.push_back("open loop");
   if (s.controller.sample_period > 0)
-    c.not_covered.push_back("sampled data (T = " + number(s.controller.sample_period) + ")");
+    c.not_covered.push_back("sampled data (T = " + significant(s.controller.sample_period, 4) +
+                            ")");
   if (sensor.noisy()) c.not_covered.push_back("measured with noise");
   if (sensor.delay > 0)
-    c.not_covered.push_back("measured late (delay " + number(sensor.delay) + ")");
+    c.not_covered.push_back("measured late (delay " + significant(sensor.delay, 4) + ")");
   if (s.simulation.actuator.active())
-    c.not_covered.push_back("slew-limited (" + number(s.simulation.actuator.slew) + ")");
+    c.not_covered.push_back("slew-limited (" + significant(s.simulation.actuator.slew, 4) + ")");
   c.covers_run = c.not_covered.empty();
   return c;
 }

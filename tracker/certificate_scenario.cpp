@@ -41,8 +41,6 @@ double max_log_error(const ClosedLoopResult& run, double from, double to) {
   return m;
 }
 
-std::string number(double value) { return significant(value, 4); }
-
 }  // namespace
 
 ScenarioCertificate certify_scenario(const Scenario& scenario,
@@ -69,7 +67,7 @@ ScenarioCertificate certify_scenario(const Scenario& scenario,
     out.warnings.push_back(
         "sampled data: Theorem 1 covers the continuous-time controller only; the certificate "
         "is computed for it and does not cover the sample period " +
-        number(scenario.controller.sample_period) + " of this scenario");
+        significant(scenario.controller.sample_period, 4) + " of this scenario");
   }
   if (!options.check_simulation) return out;
   if (!out.certificate.valid) {
@@ -105,10 +103,11 @@ std::string certificate_contradiction(const Certificate& certificate, const Scen
   const std::string what =
       "THE RUN DOES NOT CONVERGE although the certificate is VALID: max "
       "|ln(y/y_ref)| = " +
-      number(last) + " on [" + number(0.75 * end) + ", " + number(end) + "], not 10 % below " +
-      number(before) + " on [" + number(0.5 * end) + ", " + number(0.75 * end) + "]";
+      significant(last, 4) + " on [" + significant(0.75 * end, 4) + ", " + significant(end, 4) +
+      "], not 10 % below " + significant(before, 4) + " on [" + significant(0.5 * end, 4) + ", " +
+      significant(0.75 * end, 4) + "]";
   if (scenario.controller.sample_period > 0)
-    return what + "; the sample period " + number(scenario.controller.sample_period) +
+    return what + "; the sample period " + significant(scenario.controller.sample_period, 4) +
            " is outside what Theorem 1 covers (continuous time): shorten it";
   const CertificateCoverage coverage = certificate_coverage(scenario);
   if (!coverage.covers_run)

@@ -16,7 +16,7 @@
 
 #include "scratch_run.h"
 
-namespace {
+namespace age_scale_cli_test {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -134,4 +134,4 @@ TEST_P(AgeScale, PlanReferenceMarginScalesWithTheAgeUnit) {
 
 INSTANTIATE_TEST_SUITE_P(Units, AgeScale, ::testing::Values(0.005, 50.0, 500.0));
 
-}  // namespace
+}  // namespace age_scale_cli_test

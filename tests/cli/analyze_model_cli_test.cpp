@@ -9,7 +9,7 @@
 #include <sstream>
 #include <string>
 
-namespace {
+namespace analyze_model_cli_test {
 
 namespace fs = std::filesystem;
 
@@ -115,4 +115,4 @@ TEST(AnalyzeModelCli, HelpShowsAnExample) {
   EXPECT_NE(r.out.find("--initial-profile"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace analyze_model_cli_test

@@ -20,7 +20,7 @@
 #include <string>
 #include <thread>
 
-namespace {
+namespace bad_input_corpus_test {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
@@ -195,4 +195,4 @@ TEST(BadInputCorpus, CoversEveryCommandWithAtLeastSixtyCases) {
   }
 }
 
-}  // namespace
+}  // namespace bad_input_corpus_test

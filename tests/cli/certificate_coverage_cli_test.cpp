@@ -17,7 +17,7 @@
 
 #include "scratch_run.h"
 
-namespace {
+namespace certificate_coverage_cli_test {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -138,4 +138,4 @@ TEST(CertificateCoverage, DegreeOneReferenceFileIsRejected) {
   EXPECT_NE(r.out.find("C1"), std::string::npos) << r.out;
 }
 
-}  // namespace
+}  // namespace certificate_coverage_cli_test

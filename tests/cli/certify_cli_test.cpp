@@ -10,7 +10,7 @@
 
 #include "tests/cli/certificate_cli_util.h"
 
-namespace {
+namespace certify_cli_test {
 
 using namespace yieldtrack::testing_cli;
 
@@ -82,4 +82,4 @@ TEST(CertifyCli, UserParametersBelowTheProofAreBadOptions) {
       << message;
 }
 
-}  // namespace
+}  // namespace certify_cli_test

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace {
+namespace help_test {
 
 struct CommandRun {
   int exit_code = -1;
@@ -123,4 +123,4 @@ TEST(ProgramHelp, ListsEveryCommand) {
 
 TEST(ProgramHelp, UnknownCommandIsABadInput) { EXPECT_EQ(run("no-such-command").exit_code, 2); }
 
-}  // namespace
+}  // namespace help_test

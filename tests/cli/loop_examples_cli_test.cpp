@@ -12,7 +12,7 @@
 
 #include "tests/cli/certificate_cli_util.h"
 
-namespace {
+namespace loop_examples_cli_test {
 
 using namespace yieldtrack::testing_cli;
 
@@ -126,4 +126,4 @@ TEST(LoopExamplesCli, TerminalSummaryCarriesTheModelsUnits) {
   EXPECT_NE(bare.stdout_text.find("settling time (1 %): "), std::string::npos);
 }
 
-}  // namespace
+}  // namespace loop_examples_cli_test

@@ -15,7 +15,7 @@
 #include <sstream>
 #include <string>
 
-namespace {
+namespace pipeline_cli_test {
 
 namespace fs = std::filesystem;
 
@@ -150,4 +150,4 @@ TEST(PipelineCli, BadInputNamesTheFieldAndExitsWith2) {
   }
 }
 
-}  // namespace
+}  // namespace pipeline_cli_test

@@ -11,7 +11,7 @@
 
 #include <yieldtrack/io/json_util.h>
 
-namespace {
+namespace plan_reference_cli_test {
 
 namespace fs = std::filesystem;
 const fs::path kSource = YIELDTRACK_SOURCE_DIR;
@@ -102,4 +102,4 @@ TEST(PlanReferenceCli, HelpShowsAnExample) {
   EXPECT_NE(run.out.find("--output"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace plan_reference_cli_test

@@ -10,7 +10,7 @@
 
 #include "tests/cli/certificate_cli_util.h"
 
-namespace {
+namespace sharp_rate_cli_test {
 
 using namespace yieldtrack::testing_cli;
 
@@ -61,4 +61,4 @@ TEST(SharpRateCli, RateAtOrAboveTheSpectralGapIsRefused) {
   EXPECT_NE(message.find("2.01689"), std::string::npos) << message;
 }
 
-}  // namespace
+}  // namespace sharp_rate_cli_test

@@ -9,7 +9,7 @@
 
 #include "tests/cli/certificate_cli_util.h"
 
-namespace {
+namespace tune_cli_test {
 
 using namespace yieldtrack::testing_cli;
 
@@ -57,4 +57,4 @@ TEST(TuneCli, BadRangesAndObjectiveExitTwo) {
   EXPECT_EQ(run("tune " + example("transition.json") + " --objective fastest"), 2);
 }
 
-}  // namespace
+}  // namespace tune_cli_test

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-namespace {
+namespace verify_tracking_cli_test {
 
 namespace fs = std::filesystem;
 
@@ -126,4 +126,4 @@ TEST(VerifyTrackingCli, BadInputExitsWithTwoAndWritesNothing) {
   expect_exit_2(bad, "printed x0 fails A3");
 }
 
-}  // namespace
+}  // namespace verify_tracking_cli_test

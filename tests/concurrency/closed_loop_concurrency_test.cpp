@@ -13,7 +13,7 @@
 namespace yieldtrack {
 namespace {
 
-constexpr int kThreads = 8;
+constexpr int kLoopThreads = 8;
 constexpr int kLoopsPerThread = 100;
 
 AgeModel formula_model() {
@@ -47,10 +47,10 @@ ClosedLoopResult loop(const Shared& shared, int i) {
 
 TEST(ClosedLoopConcurrency, EightThreadsSharingAPlantGiveTheSerialResultsBitForBit) {
   const Shared shared;
-  const int count = kThreads * kLoopsPerThread;
+  const int count = kLoopThreads * kLoopsPerThread;
   const std::function<ClosedLoopResult(int)> job = [&](int i) { return loop(shared, i); };
   const auto serial = testing::run_serially(count, job);
-  const auto parallel = testing::run_in_parallel(kThreads, count, job);
+  const auto parallel = testing::run_in_parallel(kLoopThreads, count, job);
   int differing = 0;
   for (int i = 0; i < count; ++i)
     if (parallel[i].y != serial[i].y || parallel[i].dilution != serial[i].dilution ||
@@ -74,9 +74,9 @@ TEST(ClosedLoopConcurrency, ModelsAndPlantsBuiltOnManyThreadsMatchTheSerialOnes)
     for (int j = 0; j <= 20; ++j) y.push_back(plant.free_output(plant.horizon() * j / 20));
     return Built{eq.dilution(), y};
   };
-  const auto serial = testing::run_serially(2 * kThreads, job);
-  const auto parallel = testing::run_in_parallel(kThreads, 2 * kThreads, job);
-  for (int i = 0; i < 2 * kThreads; ++i) {
+  const auto serial = testing::run_serially(2 * kLoopThreads, job);
+  const auto parallel = testing::run_in_parallel(kLoopThreads, 2 * kLoopThreads, job);
+  for (int i = 0; i < 2 * kLoopThreads; ++i) {
     EXPECT_EQ(parallel[i].dilution, serial[i].dilution) << i;
     EXPECT_EQ(parallel[i].y, serial[i].y) << i;
   }

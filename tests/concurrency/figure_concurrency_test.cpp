@@ -14,7 +14,7 @@ namespace yieldtrack::report {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr int kThreads = 4;
+constexpr int kFigureThreads = 4;
 
 Figure figure(int i) {
   Series s;
@@ -42,7 +42,7 @@ TEST(FigureConcurrency, FourThreadsWriteTheSameBytesAsOne) {
   const fs::path dir =
       fs::temp_directory_path() / ("yieldtrack_figures_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const int count = 2 * kThreads;
+  const int count = 2 * kFigureThreads;
   const std::function<std::string(int)> serial_job = [&](int i) {
     const fs::path file = dir / ("serial_" + std::to_string(i) + ".svg");
     write_svg(figure(i), file);
@@ -54,7 +54,7 @@ TEST(FigureConcurrency, FourThreadsWriteTheSameBytesAsOne) {
     return read_file(file);
   };
   const auto serial = testing::run_serially(count, serial_job);
-  const auto parallel = testing::run_in_parallel(kThreads, count, parallel_job);
+  const auto parallel = testing::run_in_parallel(kFigureThreads, count, parallel_job);
   for (int i = 0; i < count; ++i) {
     ASSERT_NE(serial[i].find("<svg"), std::string::npos) << i;
     EXPECT_EQ(parallel[i], serial[i]) << i;

@@ -12,7 +12,7 @@
 namespace yieldtrack {
 namespace {
 
-constexpr int kThreads = 8;
+constexpr int kFormulaThreads = 8;
 constexpr int kPoints = 2000;
 
 double sample_point(int i) { return 2.0 * i / kPoints; }
@@ -29,9 +29,9 @@ TEST(FormulaConcurrency, SharedInstanceGivesTheSerialValuesOnEightThreads) {
   const AgeFunction f =
       AgeFunction::formula("k0*a*(2-a)*exp(-mu*a) + sin(pi*a)", {{"k0", 2.0}, {"mu", 0.1}}, "k");
   const std::function<std::vector<double>(int)> job = [&](int i) { return samples(f, 37 * i); };
-  const auto serial = testing::run_serially(4 * kThreads, job);
-  const auto parallel = testing::run_in_parallel(kThreads, 4 * kThreads, job);
-  for (int i = 0; i < 4 * kThreads; ++i) EXPECT_EQ(parallel[i], serial[i]) << "job " << i;
+  const auto serial = testing::run_serially(4 * kFormulaThreads, job);
+  const auto parallel = testing::run_in_parallel(kFormulaThreads, 4 * kFormulaThreads, job);
+  for (int i = 0; i < 4 * kFormulaThreads; ++i) EXPECT_EQ(parallel[i], serial[i]) << "job " << i;
   // and the values are the formula's: a closed form
   for (int i = 0; i < kPoints; i += 97) {
     const double a = sample_point(i);
@@ -46,8 +46,8 @@ TEST(FormulaConcurrency, CopiesEvaluatedOnOtherThreadsAreIndependent) {
     const AgeFunction copy = original;  // a copy per job, evaluated while others run
     return samples(copy, 11 * i);
   };
-  const auto parallel = testing::run_in_parallel(kThreads, 2 * kThreads, job);
-  for (int i = 0; i < 2 * kThreads; ++i)
+  const auto parallel = testing::run_in_parallel(kFormulaThreads, 2 * kFormulaThreads, job);
+  for (int i = 0; i < 2 * kFormulaThreads; ++i)
     for (int j = 0; j < kPoints; j += 53) {
       const double t = sample_point((j + 11 * i) % kPoints);
       EXPECT_EQ(parallel[i][j], 1 / (1 + t * t)) << "job " << i << " point " << j;
@@ -67,7 +67,8 @@ TEST(FormulaConcurrency, NewFormulasNeverUseAParserOfADestroyedOne) {
     }
     return wrong;
   };
-  for (int wrong : testing::run_in_parallel(kThreads, kThreads, job)) EXPECT_EQ(wrong, 0);
+  for (int wrong : testing::run_in_parallel(kFormulaThreads, kFormulaThreads, job))
+    EXPECT_EQ(wrong, 0);
 }
 
 TEST(FormulaConcurrency, ConstantFormulasKeepTheirTextAndValue) {

@@ -8,7 +8,7 @@
 namespace yieldtrack {
 namespace {
 
-constexpr int kThreads = 4;
+constexpr int kPlannerThreads = 4;
 
 PlanRequest startup(int i) {
   PlanRequest r;
@@ -37,9 +37,9 @@ Plan plan(int i) {
 
 TEST(PlannerConcurrency, FourThreadsPlanExactlyAsOne) {
   const std::function<Plan(int)> job = plan;
-  const auto serial = testing::run_serially(2 * kThreads, job);
-  const auto parallel = testing::run_in_parallel(kThreads, 2 * kThreads, job);
-  for (int i = 0; i < 2 * kThreads; ++i) {
+  const auto serial = testing::run_serially(2 * kPlannerThreads, job);
+  const auto parallel = testing::run_in_parallel(kPlannerThreads, 2 * kPlannerThreads, job);
+  for (int i = 0; i < 2 * kPlannerThreads; ++i) {
     ASSERT_TRUE(serial[i].ok) << i;
     EXPECT_EQ(parallel[i].ok, serial[i].ok) << i;
     EXPECT_EQ(parallel[i].margin, serial[i].margin) << i;

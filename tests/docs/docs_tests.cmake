@@ -38,6 +38,7 @@ foreach(header ${docs_public_headers})
   list(APPEND docs_header_units ${unit})
 endforeach()
 add_library(docs_headers_alone OBJECT EXCLUDE_FROM_ALL ${docs_header_units})
+set_target_properties(docs_headers_alone PROPERTIES UNITY_BUILD OFF)  # each header really alone
 target_link_libraries(docs_headers_alone PRIVATE yieldtrack)
 
 add_test(NAME docs_fences COMMAND Python3::Interpreter ${docs_script} fences ${docs_pages})

@@ -4,13 +4,14 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tests/io/examples_dir.h"
 #include <yieldtrack/io/model_json.h>
 #include <yieldtrack/model/equilibrium.h>
 
 namespace yieldtrack::io {
 namespace {
 
-const std::filesystem::path kExamples = std::filesystem::path(YIELDTRACK_SOURCE_DIR) / "examples";
+using testing::kExamples;
 
 Json paper_json() {
   return Json::parse(R"json({"age_max": 2, "mortality": "mu", "birth_kernel": "k0*a*(2-a)",

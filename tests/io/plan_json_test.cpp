@@ -4,13 +4,15 @@
 
 #include <filesystem>
 
+#include "tests/io/examples_dir.h"
+#include "tests/model/input_error.h"
 #include <yieldtrack/io/plan_json.h>
 #include <yieldtrack/model/errors.h>
 
 namespace yieldtrack {
 namespace {
 
-const std::filesystem::path kExamples = std::filesystem::path(YIELDTRACK_SOURCE_DIR) / "examples";
+using testing::kExamples;
 
 TEST(PlanJson, ExamplesParse) {
   const io::PlanSpec min_time = io::load_plan_file(kExamples / "planner/startup_min_time.json");
@@ -40,55 +42,50 @@ io::Json base_plan() {
                              "plan");
 }
 
-std::string field_of(const io::Json& json, const std::string& path = "plan") {
-  try {
-    io::parse_plan(json, kExamples / "planner", path);
-  } catch (const InputError& e) {
-    return e.field();
-  }
-  return "no error";
+std::string plan_error_field(const io::Json& json, const std::string& path = "plan") {
+  return testing::error_field_of([&] { io::parse_plan(json, kExamples / "planner", path); });
 }
 
 TEST(PlanJson, BadInputNamesTheJsonPath) {
-  EXPECT_EQ(field_of(base_plan()), "no error");
+  EXPECT_EQ(plan_error_field(base_plan()), "no error");
   io::Json bad = base_plan();
   bad["equilibrium_interval"] = {1.1, 0.9};  // inverted
-  EXPECT_EQ(field_of(bad), "plan.equilibrium_interval");
+  EXPECT_EQ(plan_error_field(bad), "plan.equilibrium_interval");
   bad = base_plan(), bad["equilibrium_interval"] = {0.5, 1.0};  // no admissible slope above 0
-  EXPECT_EQ(field_of(bad), "plan.equilibrium_interval");
+  EXPECT_EQ(plan_error_field(bad), "plan.equilibrium_interval");
   bad = base_plan(), bad["bounds"] = {{"y_min", 2.0}, {"y_max", 1.5}};  // inverted
-  EXPECT_EQ(field_of(bad), "plan.bounds");
+  EXPECT_EQ(plan_error_field(bad), "plan.bounds");
   bad = base_plan(), bad["bounds"] = {{"y_min", 1.5}, {"y_max", 4}};  // from outside
-  EXPECT_EQ(field_of(bad), "plan.from");
+  EXPECT_EQ(plan_error_field(bad), "plan.from");
   bad = base_plan(), bad["knots"] = 2;
-  EXPECT_EQ(field_of(bad), "plan.knots");
+  EXPECT_EQ(plan_error_field(bad), "plan.knots");
   bad = base_plan(), bad["knots"] = 7.5;
-  EXPECT_EQ(field_of(bad), "plan.knots");
+  EXPECT_EQ(plan_error_field(bad), "plan.knots");
   bad = base_plan(), bad["kind"] = "steady";
-  EXPECT_EQ(field_of(bad), "plan.kind");
+  EXPECT_EQ(plan_error_field(bad), "plan.kind");
   bad = base_plan(), bad["objective"] = {{"type", "harvest"}, {"weight", "1+sin(2*pi*t"}};
-  EXPECT_EQ(field_of(bad), "plan.objective.weight");
+  EXPECT_EQ(plan_error_field(bad), "plan.objective.weight");
   bad = base_plan(), bad["objective"] = {{"type", "harvest"}, {"weight", "1+price*t"}};
-  EXPECT_EQ(field_of(bad), "plan.objective.weight");  // undefined name
+  EXPECT_EQ(plan_error_field(bad), "plan.objective.weight");  // undefined name
   bad = base_plan(), bad["objective"] = {{"type", "yield"}, {"weight", "sqrt(t-1)"}};
-  EXPECT_EQ(field_of(bad), "plan.objective.weight");  // nan on [0, 1)
+  EXPECT_EQ(plan_error_field(bad), "plan.objective.weight");  // nan on [0, 1)
   bad = base_plan(), bad["objective"] = {{"type", "demand"}};
-  EXPECT_EQ(field_of(bad), "plan.objective.demand");
+  EXPECT_EQ(plan_error_field(bad), "plan.objective.demand");
   bad = base_plan(), bad["objective"] = {{"type", "fastest"}};
-  EXPECT_EQ(field_of(bad), "plan.objective.type");
+  EXPECT_EQ(plan_error_field(bad), "plan.objective.type");
   bad = base_plan(), bad["margin"] = 0.7;
-  EXPECT_EQ(field_of(bad), "plan.margin");
+  EXPECT_EQ(plan_error_field(bad), "plan.margin");
   bad = base_plan(), bad["slew"] = -1;
-  EXPECT_EQ(field_of(bad), "plan.slew");
+  EXPECT_EQ(plan_error_field(bad), "plan.slew");
   bad = base_plan(), bad["colour"] = "red";
-  EXPECT_EQ(field_of(bad), "plan.colour");
+  EXPECT_EQ(plan_error_field(bad), "plan.colour");
   bad = base_plan(), bad.erase("horizon");
-  EXPECT_EQ(field_of(bad), "plan.horizon");
+  EXPECT_EQ(plan_error_field(bad), "plan.horizon");
   bad = base_plan(), bad["model"] = "missing.json";
-  EXPECT_EQ(field_of(bad), "plan.model");
+  EXPECT_EQ(plan_error_field(bad), "plan.model");
   bad = base_plan(), bad["kind"] = "periodic";  // periodic with from/to
-  EXPECT_EQ(field_of(bad), "plan.from");
-  EXPECT_EQ(field_of(bad, ""), "from");
+  EXPECT_EQ(plan_error_field(bad), "plan.from");
+  EXPECT_EQ(plan_error_field(bad, ""), "from");
 }
 
 TEST(PlanJson, PlanFromSpecPlansOnTheModelsEquilibrium) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "tests/model/input_error.h"
 #include <yieldtrack/io/reference_json.h>
 #include <yieldtrack/io/scenario_json.h>
 #include <yieldtrack/model/errors.h>
@@ -13,13 +14,8 @@
 namespace yieldtrack::io {
 namespace {
 
-std::string error_field(const Json& json) {
-  try {
-    parse_reference(json, ".", "reference");
-  } catch (const InputError& e) {
-    return e.field();
-  }
-  return "(no error)";
+std::string reference_error_field(const Json& json) {
+  return testing::error_field_of([&] { parse_reference(json, ".", "reference"); });
 }
 
 Json formula(const std::string& extra) {
@@ -35,15 +31,15 @@ TEST(ReferenceChecks, FormulaDerivativeMayBeOmitted) {
 }
 
 TEST(ReferenceChecks, AWrongDerivativeNamesItsField) {
-  EXPECT_EQ(error_field(formula(R"j(, "derivative": "0")j")), "reference.derivative");
-  EXPECT_EQ(error_field(formula(R"j(, "derivative": "0.1*cos(t)")j")), "(no error)");
+  EXPECT_EQ(reference_error_field(formula(R"j(, "derivative": "0")j")), "reference.derivative");
+  EXPECT_EQ(reference_error_field(formula(R"j(, "derivative": "0.1*cos(t)")j")), "no error");
 }
 
 TEST(ReferenceChecks, AWrongPeriodNamesTheTailTime) {
   const Json json = parse_json_text(
       R"j({"type": "formula", "y": "2 + 0.1*sin(t)", "tail": "periodic", "tail_time": 6})j",
       "reference");
-  EXPECT_EQ(error_field(json), "reference.tail_time");
+  EXPECT_EQ(reference_error_field(json), "reference.tail_time");
 }
 
 TEST(ReferenceChecks, DegreeOneFileIsRejected) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "tests/model/input_error.h"
 #include <yieldtrack/io/reference_json.h>
 #include <yieldtrack/model/errors.h>
 
@@ -96,33 +97,28 @@ TEST_P(ReferenceJson, KnotConventionMatchesIndependentDeBoorAndRoundTrips) {
 
 INSTANTIATE_TEST_SUITE_P(PeriodicAndClamped, ReferenceJson, ::testing::Bool());
 
-std::string field_of(const io::Json& json) {
-  try {
-    io::parse_bspline_reference(json, "reference");
-  } catch (const InputError& e) {
-    return e.field();
-  }
-  return "no error";
+std::string bspline_error_field(const io::Json& json) {
+  return testing::error_field_of([&] { io::parse_bspline_reference(json, "reference"); });
 }
 
 TEST(ReferenceJsonErrors, NameTheField) {
   const io::Json good = io::reference_to_json(periodic_plan());
-  EXPECT_EQ(field_of(good), "no error");
+  EXPECT_EQ(bspline_error_field(good), "no error");
   io::Json bad = good;
   bad["type"] = "spline";
-  EXPECT_EQ(field_of(bad), "reference.type");
+  EXPECT_EQ(bspline_error_field(bad), "reference.type");
   bad = good, bad["coefficients"].erase(0);
-  EXPECT_EQ(field_of(bad), "reference.coefficients");
+  EXPECT_EQ(bspline_error_field(bad), "reference.coefficients");
   bad = good, bad["coefficients"][8] = 7.0;  // must repeat coefficients[0]
-  EXPECT_EQ(field_of(bad), "reference.coefficients[8]");
+  EXPECT_EQ(bspline_error_field(bad), "reference.coefficients[8]");
   bad = good, bad["after_domain"] = "hold";
-  EXPECT_EQ(field_of(bad), "reference.after_domain");
+  EXPECT_EQ(bspline_error_field(bad), "reference.after_domain");
   bad = good, bad["knots"][3] = 0.1234;
-  EXPECT_EQ(field_of(bad), "reference.knots");
+  EXPECT_EQ(bspline_error_field(bad), "reference.knots");
   bad = good, bad["colour"] = "blue";
-  EXPECT_EQ(field_of(bad), "reference.colour");
+  EXPECT_EQ(bspline_error_field(bad), "reference.colour");
   bad = good, bad["domain"] = {1.0, 2.0};
-  EXPECT_EQ(field_of(bad), "reference.domain");
+  EXPECT_EQ(bspline_error_field(bad), "reference.domain");
 }
 
 TEST(ReferenceJsonErrors, UnusablePlanIsNeverWritten) {

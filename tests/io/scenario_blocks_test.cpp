@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tests/io/examples_dir.h"
 #include "tests/model/input_error.h"
 #include <yieldtrack/io/model_json.h>
 #include <yieldtrack/io/pipeline_json.h>
@@ -15,7 +16,7 @@
 namespace yieldtrack::io {
 namespace {
 
-const std::filesystem::path kExamples = std::filesystem::path(YIELDTRACK_SOURCE_DIR) / "examples";
+using testing::kExamples;
 
 TEST(ScenarioBlocks, ObserverGainsAndL1L2AreOneThing) {
   const ControllerOptions a =

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "tests/model/input_error.h"
 #include <yieldtrack/io/result_json.h>
 #include <yieldtrack/io/scenario_json.h>
 #include <yieldtrack/model/errors.h>
@@ -27,13 +28,8 @@ Json base_scenario() {
 }
 
 // The field named by the InputError that parsing `json` throws.
-std::string error_field(const Json& json) {
-  try {
-    parse_scenario(json, ".");
-  } catch (const InputError& e) {
-    return e.field();
-  }
-  return "(no error)";
+std::string scenario_error_field(const Json& json) {
+  return testing::error_field_of([&] { parse_scenario(json, "."); });
 }
 
 TEST(ScenarioJson, ReadsTheDocumentedFormat) {
@@ -49,31 +45,31 @@ TEST(ScenarioJson, ReadsTheDocumentedFormat) {
 TEST(ScenarioJson, BadInputNamesTheField) {
   Json j = base_scenario();
   j["simulation"]["horizon"] = 0;
-  EXPECT_EQ(error_field(j), "simulation.horizon");
+  EXPECT_EQ(scenario_error_field(j), "simulation.horizon");
   j = base_scenario();
   j["simulation"]["output_step"] = 10;
-  EXPECT_EQ(error_field(j), "simulation.output_step");
+  EXPECT_EQ(scenario_error_field(j), "simulation.output_step");
   j = base_scenario();
   j["simulation"]["plant"] = "spectral";
-  EXPECT_EQ(error_field(j), "simulation.plant");
+  EXPECT_EQ(scenario_error_field(j), "simulation.plant");
   j = base_scenario();
   j["reference"] = {{"type", "sawtooth"}};
-  EXPECT_EQ(error_field(j), "reference.type");
+  EXPECT_EQ(scenario_error_field(j), "reference.type");
   j = base_scenario();
   j["controller"]["gamma"] = -2;
-  EXPECT_EQ(error_field(j), "controller.gamma");
+  EXPECT_EQ(scenario_error_field(j), "controller.gamma");
   j = base_scenario();
   j["controller"]["observer_gains"] = {4, -8};
-  EXPECT_EQ(error_field(j), "controller.observer_gains[1]");
+  EXPECT_EQ(scenario_error_field(j), "controller.observer_gains[1]");
   j = base_scenario();
   j["reference"] = {{"type", "constant"}, {"value", -1}};
-  EXPECT_EQ(error_field(j), "reference.value");
+  EXPECT_EQ(scenario_error_field(j), "reference.value");
   j = base_scenario();
   j["reference"] = {{"type", "ramp"}, {"offset", 0.3}, {"slope", 0.75}, {"slop", 1}};
-  EXPECT_EQ(error_field(j), "reference.slop");
+  EXPECT_EQ(scenario_error_field(j), "reference.slop");
   j = base_scenario();
   j["simulaton"] = j["simulation"];
-  EXPECT_EQ(error_field(j), "simulaton");
+  EXPECT_EQ(scenario_error_field(j), "simulaton");
 }
 
 TEST(ScenarioJson, VerificationEnforcesValidityAndA3) {

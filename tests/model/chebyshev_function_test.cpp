@@ -4,20 +4,14 @@
 
 #include <cmath>
 
+#include "tests/model/vectorised_sampler.h"
 #include <yieldtrack/model/chebyshev_function.h>
 #include <yieldtrack/model/errors.h>
 
 namespace yieldtrack {
 namespace {
 
-VectorisedSampler of(double (*f)(double), int* calls = nullptr) {
-  return [f, calls](const std::vector<double>& x) {
-    if (calls) ++*calls;
-    std::vector<double> y(x.size());
-    for (std::size_t i = 0; i < x.size(); ++i) y[i] = f(x[i]);
-    return y;
-  };
-}
+using testing::vectorised;
 
 double max_error(const AgeFunction& g, double (*f)(double), double lo, double hi) {
   double error = 0;
@@ -35,7 +29,7 @@ double oscillation(double a) { return std::sin(40 * a); }
 
 TEST(ChebyshevFunction, SmoothFunctionToRoundOff) {
   ChebyshevSummary s;
-  AgeFunction g = chebyshev_function(of(gaussian), 0, 2, "gaussian", "k", {}, &s);
+  AgeFunction g = chebyshev_function(vectorised(gaussian), 0, 2, "gaussian", "k", {}, &s);
   EXPECT_LT(max_error(g, gaussian, 0, 2), 1e-14);
   EXPECT_EQ(s.panels, 1);
   EXPECT_TRUE(s.converged);
@@ -45,14 +39,14 @@ TEST(ChebyshevFunction, SmoothFunctionToRoundOff) {
 
 TEST(ChebyshevFunction, OscillationNeedsHigherDegree) {
   ChebyshevSummary s;
-  AgeFunction g = chebyshev_function(of(oscillation), 0, 2, "sin", "k", {}, &s);
+  AgeFunction g = chebyshev_function(vectorised(oscillation), 0, 2, "sin", "k", {}, &s);
   EXPECT_LT(max_error(g, oscillation, 0, 2), 1e-12);
   EXPECT_TRUE(s.converged);
 }
 
 TEST(ChebyshevFunction, KinkIsIsolatedByPanels) {
   ChebyshevSummary s;
-  AgeFunction g = chebyshev_function(of(kink), 0, 1, "kink", "k", {}, &s);
+  AgeFunction g = chebyshev_function(vectorised(kink), 0, 1, "kink", "k", {}, &s);
   EXPECT_GT(s.panels, 1);
   EXPECT_EQ(g.breakpoints().size(), static_cast<std::size_t>(s.panels - 1));
   EXPECT_LT(max_error(g, kink, 0, 1), 1e-9);
@@ -63,7 +57,7 @@ TEST(ChebyshevFunction, BadSamplesAreInputErrors) {
   EXPECT_THROW(chebyshev_function(nan, 0, 1, "nan", "model.mortality"), InputError);
   auto short_answer = [](const std::vector<double>&) { return std::vector<double>(2, 1.0); };
   EXPECT_THROW(chebyshev_function(short_answer, 0, 1, "short", "k"), InputError);
-  EXPECT_THROW(chebyshev_function(of(gaussian), 1, 1, "empty", "k"), InputError);
+  EXPECT_THROW(chebyshev_function(vectorised(gaussian), 1, 1, "empty", "k"), InputError);
 }
 
 }  // namespace

@@ -5,19 +5,14 @@
 #include <cmath>
 #include <numbers>
 
+#include "tests/model/vectorised_sampler.h"
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/sampled_reference.h>
 
 namespace yieldtrack {
 namespace {
 
-VectorisedSampler of(double (*f)(double)) {
-  return [f](const std::vector<double>& x) {
-    std::vector<double> y(x.size());
-    for (std::size_t i = 0; i < x.size(); ++i) y[i] = f(x[i]);
-    return y;
-  };
-}
+using testing::vectorised;
 
 double wave(double t) { return 2 + 0.5 * std::sin(t) + 0.1 * std::cos(3 * t); }
 double wave_rate(double t) { return 0.5 * std::cos(t) - 0.3 * std::sin(3 * t); }
@@ -27,7 +22,7 @@ double bump_rate(double t) { return -2 * t * std::exp(-t * t); }
 constexpr double kPeriod = 2 * std::numbers::pi;
 
 TEST(ChebyshevDerivative, DerivativeOfTheInterpolantMatchesTheClosedForm) {
-  const ChebyshevPair p = chebyshev_function_and_derivative(of(bump), 0, 3, "bump", "y");
+  const ChebyshevPair p = chebyshev_function_and_derivative(vectorised(bump), 0, 3, "bump", "y");
   double value = 0, rate = 0;
   for (int i = 0; i <= 997; ++i) {
     const double t = 3.0 * i / 997;
@@ -43,8 +38,8 @@ TEST(SampledReference, PeriodicTailWrapsTheSampledPeriod) {
   SampledReferenceOptions o;
   o.tail = {ReferenceTail::Kind::kPeriodic, kPeriod};
   o.field = "reference";
-  for (const VectorisedSampler& rate : {of(wave_rate), VectorisedSampler{}}) {
-    const ReferencePtr r = sampled_reference(of(wave), rate, o);
+  for (const VectorisedSampler& rate : {vectorised(wave_rate), VectorisedSampler{}}) {
+    const ReferencePtr r = sampled_reference(vectorised(wave), rate, o);
     for (double t : {0.0, 1.3, kPeriod, 2.5 * kPeriod, 7.1 * kPeriod + 0.2}) {
       EXPECT_NEAR(r->value(t), wave(t), 1e-13) << t;
       EXPECT_NEAR(r->derivative(t), wave_rate(t), rate ? 1e-13 : 1e-10) << t;
@@ -57,7 +52,7 @@ TEST(SampledReference, ConstantAfterHoldsTheEndValueWithZeroRate) {
   SampledReferenceOptions o;
   o.tail = {ReferenceTail::Kind::kConstantAfter, 2.0};
   o.field = "reference";
-  const ReferencePtr r = sampled_reference(of(bump), {}, o);
+  const ReferencePtr r = sampled_reference(vectorised(bump), {}, o);
   EXPECT_NEAR(r->value(1.0), bump(1.0), 1e-14);
   EXPECT_NEAR(r->derivative(1.0), bump_rate(1.0), 1e-11);
   EXPECT_NEAR(r->value(5.0), bump(2.0), 1e-14);
@@ -67,9 +62,9 @@ TEST(SampledReference, ConstantAfterHoldsTheEndValueWithZeroRate) {
 TEST(SampledReference, UnboundedCoversTheRequestedEnd) {
   SampledReferenceOptions o;
   o.field = "reference";
-  EXPECT_THROW(sampled_reference(of(wave), {}, o), InputError);  // nothing to cover
+  EXPECT_THROW(sampled_reference(vectorised(wave), {}, o), InputError);  // nothing to cover
   o.end = 10;
-  const ReferencePtr r = sampled_reference(of(wave), {}, o);
+  const ReferencePtr r = sampled_reference(vectorised(wave), {}, o);
   EXPECT_NEAR(r->value(9.9), wave(9.9), 1e-13);
 }
 
@@ -78,7 +73,7 @@ TEST(SampledReference, NonPositiveValuesAreInputErrors) {
   o.tail = {ReferenceTail::Kind::kPeriodic, kPeriod};
   o.field = "reference";
   try {
-    sampled_reference(of([](double t) { return std::sin(t); }), {}, o);
+    sampled_reference(vectorised([](double t) { return std::sin(t); }), {}, o);
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "reference.y");

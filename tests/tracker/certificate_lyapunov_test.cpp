@@ -22,25 +22,25 @@
 namespace yieldtrack {
 namespace {
 
-const Equilibrium& equilibrium() { return testing_paper::paper_equilibrium(); }
+using testing_paper::paper_equilibrium;
 
 // A compatible profile x* (1 + c (a - b a^2)) with b = int a k~ / int a^2 k~, so that
 // int k~ (a - b a^2) = 0 and x0(0) = <k, x0> holds exactly.
 AgeFunction bent_profile(double scale, double c) {
-  const Equilibrium& eq = equilibrium();
+  const Equilibrium& eq = paper_equilibrium();
   Eigen::VectorXd a = eq.rule().nodes, k = eq.kernel_at_nodes();
   double b = eq.rule().integrate(a.cwiseProduct(k)) /
              eq.rule().integrate(a.cwiseProduct(a).cwiseProduct(k));
   return AgeFunction::callable(
       [scale, c, b](double x) {
-        return scale * equilibrium().profile(x) * (1 + c * (x - b * x * x));
+        return scale * paper_equilibrium().profile(x) * (1 + c * (x - b * x * x));
       },
       "bent x*");
 }
 
 LyapunovCheck run_check(const AgeFunction& x0, const YieldReference& ref, double horizon,
                         Certificate* out = nullptr) {
-  const Equilibrium& eq = equilibrium();
+  const Equilibrium& eq = paper_equilibrium();
   ValidityReport v = check_validity(ref, eq.dilution(), 0.5, 1.5);
   Certificate c = compute_certificate(certificate_model(eq), certificate_reference(v),
                                       ControllerGains{2, 4, 8});
@@ -66,7 +66,7 @@ void expect_lemmas_and_sharp_rate(const LyapunovCheck& check) {
   EXPECT_EQ(check.scalar.violations, 0) << check.message;
   EXPECT_EQ(check.internal.violations, 0) << check.message;
   static const double sharp =
-      asymptotic_rate(compute_spectrum(equilibrium()), ControllerGains{2, 4, 8}).value;
+      asymptotic_rate(compute_spectrum(paper_equilibrium()), ControllerGains{2, 4, 8}).value;
   ASSERT_TRUE(check.observed_state_decay.has_value());
   EXPECT_NEAR(*check.observed_state_decay / sharp, 1.0, 0.02);
 }
@@ -89,7 +89,7 @@ TEST(CertificateLyapunov, TransitionFromSeveralProfiles) {
   PolynomialTransitionReference ref(1, 3, 5);
   for (double scale : {10.0, 0.1}) {
     AgeFunction x0 = AgeFunction::callable(
-        [scale](double a) { return scale * equilibrium().profile(a); }, "scaled x*");
+        [scale](double a) { return scale * paper_equilibrium().profile(a); }, "scaled x*");
     LyapunovCheck check = run_check(x0, ref, 20);
     expect_lemmas_and_sharp_rate(check);
     EXPECT_GT(check.V0, 1.0);  // far from x_ref
@@ -101,7 +101,7 @@ TEST(CertificateLyapunov, TransitionFromSeveralProfiles) {
   EXPECT_GT(bent.C.front(), 0.0);  // x0 > 0 (A3)
   double lo = 1e300, hi = 0;
   for (int i = 0; i <= 200; ++i) {
-    double a = 0.01 * i, r = bent_profile(3.0, 0.5)(a) / equilibrium().profile(a);
+    double a = 0.01 * i, r = bent_profile(3.0, 0.5)(a) / paper_equilibrium().profile(a);
     lo = std::min(lo, r), hi = std::max(hi, r);
   }
   EXPECT_GT(lo, 0.0);
@@ -109,7 +109,7 @@ TEST(CertificateLyapunov, TransitionFromSeveralProfiles) {
   // profiles projected onto A3 by make_compatible: the paper's shape and a steep one
   for (const char* formula : {"exp(-1.3*a)", "3*exp(-3*a) + 0.05"}) {
     AgeFunction raw = AgeFunction::formula(formula, {}, "x0");
-    LyapunovCheck check = run_check(make_compatible(equilibrium(), raw), ref, 20);
+    LyapunovCheck check = run_check(make_compatible(paper_equilibrium(), raw), ref, 20);
     expect_lemmas_and_sharp_rate(check);
   }
 }
@@ -129,7 +129,8 @@ TEST(CertificateLyapunov, VDecaysAtTheSharpRate) {
 TEST(CertificateLyapunov, EquilibriumStartOnlyObserverError) {
   // x0 = x*: psi = 0, delta = 0, W = 0; only the observer error (z0 = (0, 0.5)) moves V.
   ConstantReference ref(1.0);
-  AgeFunction x0 = AgeFunction::callable([](double a) { return equilibrium().profile(a); }, "x*");
+  AgeFunction x0 =
+      AgeFunction::callable([](double a) { return paper_equilibrium().profile(a); }, "x*");
   LyapunovCheck check = run_check(x0, ref, 20);
   expect_lemmas_and_sharp_rate(check);
   for (double d : check.delta) EXPECT_NEAR(d, 0.0, 1e-8);

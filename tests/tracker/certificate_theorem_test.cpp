@@ -18,20 +18,20 @@
 namespace yieldtrack {
 namespace {
 
-struct Paper {
+struct CertificatePaper {
   const Equilibrium& eq = testing_paper::paper_equilibrium();
   CertificateModel model = certificate_model(eq);
 };
-const Paper& paper() {
-  static const Paper p;
+const CertificatePaper& certificate_paper() {
+  static const CertificatePaper p;
   return p;
 }
 
 Certificate transition_certificate(const CertificateOptions& options = {}) {
   PolynomialTransitionReference ref(1, 3, 5);
-  ValidityReport v = check_validity(ref, paper().eq.dilution(), 0.5, 1.5);
-  return compute_certificate(paper().model, certificate_reference(v), ControllerGains{2, 4, 8},
-                             options);
+  ValidityReport v = check_validity(ref, certificate_paper().eq.dilution(), 0.5, 1.5);
+  return compute_certificate(certificate_paper().model, certificate_reference(v),
+                             ControllerGains{2, 4, 8}, options);
 }
 
 // Adaptive Simpson, an independent quadrature.
@@ -51,7 +51,8 @@ double simpson(const std::function<double(double)>& f, double a, double b, doubl
 // with the tail int_a^2 k~ in closed form (antiderivative of (2a - a^2) e^{-c a})
 // and adaptive Simpson for the rest.
 double b3_by_simpson(double lambda, double sigma) {
-  double k0 = paper().eq.model().constants.at("k0"), c = paper().eq.dilution() + 0.1;
+  double k0 = certificate_paper().eq.model().constants.at("k0"),
+         c = certificate_paper().eq.dilution() + 0.1;
   auto kt = [&](double a) { return k0 * a * (2 - a) * std::exp(-c * a); };
   auto F = [&](double a) {  // d/da F = (2a - a^2) e^{-c a}
     double i1 = -std::exp(-c * a) * (a / c + 1 / (c * c));
@@ -139,7 +140,7 @@ TEST(CertificateTheorem, RateMatchesTheoremFormula) {
 }
 
 TEST(CertificateTheorem, B3BySecondQuadrature) {
-  const Paper& p = paper();
+  const CertificatePaper& p = certificate_paper();
   B3Check b3 = check_b3(p.eq);
   ASSERT_TRUE(b3.ok);
   EXPECT_NEAR(b3_integral(p.eq, b3.lambda, 0.0), b3_by_simpson(b3.lambda, 0.0), 1e-6);
@@ -197,7 +198,7 @@ TEST(CertificateTheorem, FixedParametersAreCheckedAgainstTheProof) {
 }
 
 TEST(CertificateTheorem, InvalidCasesGiveReasons) {
-  const Paper& p = paper();
+  const CertificatePaper& p = certificate_paper();
   RampReference ramp(0.3, 0.75);  // sup y'/y = 2.5 > 0.5: not in Y
   ValidityReport v = check_validity(ramp, p.eq.dilution(), 0.5, 1.5);
   Certificate c = compute_certificate(p.model, certificate_reference(v), ControllerGains{2, 4, 8});
@@ -229,9 +230,9 @@ TEST(CertificateTheorem, InvalidCasesGiveReasons) {
 TEST(CertificateTheorem, FastTransitionOutsideClass) {
   // t_Delta = 4 < 4.25 (docs/equations.md, item 3): sup y'/y > 0.5, so B2 fails.
   PolynomialTransitionReference ref(1, 3, 4);
-  ValidityReport v = check_validity(ref, paper().eq.dilution(), 0.5, 1.5);
-  Certificate c =
-      compute_certificate(paper().model, certificate_reference(v), ControllerGains{2, 4, 8});
+  ValidityReport v = check_validity(ref, certificate_paper().eq.dilution(), 0.5, 1.5);
+  Certificate c = compute_certificate(certificate_paper().model, certificate_reference(v),
+                                      ControllerGains{2, 4, 8});
   EXPECT_FALSE(c.valid);
   EXPECT_LT(c.terms.reference, 0);
 }

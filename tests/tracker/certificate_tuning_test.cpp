@@ -17,10 +17,10 @@
 namespace yieldtrack {
 namespace {
 
-const Equilibrium& equilibrium() { return testing_paper::paper_equilibrium(); }
+using testing_paper::paper_equilibrium;
 
 CertificateReference reference_data(const YieldReference& ref) {
-  return certificate_reference(check_validity(ref, equilibrium().dilution(), 0.5, 1.5));
+  return certificate_reference(check_validity(ref, paper_equilibrium().dilution(), 0.5, 1.5));
 }
 
 // int_0^T e^2 dt of the loop from x0 = x* (h~ = 1), by RK4 on (theta~, z1, z2) with
@@ -53,7 +53,7 @@ double ise_from_equilibrium(const ControllerGains& g, const YieldReference& ref,
 
 TEST(CertificateTuning, GuaranteedRateImprovesWhenTheObserverBinds) {
   ConstantReference ref(1.0);  // mu1 = min(2, gamma) * min{1, 0.5, 0.5} = 1: beta1 binds
-  CertificateModel model = certificate_model(equilibrium());
+  CertificateModel model = certificate_model(paper_equilibrium());
   TuningOptions options;
   options.max_evaluations = 150;
   int lines = 0;
@@ -71,7 +71,7 @@ TEST(CertificateTuning, GuaranteedRateImprovesWhenTheObserverBinds) {
 
 TEST(CertificateTuning, GuaranteedRateCappedByTheReferenceMargin) {
   PolynomialTransitionReference ref(1, 3, 5);
-  CertificateModel model = certificate_model(equilibrium());
+  CertificateModel model = certificate_model(paper_equilibrium());
   TuningOptions options;
   options.use_supremum = true;
   options.max_evaluations = 80;
@@ -85,13 +85,14 @@ TEST(CertificateTuning, GuaranteedRateCappedByTheReferenceMargin) {
 
 TEST(CertificateTuning, SimulatedIseImprovesWithValidCertificate) {
   auto ref = std::make_shared<PolynomialTransitionReference>(1, 3, 5);
-  CertificateModel model = certificate_model(equilibrium());
+  CertificateModel model = certificate_model(paper_equilibrium());
   ClosedLoopOptions loop;
   loop.horizon = 12;
   loop.output_step = 0.05;
   loop.tolerance = 1e-8;
-  AgeFunction x0 = AgeFunction::callable([](double a) { return equilibrium().profile(a); }, "x*");
-  GainObjective ise = exact_plant_objective(equilibrium(), x0, ref, ControllerOptions{},
+  AgeFunction x0 =
+      AgeFunction::callable([](double a) { return paper_equilibrium().profile(a); }, "x*");
+  GainObjective ise = exact_plant_objective(paper_equilibrium(), x0, ref, ControllerOptions{},
                                             DilutionBounds{0.5, 1.5}, loop);
   TuningOptions options;
   options.objective = TuningOptions::Objective::kSimulated;

@@ -18,7 +18,7 @@
 namespace yieldtrack {
 namespace {
 
-const DilutionBounds kBounds{0.5, 1.5};
+using testing::kBounds;
 
 ControllerOptions paper_controller() {
   ControllerOptions c;
@@ -27,11 +27,7 @@ ControllerOptions paper_controller() {
   return c;
 }
 
-struct Loop {
-  AgeModel model = testing::paper_model();
-  Equilibrium eq = Equilibrium::compute(model);
-  AgeFunction x0 = testing::perturbed_profile(eq);
-};
+using Loop = testing::PaperLoop;
 
 double max_relative(const std::vector<double>& a, const std::vector<double>& b) {
   double worst = 0;

@@ -14,15 +14,12 @@ namespace {
 using Complex = std::complex<double>;
 using testing::GalerkinCase;
 
-constexpr int kGrid = 400;
-constexpr double kHorizon = 20.0;
+using testing::kGrid;
+using testing::kHorizon;
 
-const GalerkinCase& paper() {
-  static const GalerkinCase c = testing::paper_case();
-  return c;
-}
+using testing::galerkin_paper;
 
-GalerkinPlant modal(const AgeFunction& x0, int pairs, const GalerkinCase& c = paper()) {
+GalerkinPlant modal(const AgeFunction& x0, int pairs, const GalerkinCase& c = galerkin_paper()) {
   return GalerkinPlant(c.equilibrium, c.spectrum, x0, kHorizon, {"modal", pairs});
 }
 
@@ -36,7 +33,7 @@ Complex output_of_mode(const Equilibrium& e, Complex s) {
 }
 
 TEST(GalerkinModal, EquilibriumProfileGivesAConstantOutput) {
-  const Equilibrium& e = paper().equilibrium;
+  const Equilibrium& e = galerkin_paper().equilibrium;
   const AgeFunction x0 = AgeFunction::callable([&](double a) { return e.profile(a); }, "x*");
   const GalerkinPlant g = modal(x0, 2);
   EXPECT_EQ(g.dimension(), 5);
@@ -53,14 +50,14 @@ TEST(GalerkinModal, EquilibriumProfileGivesAConstantOutput) {
 // combination of eigenfunctions, compatible by construction; the exact scaled
 // output is h(t) = 1 + eps Re(e^{s t} <p, phi_s>).
 TEST(GalerkinModal, EigenfunctionProfileIsExact) {
-  const Equilibrium& e = paper().equilibrium;
-  const Complex s = paper().spectrum.roots[1];
+  const Equilibrium& e = galerkin_paper().equilibrium;
+  const Complex s = galerkin_paper().spectrum.roots[1];
   const double eps = 0.01;
   const AgeFunction x0 = AgeFunction::callable(
       [&](double a) { return e.profile(a) * (1.0 + eps * std::exp(-s * a).real()); }, "mode");
   const Complex p_phi = output_of_mode(e, s);
   for (const char* basis : {"modal", "paper"}) {
-    const GalerkinPlant g(e, paper().spectrum, x0, kHorizon, {basis, 2});
+    const GalerkinPlant g(e, galerkin_paper().spectrum, x0, kHorizon, {basis, 2});
     EXPECT_EQ(g.dimension(), 5) << basis;  // paper: x0 is in the span, phi1 dropped
     for (double t : {0.0, 0.2, 1.0, 2.5, 6.0}) {
       const double exact = 1.0 + eps * (std::exp(s * t) * p_phi).real();
@@ -72,8 +69,8 @@ TEST(GalerkinModal, EigenfunctionProfileIsExact) {
 
 // <pi_r, phi_s> = 0 for r != s: the coefficients of a pure mode are a unit vector.
 TEST(GalerkinModal, AdjointCoefficientsAreBiorthogonal) {
-  const Equilibrium& e = paper().equilibrium;
-  const Complex s = paper().spectrum.roots[3];  // the second pair
+  const Equilibrium& e = galerkin_paper().equilibrium;
+  const Complex s = galerkin_paper().spectrum.roots[3];  // the second pair
   const AgeFunction x0 =
       AgeFunction::callable([&](double a) { return e.profile(a) * std::exp(-s * a).real(); }, "C2");
   const GalerkinPlant g = modal(x0, 2);
@@ -83,8 +80,8 @@ TEST(GalerkinModal, AdjointCoefficientsAreBiorthogonal) {
 }
 
 TEST(GalerkinModal, XstarCoefficientIsPiAndTheLimit) {
-  const AgeFunction x0 = testing::compatible_profile(paper(), "exp(-1.3*a)", "a*(2-a)");
-  const double pi = paper().equilibrium.projection([&](double a) { return x0(a); });
+  const AgeFunction x0 = testing::compatible_profile(galerkin_paper(), "exp(-1.3*a)", "a*(2-a)");
+  const double pi = galerkin_paper().equilibrium.projection([&](double a) { return x0(a); });
   for (int pairs = 0; pairs <= 3; ++pairs) {
     const GalerkinPlant g = modal(x0, pairs);
     EXPECT_NEAR(g.initial_weights()(0), pi, 1e-12 * pi) << pairs;
@@ -95,9 +92,9 @@ TEST(GalerkinModal, XstarCoefficientIsPiAndTheLimit) {
 // After one age span the truncated eigen-expansion converges like the first
 // omitted mode; before it, the modal series does not represent x0 well.
 TEST(GalerkinModal, ConvergesInThePairsAfterOneAgeSpan) {
-  const AgeFunction x0 = testing::compatible_profile(paper(), "exp(-1.3*a)", "a*(2-a)");
+  const AgeFunction x0 = testing::compatible_profile(galerkin_paper(), "exp(-1.3*a)", "a*(2-a)");
   const std::vector<double> reference =
-      testing::renewal_reference(testing::renewal_problem(paper(), x0), kGrid, 10.0);
+      testing::renewal_reference(testing::renewal_problem(galerkin_paper(), x0), kGrid, 10.0);
   double previous = 1.0;
   for (int pairs = 0; pairs <= 3; ++pairs) {
     const GalerkinPlant g = modal(x0, pairs);

@@ -44,6 +44,15 @@ inline GalerkinCase galerkin_case(const std::string& mortality, const std::strin
 inline GalerkinCase paper_case() {
   return galerkin_case("0.1 + 0*a", "k0*a*(2-a)", [](double a) { return 0.1 * a; });
 }
+
+// The paper's case, computed once per test program.
+inline const GalerkinCase& galerkin_paper() {
+  static const GalerkinCase c = paper_case();
+  return c;
+}
+
+constexpr int kGrid = 400;  // reference steps per age A (Richardson with 2 kGrid)
+constexpr double kHorizon = 20.0;
 inline GalerkinCase aged_case() {
   return galerkin_case("0.1 + 2*a^2", "k0*a*(2-a)",
                        [](double a) { return 0.1 * a + 2.0 * a * a * a / 3.0; });

@@ -15,30 +15,28 @@ namespace {
 
 using testing::GalerkinCase;
 
-constexpr int kGrid = 400;  // reference steps per age A (Richardson with 2 kGrid)
-constexpr double kHorizon = 20.0;
+using testing::kGrid;
+using testing::kHorizon;
 
-const GalerkinCase& paper() {
-  static const GalerkinCase c = testing::paper_case();
-  return c;
-}
+using testing::galerkin_paper;
 // A smooth compatible profile: e^{-1.3 a} + beta a (2 - a).
 const AgeFunction& smooth_profile() {
-  static const AgeFunction x0 = testing::compatible_profile(paper(), "exp(-1.3*a)", "a*(2-a)");
+  static const AgeFunction x0 =
+      testing::compatible_profile(galerkin_paper(), "exp(-1.3*a)", "a*(2-a)");
   return x0;
 }
 const std::vector<double>& reference() {
   static const std::vector<double> y = testing::renewal_reference(
-      testing::renewal_problem(paper(), smooth_profile()), kGrid, kHorizon);
+      testing::renewal_problem(galerkin_paper(), smooth_profile()), kGrid, kHorizon);
   return y;
 }
 
-GalerkinPlant plant(const AgeFunction& x0, int pairs, const GalerkinCase& c = paper()) {
+GalerkinPlant plant(const AgeFunction& x0, int pairs, const GalerkinCase& c = galerkin_paper()) {
   return GalerkinPlant(c.equilibrium, c.spectrum, x0, kHorizon, {"paper", pairs});
 }
 
 TEST(GalerkinPaper, ReferenceAgreesWithTheCharacteristicsPlant) {
-  const CharacteristicsPlant exact(paper().equilibrium, smooth_profile(), kHorizon);
+  const CharacteristicsPlant exact(galerkin_paper().equilibrium, smooth_profile(), kHorizon);
   EXPECT_LT(testing::max_relative_error(exact, reference(), 2.0, kGrid), 1e-6);
 }
 
@@ -62,24 +60,25 @@ TEST(GalerkinPaper, ErrorDecreasesWithThePairs) {
 
 TEST(GalerkinPaper, StartsExactlyAtX0AndEndsNearPi) {
   const GalerkinPlant g = plant(smooth_profile(), 2);
-  const QuadratureRule& rule = paper().equilibrium.rule();
+  const QuadratureRule& rule = galerkin_paper().equilibrium.rule();
   double output = 0;
   for (Eigen::Index i = 0; i < rule.nodes.size(); ++i)
     output += rule.weights(i) * smooth_profile()(rule.nodes(i));  // p = 1
   EXPECT_NEAR(g.free_output(0.0), output, 1e-12);
-  const double pi = paper().equilibrium.projection([](double a) { return smooth_profile()(a); });
+  const double pi =
+      galerkin_paper().equilibrium.projection([](double a) { return smooth_profile()(a); });
   EXPECT_NEAR(g.free_output(kHorizon), pi, 1e-4 * pi);
   EXPECT_NEAR(reference().back(), pi, 1e-7 * pi);
 }
 
 TEST(GalerkinPaper, EigenvaluesAreTheRootsPlusOneSpurious) {
-  const double dstar = paper().equilibrium.dilution();
+  const double dstar = galerkin_paper().equilibrium.dilution();
   for (int pairs = 0; pairs <= 3; ++pairs) {
     const GalerkinPlant g = plant(smooth_profile(), pairs);
     ASSERT_EQ(g.eigenvalues().size(), std::size_t(2 + 2 * pairs));
     std::vector<std::complex<double>> targets{dstar};
     for (int k = 0; k < pairs; ++k) {
-      const std::complex<double> s = paper().spectrum.roots[1 + 2 * k];
+      const std::complex<double> s = galerkin_paper().spectrum.roots[1 + 2 * k];
       targets.push_back(dstar + s);
       targets.push_back(dstar + std::conj(s));
     }
@@ -94,7 +93,7 @@ TEST(GalerkinPaper, EigenvaluesAreTheRootsPlusOneSpurious) {
     EXPECT_EQ(spurious, 1);
     for (auto& e : g.eigenvalues()) {  // on this example: stable and faster than every true mode
       if (e.spurious) {
-        EXPECT_LT(e.value.real() - dstar, paper().spectrum.roots[1].real());
+        EXPECT_LT(e.value.real() - dstar, galerkin_paper().spectrum.roots[1].real());
       }
     }
     EXPECT_LT(g.invariance_defect(), 1e-9);
@@ -123,15 +122,16 @@ TEST(GalerkinPaper, ExponentialProfileIsAnExactEigenfunction) {
 // with finite differences in t and for x0'.
 TEST(GalerkinPaper, ResidualMatchesDirectEvaluation) {
   const GalerkinPlant g = plant(smooth_profile(), 2);
-  const double dstar = paper().equilibrium.dilution(), A = 2.0;
+  const double dstar = galerkin_paper().equilibrium.dilution(), A = 2.0;
   auto trial = [&](double a, double h) {  // values (h = 0) or derivatives
     Eigen::VectorXd phi(6);
     const auto& x0 = smooth_profile();
-    const double xs = paper().equilibrium.profile(a);
+    const double xs = galerkin_paper().equilibrium.profile(a);
     phi(0) = h == 0 ? x0(a) : (x0(a + h) - x0(a - h)) / (2 * h);
     phi(1) = h == 0 ? xs : -(dstar + 0.1) * xs;
     for (int k = 0; k < 2; ++k) {
-      const std::complex<double> z = -paper().spectrum.roots[1 + 2 * k];  // sigma + j omega
+      const std::complex<double> z =
+          -galerkin_paper().spectrum.roots[1 + 2 * k];  // sigma + j omega
       const std::complex<double> f = std::exp(z * a) * xs;
       const std::complex<double> v = h == 0 ? f : (z - dstar - 0.1) * f;
       phi(2 + 2 * k) = v.real();
@@ -162,7 +162,7 @@ TEST(GalerkinPaper, ResidualMatchesDirectEvaluation) {
 }
 
 TEST(GalerkinPaper, ProfileInTheSpanDropsPhi1) {
-  const Equilibrium& e = paper().equilibrium;
+  const Equilibrium& e = galerkin_paper().equilibrium;
   const AgeFunction x0 =
       AgeFunction::callable([&](double a) { return 2.0 * e.profile(a); }, "2 x*");
   const GalerkinPlant g = plant(x0, 2);
@@ -174,7 +174,7 @@ TEST(GalerkinPaper, ProfileInTheSpanDropsPhi1) {
 }
 
 TEST(GalerkinPaper, ProfileNearlyInTheSpanIsAnInputError) {
-  const Equilibrium& e = paper().equilibrium;
+  const Equilibrium& e = galerkin_paper().equilibrium;
   const AgeFunction x0 = AgeFunction::callable(
       [&](double a) { return e.profile(a) * (1.0 + 1e-7 * a); }, "x* (1 + 1e-7 a)");
   try {

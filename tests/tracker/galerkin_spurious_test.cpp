@@ -16,8 +16,8 @@ namespace {
 
 using testing::GalerkinCase;
 
-constexpr int kGrid = 400;
-constexpr double kHorizon = 20.0;
+using testing::kGrid;
+using testing::kHorizon;
 
 double spurious_rate(const GalerkinPlant& g, double dstar) {
   for (auto& e : g.eigenvalues())

@@ -14,7 +14,7 @@
 namespace yieldtrack {
 namespace {
 
-const DilutionBounds kBounds{0.5, 1.5};
+using testing::kBounds;
 
 AgeFunction scaled_equilibrium(const Equilibrium& eq, double y0) {
   return AgeFunction::callable([eq, y0](double a) { return y0 * eq.profile(a); }, "y0 x*");

@@ -11,8 +11,11 @@
 #include <yieldtrack/model/age_model.h>
 #include <yieldtrack/model/equilibrium.h>
 #include <yieldtrack/model/quadrature.h>
+#include <yieldtrack/tracker/controller.h>
 
 namespace yieldtrack::testing {
+
+inline const DilutionBounds kBounds{0.5, 1.5};  // the paper's D in [0.5, 1.5]
 
 inline AgeModel paper_model(double mortality = 0.1, bool calibrate = true) {
   ModelSpec spec;
@@ -52,5 +55,12 @@ inline QuadratureRule age_rule_at(double t, double age_max = 2.0) {
   std::sort(breaks.begin(), breaks.end());
   return gauss_legendre_rule(0, age_max, 8, 16, breaks);
 }
+
+// The paper's model, its equilibrium and the perturbed start-up x0 of section 6.
+struct PaperLoop {
+  AgeModel model = paper_model();
+  Equilibrium eq = Equilibrium::compute(model);
+  AgeFunction x0 = perturbed_profile(eq);
+};
 
 }  // namespace yieldtrack::testing

@@ -13,7 +13,7 @@
 namespace yieldtrack {
 namespace {
 
-const DilutionBounds kBounds{0.5, 1.5};
+using testing::kBounds;
 
 // Composite Simpson on an even number of equal steps.
 template <class F>

@@ -14,13 +14,9 @@
 namespace yieldtrack {
 namespace {
 
-const DilutionBounds kBounds{0.5, 1.5};
+using testing::kBounds;
 
-struct Loop {
-  AgeModel model = testing::paper_model();
-  Equilibrium eq = Equilibrium::compute(model);
-  AgeFunction x0 = testing::perturbed_profile(eq);
-};
+using Loop = testing::PaperLoop;
 
 ControllerOptions sampled(double period) {
   ControllerOptions c;
