@@ -236,9 +236,16 @@ if(YIELDTRACK_BUILD_BENCH)
       YIELDTRACK_HAVE_MPI=$<BOOL:${YIELDTRACK_HAVE_MPI}> YIELDTRACK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
     add_dependencies(${bench_name} yieldtrack_cli)
   endforeach()
-  # The process floor of bench_process: an empty program linked like the CLI.
-  add_executable(yieldtrack_process_floor bench/floor/process_floor.cpp)
+  # The process floor of bench_process: a main that returns at once, linked
+  # with the CLI's other objects so that it loads the same shared libraries and
+  # relocates the same code as yieldtrack (scripts/bench compares the lists).
+  set(floor_sources ${cli_sources})
+  list(REMOVE_ITEM floor_sources ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
+  add_executable(yieldtrack_process_floor bench/floor/process_floor.cpp ${floor_sources})
   target_link_libraries(yieldtrack_process_floor PRIVATE yieldtrack CLI11::CLI11)
+  target_include_directories(yieldtrack_process_floor PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(yieldtrack_process_floor PRIVATE
+                             YIELDTRACK_VERSION="${PROJECT_VERSION}")
 endif()
 
 if(YIELDTRACK_PYTHON)
