@@ -2,7 +2,8 @@
 //
 // B3: f(sigma, lambda) = int_0^A e^{sigma a} |k~(a) - lambda T(a)/m| da with
 // T(a) = int_a^A k~ and m = int_0^A a k~. f is convex in lambda (|affine|)
-// and increasing in sigma, so min_lambda f is found by Brent's method and
+// and increasing in sigma, so min_lambda f is the root of the slope
+// f'(lambda) = -int e^{sigma a} sign(k~ - lambda T/m) T/m (TOMS 748), and
 // sigma_max, the root of min_lambda f(sigma, .) = 1, by TOMS 748 after
 // bracketing. |h| has kinks where h = k~ - lambda T/m changes sign: on every
 // panel the sign changes of h's Legendre interpolant are located and the
@@ -23,43 +24,38 @@ namespace yieldtrack {
 
 namespace {
 
-// int over one panel of |h| where h is the interpolant.
-double absolute_panel_integral(const PanelInterpolant& h, const QuadratureRule& rule, int panel,
-                               const Eigen::VectorXd& node_values) {
+// The points of panel `panel` where h changes sign (its interpolant's roots
+// between consecutive nodes and the panel ends), in increasing order.
+std::vector<double> sign_changes(const PanelInterpolant& h, const QuadratureRule& rule, int panel,
+                                 const Eigen::VectorXd& node_values) {
   const int n = rule.points;
   const double lo = rule.edges[panel], hi = rule.edges[panel + 1];
-  std::vector<double> x{lo}, v{h(lo)};
-  for (int i = 0; i < n; ++i) {
-    x.push_back(rule.nodes[panel * n + i]);
-    v.push_back(node_values[panel * n + i]);
-  }
-  x.push_back(hi);
-  v.push_back(h(std::nextafter(hi, lo)));
-  std::vector<double> cuts{lo};
-  for (std::size_t i = 0; i + 1 < x.size(); ++i) {
-    if ((v[i] < 0 && v[i + 1] > 0) || (v[i] > 0 && v[i + 1] < 0)) {
+  std::vector<double> cuts;
+  double x0 = lo, v0 = h(lo);
+  for (int i = 0; i <= n; ++i) {
+    const double x1 = i < n ? rule.nodes[panel * n + i] : hi;
+    const double v1 = i < n ? node_values[panel * n + i] : h(std::nextafter(hi, lo));
+    if ((v0 < 0 && v1 > 0) || (v0 > 0 && v1 < 0)) {
       std::uintmax_t iterations = 100;
       auto [r0, r1] = boost::math::tools::toms748_solve(
-          [&](double a) { return h(a); }, x[i], x[i + 1], v[i], v[i + 1],
+          [&](double a) { return h(a); }, x0, x1, v0, v1,
           boost::math::tools::eps_tolerance<double>(50), iterations);
       cuts.push_back(0.5 * (r0 + r1));
     }
+    x0 = x1, v0 = v1;
   }
-  if (cuts.size() == 1)
-    return std::abs(rule.weights.segment(panel * n, n).dot(node_values.segment(panel * n, n)));
-  cuts.push_back(hi);
-  double total = 0.0, previous = 0.0;
-  for (std::size_t k = 1; k < cuts.size(); ++k) {
-    const double current = h.panel_integral(panel, cuts[k]);
-    total += std::abs(current - previous);
-    previous = current;
-  }
-  return total;
+  return cuts;
 }
 
-// The weighted B3 integrand pieces e^{sigma a} k~ and e^{sigma a} T/m.
+// The weighted B3 integrand pieces e^{sigma a} k~ and e^{sigma a} T/m, and
+// f(lambda) = int |k~_s - lambda T_s| with its slope
+// f'(lambda) = -int sign(k~_s - lambda T_s) T_s (f is convex in lambda).
 class B3Integral {
  public:
+  struct Value {
+    double value, slope;
+  };
+
   B3Integral(const Equilibrium& e, double sigma)
       : rule_(e.rule()),
         weight_((sigma * e.rule().nodes.array()).exp()),
@@ -68,12 +64,35 @@ class B3Integral {
         kernel_interpolant_(rule_, kernel_.matrix()),
         tail_interpolant_(rule_, tail_.matrix()) {}
 
-  double operator()(double lambda) const {
+  double operator()(double lambda) const { return evaluate(lambda).value; }
+
+  // |h| is integrated piece by piece between its sign changes.
+  Value evaluate(double lambda) const {
     const Eigen::VectorXd h = (kernel_ - lambda * tail_).matrix();
     const PanelInterpolant hi =
         PanelInterpolant::linear_combination(1.0, kernel_interpolant_, -lambda, tail_interpolant_);
-    double total = 0.0;
-    for (int j = 0; j < rule_.panel_count(); ++j) total += absolute_panel_integral(hi, rule_, j, h);
+    const int n = rule_.points;
+    Value total{0.0, 0.0};
+    for (int j = 0; j < rule_.panel_count(); ++j) {
+      const std::vector<double> cuts = sign_changes(hi, rule_, j, h);
+      if (cuts.empty()) {
+        const double piece = rule_.weights.segment(j * n, n).dot(h.segment(j * n, n));
+        const double tail = rule_.weights.segment(j * n, n).dot(tail_.matrix().segment(j * n, n));
+        total.value += std::abs(piece);
+        total.slope -= piece < 0 ? -tail : tail;
+        continue;
+      }
+      double previous = 0.0, previous_tail = 0.0;
+      for (std::size_t k = 0; k <= cuts.size(); ++k) {
+        const double x = k < cuts.size() ? cuts[k] : rule_.edges[j + 1];
+        const double current = hi.panel_integral(j, x);
+        const double current_tail = tail_interpolant_.panel_integral(j, x);
+        const double piece = current - previous, tail = current_tail - previous_tail;
+        total.value += std::abs(piece);
+        total.slope -= piece < 0 ? -tail : tail;
+        previous = current, previous_tail = current_tail;
+      }
+    }
     return total;
   }
 
@@ -92,13 +111,26 @@ struct Minimum {
   double lambda, value;
 };
 
+// The minimiser of the convex f over [lo, hi]: the root of its slope (TOMS 748),
+// or Brent's method on f where the slope does not change sign in the bracket.
+Minimum minimise(const B3Integral& f, double lo, double hi, int bits) {
+  const B3Integral::Value at_lo = f.evaluate(lo), at_hi = f.evaluate(hi);
+  std::uintmax_t iterations = 200;
+  if (at_lo.slope < 0 && at_hi.slope > 0) {
+    auto [a, b] = boost::math::tools::toms748_solve(
+        [&](double l) { return f.evaluate(l).slope; }, lo, hi, at_lo.slope, at_hi.slope,
+        boost::math::tools::eps_tolerance<double>(bits), iterations);
+    const double lambda = 0.5 * (a + b);
+    return {lambda, f(lambda)};
+  }
+  auto [lambda, value] = boost::math::tools::brent_find_minima([&](double l) { return f(l); }, lo,
+                                                               hi, bits, iterations);
+  return {lambda, value};
+}
+
 Minimum minimise_over_lambda(const Equilibrium& e, double sigma) {
   const B3Integral f(e, sigma);
-  std::uintmax_t iterations = 200;
-  auto [lambda, value] =
-      boost::math::tools::brent_find_minima([&](double l) { return f(l); }, 0.0, f.upper_lambda(),
-                                            std::numeric_limits<double>::digits / 2, iterations);
-  return {lambda, value};
+  return minimise(f, 0.0, f.upper_lambda(), std::numeric_limits<double>::digits / 2);
 }
 
 std::string where_negative(const AgeFunction& f, double age_max, const std::string& name,
@@ -123,6 +155,13 @@ std::string where_negative(const AgeFunction& f, double age_max, const std::stri
 
 double b3_integral(const Equilibrium& equilibrium, double lambda, double sigma) {
   return B3Integral(equilibrium, sigma)(lambda);
+}
+
+B3Minimum minimise_b3(const Equilibrium& equilibrium, double sigma) {
+  // The integral of |k~ - lambda tail/mean| exceeds lambda - 1 >= 1 for
+  // lambda >= 2 (both functions integrate to 1 and lambda).
+  const Minimum m = minimise(B3Integral(equilibrium, sigma), 0.0, 2.0, 40);
+  return {m.lambda, m.value};
 }
 
 AssumptionCheck check_a1(const AgeModel& model) {

@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <array>
-#include <boost/math/tools/minima.hpp>
 #include <cmath>
 #include <cstdio>
 #include <nlopt.hpp>
@@ -253,10 +252,7 @@ double log10_overshoot(const Certificate& c, double sigma, double M, double alph
 }
 
 double best_b3_lambda(const Equilibrium& equilibrium, double sigma) {
-  // The integral of |k~ - lambda tail/mean| is convex in lambda, and exceeds
-  // lambda - 1 >= 1 for lambda >= 2 (both functions integrate to 1 and lambda).
-  auto f = [&](double lambda) { return b3_integral(equilibrium, lambda, sigma); };
-  return boost::math::tools::brent_find_minima(f, 0.0, 2.0, 40).first;
+  return minimise_b3(equilibrium, sigma).lambda;
 }
 
 CertificateModel certificate_model(const Equilibrium& equilibrium) {
@@ -343,8 +339,9 @@ Certificate compute_certificate(const CertificateModel& model,
   c.log10_overshoot =
       log10_overshoot(c, y[0], y[1], y[2], options.alpha2, options.overshoot_deviation);
   if (model.equilibrium) {
-    c.parameters.lambda = best_b3_lambda(*model.equilibrium, y[0]);
-    c.weighted_b3_integral = b3_integral(*model.equilibrium, c.parameters.lambda, y[0]);
+    const B3Minimum b3 = minimise_b3(*model.equilibrium, y[0]);
+    c.parameters.lambda = b3.lambda;
+    c.weighted_b3_integral = b3.value;
     if (!(c.weighted_b3_integral < 1)) {
       c.reasons.push_back("the weighted B3 integral at sigma = " + format_number(y[0]) + " is " +
                           format_number(c.weighted_b3_integral) + " >= 1");

@@ -34,6 +34,13 @@ struct B3Check {
 // The B3 integral  int e^{sigma a} |k~ - lambda tail/mean| da  for given sigma, lambda.
 double b3_integral(const Equilibrium& equilibrium, double lambda, double sigma = 0.0);
 
+// The lambda in [0, 2] that minimises the weighted B3 integral at sigma (the
+// root of its slope in lambda, the integral being convex), and the integral there.
+struct B3Minimum {
+  double lambda = 0, value = 0;
+};
+B3Minimum minimise_b3(const Equilibrium& equilibrium, double sigma);
+
 AssumptionCheck check_a1(const AgeModel& model);
 AssumptionCheck check_a2(const AgeModel& model);
 AssumptionCheck check_b1(const AgeModel& model, double equilibrium_dilution);
