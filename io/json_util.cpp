@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include <yieldtrack/io/json_text.h>
 #include <yieldtrack/io/json_util.h>
 
 namespace yieldtrack::io {
@@ -194,9 +195,10 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 }
 
 void write_json_atomically(const std::filesystem::path& path, const Json& json) {
-  // dump(2) into one string, then one write: nlohmann's stream adapter costs one
-  // ostream::write (with its sentry) per token, several times the formatting.
-  std::string text = json.dump(2);
+  // Laid out as dump(2) into one string, then one write: nlohmann's stream adapter
+  // costs one ostream::write (with its sentry) per token; doubles through
+  // std::to_chars (json_text.h), several times faster than nlohmann's Grisu2.
+  std::string text = json_text(json, 2);
   text += '\n';
   write_stream_atomically(path, [&](std::ostream& out) {
     out.write(text.data(), static_cast<std::streamsize>(text.size()));

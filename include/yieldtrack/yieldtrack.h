@@ -23,6 +23,7 @@
 #include <yieldtrack/io/certificate_json.h>
 #include <yieldtrack/io/command_json.h>
 #include <yieldtrack/io/input_files.h>
+#include <yieldtrack/io/json_text.h>
 #include <yieldtrack/io/json_util.h>
 #include <yieldtrack/io/loop_json.h>
 #include <yieldtrack/io/model_json.h>

@@ -1,0 +1,79 @@
+// json_text: the bytes of nlohmann's dump(indent), doubles that read back exactly.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <string>
+
+#include <yieldtrack/io/json_text.h>
+
+namespace yieldtrack::io {
+namespace {
+
+std::string number_text(double x) {
+  std::string s;
+  append_json_number(s, x);
+  return s;
+}
+
+std::uint64_t bits(double x) {
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+}
+
+// Each finite double is written as dump() writes it and reads back bit for
+// bit (through strtod, independent of both writers).
+TEST(JsonText, DoublesAreDumpsTextAndReadBackExactly) {
+  std::mt19937_64 random(12);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int i = 0; i < 100000; ++i) {
+    double x;
+    if (i % 2 == 0) {  // any bit pattern: every exponent
+      std::uint64_t b = random();
+      std::memcpy(&x, &b, sizeof x);
+      if (!std::isfinite(x)) continue;
+    } else {  // values like the outputs: moderate magnitudes
+      x = unit(random) * std::pow(10.0, static_cast<int>(random() % 24) - 12);
+    }
+    const std::string text = number_text(x);
+    ASSERT_EQ(text, Json(x).dump());
+    ASSERT_EQ(bits(std::strtod(text.c_str(), nullptr)), bits(x)) << text;
+  }
+}
+
+TEST(JsonText, LaysOutSpecialNumbersLikeDump) {
+  for (double x :
+       {0.0, -0.0, 1.0, -2.0, 12.5, 0.1, 1e-4, 1.5e-5, 1e15, 1e16, 123456789012345.0,
+        1234567890123456.0, 5e-324, std::numeric_limits<double>::max(), 2.0e20, 0.00125, -3.25e-7})
+    EXPECT_EQ(number_text(x), Json(x).dump()) << x;
+  EXPECT_EQ(number_text(std::nan("")), "null");
+  EXPECT_EQ(number_text(-std::numeric_limits<double>::infinity()), "null");
+}
+
+TEST(JsonText, SameTextAsDumpForEveryKindOfValue) {
+  const Json json = Json::parse(R"json({
+    "empty object": {}, "empty array": [], "null": null, "flags": [true, false],
+    "integers": [0, -7, 18446744073709551615, 9223372036854775807],
+    "doubles": [0.5, -1.25e-9, 3.0, 1e300],
+    "strings": ["plain", "tab\tquote\"back\\slash", "\u00e9t\u00e9 \u2264", "\u0001"],
+    "nested": {"a": [[1, 2], {"b": {"c": []}}], "z": "last"},
+    "key with \"quotes\"": 1
+  })json");
+  EXPECT_EQ(json_text(json, 2), json.dump(2));
+  EXPECT_EQ(json_text(json, 4), json.dump(4));
+  EXPECT_EQ(json_text(Json(2.5)), "2.5");
+  EXPECT_EQ(Json::parse(json_text(json)), json);
+}
+
+TEST(JsonText, InvalidUtf8IsRejectedAsByDump) {
+  const Json json = {{"bad", std::string("\xff")}};
+  EXPECT_THROW(json_text(json), Json::type_error);
+}
+
+}  // namespace
+}  // namespace yieldtrack::io
