@@ -7,7 +7,8 @@
 // halved. A contour that passes (numerically) through a root is rejected and
 // the caller moves it. Boxes are halved until each holds at most one root;
 // that root is found by Newton's method (F' = -int a k~ e^{-s a}) from the
-// box centre and accepted only if it lies in its box. F is a weighted sum of
+// contour's own estimate (1/2 pi i) oint z F'/F dz (else from the box centre)
+// and accepted only if it lies in its box. F is a weighted sum of
 // exponentials over the equilibrium's quadrature nodes, so each evaluation is
 // one pass over the nodes.
 #include <algorithm>
@@ -220,6 +221,15 @@ struct Region {
                            " is not a non-negative integer");
     return static_cast<int>(rounded);
   }
+  // The root when the region holds exactly one: (1/2 pi i) oint z F'/F dz, with
+  // int z d(ln F) over each step taken as its midpoint times ln(F_{i+1}/F_i).
+  Complex root_estimate() const {
+    Complex total = 0.0;
+    for (const auto& edge : edges)
+      for (std::size_t i = 1; i < edge.size(); ++i)
+        total += 0.5 * (edge[i].z + edge[i - 1].z) * std::log(edge[i].f / edge[i - 1].f);
+    return total / Complex(0.0, 2 * std::numbers::pi);
+  }
 };
 
 Region outer_region(const Box& box, Sampler& sampler) {
@@ -305,11 +315,13 @@ class Finder {
     if (count <= 0) return;
     const Box& box = region.box;
     const double width = box.re1 - box.re0, height = box.im1 - box.im0;
-    if (count == 1) {
-      if (auto s = newton(f_, box.centre(), tolerance_);
-          s && box.contains(*s, 1e-9 * std::max(width, height))) {
-        roots_.push_back(*s);
-        return;
+    if (count == 1) {  // Newton from the contour's estimate of the root, else from the centre
+      for (Complex start : {region.root_estimate(), box.centre()}) {
+        if (auto s = newton(f_, start, tolerance_);
+            s && box.contains(*s, 1e-9 * std::max(width, height))) {
+          roots_.push_back(*s);
+          return;
+        }
       }
     }
     if (depth > 60 || std::max(width, height) < 1e-9) {

@@ -199,12 +199,15 @@ Triple choose_parameters(Certificate& c, const CertificateModel& model,
     s.target = f * c.rate_supremum;
     return run_selection(s, with_fixed(recipe(c, model.sigma_max, f)), false);
   };
+  std::optional<Triple> at_target;  // the target fraction is usually a row of the table
   for (double f : options.tradeoff_fractions) {
     if (!(f > 0 && f < 1)) continue;
     Triple y = at_fraction(f);
     c.tradeoff.push_back({f, s.rate(y), s.overshoot(y), y[0], y[1], y[2]});
+    if (f == options.target_fraction) at_target = y;
   }
-  Triple chosen = at_fraction(options.target_fraction);
+  s.target = options.target_fraction * c.rate_supremum;
+  Triple chosen = at_target ? *at_target : at_fraction(options.target_fraction);
   if (options.log10_overshoot_cap) {
     double cap = *options.log10_overshoot_cap;
     const CertificateTradeoff* start = nullptr;
