@@ -1,7 +1,9 @@
 // Composite Gauss-Legendre rules and the Legendre-form panel interpolant.
 #include <algorithm>
+#include <array>
 #include <boost/math/quadrature/gauss.hpp>
 #include <cmath>
+#include <mutex>
 #include <optional>
 #include <utility>
 
@@ -109,21 +111,15 @@ Reference make_reference(int points) {
 
 constexpr int kMostPoints = 40;
 
-// Every supported rule, built once on first use (a function-local static:
-// thread-safe initialisation, then lock-free reads of immutable data).
-const std::vector<std::optional<Reference>>& all_references() {
-  static const std::vector<std::optional<Reference>> table = [] {
-    std::vector<std::optional<Reference>> rules(kMostPoints + 1);
-    for (int points = 2; points <= kMostPoints; ++points)
-      if (gauss_legendre_supported(points)) rules[points] = make_reference(points);
-    return rules;
-  }();
-  return table;
-}
-
+// Each rule is built at its first use (std::call_once per number of points:
+// thread-safe initialisation, then reads of immutable data without a lock; a
+// process builds only the rules it uses).
 const Reference& reference(int points) {
-  const auto& table = all_references();
-  if (points < 0 || points > kMostPoints || !table[points]) nodes_for(points);  // throws
+  if (points < 0 || points > kMostPoints) nodes_for(points);  // throws
+  static std::array<std::once_flag, kMostPoints + 1> built;
+  static std::array<std::optional<Reference>, kMostPoints + 1> table;
+  // An unsupported count throws (InputError) and leaves its flag unset.
+  std::call_once(built[points], [points] { table[points] = make_reference(points); });
   return *table[points];
 }
 

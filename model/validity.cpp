@@ -97,6 +97,7 @@ double boundary(const std::function<bool(double)>& violates, double in, double o
 std::vector<std::pair<double, double>> violation_intervals(
     const Sampled& s, const std::function<bool(double)>& outside,
     const std::function<bool(double)>& violates, std::vector<double> extra) {
+  if (extra.empty() && std::none_of(s.ratio.begin(), s.ratio.end(), outside)) return {};
   std::sort(extra.begin(), extra.end());
   std::vector<double> t;
   std::vector<bool> bad;
