@@ -93,15 +93,17 @@ void check_constant_names(const Constants& constants, const std::string& variabl
 }
 
 // Parses the formula once, reporting syntax errors (with their position), all
-// undefined names at once and evaluation errors as InputError.
+// undefined names at once and evaluation errors as InputError; tells whether it
+// uses the variable. (muparser's GetUsedVar parses the text again and drops the
+// compiled form, so it is asked once, before the first evaluation compiles it.)
 std::unique_ptr<FormulaParser> validated_parser(const FormulaSource& source,
-                                                const std::string& field) {
+                                                const std::string& field, bool& uses_variable) {
   const std::string quoted = "\"" + source.expression + "\"";
   UndefinedNames undefined;
   std::unique_ptr<FormulaParser> compiled;
   try {
     compiled = build_parser(source, collect_undefined, &undefined);
-    compiled->parser.GetUsedVar();  // parses the whole expression
+    uses_variable = compiled->parser.GetUsedVar().contains(source.variable);  // parses it all
   } catch (const mu::Parser::exception_type& error) {
     throw InputError(field, quoted, "the formula does not parse: " + parser_message(error));
   }
@@ -141,8 +143,9 @@ AgeFunction AgeFunction::formula(const std::string& expression, const Constants&
     return AgeFunction(std::shared_ptr<const Impl>(std::move(impl)));
   }
   impl->source = {expression, constants, variable};
-  std::unique_ptr<FormulaParser> compiled = validated_parser(impl->source, field);
-  if (!compiled->parser.GetUsedVar().contains(variable)) {  // a constant expression
+  bool uses_variable = false;
+  std::unique_ptr<FormulaParser> compiled = validated_parser(impl->source, field, uses_variable);
+  if (!uses_variable) {  // a constant expression
     impl->kind = Impl::Kind::kConstant;
     impl->value = compiled->parser.Eval();
     return AgeFunction(std::shared_ptr<const Impl>(std::move(impl)));

@@ -47,7 +47,11 @@ void* module_symbol(const std::string& module, const std::string& symbol) {
       tried += "\n  " + candidate.string() + ": not found";
       continue;
     }
-    void* handle = dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL);
+    // RTLD_LAZY: a function of the module's libraries is bound at its first
+    // call, so loading does not resolve the thousands that are never called
+    // (Ipopt, MUMPS, BLAS, LAPACK, gfortran: 13.8 M instructions with RTLD_NOW).
+    // The modules are linked with --no-undefined: every symbol they use exists.
+    void* handle = dlopen(candidate.c_str(), RTLD_LAZY | RTLD_LOCAL);
     if (handle == nullptr) {
       tried += "\n  " + candidate.string() + ": " + dlerror();
       continue;
