@@ -25,16 +25,17 @@ namespace yieldtrack {
 namespace {
 
 // The points of panel `panel` where h changes sign (its interpolant's roots
-// between consecutive nodes and the panel ends), in increasing order.
+// between consecutive nodes and the panel ends, where it is `at_lo` and
+// `at_hi`), in increasing order.
 std::vector<double> sign_changes(const PanelInterpolant& h, const QuadratureRule& rule, int panel,
-                                 const Eigen::VectorXd& node_values) {
+                                 const Eigen::VectorXd& node_values, double at_lo, double at_hi) {
   const int n = rule.points;
   const double lo = rule.edges[panel], hi = rule.edges[panel + 1];
   std::vector<double> cuts;
-  double x0 = lo, v0 = h(lo);
+  double x0 = lo, v0 = at_lo;
   for (int i = 0; i <= n; ++i) {
     const double x1 = i < n ? rule.nodes[panel * n + i] : hi;
-    const double v1 = i < n ? node_values[panel * n + i] : h(std::nextafter(hi, lo));
+    const double v1 = i < n ? node_values[panel * n + i] : at_hi;
     if ((v0 < 0 && v1 > 0) || (v0 > 0 && v1 < 0)) {
       std::uintmax_t iterations = 100;
       auto [r0, r1] = boost::math::tools::toms748_solve(
@@ -62,7 +63,14 @@ class B3Integral {
         kernel_(weight_ * e.kernel_at_nodes().array()),
         tail_(weight_ * e.kernel_tail_at_nodes().array() / e.mean_age()),
         kernel_interpolant_(rule_, kernel_.matrix()),
-        tail_interpolant_(rule_, tail_.matrix()) {}
+        tail_interpolant_(rule_, tail_.matrix()) {
+    // Both interpolants at the ends of each panel (h there is kernel - lambda tail).
+    for (int j = 0; j < rule_.panel_count(); ++j) {
+      const double lo = rule_.edges[j], hi = std::nextafter(rule_.edges[j + 1], lo);
+      ends_.push_back({kernel_interpolant_(lo), kernel_interpolant_(hi), tail_interpolant_(lo),
+                       tail_interpolant_(hi)});
+    }
+  }
 
   double operator()(double lambda) const { return evaluate(lambda).value; }
 
@@ -74,7 +82,9 @@ class B3Integral {
     const int n = rule_.points;
     Value total{0.0, 0.0};
     for (int j = 0; j < rule_.panel_count(); ++j) {
-      const std::vector<double> cuts = sign_changes(hi, rule_, j, h);
+      const Ends& e = ends_[j];
+      const std::vector<double> cuts = sign_changes(
+          hi, rule_, j, h, e.kernel_lo - lambda * e.tail_lo, e.kernel_hi - lambda * e.tail_hi);
       if (cuts.empty()) {
         const double piece = rule_.weights.segment(j * n, n).dot(h.segment(j * n, n));
         const double tail = rule_.weights.segment(j * n, n).dot(tail_.matrix().segment(j * n, n));
@@ -102,9 +112,13 @@ class B3Integral {
   }
 
  private:
+  struct Ends {
+    double kernel_lo, kernel_hi, tail_lo, tail_hi;
+  };
   const QuadratureRule& rule_;
   Eigen::ArrayXd weight_, kernel_, tail_;
   PanelInterpolant kernel_interpolant_, tail_interpolant_;
+  std::vector<Ends> ends_;
 };
 
 struct Minimum {

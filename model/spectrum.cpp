@@ -41,7 +41,8 @@ struct Box {
 // panel j is a_i = o_j + d_k (o_j the panel's centre), so that
 // e^{-s a_i} = e^{-s o_j} e^{-s d_k}: panels of equal width share the d_k, and
 // one evaluation costs one complex exponential per panel and per offset of a
-// width instead of one per node.
+// width instead of one per node; the offsets come in pairs +-d (Gauss nodes),
+// and e^{s d} = 1 / e^{-s d} halves the exponentials of the offsets.
 class Characteristic {
  public:
   Characteristic(const QuadratureRule& rule, Eigen::ArrayXd weights)
@@ -54,8 +55,11 @@ class Characteristic {
       auto same = [&](const Group& g) { return std::abs(g.width - width) <= 1e-14 * width; };
       auto group = std::find_if(groups_.begin(), groups_.end(), same);
       if (group == groups_.end()) {
-        Group g{width, Eigen::ArrayXd(points), {}};
+        Group g{width, Eigen::ArrayXd(points), {}, true};
         for (int k = 0; k < points; ++k) g.offsets[k] = a_[j * points + k] - centre;
+        for (int k = 0; k < points; ++k)
+          g.symmetric = g.symmetric && std::abs(g.offsets[k] + g.offsets[points - 1 - k]) <=
+                                           1e-14 * std::max(width, 1.0);
         groups_.push_back(std::move(g));
         group = groups_.end() - 1;
       }
@@ -72,11 +76,23 @@ class Characteristic {
   // F(s), F'(s) and the size of the terms sum |c_i e^{-s a_i}| in one pass.
   std::pair<Complex, Complex> value_and_slope(Complex s, double* size = nullptr) const {
     double re = 0.0, im = 0.0, dre = 0.0, dim = 0.0, total = 0.0;
-    std::vector<double> scratch(3 * static_cast<std::size_t>(max_points_));
-    double *cr = scratch.data(), *ci = cr + max_points_, *cm = ci + max_points_;
+    std::array<double, 3 * kMostPoints> fixed;
+    std::vector<double> scratch(max_points_ > kMostPoints ? 3 * max_points_ : 0);
+    double* cr = max_points_ > kMostPoints ? scratch.data() : fixed.data();
+    double *ci = cr + max_points_, *cm = ci + max_points_;
     for (const Group& g : groups_) {
       const Eigen::Index points = g.offsets.size();
-      for (Eigen::Index k = 0; k < points; ++k) exponential(s, g.offsets[k], cr[k], ci[k], cm[k]);
+      for (Eigen::Index k = 0; k < points; ++k) {
+        const Eigen::Index mirror = points - 1 - k;
+        if (g.symmetric && mirror < k) {  // e^{s d} = 1 / e^{-s d}
+          const double inverse = 1.0 / cm[mirror];
+          cr[k] = cr[mirror] * inverse * inverse;
+          ci[k] = -ci[mirror] * inverse * inverse;
+          cm[k] = inverse;
+        } else {
+          exponential(s, g.offsets[k], cr[k], ci[k], cm[k]);
+        }
+      }
       for (const Panel& panel : g.panels) {
         double pr, pi, pm;
         exponential(s, panel.centre, pr, pi, pm);
@@ -103,7 +119,9 @@ class Characteristic {
     double width;
     Eigen::ArrayXd offsets;
     std::vector<Panel> panels;
+    bool symmetric;  // offsets[points - 1 - k] = -offsets[k] (Gauss nodes)
   };
+  static constexpr Eigen::Index kMostPoints = 40;  // of the rules (quadrature.h)
   // e^{-s x} = (re, im), |e^{-s x}| = magnitude.
   static void exponential(Complex s, double x, double& re, double& im, double& magnitude) {
     magnitude = std::exp(-s.real() * x);
