@@ -1,8 +1,10 @@
 // A1, A2, B1, B3 on the paper's system and on broken variants.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <cmath>
+#include <limits>
 
 #include "paper_model.h"
 #include <yieldtrack/model/assumptions.h>
@@ -60,6 +62,24 @@ TEST(Assumptions, PaperSystemHoldsB3WithSigmaMax) {
     EXPECT_GT(b3_integral(e, lambda, b3.sigma_max + 1e-3), 1.0) << lambda;
   EXPECT_NE(b3.message.find("B3 holds"), std::string::npos);
   EXPECT_NE(b3.message.find("0.7726"), std::string::npos) << b3.message;
+}
+
+// The minimum over lambda against a scan (an independent minimisation of the
+// integral, itself checked against Kronrod above and below): no lambda of a
+// fine grid on [0, 2] does better than the one found, and the value reported
+// is the Kronrod integral there.
+TEST(Assumptions, MinimiseB3BeatsEveryLambdaOfAFineScan) {
+  const Equilibrium e = Equilibrium::compute(build_model(testing::paper_spec()));
+  const double k0 = e.model().constants.at("k0");
+  for (double sigma : {0.0, 0.5, 0.77}) {
+    const B3Minimum m = minimise_b3(e, sigma);
+    EXPECT_NEAR(m.value, paper_b3_by_kronrod(k0, m.lambda, sigma), 1e-10) << sigma;
+    double best = std::numeric_limits<double>::infinity();
+    for (int i = 0; i <= 400; ++i) best = std::min(best, b3_integral(e, 0.005 * i, sigma));
+    EXPECT_LE(m.value, best + 1e-10) << sigma;
+    EXPECT_GT(m.lambda, 0.0);
+    EXPECT_LT(m.lambda, 2.0);
+  }
 }
 
 TEST(Assumptions, B3IntegralMatchesKronrodAcrossLambdaAndSigma) {
