@@ -15,6 +15,18 @@ double require_positive_parameter(double value, const std::string& field) {
   return value;
 }
 
+// y = y0 + (yD - y0) s^3 (10 - 15 s + 6 s^2), s = t/tD clamped to [0, 1]    (yref_tran)
+inline double transition_value(double from, double to, double duration, double t) {
+  double s = std::clamp(t / duration, 0.0, 1.0);
+  double s3 = s * s * s;
+  return from + (to - from) * s3 * (10.0 - 15.0 * s + 6.0 * s * s);
+}
+inline double transition_derivative(double from, double to, double duration, double t) {
+  if (t <= 0 || t >= duration) return 0.0;
+  double s = t / duration;
+  return (to - from) * 30.0 * s * s * (1.0 - s) * (1.0 - s) / duration;
+}
+
 }  // namespace
 
 ConstantReference::ConstantReference(double value)
@@ -64,14 +76,14 @@ PolynomialTransitionReference::PolynomialTransitionReference(double from, double
       to_(require_positive_parameter(to, "to")),
       duration_(require_positive_parameter(duration, "duration")) {}
 double PolynomialTransitionReference::value(double t) const {
-  double s = std::clamp(t / duration_, 0.0, 1.0);
-  double s3 = s * s * s;
-  return from_ + (to_ - from_) * s3 * (10.0 - 15.0 * s + 6.0 * s * s);
+  return transition_value(from_, to_, duration_, t);
 }
 double PolynomialTransitionReference::derivative(double t) const {
-  if (t <= 0 || t >= duration_) return 0.0;
-  double s = t / duration_;
-  return (to_ - from_) * 30.0 * s * s * (1.0 - s) * (1.0 - s) / duration_;
+  return transition_derivative(from_, to_, duration_, t);
+}
+std::pair<double, double> PolynomialTransitionReference::value_and_log_derivative(double t) const {
+  double y = transition_value(from_, to_, duration_, t);
+  return {y, transition_derivative(from_, to_, duration_, t) / y};
 }
 
 }  // namespace yieldtrack

@@ -61,6 +61,18 @@ std::vector<double> centred_basis(int p, const std::vector<double>& scale) {
   return basis;
 }
 
+// sum_k c_k u^k, k = 0..p, by Horner.
+inline double horner(const double* c, int p, double u) {
+  double sum = c[p];
+  for (int k = p - 1; k >= 0; --k) sum = sum * u + c[k];
+  return sum;
+}
+// The same with the degree fixed at compile time (unrolled).
+template <int P>
+double horner(const double* c, double u) {
+  return horner(c, P, u);
+}
+
 void validate(const CharacteristicsOptions& o) {
   if (o.steps_per_unit_age &&
       (!(*o.steps_per_unit_age > 0) || !std::isfinite(*o.steps_per_unit_age))) {
@@ -357,12 +369,12 @@ double CharacteristicsPlant::interpolate(const std::vector<double>& values, doub
 
 double CharacteristicsPlant::free_output(double t) const {
   double x = t * inverse_dt_;
-  int interval = std::clamp(static_cast<int>(std::floor(x)), 0, nodes_ - 1);
+  // floor(x) clamped to the intervals (x >= 0 truncates to floor; x < 0 goes to interval 0).
+  int interval = x > 0 ? std::min(static_cast<int>(x), nodes_ - 1) : 0;
   double u = x - interval - 0.5;
   const double* c = &h_coefficients_[interval * (p_ + 1)];
-  double sum = c[p_];
-  for (int k = p_ - 1; k >= 0; --k) sum = sum * u + c[k];
-  return sum;
+  return p_ == CharacteristicsOptions{}.degree ? horner<CharacteristicsOptions{}.degree>(c, u)
+                                               : horner(c, p_, u);
 }
 
 double CharacteristicsPlant::psi(double tau) const {

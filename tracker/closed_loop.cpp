@@ -9,10 +9,14 @@
 namespace yieldtrack {
 namespace {
 
-// theta~, z1, z2, applied D (with an actuator), int D y, int w D y, int (D y - d)^2,
-// and one unused entry (always 0) so that the vector operations run in pairs.
-using State = Eigen::Matrix<double, 8, 1>;
-enum : int { kTheta, kZ1, kZ2, kPump, kHarvest, kRevenue, kMisfit };
+// theta~, z1, z2, int D y, then applied D (with an actuator), int w D y, int (D y - d)^2
+// and one unused entry (always 0) so that the vector operations run in pairs. A loop
+// without actuator, price or demand integrates the first four only (half the work per stage).
+enum : int { kTheta, kZ1, kZ2, kHarvest, kPump, kRevenue, kMisfit };
+template <int N>
+using StateOf = Eigen::Matrix<double, N, 1>;
+constexpr int kShort = 4, kLong = 8;
+using State = StateOf<kLong>;
 
 struct Sample {
   double y, y_ref, ff, e, measured, command, dilution;  // e: truth, measured: e_m
@@ -23,29 +27,31 @@ struct Held {
   double e = 0, ff = 0, command = 0;
 };
 
-void record(ClosedLoopResult& r, double t, const Sample& s, const Eigen::Vector2d& z,
+// Output i (every output time is recorded exactly once, in order).
+void record(ClosedLoopResult& r, std::size_t i, double t, const Sample& s, const Eigen::Vector2d& z,
             double theta) {
-  r.t.push_back(t);
-  r.y.push_back(s.y);
-  r.y_ref.push_back(s.y_ref);
-  r.dilution.push_back(s.dilution);
-  r.z1.push_back(z(0));
-  r.z2.push_back(z(1));
-  r.log_error.push_back(s.e);
-  r.theta.push_back(theta);
-  r.feedforward.push_back(s.ff);
+  r.t[i] = t;
+  r.y[i] = s.y;
+  r.y_ref[i] = s.y_ref;
+  r.dilution[i] = s.dilution;
+  r.z1[i] = z(0);
+  r.z2[i] = z(1);
+  r.log_error[i] = s.e;
+  r.theta[i] = theta;
+  r.feedforward[i] = s.ff;
 }
 
-void reserve(ClosedLoopResult& r, std::size_t n) {
+void allocate(ClosedLoopResult& r, std::size_t n) {
   for (auto* v :
        {&r.t, &r.y, &r.y_ref, &r.dilution, &r.z1, &r.z2, &r.log_error, &r.theta, &r.feedforward}) {
-    v->reserve(n);
+    v->resize(n);
   }
 }
 
 std::vector<double> output_times(const ClosedLoopOptions& o) {
   long count = static_cast<long>(std::floor(o.horizon / o.output_step + 1e-9));
   std::vector<double> times;
+  times.reserve(count + 2);
   for (long i = 0; i <= count; ++i) times.push_back(i * o.output_step);
   if (o.horizon - times.back() > 1e-9 * o.output_step) times.push_back(o.horizon);
   return times;
@@ -64,7 +70,8 @@ double open_loop_command(const ControllerOptions& c, const DilutionBounds& bound
 // theta~ on the accepted steps so far (the dense output of each step).
 class History {
  public:
-  void add(double t0, double h, const std::array<State, 5>& dense) {
+  template <class S>
+  void add(double t0, double h, const std::array<S, 5>& dense) {
     starts_.push_back(t0);
     steps_.push_back(h);
     coefficients_.push_back(
@@ -82,8 +89,12 @@ class History {
   std::vector<std::array<double, 5>> coefficients_;
 };
 
+template <int N>
 class FactoredLoop {
  public:
+  using State = StateOf<N>;
+  static constexpr bool kFull = N == kLong;  // actuator and production states present
+
   FactoredLoop(const FactoredPlant& plant, const YieldReference& reference,
                const ControllerOptions& controller, const DilutionBounds& bounds,
                const ClosedLoopOptions& options)
@@ -101,10 +112,11 @@ class FactoredLoop {
   // The plant output and the signals at time t in state w.
   Sample at(double t, const State& w) {
     Sample s;
-    s.y_ref = reference_.value(t);
+    auto [y_ref, log_derivative] = reference_.value_and_log_derivative(t);
+    s.y_ref = y_ref;
+    s.ff = -log_derivative;  // feedforward(), without a second y_ref(t)
     s.e = log_error(t, w(kTheta), s.y_ref);
     s.y = s.y_ref * std::exp(s.e);
-    s.ff = feedforward(reference_, t);
     // Without delay the sensor reads e itself (noise enters only at samples).
     s.measured = sampled() ? held_.e : o_.measurement.delay > 0 ? measured_error(t, w) : s.e;
     if (c_.is_open_loop()) {
@@ -114,7 +126,11 @@ class FactoredLoop {
     } else {
       s.command = dilution_command(c_.gains, bounds_, s.ff, w(kZ2), s.measured);
     }
-    s.dilution = o_.actuator.active() ? w(kPump) : s.command;
+    if constexpr (kFull) {
+      s.dilution = o_.actuator.active() ? w(kPump) : s.command;
+    } else {
+      s.dilution = s.command;
+    }
     return s;
   }
 
@@ -123,23 +139,25 @@ class FactoredLoop {
     State dw = State::Zero();
     dw(kTheta) = s.dilution - plant_.scaling_dilution();
     if (!sampled()) {
-      dw.segment<2>(kZ1) =
-          observer_derivative(c_.gains, w.segment<2>(kZ1), s.measured, s.ff, s.command);
+      dw.template segment<2>(kZ1) =
+          observer_derivative(c_.gains, w.template segment<2>(kZ1), s.measured, s.ff, s.command);
     }
-    dw(kPump) = actuator_rate(o_.actuator, s.command, w(kPump));
     double rate = s.dilution * s.y;
     dw(kHarvest) = rate;
-    if (o_.production.weight) dw(kRevenue) = (*o_.production.weight)(t)*rate;
-    if (o_.production.demand) dw(kMisfit) = std::pow(rate - (*o_.production.demand)(t), 2);
+    if constexpr (kFull) {
+      dw(kPump) = actuator_rate(o_.actuator, s.command, w(kPump));
+      if (o_.production.weight) dw(kRevenue) = (*o_.production.weight)(t)*rate;
+      if (o_.production.demand) dw(kMisfit) = std::pow(rate - (*o_.production.demand)(t), 2);
+    }
     return dw;
   }
 
   // Sampled data at t_k = t: the observer steps over the past period with the
   // held input, then the new reading is taken and the new command held.
   void sample(double t, State& w, bool first) {
-    Eigen::Vector2d z = w.segment<2>(kZ1);
+    Eigen::Vector2d z = w.template segment<2>(kZ1);
     if (!first) z = observer_.step(c_.gains, z, held_.e, held_.ff, held_.command);
-    w.segment<2>(kZ1) = z;
+    w.template segment<2>(kZ1) = z;
     held_.e = measured_error(t, w);
     if (o_.measurement.noisy()) held_.e += o_.measurement.relative_sd * noise_.next();
     held_.ff = feedforward(reference_, t);
@@ -210,14 +228,18 @@ class Breakpoints {
   std::vector<double> fixed_;
 };
 
-State initial_state(FactoredLoop& loop, const ControllerOptions& c, const ClosedLoopOptions& o) {
-  State w = State::Zero();
-  w.segment<2>(kZ1) = c.observer_initial;
+template <int N>
+StateOf<N> initial_state(FactoredLoop<N>& loop, const ControllerOptions& c,
+                         const ClosedLoopOptions& o) {
+  StateOf<N> w = StateOf<N>::Zero();
+  w.template segment<2>(kZ1) = c.observer_initial;
   if (loop.sampled()) {
     loop.prepare_sampling();
     loop.sample(0.0, w, true);
   }
-  if (o.actuator.active()) w(kPump) = loop.at(0.0, w).command;
+  if constexpr (N == kLong) {
+    if (o.actuator.active()) w(kPump) = loop.at(0.0, w).command;
+  }
   return w;
 }
 
@@ -226,30 +248,40 @@ double max_step(const ControllerOptions& c, const ClosedLoopOptions& o) {
   return delayed ? o.measurement.delay : std::numeric_limits<double>::infinity();
 }
 
-void finish_production(ClosedLoopResult& r, const State& w, const ClosedLoopOptions& o) {
+template <int N>
+void finish_production(ClosedLoopResult& r, const StateOf<N>& w, const ClosedLoopOptions& o) {
   r.harvest = w(kHarvest);
-  if (o.production.weight) r.revenue = w(kRevenue);
-  if (o.production.demand) r.demand_misfit = w(kMisfit);
+  if constexpr (N == kLong) {
+    if (o.production.weight) r.revenue = w(kRevenue);
+    if (o.production.demand) r.demand_misfit = w(kMisfit);
+  }
 }
 
+// Only the states in use: an actuator, a price or a demand need the long state.
+bool needs_long_state(const ClosedLoopOptions& o) {
+  return o.actuator.active() || o.production.weight || o.production.demand;
+}
+
+template <int N>
 ClosedLoopResult factored_loop(const FactoredPlant& plant, const YieldReference& reference,
                                const ControllerOptions& controller, const DilutionBounds& bounds,
                                const ClosedLoopOptions& options) {
+  using State = StateOf<N>;
   ClosedLoopResult r;
-  FactoredLoop loop(plant, reference, controller, bounds, options);
+  FactoredLoop<N> loop(plant, reference, controller, bounds, options);
   const double dstar = plant.scaling_dilution(), h_max = max_step(controller, options);
   const Breakpoints breaks(controller, options);
   const std::vector<double> times = output_times(options);
-  reserve(r, times.size());
+  allocate(r, times.size());
+  std::size_t next_out = 0;
   auto rhs = [&](double t, const State& w) { return loop.rhs(t, w); };
   auto output = [&](double t, const State& w) {
     Sample s = loop.at(t, w);
     check_finite(s, t);
-    record(r, t, s, w.segment<2>(kZ1), w(kTheta) + dstar * t);
+    record(r, next_out++, t, s, w.template segment<2>(kZ1), w(kTheta) + dstar * t);
   };
   State w = initial_state(loop, controller, options);
   output(0.0, w);
-  std::size_t next_out = 1;
   double t = 0, h = std::min({options.output_step, 1e-3, h_max});
   State k1 = rhs(t, w);
   while (next_out < times.size() && t < options.horizon) {
@@ -268,7 +300,6 @@ ClosedLoopResult factored_loop(const FactoredPlant& plant, const YieldReference&
     loop.history().add(t, step, s.dense);
     while (next_out < times.size() && times[next_out] < t_new - 1e-12 * (1 + t_new)) {
       output(times[next_out], dopri5::interpolate(s.dense, (times[next_out] - t) / step));
-      ++next_out;
     }
     t = t_new;
     w = s.next;
@@ -277,12 +308,11 @@ ClosedLoopResult factored_loop(const FactoredPlant& plant, const YieldReference&
     if (lands) k1 = rhs(t, w);  // the right-hand side may jump at a breakpoint
     if (next_out < times.size() && times[next_out] <= t + 1e-12 * (1 + t)) {
       output(times[next_out], w);
-      ++next_out;
     }
     ++r.steps;
     h = step * std::clamp(factor, 0.2, 5.0);
   }
-  for (; next_out < times.size(); ++next_out) output(times[next_out], w);  // round-off at T
+  while (next_out < times.size()) output(times[next_out], w);  // round-off at T
   finish_production(r, w, options);
   r.output_evaluations = loop.evaluations();
   return r;
@@ -351,7 +381,9 @@ ClosedLoopResult simulate_closed_loop(const FactoredPlant& plant, const YieldRef
   if (plant.horizon() < options.horizon * (1 - 1e-12)) {
     throw NumericalError("closed loop: plant prepared for a shorter horizon");
   }
-  ClosedLoopResult r = factored_loop(plant, reference, controller, bounds, options);
+  ClosedLoopResult r = needs_long_state(options)
+                           ? factored_loop<kLong>(plant, reference, controller, bounds, options)
+                           : factored_loop<kShort>(plant, reference, controller, bounds, options);
   r.plant = plant.name();
   r.plant_dilution = plant.scaling_dilution();
   return r;
@@ -373,7 +405,7 @@ ClosedLoopResult simulate_closed_loop(UpwindPlant& plant, const YieldReference& 
   DiscreteObserver per_step = discretise_observer(controller.gains, dt);
   DiscreteObserver per_sample = discretise_observer(controller.gains, sampled ? period : dt);
   std::vector<double> times = output_times(options);
-  reserve(r, times.size());
+  allocate(r, times.size());
   Eigen::Vector2d z = controller.observer_initial;
   double t = 0, theta = 0, next_sample = 0, eps = 1e-9 * dt;
   UpwindProduction production{options.production};
@@ -404,7 +436,7 @@ ClosedLoopResult simulate_closed_loop(UpwindPlant& plant, const YieldReference& 
     if (sampled && !controller.is_open_loop()) s.dilution = s.command = held.command;
     check_finite(s, t);
     if (t >= times[i] - eps) {
-      record(r, times[i], s, z, theta);
+      record(r, i, times[i], s, z, theta);
       if (++i == times.size()) break;
     }
     double h = std::min(dt, times[i] - t);

@@ -41,6 +41,11 @@ class YieldReference {
   virtual double derivative(double t) const = 0;  // y_ref'(t)
   // v'(t) = y_ref'(t) / y_ref(t), the quantity the validity class bounds.
   virtual double log_derivative(double t) const { return derivative(t) / value(t); }
+  // {y_ref(t), v'(t)} in one call (what the controller needs at every evaluation); the same
+  // numbers as value(t) and log_derivative(t).
+  virtual std::pair<double, double> value_and_log_derivative(double t) const {
+    return {value(t), log_derivative(t)};
+  }
 
   // Behaviour after the interesting part; see ReferenceTail.
   virtual ReferenceTail tail() const = 0;

@@ -65,6 +65,7 @@ class PolynomialTransitionReference : public YieldReference {
   PolynomialTransitionReference(double from, double to, double duration);
   double value(double t) const override;
   double derivative(double t) const override;
+  std::pair<double, double> value_and_log_derivative(double t) const override;
   ReferenceTail tail() const override { return {ReferenceTail::Kind::kConstantAfter, duration_}; }
   std::string type() const override { return "polynomial_transition"; }
 
