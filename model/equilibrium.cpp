@@ -164,10 +164,12 @@ double Equilibrium::cumulative_mortality(double a) const {
   const int j = rule_.panel_of(a);
   const double lo = rule_.edges[j];
   if (a <= lo) return mortality_before_edge_[j];
-  const QuadratureRule sub = gauss_legendre_rule(lo, a, 1, rule_.points);
+  // The rule on [lo, a] (gauss_legendre_rule(lo, a, 1, points)) without building it.
+  const GaussLegendreUnit unit = gauss_legendre_unit(rule_.points);
+  const double half = 0.5 * (a - lo), mid = 0.5 * (a + lo);
   double sum = 0.0;
-  for (Eigen::Index i = 0; i < sub.nodes.size(); ++i)
-    sum += sub.weights[i] * model_.mortality(sub.nodes[i]);
+  for (Eigen::Index i = 0; i < unit.nodes.size(); ++i)
+    sum += half * unit.weights[i] * model_.mortality(mid + half * unit.nodes[i]);
   return mortality_before_edge_[j] + sum;
 }
 

@@ -174,6 +174,11 @@ QuadratureRule gauss_legendre_rule(double lo, double hi, int panels, int points,
   return rule;
 }
 
+GaussLegendreUnit gauss_legendre_unit(int points) {
+  const Reference& ref = reference(points);
+  return {ref.nodes, ref.weights};
+}
+
 int QuadratureRule::panel_of(double x) const {
   auto upper = std::upper_bound(edges.begin(), edges.end(), x);
   int panel = static_cast<int>(upper - edges.begin()) - 1;

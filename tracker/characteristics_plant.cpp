@@ -73,6 +73,20 @@ double horner(const double* c, double u) {
   return horner(c, P, u);
 }
 
+// y_r += alpha x_r, r = 0..p (x and y do not overlap).
+inline void axpy(int p, double alpha, const double* __restrict x, double* __restrict y) {
+  for (int r = 0; r <= p; ++r) y[r] += alpha * x[r];
+}
+// The same at the default degree, unrolled and vectorised (the same numbers).
+inline void stencil_axpy(int p, double alpha, const double* __restrict x, double* __restrict y) {
+  constexpr int kDefault = CharacteristicsOptions{}.degree;
+  if (p == kDefault) {
+    axpy(kDefault, alpha, x, y);
+  } else {
+    axpy(p, alpha, x, y);
+  }
+}
+
 void validate(const CharacteristicsOptions& o) {
   if (o.steps_per_unit_age &&
       (!(*o.steps_per_unit_age > 0) || !std::isfinite(*o.steps_per_unit_age))) {
@@ -207,8 +221,7 @@ class CharacteristicsPlant::RowCache {
         double* w = &collapsed_[(j * p + o) * (p + 1)];
         for (int k = 0; k < q; ++k) {
           double c = plant.dt_ * plant.gauss_w_[k] * kernel[j * q + k];
-          const double* l = &plant.lagrange_[(o * q + k) * (p + 1)];
-          for (int r = 0; r <= p; ++r) w[r] += c * l[r];
+          stencil_axpy(p, c, &plant.lagrange_[(o * q + k) * (p + 1)], w);
         }
       }
     }
@@ -247,9 +260,7 @@ class CharacteristicsPlant::RowCache {
       while (interval < b[s]) --s;
       int top = std::min(b[s + 1], hi);
       int o = interval - std::clamp(interval - (p - 1) / 2, b[s], top - p);
-      const double* w = &collapsed_[(j * p + o) * (p + 1)];
-      double* target = &row[shift_ - j - 1 - o];
-      for (int r = 0; r <= p; ++r) target[r] += w[r];
+      stencil_axpy(p, 1.0, &collapsed_[(j * p + o) * (p + 1)], &row[shift_ - j - 1 - o]);
     }
   }
 
@@ -336,10 +347,7 @@ void CharacteristicsPlant::precompute_output_polynomials() {
     const int start = start_[i];
     const double* b = &basis[(i - start) * (p + 1) * (p + 1)];
     double c[16] = {};
-    for (int r = 0; r <= p; ++r) {
-      const double value = h_[start + r];
-      for (int k = 0; k <= p; ++k) c[k] += b[r * (p + 1) + k] * value;
-    }
+    for (int r = 0; r <= p; ++r) stencil_axpy(p, h_[start + r], &b[r * (p + 1)], c);
     std::copy(c, c + p + 1, &h_coefficients_[i * (p + 1)]);
   }
 }

@@ -27,6 +27,14 @@ namespace {
 
 using Complex = std::complex<double>;
 
+// std::lround(x) (halves away from zero) without the library call for x >= 0,
+// where x - trunc(x) is exact.
+inline long nearest_node(double x) {
+  if (!(x >= 0) || x > 1e15) return std::lround(x);
+  long j = static_cast<long>(x);
+  return x - static_cast<double>(j) >= 0.5 ? j + 1 : j;
+}
+
 constexpr double kSpanTolerance = 1e-8;        // x0 this close to the span: drop phi1
 constexpr double kDependenceTolerance = 1e-5;  // closer than this (not in it): M ill-conditioned
 constexpr double kMassConditionLimit = 1e12;   // trial functions numerically dependent
@@ -189,7 +197,7 @@ struct GalerkinPlant::Impl {
   }
   double output_at(double t) const {
     if (!diagonal) return output.dot(weights(t));
-    const long j = std::lround(t / table_step);
+    const long j = nearest_node(t / table_step);
     if (j < 0 || j >= table_points) return modal_sum(t);
     const double delta = t - j * table_step;
     const double* c = &taylor[j * (table_order + 1)];
@@ -351,15 +359,17 @@ void GalerkinPlant::Impl::classify(const std::vector<Complex>& used,
     eigenvalues[i].spurious = !claimed[i];
     if (claimed[i]) continue;
     const double rate = eigenvalues[i].value.real() - dilution;
-    const std::string what = "spurious eigenvalue " + describe(eigenvalues[i].value) +
-                             " of M^{-1}N (from phi1 = x0; rate " + format_number(rate) +
-                             " in the frame scaled by e^{-D* t})";
+    auto what = [&] {  // formatted only when a warning is given
+      return "spurious eigenvalue " + describe(eigenvalues[i].value) +
+             " of M^{-1}N (from phi1 = x0; rate " + format_number(rate) +
+             " in the frame scaled by e^{-D* t})";
+    };
     if (rate > 0.0)
-      warnings.push_back(what +
+      warnings.push_back(what() +
                          " is unstable: the Galerkin output grows away from the true "
                          "solution; use \"basis\": \"modal\" or the characteristics plant");
     else if (!all.empty() && rate > all.front().real())
-      warnings.push_back(what +
+      warnings.push_back(what() +
                          " decays slower than the slowest true mode s = " + describe(all.front()) +
                          ": the Galerkin transient is dominated by an artefact; use \"basis\": "
                          "\"modal\" or the characteristics plant");

@@ -41,6 +41,15 @@ QuadratureRule gauss_legendre_rule(double lo, double hi, int panels, int points 
 // Points per panel supported by gauss_legendre_rule.
 bool gauss_legendre_supported(int points);
 
+// The `points`-point rule on [-1, 1] (ascending nodes), built once and immutable: a rule on
+// one panel [lo, hi] without building a QuadratureRule has the nodes mid + half x_i and the
+// weights half w_i (mid, half = (hi +- lo) / 2), the same numbers gauss_legendre_rule gives.
+struct GaussLegendreUnit {
+  const Eigen::VectorXd& nodes;
+  const Eigen::VectorXd& weights;
+};
+GaussLegendreUnit gauss_legendre_unit(int points);
+
 // The polynomial interpolant of node values on each panel, in Legendre form:
 // its value and its integral from the rule's lower end at any x.
 class PanelInterpolant {
