@@ -8,11 +8,21 @@
 // relative error in y against a much finer exact run (48 steps per unit age,
 // tolerance 1e-13). closed_loop/characteristics_reused_plant is a closed loop
 // alone on a plant precomputed once (what a gain or reference sweep pays per
-// case); plant/characteristics is the precompute alone.
+// case); plant/characteristics is the precompute alone. The _1e-8 variants run
+// the exact plant at the closed-loop tolerance that reaches 1e-8 in y (found at
+// start-up: the largest of 1e-9, 3e-10, 1e-10, 3e-11, 1e-11 that meets it,
+// checked against the finer run). At the end the program prints on stderr how
+// many times faster than the upwind baseline each closed loop ran (medians of
+// this run when repeated).
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <string>
 
 #include <yieldtrack/model/initial_profile.h>
 #include <yieldtrack/model/references.h>
@@ -36,7 +46,7 @@ struct Setup {
   DilutionBounds bounds{0.5, 1.5};
   ClosedLoopOptions options{20, 0.01, 1e-11};
   ClosedLoopResult truth;
-  int upwind_cells = 0;
+  ClosedLoopOptions at_1em8 = options;  // tolerance set by tolerance_for()
 };
 
 Setup& setup() {
@@ -74,10 +84,10 @@ double error_vs_truth(const ClosedLoopResult& run) {
   return worst;
 }
 
-ClosedLoopResult run_characteristics() {
+ClosedLoopResult run_characteristics(const ClosedLoopOptions& options) {
   Setup& s = setup();
-  CharacteristicsPlant plant(s.eq, s.x0, s.options.horizon);
-  return simulate_closed_loop(plant, s.reference, s.controller, s.bounds, s.options);
+  CharacteristicsPlant plant(s.eq, s.x0, options.horizon);
+  return simulate_closed_loop(plant, s.reference, s.controller, s.bounds, options);
 }
 
 ClosedLoopResult run_galerkin() {
@@ -103,23 +113,47 @@ int upwind_cells_for(double target) {
   return cells;
 }
 
-ClosedLoopResult run_on(const FactoredPlant& plant) {
-  Setup& s = setup();
-  return simulate_closed_loop(plant, s.reference, s.controller, s.bounds, s.options);
+// The largest closed-loop tolerance of the list whose run on the default grid meets `target`.
+double tolerance_for(double target) {
+  ClosedLoopOptions options = setup().options;
+  double error = 0;
+  for (double tolerance : {1e-9, 3e-10, 1e-10, 3e-11, 1e-11}) {
+    options.tolerance = tolerance;
+    if ((error = error_vs_truth(run_characteristics(options))) <= target) break;
+  }
+  std::fprintf(stderr,
+               "characteristics: tolerance %.0e reaches max rel error %.3e in y (target %.0e)\n",
+               options.tolerance, error, target);
+  return options.tolerance;
 }
 
-void BM_Characteristics(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(run_characteristics().y.back());
-  state.counters["rel_error_y"] = error_vs_truth(run_characteristics());
-}
-void BM_CharacteristicsReusedPlant(benchmark::State& state) {
+ClosedLoopResult run_on(const FactoredPlant& plant, const ClosedLoopOptions& options) {
   Setup& s = setup();
-  const CharacteristicsPlant plant(s.eq, s.x0, s.options.horizon);
-  for (auto _ : state) benchmark::DoNotOptimize(run_on(plant).y.back());
-  ClosedLoopResult run = run_on(plant);
+  return simulate_closed_loop(plant, s.reference, s.controller, s.bounds, options);
+}
+
+void characteristics(benchmark::State& state, const ClosedLoopOptions& options) {
+  for (auto _ : state) benchmark::DoNotOptimize(run_characteristics(options).y.back());
+  ClosedLoopResult run = run_characteristics(options);
+  state.counters["rel_error_y"] = error_vs_truth(run);
+  state.counters["steps"] = static_cast<double>(run.steps);
+}
+void characteristics_reused_plant(benchmark::State& state, const ClosedLoopOptions& options) {
+  Setup& s = setup();
+  const CharacteristicsPlant plant(s.eq, s.x0, options.horizon);
+  for (auto _ : state) benchmark::DoNotOptimize(run_on(plant, options).y.back());
+  ClosedLoopResult run = run_on(plant, options);
   state.counters["rel_error_y"] = error_vs_truth(run);
   state.counters["steps"] = static_cast<double>(run.steps);
   state.counters["rejected"] = static_cast<double>(run.rejected_steps);
+}
+void BM_Characteristics(benchmark::State& state) { characteristics(state, setup().options); }
+void BM_CharacteristicsReusedPlant(benchmark::State& state) {
+  characteristics_reused_plant(state, setup().options);
+}
+void BM_CharacteristicsAt1em8(benchmark::State& state) { characteristics(state, setup().at_1em8); }
+void BM_CharacteristicsAt1em8ReusedPlant(benchmark::State& state) {
+  characteristics_reused_plant(state, setup().at_1em8);
 }
 void BM_CharacteristicsPlant(benchmark::State& state) {
   Setup& s = setup();
@@ -139,12 +173,68 @@ void BM_UpwindAt1em4(benchmark::State& state) {
   state.counters["rel_error_y"] = error_vs_truth(run_upwind(cells));
 }
 
+// Passes every report on to the usual console or JSON reporter and keeps each
+// benchmark's real time (the median when repetitions are aggregated); at the
+// end prints the upwind baseline's time over each closed loop's.
+class UpwindRatioReporter : public benchmark::BenchmarkReporter {
+ public:
+  explicit UpwindRatioReporter(bool json) {
+    if (json) {
+      inner_ = std::make_unique<benchmark::JSONReporter>();
+    } else {
+      inner_ = std::make_unique<benchmark::ConsoleReporter>(
+          isatty(STDOUT_FILENO) ? benchmark::ConsoleReporter::OO_Color
+                                : benchmark::ConsoleReporter::OO_None);
+    }
+  }
+  bool ReportContext(const Context& context) override {
+    inner_->SetOutputStream(&GetOutputStream());
+    inner_->SetErrorStream(&GetErrorStream());
+    return inner_->ReportContext(context);
+  }
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) {
+      bool aggregate = run.run_type == Run::RT_Aggregate;
+      if (run.error_occurred || (aggregate && run.aggregate_name != "median")) continue;
+      seconds_[run.run_name.str()] =
+          run.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(run.time_unit);
+    }
+    inner_->ReportRuns(runs);
+  }
+  void Finalize() override {
+    inner_->Finalize();
+    auto upwind = seconds_.end();
+    for (auto it = seconds_.begin(); it != seconds_.end(); ++it) {
+      if (it->first.rfind("closed_loop/upwind", 0) == 0) upwind = it;
+    }
+    if (upwind == seconds_.end()) return;
+    for (const auto& [name, seconds] : seconds_) {
+      if (name.rfind("closed_loop/", 0) != 0 || name == upwind->first) continue;
+      std::fprintf(stderr, "%s: %.3g x faster than %s (real time, this run)\n", name.c_str(),
+                   upwind->second / seconds, upwind->first.c_str());
+    }
+  }
+
+ private:
+  std::unique_ptr<benchmark::BenchmarkReporter> inner_;
+  std::map<std::string, double> seconds_;
+};
+
+bool json_requested(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--benchmark_format=json") == 0) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  const bool json = json_requested(argc, argv);
   benchmark::Initialize(&argc, argv);
   std::fprintf(stderr, "characteristics: max rel error in y %.3e vs a finer exact run\n",
-               error_vs_truth(run_characteristics()));
+               error_vs_truth(run_characteristics(setup().options)));
+  setup().at_1em8.tolerance = tolerance_for(1e-8);
   std::fprintf(stderr, "galerkin (2 pairs): max rel error in y %.3e vs the exact plant\n",
                error_vs_truth(run_galerkin()));
   int cells = upwind_cells_for(1e-4);
@@ -152,6 +242,11 @@ int main(int argc, char** argv) {
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("closed_loop/characteristics_reused_plant",
                                BM_CharacteristicsReusedPlant)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("closed_loop/characteristics_1e-8", BM_CharacteristicsAt1em8)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("closed_loop/characteristics_1e-8_reused_plant",
+                               BM_CharacteristicsAt1em8ReusedPlant)
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("plant/characteristics", BM_CharacteristicsPlant)
       ->Unit(benchmark::kMillisecond);
@@ -161,7 +256,8 @@ int main(int argc, char** argv) {
       ->Arg(cells)
       ->Unit(benchmark::kMillisecond)
       ->Iterations(2);
-  benchmark::RunSpecifiedBenchmarks();
+  UpwindRatioReporter reporter(json);
+  benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   return 0;
 }
