@@ -9,11 +9,11 @@
 // tolerance 1e-13). closed_loop/characteristics_reused_plant is a closed loop
 // alone on a plant precomputed once (what a gain or reference sweep pays per
 // case); plant/characteristics is the precompute alone. The _1e-8 variants run
-// the exact plant at the closed-loop tolerance that reaches 1e-8 in y (found at
-// start-up: the largest of 1e-9, 3e-10, 1e-10, 3e-11, 1e-11 that meets it,
-// checked against the finer run). At the end the program prints on stderr how
-// many times faster than the upwind baseline each closed loop ran (medians of
-// this run when repeated).
+// the exact plant at the resolution that reaches 1e-8 in y (found at start-up:
+// the coarsest of 24, 26, 28, 32 steps per unit age, then the largest closed-loop
+// tolerance of 1e-9 ... 1e-11, that meets it, checked against the finer run). At the end the
+// program prints on stderr how many times faster than the upwind baseline each closed loop ran
+// (medians of this run when repeated).
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -46,7 +46,9 @@ struct Setup {
   DilutionBounds bounds{0.5, 1.5};
   ClosedLoopOptions options{20, 0.01, 1e-11};
   ClosedLoopResult truth;
-  ClosedLoopOptions at_1em8 = options;  // tolerance set by tolerance_for()
+  // The grid and tolerance that reach 1e-8 in y (resolution_for()).
+  CharacteristicsOptions grid_1em8;
+  ClosedLoopOptions at_1em8 = options;
 };
 
 Setup& setup() {
@@ -84,9 +86,10 @@ double error_vs_truth(const ClosedLoopResult& run) {
   return worst;
 }
 
-ClosedLoopResult run_characteristics(const ClosedLoopOptions& options) {
+ClosedLoopResult run_characteristics(const CharacteristicsOptions& grid,
+                                     const ClosedLoopOptions& options) {
   Setup& s = setup();
-  CharacteristicsPlant plant(s.eq, s.x0, options.horizon);
+  CharacteristicsPlant plant(s.eq, s.x0, options.horizon, grid);
   return simulate_closed_loop(plant, s.reference, s.controller, s.bounds, options);
 }
 
@@ -113,18 +116,25 @@ int upwind_cells_for(double target) {
   return cells;
 }
 
-// The largest closed-loop tolerance of the list whose run on the default grid meets `target`.
-double tolerance_for(double target) {
-  ClosedLoopOptions options = setup().options;
-  double error = 0;
-  for (double tolerance : {1e-9, 3e-10, 1e-10, 3e-11, 1e-11}) {
-    options.tolerance = tolerance;
-    if ((error = error_vs_truth(run_characteristics(options))) <= target) break;
+// The coarsest grid, then the largest closed-loop tolerance, of the lists whose run meets
+// `target` (checked against the finer run); the defaults if none does.
+void resolution_for(double target, CharacteristicsOptions& grid, ClosedLoopOptions& options) {
+  for (double steps : {24.0, 26.0, 28.0, 32.0}) {
+    grid.steps_per_unit_age = steps;
+    for (double tolerance : {1e-9, 3e-10, 1e-10, 3e-11, 1e-11}) {
+      options.tolerance = tolerance;
+      double error = error_vs_truth(run_characteristics(grid, options));
+      if (error <= target) {
+        std::fprintf(stderr,
+                     "characteristics: %.0f steps per unit age and tolerance %.0e reach max rel "
+                     "error %.3e in y (target %.0e)\n",
+                     steps, tolerance, error, target);
+        return;
+      }
+    }
   }
-  std::fprintf(stderr,
-               "characteristics: tolerance %.0e reaches max rel error %.3e in y (target %.0e)\n",
-               options.tolerance, error, target);
-  return options.tolerance;
+  grid = {};
+  options = setup().options;
 }
 
 ClosedLoopResult run_on(const FactoredPlant& plant, const ClosedLoopOptions& options) {
@@ -132,28 +142,33 @@ ClosedLoopResult run_on(const FactoredPlant& plant, const ClosedLoopOptions& opt
   return simulate_closed_loop(plant, s.reference, s.controller, s.bounds, options);
 }
 
-void characteristics(benchmark::State& state, const ClosedLoopOptions& options) {
-  for (auto _ : state) benchmark::DoNotOptimize(run_characteristics(options).y.back());
-  ClosedLoopResult run = run_characteristics(options);
+void characteristics(benchmark::State& state, const CharacteristicsOptions& grid,
+                     const ClosedLoopOptions& options) {
+  for (auto _ : state) benchmark::DoNotOptimize(run_characteristics(grid, options).y.back());
+  ClosedLoopResult run = run_characteristics(grid, options);
   state.counters["rel_error_y"] = error_vs_truth(run);
   state.counters["steps"] = static_cast<double>(run.steps);
+  state.counters["steps_per_unit_age"] = resolved_steps_per_unit_age(grid, 2.0);
 }
-void characteristics_reused_plant(benchmark::State& state, const ClosedLoopOptions& options) {
+void characteristics_reused_plant(benchmark::State& state, const CharacteristicsOptions& grid,
+                                  const ClosedLoopOptions& options) {
   Setup& s = setup();
-  const CharacteristicsPlant plant(s.eq, s.x0, options.horizon);
+  const CharacteristicsPlant plant(s.eq, s.x0, options.horizon, grid);
   for (auto _ : state) benchmark::DoNotOptimize(run_on(plant, options).y.back());
   ClosedLoopResult run = run_on(plant, options);
   state.counters["rel_error_y"] = error_vs_truth(run);
   state.counters["steps"] = static_cast<double>(run.steps);
   state.counters["rejected"] = static_cast<double>(run.rejected_steps);
 }
-void BM_Characteristics(benchmark::State& state) { characteristics(state, setup().options); }
+void BM_Characteristics(benchmark::State& state) { characteristics(state, {}, setup().options); }
 void BM_CharacteristicsReusedPlant(benchmark::State& state) {
-  characteristics_reused_plant(state, setup().options);
+  characteristics_reused_plant(state, {}, setup().options);
 }
-void BM_CharacteristicsAt1em8(benchmark::State& state) { characteristics(state, setup().at_1em8); }
+void BM_CharacteristicsAt1em8(benchmark::State& state) {
+  characteristics(state, setup().grid_1em8, setup().at_1em8);
+}
 void BM_CharacteristicsAt1em8ReusedPlant(benchmark::State& state) {
-  characteristics_reused_plant(state, setup().at_1em8);
+  characteristics_reused_plant(state, setup().grid_1em8, setup().at_1em8);
 }
 void BM_CharacteristicsPlant(benchmark::State& state) {
   Setup& s = setup();
@@ -174,8 +189,9 @@ void BM_UpwindAt1em4(benchmark::State& state) {
 }
 
 // Passes every report on to the usual console or JSON reporter and keeps each
-// benchmark's real time (the median when repetitions are aggregated); at the
-// end prints the upwind baseline's time over each closed loop's.
+// benchmark's CPU time (the median when repetitions are aggregated; CPU time
+// because the machine is shared); at the end prints the upwind baseline's time
+// over each closed loop's.
 class UpwindRatioReporter : public benchmark::BenchmarkReporter {
  public:
   explicit UpwindRatioReporter(bool json) {
@@ -197,7 +213,7 @@ class UpwindRatioReporter : public benchmark::BenchmarkReporter {
       bool aggregate = run.run_type == Run::RT_Aggregate;
       if (run.error_occurred || (aggregate && run.aggregate_name != "median")) continue;
       seconds_[run.run_name.str()] =
-          run.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(run.time_unit);
+          run.GetAdjustedCPUTime() / benchmark::GetTimeUnitMultiplier(run.time_unit);
     }
     inner_->ReportRuns(runs);
   }
@@ -210,7 +226,7 @@ class UpwindRatioReporter : public benchmark::BenchmarkReporter {
     if (upwind == seconds_.end()) return;
     for (const auto& [name, seconds] : seconds_) {
       if (name.rfind("closed_loop/", 0) != 0 || name == upwind->first) continue;
-      std::fprintf(stderr, "%s: %.3g x faster than %s (real time, this run)\n", name.c_str(),
+      std::fprintf(stderr, "%s: %.3g x faster than %s (CPU time, this run)\n", name.c_str(),
                    upwind->second / seconds, upwind->first.c_str());
     }
   }
@@ -233,8 +249,8 @@ int main(int argc, char** argv) {
   const bool json = json_requested(argc, argv);
   benchmark::Initialize(&argc, argv);
   std::fprintf(stderr, "characteristics: max rel error in y %.3e vs a finer exact run\n",
-               error_vs_truth(run_characteristics(setup().options)));
-  setup().at_1em8.tolerance = tolerance_for(1e-8);
+               error_vs_truth(run_characteristics({}, setup().options)));
+  resolution_for(1e-8, setup().grid_1em8, setup().at_1em8);
   std::fprintf(stderr, "galerkin (2 pairs): max rel error in y %.3e vs the exact plant\n",
                error_vs_truth(run_galerkin()));
   int cells = upwind_cells_for(1e-4);
