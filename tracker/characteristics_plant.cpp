@@ -61,6 +61,32 @@ std::vector<double> centred_basis(int p, const std::vector<double>& scale) {
   return basis;
 }
 
+// sum_k c_k u^k, k = 0..p, by Horner.
+inline double horner(const double* c, int p, double u) {
+  double sum = c[p];
+  for (int k = p - 1; k >= 0; --k) sum = sum * u + c[k];
+  return sum;
+}
+// The same with the degree fixed at compile time (unrolled).
+template <int P>
+double horner(const double* c, double u) {
+  return horner(c, P, u);
+}
+
+// y_r += alpha x_r, r = 0..p (x and y do not overlap).
+inline void axpy(int p, double alpha, const double* __restrict x, double* __restrict y) {
+  for (int r = 0; r <= p; ++r) y[r] += alpha * x[r];
+}
+// The same at the default degree, unrolled and vectorised (the same numbers).
+inline void stencil_axpy(int p, double alpha, const double* __restrict x, double* __restrict y) {
+  constexpr int kDefault = CharacteristicsOptions{}.degree;
+  if (p == kDefault) {
+    axpy(kDefault, alpha, x, y);
+  } else {
+    axpy(p, alpha, x, y);
+  }
+}
+
 void validate(const CharacteristicsOptions& o) {
   if (o.steps_per_unit_age &&
       (!(*o.steps_per_unit_age > 0) || !std::isfinite(*o.steps_per_unit_age))) {
@@ -195,8 +221,7 @@ class CharacteristicsPlant::RowCache {
         double* w = &collapsed_[(j * p + o) * (p + 1)];
         for (int k = 0; k < q; ++k) {
           double c = plant.dt_ * plant.gauss_w_[k] * kernel[j * q + k];
-          const double* l = &plant.lagrange_[(o * q + k) * (p + 1)];
-          for (int r = 0; r <= p; ++r) w[r] += c * l[r];
+          stencil_axpy(p, c, &plant.lagrange_[(o * q + k) * (p + 1)], w);
         }
       }
     }
@@ -235,9 +260,7 @@ class CharacteristicsPlant::RowCache {
       while (interval < b[s]) --s;
       int top = std::min(b[s + 1], hi);
       int o = interval - std::clamp(interval - (p - 1) / 2, b[s], top - p);
-      const double* w = &collapsed_[(j * p + o) * (p + 1)];
-      double* target = &row[shift_ - j - 1 - o];
-      for (int r = 0; r <= p; ++r) target[r] += w[r];
+      stencil_axpy(p, 1.0, &collapsed_[(j * p + o) * (p + 1)], &row[shift_ - j - 1 - o]);
     }
   }
 
@@ -324,10 +347,7 @@ void CharacteristicsPlant::precompute_output_polynomials() {
     const int start = start_[i];
     const double* b = &basis[(i - start) * (p + 1) * (p + 1)];
     double c[16] = {};
-    for (int r = 0; r <= p; ++r) {
-      const double value = h_[start + r];
-      for (int k = 0; k <= p; ++k) c[k] += b[r * (p + 1) + k] * value;
-    }
+    for (int r = 0; r <= p; ++r) stencil_axpy(p, h_[start + r], &b[r * (p + 1)], c);
     std::copy(c, c + p + 1, &h_coefficients_[i * (p + 1)]);
   }
 }
@@ -357,12 +377,12 @@ double CharacteristicsPlant::interpolate(const std::vector<double>& values, doub
 
 double CharacteristicsPlant::free_output(double t) const {
   double x = t * inverse_dt_;
-  int interval = std::clamp(static_cast<int>(std::floor(x)), 0, nodes_ - 1);
+  // floor(x) clamped to the intervals (x >= 0 truncates to floor; x < 0 goes to interval 0).
+  int interval = x > 0 ? std::min(static_cast<int>(x), nodes_ - 1) : 0;
   double u = x - interval - 0.5;
   const double* c = &h_coefficients_[interval * (p_ + 1)];
-  double sum = c[p_];
-  for (int k = p_ - 1; k >= 0; --k) sum = sum * u + c[k];
-  return sum;
+  return p_ == CharacteristicsOptions{}.degree ? horner<CharacteristicsOptions{}.degree>(c, u)
+                                               : horner(c, p_, u);
 }
 
 double CharacteristicsPlant::psi(double tau) const {
