@@ -120,6 +120,8 @@ yieldtrack_precompile(yieldtrack_report <nlohmann/json.hpp>)
 # Design studies (yieldtrack sweep): SQLite journal; MPI (study/mpi/) whenever
 # an MPI is found (Open MPI: libopenmpi-dev), otherwise a one-process stand-in
 # that refuses to run under mpirun. -DYIELDTRACK_MPI=OFF builds without MPI.
+# MPI itself is linked only into the module libyieldtrack_mpi.so, opened by a
+# process that an MPI launcher started (study/mpi/mpi_module.h).
 find_package(SQLite3 REQUIRED)
 option(YIELDTRACK_MPI "Build the sweep with MPI when MPI is found (OFF: never)" ON)
 if(YIELDTRACK_MPI)
@@ -132,8 +134,11 @@ target_link_libraries(yieldtrack_study PUBLIC yieldtrack_report PRIVATE SQLite::
 target_sources(yieldtrack_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/launcher.cpp)
 if(MPI_CXX_FOUND)
   target_sources(yieldtrack_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/mpi_session.cpp
-                 ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/mpi_distribution.cpp)
-  target_link_libraries(yieldtrack_study PRIVATE MPI::MPI_CXX)
+                 ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/mpi_distribution.cpp
+                 ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/mpi_loader.cpp)
+  yieldtrack_module(yieldtrack_mpi study/mpi/mpi_module.cpp)
+  target_link_libraries(yieldtrack_mpi PRIVATE MPI::MPI_CXX)
+  add_dependencies(yieldtrack_study yieldtrack_mpi)
   set(YIELDTRACK_HAVE_MPI ON)
 else()
   target_sources(yieldtrack_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/no_mpi.cpp)
@@ -261,8 +266,9 @@ endif()
 #   target_link_libraries(app PRIVATE yieldtrack::yieldtrack)
 # The libraries are static by default; their private dependencies (muparser,
 # NLopt, Boost headers) are found again by yieldtrackConfig.cmake because a
-# static library's consumer links them. Ipopt and PLplot are linked only into
-# the modules lib/yieldtrack/libyieldtrack_{ipopt,plplot}.so, opened at first use.
+# static library's consumer links them. Ipopt, PLplot and MPI are linked only
+# into the modules lib/yieldtrack/libyieldtrack_{ipopt,plplot,mpi}.so, opened at
+# first use.
 include(CMakePackageConfigHelpers)
 target_include_directories(yieldtrack INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -276,6 +282,9 @@ install(TARGETS yieldtrack_model yieldtrack_tracker yieldtrack_planner yieldtrac
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS yieldtrack_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS yieldtrack_ipopt yieldtrack_plplot LIBRARY DESTINATION ${yieldtrack_module_dir})
+if(YIELDTRACK_HAVE_MPI)
+  install(TARGETS yieldtrack_mpi LIBRARY DESTINATION ${yieldtrack_module_dir})
+endif()
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/yieldtrack
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 install(EXPORT yieldtrackTargets NAMESPACE yieldtrack:: DESTINATION ${yieldtrack_package_dir})
@@ -289,9 +298,6 @@ find_dependency(NLopt)
 find_dependency(Boost 1.74)
 find_dependency(PkgConfig)
 find_dependency(SQLite3)
-if(@YIELDTRACK_HAVE_MPI@)
-  find_dependency(MPI COMPONENTS CXX)
-endif()
 include(${CMAKE_CURRENT_LIST_DIR}/yieldtrackTargets.cmake)
 check_required_components(yieldtrack)
 ]=])
@@ -329,7 +335,7 @@ if(YIELDTRACK_BUILD_TESTS)
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_CURRENT_BINARY_DIR}
                    -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-test
-                   -DSANITIZE=${YIELDTRACK_SANITIZE}
+                   -DSANITIZE=${YIELDTRACK_SANITIZE} -DHAVE_MPI=${YIELDTRACK_HAVE_MPI}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/examples/library/install_test.cmake)
   set_tests_properties(install_package PROPERTIES TIMEOUT 300)
 endif()

@@ -1,7 +1,8 @@
 # CTest script (test "install_package"): installs the build tree into a
 # temporary prefix, configures and builds examples/library against that
 # prefix only, runs the example and the installed program, checks the output.
-#   cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... [-DSANITIZE=ON] -P install_test.cmake
+#   cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... [-DSANITIZE=ON] [-DHAVE_MPI=ON]
+#         -P install_test.cmake
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 
@@ -19,6 +20,16 @@ foreach(file include/yieldtrack/yieldtrack.h include/yieldtrack/model/equilibriu
              lib/cmake/yieldtrack/yieldtrackConfigVersion.cmake bin/yieldtrack)
   if(NOT EXISTS ${prefix}/${file})
     message(FATAL_ERROR "not installed: ${file}")
+  endif()
+endforeach()
+# The modules opened at first use; the MPI one in a build with MPI.
+set(modules ipopt plplot)
+if(HAVE_MPI)
+  list(APPEND modules mpi)
+endif()
+foreach(module ${modules})
+  if(NOT EXISTS ${prefix}/lib/yieldtrack/libyieldtrack_${module}.so)
+    message(FATAL_ERROR "not installed: lib/yieldtrack/libyieldtrack_${module}.so")
   endif()
 endforeach()
 

@@ -10,7 +10,7 @@
 // Messages (MPI_COMM_WORLD): rank r -> 0, tag 1: JSON text
 //   {"results": [case, ...], "want": n}   or   {"error": "...", "want": 0}
 // 0 -> rank r, tag 2: n' <= n case indices (MPI_LONG); none means stop.
-#include <mpi.h>
+// The messages go through the MPI module (study/mpi/mpi_module.h).
 
 #include <chrono>
 #include <condition_variable>
@@ -23,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "study/mpi/mpi_module.h"
 #include <yieldtrack/study/distribution.h>
 
 namespace yieldtrack::study {
@@ -52,39 +53,32 @@ CaseResult from_json(const Json& j) {
 
 void send_request(const Json& message) {
   const std::string text = message.dump();
-  MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, kRequestTag, MPI_COMM_WORLD);
+  mpi_module().send(text.data(), static_cast<int>(text.size()), YIELDTRACK_MPI_TEXT, 0,
+                    kRequestTag);
 }
 
 // The next request from any rank (blocking when `wait`), with its sender.
 bool receive_request(bool wait, Json& message, int& rank) {
-  MPI_Status status;
-  int waiting = 1;
-  if (wait)
-    MPI_Probe(MPI_ANY_SOURCE, kRequestTag, MPI_COMM_WORLD, &status);
-  else
-    MPI_Iprobe(MPI_ANY_SOURCE, kRequestTag, MPI_COMM_WORLD, &waiting, &status);
-  if (!waiting) return false;
+  const YieldtrackMpiFunctions& mpi = mpi_module();
   int length = 0;
-  MPI_Get_count(&status, MPI_CHAR, &length);
+  if (!mpi.probe(-1, kRequestTag, wait ? 1 : 0, YIELDTRACK_MPI_TEXT, &rank, &length)) return false;
   std::string text(static_cast<std::size_t>(length), '\0');
-  rank = status.MPI_SOURCE;
-  MPI_Recv(text.data(), length, MPI_CHAR, rank, kRequestTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  mpi.receive(text.data(), length, YIELDTRACK_MPI_TEXT, rank, kRequestTag);
   message = Json::parse(text);
   return true;
 }
 
 void send_indices(const std::vector<long>& indices, int rank) {
-  MPI_Send(indices.data(), static_cast<int>(indices.size()), MPI_LONG, rank, kAssignTag,
-           MPI_COMM_WORLD);
+  mpi_module().send(indices.data(), static_cast<int>(indices.size()), YIELDTRACK_MPI_INDICES, rank,
+                    kAssignTag);
 }
 
 std::vector<long> receive_indices() {
-  MPI_Status status;
-  MPI_Probe(0, kAssignTag, MPI_COMM_WORLD, &status);
-  int count = 0;
-  MPI_Get_count(&status, MPI_LONG, &count);
+  const YieldtrackMpiFunctions& mpi = mpi_module();
+  int sender = 0, count = 0;
+  mpi.probe(0, kAssignTag, 1, YIELDTRACK_MPI_INDICES, &sender, &count);
   std::vector<long> indices(static_cast<std::size_t>(count));
-  MPI_Recv(indices.data(), count, MPI_LONG, 0, kAssignTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  mpi.receive(indices.data(), count, YIELDTRACK_MPI_INDICES, 0, kAssignTag);
   return indices;
 }
 
@@ -200,7 +194,7 @@ RemoteRanks::~RemoteRanks() {
     }
   } catch (const std::exception& e) {
     std::cerr << "yieldtrack: error: stopping the MPI ranks failed: " << e.what() << "\n";
-    MPI_Abort(MPI_COMM_WORLD, 1);
+    mpi_module().abort(1);
   }
 }
 

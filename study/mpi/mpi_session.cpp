@@ -1,9 +1,9 @@
 // MPI for the sweep (built only when MPI is found): initialised on first use,
-// and only in a process started by an MPI launcher, so that a plain
+// and only in a process started by an MPI launcher, which is the only one to
+// open the MPI module (study/mpi/mpi_module.h), so that a plain
 // `yieldtrack sweep` needs none; finalised when the program exits.
-#include <mpi.h>
-
 #include "study/mpi/launcher.h"
+#include "study/mpi/mpi_module.h"
 #include <yieldtrack/study/distribution.h>
 
 namespace yieldtrack::study {
@@ -14,14 +14,11 @@ class MpiSession {
  public:
   MpiSession() {
     if (!mpi_launcher().present) return;
-    int provided = 0;
-    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided);
-    MPI_Comm_rank(MPI_COMM_WORLD, &context_.rank);
-    MPI_Comm_size(MPI_COMM_WORLD, &context_.size);
+    mpi_module().initialize(&context_.rank, &context_.size);
     active_ = true;
   }
   ~MpiSession() {
-    if (active_) MPI_Finalize();
+    if (active_) mpi_module().finalize();
   }
   MpiSession(const MpiSession&) = delete;
   MpiSession& operator=(const MpiSession&) = delete;

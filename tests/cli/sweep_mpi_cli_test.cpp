@@ -4,6 +4,8 @@
 // that fails on rank 0 ends every rank with rank 0's error (no rank waits
 // forever: ctest gives these tests a timeout). Without MPI, a build started
 // as one of several ranks refuses to run instead of running the sweep twice.
+// Started without a launcher, a sweep loads no MPI library (MPI lives in the
+// module libyieldtrack_mpi.so, opened only under a launcher).
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
@@ -88,6 +90,19 @@ TEST(SweepWithoutMpi, StartedAsOneOfSeveralRanksRefusesToRun) {
             std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(dir.path / "out"));
+}
+
+TEST(SweepWithoutLauncher, LoadsNoMpiLibrary) {
+  testing::ScratchDir dir("sweep_no_launcher");
+  const fs::path sweep = testing::write_model_sweep(dir.path, 2);
+  // The dynamic loader lists every file it opens (needed or dlopen'ed).
+  const CommandRun r =
+      testing::run_sweep_command(sweep_args(sweep, dir.path / "out"), "LD_DEBUG=files ");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("file=libsqlite3.so"), std::string::npos) << "no loader trace";
+  EXPECT_EQ(r.output.find("libmpi.so"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("libyieldtrack_mpi.so"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir.path / "out" / "cases.csv"));
 }
 
 }  // namespace
