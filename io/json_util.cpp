@@ -195,9 +195,8 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 }
 
 void write_json_atomically(const std::filesystem::path& path, const Json& json) {
-  // Laid out as dump(2) into one string, then one write: nlohmann's stream adapter
-  // costs one ostream::write (with its sentry) per token; doubles through
-  // std::to_chars (json_text.h), several times faster than nlohmann's Grisu2.
+  // Laid out as dump(2) into one string (json_text.h), then one write: nlohmann's
+  // stream adapter costs one ostream::write (with its sentry) per token.
   std::string text = json_text(json, 2);
   text += '\n';
   write_stream_atomically(path, [&](std::ostream& out) {

@@ -64,11 +64,14 @@ class B3Integral {
         tail_(weight_ * e.kernel_tail_at_nodes().array() / e.mean_age()),
         kernel_interpolant_(rule_, kernel_.matrix()),
         tail_interpolant_(rule_, tail_.matrix()) {
-    // Both interpolants at the ends of each panel (h there is kernel - lambda tail).
+    // Both interpolants at the ends of each panel (h there is kernel - lambda tail),
+    // and the panel's integral of the tail: neither depends on lambda.
+    const int n = rule_.points;
     for (int j = 0; j < rule_.panel_count(); ++j) {
       const double lo = rule_.edges[j], hi = std::nextafter(rule_.edges[j + 1], lo);
       ends_.push_back({kernel_interpolant_(lo), kernel_interpolant_(hi), tail_interpolant_(lo),
-                       tail_interpolant_(hi)});
+                       tail_interpolant_(hi),
+                       rule_.weights.segment(j * n, n).dot(tail_.matrix().segment(j * n, n))});
     }
   }
 
@@ -87,9 +90,8 @@ class B3Integral {
           hi, rule_, j, h, e.kernel_lo - lambda * e.tail_lo, e.kernel_hi - lambda * e.tail_hi);
       if (cuts.empty()) {
         const double piece = rule_.weights.segment(j * n, n).dot(h.segment(j * n, n));
-        const double tail = rule_.weights.segment(j * n, n).dot(tail_.matrix().segment(j * n, n));
         total.value += std::abs(piece);
-        total.slope -= piece < 0 ? -tail : tail;
+        total.slope -= piece < 0 ? -e.tail_integral : e.tail_integral;
         continue;
       }
       double previous = 0.0, previous_tail = 0.0;
@@ -113,7 +115,7 @@ class B3Integral {
 
  private:
   struct Ends {
-    double kernel_lo, kernel_hi, tail_lo, tail_hi;
+    double kernel_lo, kernel_hi, tail_lo, tail_hi, tail_integral;
   };
   const QuadratureRule& rule_;
   Eigen::ArrayXd weight_, kernel_, tail_;
