@@ -15,6 +15,8 @@
 // with no complex exponential per call.
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <mutex>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "tracker/galerkin_panels.h"
@@ -183,7 +185,17 @@ struct GalerkinPlant::Impl {
   Eigen::MatrixXcd weight_modes;       // V diag(V^{-1} lambda0)
   Eigen::VectorXcd output_amplitudes;  // p^T weight_modes
   std::vector<GalerkinEigenvalue> eigenvalues;
-  std::vector<std::string> warnings;
+  // Each warning keeps the numbers it reports and is worded at the first warnings() call
+  // (formatting them costs more than the rest of a plant's set-up when nobody reads them).
+  std::vector<std::function<std::string()>> pending_warnings;
+  mutable std::once_flag worded;
+  mutable std::vector<std::string> warnings;
+  const std::vector<std::string>& warning_texts() const {
+    std::call_once(worded, [this] {
+      for (const auto& text : pending_warnings) warnings.push_back(text());
+    });
+    return warnings;
+  }
   double representation_error = 0, invariance_defect = 0;
 
   Eigen::VectorXd weights(double t) const {
@@ -200,9 +212,9 @@ struct GalerkinPlant::Impl {
     const long j = nearest_node(t / table_step);
     if (j < 0 || j >= table_points) return modal_sum(t);
     const double delta = t - j * table_step;
-    const double* c = &taylor[j * (table_order + 1)];
-    double sum = c[table_order];
-    for (int n = table_order - 1; n >= 0; --n) sum = sum * delta + c[n];
+    const double* c = &taylor[j * (kTableOrder + 1)];
+    double sum = c[kTableOrder];  // Horner, unrolled by the compiler (fixed order)
+    for (int n = kTableOrder - 1; n >= 0; --n) sum = sum * delta + c[n];
     return sum;
   }
   void tabulate();
@@ -210,7 +222,7 @@ struct GalerkinPlant::Impl {
   // Taylor coefficients of h at t_j = j table_step: [j][n] = h^(n)(t_j) / n!.
   double table_step = 0;
   long table_points = 0;
-  int table_order = 0;
+  static constexpr int kTableOrder = 15;
   std::vector<double> taylor;
 
   void build_paper(const PanelRule& panels, const TrialFunctions& modes, const Eigen::VectorXd& x0,
@@ -234,13 +246,14 @@ void GalerkinPlant::Impl::build_paper(const PanelRule& panels, const TrialFuncti
   if (distance < kSpanTolerance) {
     basis = modes;
     lambda0 = c;
-    warnings.push_back(
-        "initial profile lies in the span of x* and the cos/sin pairs (relative "
-        "L2 distance " +
-        format_number(distance) +
-        "); phi1 = x0 would make M singular, so it is dropped and x0 is represented "
-        "exactly by the other trial functions (N = " +
-        std::to_string(c.size()) + ")");
+    pending_warnings.push_back([distance, n = c.size()] {
+      return "initial profile lies in the span of x* and the cos/sin pairs (relative "
+             "L2 distance " +
+             format_number(distance) +
+             "); phi1 = x0 would make M singular, so it is dropped and x0 is represented "
+             "exactly by the other trial functions (N = " +
+             std::to_string(n) + ")";
+    });
     return;
   }
   if (distance < kDependenceTolerance)
@@ -303,26 +316,30 @@ void GalerkinPlant::Impl::diagonalise() {
 // e^{r_i t_j} advances by exact rotations e^{r_i step}, restarted from a direct
 // exponential every 8 points (rounding stays at a few ulp).
 void GalerkinPlant::Impl::tabulate() {
-  constexpr int kOrder = 15, kRestart = 8;
+  constexpr int kTerms = kTableOrder + 1, kRestart = 8;
   const double fastest = rates.cwiseAbs().maxCoeff();
   table_step = std::min(0.125, fastest > 0 ? 1.0 / fastest : 0.125);
   table_points = static_cast<long>(std::ceil(horizon / table_step)) + 2;
-  table_order = kOrder;
-  taylor.assign(table_points * (kOrder + 1), 0.0);
+  taylor.assign(table_points * kTerms, 0.0);
   const Eigen::Index modes = rates.size();
   const Eigen::ArrayXcd rotation = (rates * table_step).array().exp();
-  double inverse[kOrder + 1];
-  for (int n = 0; n <= kOrder; ++n) inverse[n] = 1.0 / (n + 1);
-  Eigen::ArrayXcd phase;
+  // ratio(n, i) = r_i / (n + 1): term n + 1 of mode i is term n times it.
+  Eigen::Matrix<Complex, kTerms, Eigen::Dynamic> ratio(kTerms, modes);
+  for (Eigen::Index i = 0; i < modes; ++i)
+    for (int n = 0; n < kTerms; ++n) ratio(n, i) = rates(i) * (1.0 / (n + 1));
+  Eigen::ArrayXcd phase(modes);  // e^{r_i t_j}, updated in place
   for (long j = 0; j < table_points; ++j) {
-    phase = j % kRestart == 0 ? (rates * (j * table_step)).array().exp().eval()
-                              : (phase * rotation).eval();
-    double* c = &taylor[j * (kOrder + 1)];
+    if (j % kRestart == 0)
+      phase = (rates * (j * table_step)).array().exp();
+    else
+      phase *= rotation;
+    double* c = &taylor[j * kTerms];
     for (Eigen::Index i = 0; i < modes; ++i) {
       Complex term = output_amplitudes(i) * phase(i);  // b_i r_i^n e^{r_i t_j} / n!
-      for (int n = 0; n <= kOrder; ++n) {
+      const Complex* next = &ratio(0, i);
+      for (int n = 0; n < kTerms; ++n) {
         c[n] += term.real();
-        term *= rates(i) * inverse[n];
+        term *= next[n];
       }
     }
   }
@@ -349,30 +366,35 @@ void GalerkinPlant::Impl::classify(const std::vector<Complex>& used,
     if (!(distance < std::numeric_limits<double>::infinity())) continue;
     claimed[best] = true;
     if (distance > kMatchTolerance * (1.0 + std::abs(target)))
-      warnings.push_back("eigenvalue " + describe(eigenvalues[best].value) +
-                         " of M^{-1}N differs from D* + s = " + describe(target) + " by " +
-                         format_number(distance) +
-                         ": the quadrature does not resolve the trial functions; raise "
-                         "simulation.quadrature");
+      pending_warnings.push_back([value = eigenvalues[best].value, target, distance] {
+        return "eigenvalue " + describe(value) +
+               " of M^{-1}N differs from D* + s = " + describe(target) + " by " +
+               format_number(distance) +
+               ": the quadrature does not resolve the trial functions; raise "
+               "simulation.quadrature";
+      });
   }
   for (std::size_t i = 0; i < eigenvalues.size(); ++i) {
     eigenvalues[i].spurious = !claimed[i];
     if (claimed[i]) continue;
-    const double rate = eigenvalues[i].value.real() - dilution;
-    auto what = [&] {  // formatted only when a warning is given
-      return "spurious eigenvalue " + describe(eigenvalues[i].value) +
-             " of M^{-1}N (from phi1 = x0; rate " + format_number(rate) +
-             " in the frame scaled by e^{-D* t})";
+    const Complex value = eigenvalues[i].value;
+    const double rate = value.real() - dilution;
+    auto what = [value, rate] {
+      return "spurious eigenvalue " + describe(value) + " of M^{-1}N (from phi1 = x0; rate " +
+             format_number(rate) + " in the frame scaled by e^{-D* t})";
     };
     if (rate > 0.0)
-      warnings.push_back(what() +
-                         " is unstable: the Galerkin output grows away from the true "
-                         "solution; use \"basis\": \"modal\" or the characteristics plant");
+      pending_warnings.push_back([what] {
+        return what() +
+               " is unstable: the Galerkin output grows away from the true "
+               "solution; use \"basis\": \"modal\" or the characteristics plant";
+      });
     else if (!all.empty() && rate > all.front().real())
-      warnings.push_back(what() +
-                         " decays slower than the slowest true mode s = " + describe(all.front()) +
-                         ": the Galerkin transient is dominated by an artefact; use \"basis\": "
-                         "\"modal\" or the characteristics plant");
+      pending_warnings.push_back([what, slowest = all.front()] {
+        return what() + " decays slower than the slowest true mode s = " + describe(slowest) +
+               ": the Galerkin transient is dominated by an artefact; use \"basis\": "
+               "\"modal\" or the characteristics plant";
+      });
   }
   if (with_x0) {
     const Eigen::Index m = dynamics.cols();
@@ -409,8 +431,10 @@ GalerkinPlant::GalerkinPlant(const Equilibrium& equilibrium, const Spectrum& spe
   const double births = panels.weights().dot(initial.cwiseProduct(nodes.kernel));
   if (std::abs(boundary - births) >
       kCompatibilityTolerance * std::max(std::abs(boundary), std::abs(births)))
-    impl->warnings.push_back("initial profile violates the boundary condition (A3): x0(0) = " +
-                             format_number(boundary) + " but <k, x0> = " + format_number(births));
+    impl->pending_warnings.push_back([boundary, births] {
+      return "initial profile violates the boundary condition (A3): x0(0) = " +
+             format_number(boundary) + " but <k, x0> = " + format_number(births);
+    });
 
   const TrialFunctions modes = equilibrium_modes(impl->dilution, panels, nodes, used);
   TrialFunctions basis;
@@ -450,7 +474,7 @@ double GalerkinPlant::free_residual_relative(double t) const {
 const std::vector<GalerkinEigenvalue>& GalerkinPlant::eigenvalues() const {
   return impl_->eigenvalues;
 }
-const std::vector<std::string>& GalerkinPlant::warnings() const { return impl_->warnings; }
+const std::vector<std::string>& GalerkinPlant::warnings() const { return impl_->warning_texts(); }
 const GalerkinOptions& GalerkinPlant::options() const { return impl_->options; }
 int GalerkinPlant::dimension() const { return static_cast<int>(impl_->lambda0.size()); }
 const Eigen::MatrixXd& GalerkinPlant::mass() const { return impl_->mass; }

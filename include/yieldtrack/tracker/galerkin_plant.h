@@ -15,7 +15,8 @@
 // x0 entering through the adjoint (biorthogonal) projection, so the x*
 // coefficient is exactly Pi(x0) and no spurious eigenvalue appears.
 //
-// Thread safety: immutable after construction; one plant may drive any number of closed loops on
+// Thread safety: immutable after construction (the warnings' text is written once, under
+// std::call_once, at the first warnings() call); one plant may drive any number of closed loops on
 // different threads at once.
 #pragma once
 
