@@ -106,4 +106,19 @@ Eigen::VectorXcd PanelRule::tail_integral(const Eigen::VectorXcd& values) const 
   return result;
 }
 
+// On panel p: int_{lo}^{a_i} f = (earlier panels) + int_{panel} f - int_{a_i}^{end} f.
+Eigen::VectorXd PanelRule::cumulative_integral(const Eigen::VectorXd& values) const {
+  Eigen::VectorXd result(values.size());
+  double earlier = 0.0;  // integral over the panels before the current one
+  for (std::size_t p = 0; p + 1 < bounds_.size(); ++p) {
+    const double half = 0.5 * (bounds_[p + 1] - bounds_[p]);
+    const auto segment = values.segment(p * points_, points_);
+    const double through = earlier + rule_.weights.segment(p * points_, points_).dot(segment);
+    result.segment(p * points_, points_) =
+        (through - half * (right_integration_ * segment).array()).matrix();
+    earlier = through;
+  }
+  return result;
+}
+
 }  // namespace yieldtrack

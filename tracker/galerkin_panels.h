@@ -5,6 +5,7 @@
 // the degree (points - 1) interpolant of nodal values:
 //   derivative      f'(a_i)               D = V' V^{-1}
 //   tail integral   int_{a_i}^{hi} f(s) ds (later panels + int_{a_i}^{end} of the interpolant)
+//   cumulative      int_{lo}^{a_i} f(s) ds (earlier panels + the panel - int_{a_i}^{end})
 // with V_in = P_n(x_i) (Legendre), V^{-1} = diag((2n+1)/2) V^T diag(w) exactly
 // (discrete orthogonality at the Gauss nodes) and
 //   int_{-1}^{x} P_n = (P_{n+1}(x) - P_{n-1}(x)) / (2n+1),  n >= 1.
@@ -28,8 +29,9 @@ class PanelRule {
   const Eigen::VectorXd& weights() const { return rule_.weights; }
   Eigen::Index size() const { return rule_.nodes.size(); }
 
-  Eigen::VectorXd derivative(const Eigen::VectorXd& values) const;       // f'(a_i)
-  Eigen::VectorXcd tail_integral(const Eigen::VectorXcd& values) const;  // int_{a_i}^{hi} f
+  Eigen::VectorXd derivative(const Eigen::VectorXd& values) const;           // f'(a_i)
+  Eigen::VectorXcd tail_integral(const Eigen::VectorXcd& values) const;      // int_{a_i}^{hi} f
+  Eigen::VectorXd cumulative_integral(const Eigen::VectorXd& values) const;  // int_{lo}^{a_i} f
 
  private:
   int points_ = 0;

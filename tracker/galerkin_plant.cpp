@@ -96,14 +96,18 @@ struct ModelNodes {
   Eigen::VectorXd mortality, weight, kernel, survival, xstar;
 };
 
+// int_0^a mu comes from the panels' own spectral integration of the sampled mu
+// (mu is smooth on each panel), not from a quadrature per node.
 ModelNodes sample_model(const Equilibrium& equilibrium, const PanelRule& panels) {
   const AgeModel& model = equilibrium.model();
   const Eigen::VectorXd& a = panels.nodes();
   ModelNodes m{sample(model.mortality, a),
                sample(model.output_weight, a),
                sample(model.birth_kernel, a),
-               a.unaryExpr([&](double x) { return equilibrium.survival(x); }),
+               {},
                {}};
+  m.survival =
+      (-equilibrium.dilution() * a - panels.cumulative_integral(m.mortality)).array().exp();
   m.xstar = m.survival * (equilibrium.profile(0.0) / equilibrium.survival(0.0));
   return m;
 }

@@ -1,4 +1,4 @@
-// PanelRule: spectral differentiation and tail integrals on composite
+// PanelRule: spectral differentiation, tail and cumulative integrals on composite
 // Gauss-Legendre panels, against closed forms.
 #include "tracker/galerkin_panels.h"
 
@@ -27,6 +27,21 @@ TEST(GalerkinPanels, TailIntegralOfAnExponential) {
   for (Eigen::Index i = 0; i < f.size(); ++i) {
     const std::complex<double> exact = (std::exp(-s * rule.nodes()(i)) - std::exp(-2.0 * s)) / s;
     EXPECT_LT(std::abs(tail(i) - exact), 1e-12 * std::abs(exact) + 1e-14) << i;
+  }
+}
+
+// int_0^a of a function with a kink at a breakpoint (0.7): closed form on both sides.
+TEST(GalerkinPanels, CumulativeIntegralAcrossAKink) {
+  const PanelRule rule(0.0, 2.0, 4, 12, {0.7});
+  const Eigen::VectorXd a = rule.nodes();
+  const Eigen::VectorXd f = (a.array() - 0.7).abs() * (1.5 * a.array()).cos();
+  const Eigen::VectorXd integral = rule.cumulative_integral(f);
+  // F(x) = int (x - 0.7) cos(1.5 x) dx = (x - 0.7) sin(1.5 x) / 1.5 + cos(1.5 x) / 2.25
+  auto F = [](double x) { return (x - 0.7) * std::sin(1.5 * x) / 1.5 + std::cos(1.5 * x) / 2.25; };
+  for (Eigen::Index i = 0; i < a.size(); ++i) {
+    const double x = a(i);
+    const double exact = x < 0.7 ? F(0.0) - F(x) : F(0.0) - 2 * F(0.7) + F(x);
+    EXPECT_NEAR(integral(i), exact, 1e-13) << x;
   }
 }
 
