@@ -103,8 +103,10 @@ Json reference_to_json(const PlannedReference& planned, int samples) {
   Json t = Json::array(), y = Json::array(), ydot = Json::array(), dilution = Json::array();
   for (int i = 0; i < samples; ++i) {
     const double time = i + 1 == samples ? T : T * i / (samples - 1);
-    t.push_back(time), y.push_back(ref.value(time)), ydot.push_back(ref.derivative(time));
-    dilution.push_back(planned.dilution - ref.log_derivative(time));
+    // y' = v' e^v (bspline_reference.h): one evaluation of v and one of v' per sample.
+    const double value = ref.value(time), log_derivative = ref.log_derivative(time);
+    t.push_back(time), y.push_back(value), ydot.push_back(log_derivative * value);
+    dilution.push_back(planned.dilution - log_derivative);
   }
   const PlanSummary& s = planned.summary;
   Json json = Json::object();

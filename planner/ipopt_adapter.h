@@ -21,6 +21,11 @@ struct IpoptSettings {
   std::string derivative_test = "none";  // "none", "first-order", "second-order"
   std::string output_file;               // Ipopt "output_file" (empty: none)
   int file_print_level = 5;
+  // Cheaper linear algebra, same solutions (docs/planner.md, "Solver options"):
+  // every MUMPS call costs about 0.3 M instructions of fixed overhead.
+  int min_refinement_steps = 0;  // "min_refinement_steps" (Ipopt: 1); refines when needed
+  double constraint_multiplier_init_max = 0;  // "constr_mult_init_max" (Ipopt: 1000; 0: y0 = 0)
+  int mumps_pivot_order = 4;                  // "mumps_pivot_order" (Ipopt: 7 automatic; 4 PORD)
 };
 
 struct IpoptOutcome {

@@ -40,29 +40,40 @@ PlanProblem::PlanProblem(BsplineBasis basis, PlanProblemSpec spec)
   set_up_bounds();
 }
 
+// Only what the objective uses is set up: the basis at the nodes for the
+// integral objectives, S = int B2^T B2 when the smoothness weight is not 0
+// (S = 0 otherwise, the term vanishes).
 void PlanProblem::set_up_quadrature() {
+  const bool integrals = integral_objective(spec_.objective), smooth = spec_.smoothness != 0.0;
+  smoothing_ = Eigen::MatrixXd::Zero(p_, p_);
+  if (!integrals && !smooth) return;
   const QuadratureRule rule =
       gauss_legendre_rule(0.0, basis_.domain_end(), basis_.intervals(), spec_.points_per_span);
   const int q = static_cast<int>(rule.nodes.size());
-  b0_.resize(q, p_), b1_.resize(q, p_);
-  Eigen::MatrixXd b2(q, p_);
-  weight_at_nodes_.resize(q), demand_at_nodes_.resize(q);
   node_weights_ = rule.weights;
+  if (smooth) {
+    Eigen::MatrixXd b2(q, p_);
+    for (int i = 0; i < q; ++i) b2.row(i) = basis_.basis_values(rule.nodes[i], 2).transpose();
+    smoothing_ = b2.transpose() * node_weights_.asDiagonal() * b2;
+  }
+  if (integrals) set_up_integrands(rule);
+}
+
+void PlanProblem::set_up_integrands(const QuadratureRule& rule) {
+  const int q = static_cast<int>(rule.nodes.size());
+  b0_.resize(q, p_), b1_.resize(q, p_);
+  weight_at_nodes_.resize(q), demand_at_nodes_.resize(q);
   for (int i = 0; i < q; ++i) {
     const double t = rule.nodes[i];
     b0_.row(i) = basis_.basis_values(t, 0).transpose();
     b1_.row(i) = basis_.basis_values(t, 1).transpose();
-    b2.row(i) = basis_.basis_values(t, 2).transpose();
-    if (integral_objective(spec_.objective)) {
-      weight_at_nodes_[i] = spec_.weight(t);
-      demand_at_nodes_[i] = spec_.objective == PlanObjectiveType::kDemand ? spec_.demand(t) : 0;
-      if (!std::isfinite(weight_at_nodes_[i]) || !std::isfinite(demand_at_nodes_[i]))
-        throw InputError(
-            spec_.objective == PlanObjectiveType::kDemand ? "objective.demand" : "objective.weight",
-            "t = " + format_number(t), "must be finite on the horizon");
-    }
+    weight_at_nodes_[i] = spec_.weight(t);
+    demand_at_nodes_[i] = spec_.objective == PlanObjectiveType::kDemand ? spec_.demand(t) : 0;
+    if (!std::isfinite(weight_at_nodes_[i]) || !std::isfinite(demand_at_nodes_[i]))
+      throw InputError(
+          spec_.objective == PlanObjectiveType::kDemand ? "objective.demand" : "objective.weight",
+          "t = " + format_number(t), "must be finite on the horizon");
   }
-  smoothing_ = b2.transpose() * node_weights_.asDiagonal() * b2;
   // The rewards are time averages (1/T) int ...
   if (spec_.objective == PlanObjectiveType::kYield ||
       spec_.objective == PlanObjectiveType::kHarvest)

@@ -33,6 +33,8 @@
 
 namespace yieldtrack {
 
+struct QuadratureRule;
+
 enum class PlanObjectiveType { kYield, kHarvest, kDemand, kMargin, kMinTime };
 
 struct PlanProblemSpec {
@@ -85,6 +87,7 @@ class PlanProblem : public NlpProblem {
  private:
   struct Integrals;  // integrand sums at the nodes
   void set_up_quadrature();
+  void set_up_integrands(const QuadratureRule& rule);
   void set_up_bounds();
   void add_rows(const Eigen::SparseMatrix<double>& map, double extra_coefficient, double lower,
                 double upper, double quadratic = 0.0);
