@@ -156,6 +156,7 @@ IpoptOutcome solve_with_ipopt(const NlpProblem& problem, const IpoptSettings& se
   options->SetIntegerValue("min_refinement_steps", settings.min_refinement_steps);
   options->SetNumericValue("constr_mult_init_max", settings.constraint_multiplier_init_max);
   options->SetIntegerValue("mumps_pivot_order", settings.mumps_pivot_order);
+  options->SetNumericValue("mu_init", settings.barrier_init);
   if (!settings.output_file.empty()) {
     options->SetStringValue("output_file", settings.output_file);
     options->SetIntegerValue("file_print_level", settings.file_print_level);

@@ -26,6 +26,7 @@ struct IpoptSettings {
   int min_refinement_steps = 0;  // "min_refinement_steps" (Ipopt: 1); refines when needed
   double constraint_multiplier_init_max = 0;  // "constr_mult_init_max" (Ipopt: 1000; 0: y0 = 0)
   int mumps_pivot_order = 4;                  // "mumps_pivot_order" (Ipopt: 7 automatic; 4 PORD)
+  double barrier_init = 0.1;                  // "mu_init" (Ipopt's default)
 };
 
 struct IpoptOutcome {

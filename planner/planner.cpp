@@ -152,6 +152,14 @@ PlanProblemSpec base_spec(const PlanRequest& r, const Resolved& s, double d_star
   return spec;
 }
 
+// min_time is a linear program in (p, T) (without slew and smoothness), started
+// inside its bounds: a barrier parameter of 1e-2 instead of Ipopt's 0.1 at the
+// start saves two of nine iterations on the 16-knot start-up (same T to 1e-11).
+IpoptSettings min_time_settings(IpoptSettings settings) {
+  settings.barrier_init = 1e-2;
+  return settings;
+}
+
 struct MinTime {
   IpoptOutcome outcome;
   double duration = 0;
@@ -168,7 +176,7 @@ MinTime solve_min_time(const PlanRequest& r, const Resolved& s, double d_star,
   spec.start_extra = guess;
   const PlanProblem problem(basis, spec);
   MinTime result;
-  result.outcome = solve_with_ipopt(problem, settings);
+  result.outcome = solve_with_ipopt(problem, min_time_settings(settings));
   result.duration = result.outcome.x[problem.extra_index()];
   return result;
 }
@@ -263,7 +271,8 @@ PlannedReference plan_reference(const PlanRequest& r, double d_star, double d_mi
     spec.slope_lower = s.slope_lo0 + kSafety, spec.slope_upper = s.slope_hi0 - kSafety;
   spec.start_extra = r.horizon;
   const PlanProblem problem(basis, spec);
-  const IpoptOutcome outcome = solve_with_ipopt(problem, settings);
+  const IpoptOutcome outcome =
+      solve_with_ipopt(problem, min_time ? min_time_settings(settings) : settings);
   summary.status = outcome.status;
   summary.iterations = outcome.iterations;
   summary.seconds += outcome.seconds;
