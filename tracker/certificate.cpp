@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <array>
+#include <boost/math/tools/minima.hpp>
 #include <cmath>
 #include <cstdio>
 #include <nlopt.hpp>
@@ -24,6 +25,21 @@ double feedback_constant(const Certificate& c, double sigma, double M) {
   return 8 * (c.dilution_max - c.dilution_min) *
          (1 / (c.gains.gamma * std::sqrt(c.K1)) +
           sqrt2 * std::exp(sigma * c.age_max) / std::sqrt(M));
+}
+
+// kappa_Q, kappa_V = V0 and log10 kappa at (sigma, M, alpha1), z = z0.
+struct OvershootTerms {
+  double kappa_Q, V0, log10_kappa;
+};
+OvershootTerms overshoot_terms(const Certificate& c, double sigma, double M, double alpha1,
+                               double alpha2, double z) {
+  double kappa_psi = std::exp(2 * z) * std::expm1(2 * z);               // (kappa_psi)
+  double kappa_Q = (c.K2 + M / 2) * (z + kappa_psi) * (z + kappa_psi);  // (kappa_Q)
+  double V0 = z * z + alpha1 * std::sqrt(kappa_Q) + alpha2 * kappa_Q;   // (kappa_V)
+  double slope = sqrt2 * std::exp(sigma * c.age_max) / (alpha1 * std::sqrt(M)) +
+                 1 / (std::sqrt(c.K1) * alpha1);  // (Linf_estimate_V_0)
+  double log_kappa = std::log(std::sqrt(V0) + slope * V0) + std::max(0.0, V0 - 1);
+  return {kappa_Q, V0, log_kappa / std::log(10.0)};
 }
 
 // The analysis parameters (sigma, M, alpha1) as a point; x = (sigma/sigma_max, ln M, ln alpha1).
@@ -127,6 +143,67 @@ Triple run_selection(Selection& s, const Triple& start, bool cap_mode) {
   return ok && better ? y : start;
 }
 
+// The fraction mode with sigma, M and alpha1 all free, in two variables. At
+// fixed (sigma, M) the rate reaches T = target exactly for alpha1 >= alpha1*
+// = F(sigma, M) / (beta - T) (F the alpha1 numerator), and ln kappa increases
+// with alpha1 wherever V0 > 1 and alpha1 sqrt(kappa_Q) >= 1: there
+// d ln kappa / d alpha1 > sqrt(kappa_Q) - 1/alpha1, as V0 = z^2 + alpha1
+// sqrt(kappa_Q) + alpha2 kappa_Q grows with alpha1 and the slope term of
+// (Linf_estimate_V_0) falls by less. Where both hold at alpha1*, alpha1* is the
+// best alpha1, and the smallest overshoot is a minimum over (sigma, ln M),
+// found by a Brent search in ln M inside a Brent search in sigma, within the
+// bounds COBYLA uses. Returns nothing (the caller runs COBYLA in three
+// variables) if the condition fails at any point the searches evaluate.
+class ReducedSelection {
+ public:
+  explicit ReducedSelection(const Selection& s) : s_(s) {}
+
+  std::optional<Triple> run() {
+    const double sigma_lo = std::max(1e-6, s_.target / s_.sigma_max) * s_.sigma_max;
+    const double sigma_hi = (1 - 1e-6) * s_.sigma_max;
+    if (!(sigma_lo < sigma_hi)) return std::nullopt;
+    auto outer = [&](double sigma) { return best_over_M(sigma).second; };
+    const double sigma =
+        boost::math::tools::brent_find_minima(outer, sigma_lo, sigma_hi, kBits).first;
+    const auto [log_M, value] = best_over_M(sigma);
+    if (!reducible_ || !(value < kInfeasible)) return std::nullopt;
+    const double M = std::exp(log_M);
+    return Triple{sigma, M, least_alpha1(sigma, M)};
+  }
+
+ private:
+  static constexpr double kInfeasible = 1e300;
+  static constexpr int kBits = 20;  // about 1e-6 in sigma and ln M: kappa to ~1e-12
+  static constexpr double kLargest = 1e15, kSmallest = 1e-8;  // COBYLA's bounds on M, alpha1
+
+  double least_alpha1(double sigma, double M) const {
+    return feedback_constant(*s_.c, sigma, M) / (beta_of(*s_.c, sigma, M) - s_.target);
+  }
+  // The best ln M at this sigma and the overshoot there.
+  std::pair<double, double> best_over_M(double sigma) {
+    // beta > T needs M > e^{2 sigma A} beta2 / (sigma - T)
+    const double M_lo =
+        std::exp(2 * sigma * s_.c->age_max) * s_.c->beta2 / (sigma - s_.target) * (1 + 1e-9);
+    const double lo = std::log(std::max(M_lo, kSmallest)), hi = std::log(kLargest);
+    if (!(sigma > s_.target) || !(lo < hi)) return {hi, kInfeasible};
+    auto inner = [&](double log_M) { return overshoot(sigma, std::exp(log_M)); };
+    return boost::math::tools::brent_find_minima(inner, lo, hi, kBits);
+  }
+  double overshoot(double sigma, double M) {
+    if (!(beta_of(*s_.c, sigma, M) > s_.target)) return kInfeasible;
+    const double alpha1 = least_alpha1(sigma, M);
+    if (!(alpha1 <= kLargest)) return kInfeasible;
+    const OvershootTerms t = overshoot_terms(*s_.c, sigma, M, alpha1, s_.options->alpha2,
+                                             s_.options->overshoot_deviation);
+    if (!(alpha1 >= kSmallest && t.V0 > 1 && alpha1 * std::sqrt(t.kappa_Q) >= 1))
+      reducible_ = false;
+    return std::isfinite(t.log10_kappa) ? t.log10_kappa : kInfeasible;
+  }
+
+  const Selection& s_;
+  bool reducible_ = true;
+};
+
 void check_assumptions(Certificate& c, const CertificateModel& model,
                        const CertificateReference& reference, const ObserverOptimum& observer) {
   if (!model.b1) {
@@ -197,6 +274,10 @@ Triple choose_parameters(Certificate& c, const CertificateModel& model,
   };
   auto at_fraction = [&](double f) {
     s.target = f * c.rate_supremum;
+    if (s.free.size() == 3) {
+      auto reduced = ReducedSelection(s).run();
+      if (reduced && s.rate(*reduced) >= s.target * (1 - 1e-9)) return *reduced;
+    }
     return run_selection(s, with_fixed(recipe(c, model.sigma_max, f)), false);
   };
   std::optional<Triple> at_target;  // the target fraction is usually a row of the table
@@ -245,13 +326,7 @@ double certified_rate(const Certificate& c, double sigma, double M, double alpha
 
 double log10_overshoot(const Certificate& c, double sigma, double M, double alpha1, double alpha2,
                        double z) {
-  double kappa_psi = std::exp(2 * z) * std::expm1(2 * z);               // (kappa_psi)
-  double kappa_Q = (c.K2 + M / 2) * (z + kappa_psi) * (z + kappa_psi);  // (kappa_Q)
-  double V0 = z * z + alpha1 * std::sqrt(kappa_Q) + alpha2 * kappa_Q;   // (kappa_V)
-  double slope = sqrt2 * std::exp(sigma * c.age_max) / (alpha1 * std::sqrt(M)) +
-                 1 / (std::sqrt(c.K1) * alpha1);  // (Linf_estimate_V_0)
-  double log_kappa = std::log(std::sqrt(V0) + slope * V0) + std::max(0.0, V0 - 1);
-  return log_kappa / std::log(10.0);
+  return overshoot_terms(c, sigma, M, alpha1, alpha2, z).log10_kappa;
 }
 
 double best_b3_lambda(const Equilibrium& equilibrium, double sigma) {

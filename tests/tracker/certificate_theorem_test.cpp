@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 #include "tests/tracker/certificate_paper.h"
 #include <yieldtrack/model/age_model.h>
@@ -160,6 +161,40 @@ TEST(CertificateTheorem, TradeoffIsMonotone) {
     EXPECT_GE(c.tradeoff[i].log10_overshoot, c.tradeoff[i - 1].log10_overshoot - 1e-9);
     EXPECT_NEAR(c.tradeoff[i].rate, c.tradeoff[i].fraction * c.rate_supremum,
                 1e-6 * c.rate_supremum);
+  }
+}
+
+// Each row of the trade-off table is the smallest overshoot among the choices
+// that reach its rate: no point of a fine grid over (sigma, ln M, alpha1) that
+// reaches the rate (by theorem_rate) has a smaller kappa.
+TEST(CertificateTheorem, TradeoffRowsBeatAGridSearch) {
+  Certificate c = transition_certificate();
+  const double sigma_max = c.terms.internal, z = c.overshoot_deviation;
+  for (const CertificateTradeoff& row : c.tradeoff) {
+    const double target = row.fraction * c.rate_supremum;
+    double best = std::numeric_limits<double>::infinity();
+    for (int i = 1; i < 80; ++i) {
+      const double s = target + (sigma_max - target) * i / 80.0;
+      const double M_least = std::exp(4 * s) * c.beta2 / (s - target);
+      for (int j = 1; j <= 80; ++j) {
+        const double M = M_least * std::pow(1e4, j / 80.0);
+        // the least alpha1 reaching the target: the first term of theorem_rate equals it
+        const double beta = std::min(c.terms.observer, s - std::exp(4 * s) * c.beta2 / M);
+        const double F =
+            8 * (1.5 - 0.5) *
+            (1 / (2 * std::sqrt(c.K1)) + std::sqrt(2.0) * std::exp(2 * s) / std::sqrt(M));
+        const double a_least = F / (beta - target);
+        for (double factor : {1.0, 1.001, 1.01, 1.1, 2.0}) {
+          const double a1 = a_least * factor;
+          if (theorem_rate(c, s, M, a1) < target * (1 - 1e-9)) continue;
+          best = std::min(best, log10_overshoot(c, s, M, a1, 1.0, z));
+        }
+      }
+    }
+    ASSERT_TRUE(std::isfinite(best)) << row.fraction;
+    EXPECT_LE(row.log10_overshoot, best * (1 + 1e-9)) << "fraction " << row.fraction;
+    EXPECT_GE(row.rate, target * (1 - 1e-9));
+    EXPECT_GT(row.log10_overshoot, 0.9 * best);  // the grid comes close: it is a real comparison
   }
 }
 
