@@ -143,9 +143,15 @@ if(YIELDTRACK_MPI)
   set(MPI_CXX_SKIP_MPICXX ON)  # the C API only (no MPI-2 C++ bindings)
   find_package(MPI COMPONENTS CXX)
 endif()
-yieldtrack_library(yieldtrack_study study)
-target_link_libraries(yieldtrack_study PUBLIC yieldtrack_report PRIVATE SQLite::SQLite3
-                      Boost::headers)
+# SQLite is linked only into the module libyieldtrack_sqlite.so, opened when a
+# sweep opens its journal (study/sqlite_module.h): the other commands start
+# without it.
+yieldtrack_library(yieldtrack_study study sqlite_module.cpp)
+target_link_libraries(yieldtrack_study PUBLIC yieldtrack_report PRIVATE Boost::headers)
+target_include_directories(yieldtrack_study PRIVATE ${SQLite3_INCLUDE_DIRS})
+yieldtrack_module(yieldtrack_sqlite study/sqlite_module.cpp)
+target_link_libraries(yieldtrack_sqlite PRIVATE SQLite::SQLite3)
+add_dependencies(yieldtrack_study yieldtrack_sqlite)
 target_sources(yieldtrack_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/launcher.cpp)
 if(MPI_CXX_FOUND)
   target_sources(yieldtrack_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/mpi_session.cpp
@@ -296,7 +302,8 @@ install(TARGETS yieldtrack_model yieldtrack_tracker yieldtrack_planner yieldtrac
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS yieldtrack_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS yieldtrack_ipopt yieldtrack_plplot LIBRARY DESTINATION ${yieldtrack_module_dir})
+install(TARGETS yieldtrack_ipopt yieldtrack_plplot yieldtrack_sqlite
+        LIBRARY DESTINATION ${yieldtrack_module_dir})
 if(YIELDTRACK_HAVE_MPI)
   install(TARGETS yieldtrack_mpi LIBRARY DESTINATION ${yieldtrack_module_dir})
 endif()
@@ -312,7 +319,6 @@ find_dependency(muparser)
 find_dependency(NLopt)
 find_dependency(Boost 1.74)
 find_dependency(PkgConfig)
-find_dependency(SQLite3)
 include(${CMAKE_CURRENT_LIST_DIR}/yieldtrackTargets.cmake)
 check_required_components(yieldtrack)
 ]=])

@@ -3,11 +3,15 @@
 //   R(c) = int_0^A k_c(a) exp(-D_target a - int_0^a mu_c) da - 1 = 0   (LotkaSharpe)
 // R is bracketed by geometric steps from the written value and solved with
 // TOMS 748. D* = D_target exactly when R = 0, because the integral is
-// strictly decreasing in D.
+// strictly decreasing in D. During the search each formula is parsed once,
+// with c as a second variable, so a residual costs evaluations, not parses.
 #include <boost/math/tools/roots.hpp>
 #include <cmath>
 #include <cstdint>
+#include <memory>
+#include <vector>
 
+#include "model/formula_parser.h"
 #include <yieldtrack/model/age_model.h>
 #include <yieldtrack/model/equilibrium.h>
 #include <yieldtrack/model/errors.h>
@@ -62,6 +66,47 @@ void check_table_ages(const FunctionSpec& spec, double age_max) {
 
 namespace {
 
+// The model as a function of the calibrated constant c: each formula is
+// compiled once with c read from value_ (tables do not depend on c). The
+// model returned by at() evaluates through this object and must not outlive
+// it; one thread only (calibrate's).
+class CalibrationFamily {
+ public:
+  CalibrationFamily(const ModelSpec& spec, const std::string& constant) : spec_(spec) {
+    Constants others = spec.constants;
+    others.erase(constant);
+    for (const FunctionSpec* f : {&spec.mortality, &spec.birth_kernel, &spec.output_weight}) {
+      if (!f->table_a.empty() || !f->table_value.empty()) {
+        functions_.push_back(make_function(*f, spec.constants));
+        continue;
+      }
+      parsers_.push_back(build_parser({f->formula, others, "a"}));
+      FormulaParser* parser = parsers_.back().get();
+      parser->parser.DefineVar(constant, &value_);
+      functions_.push_back(
+          AgeFunction::callable([parser](double a) { return parser->eval(a); }, f->formula));
+    }
+  }
+
+  AgeModel at(double value) {
+    value_ = value;
+    AgeModel model;
+    model.age_max = spec_.age_max;
+    model.mortality = functions_[0];
+    model.birth_kernel = functions_[1];
+    model.output_weight = functions_[2];
+    model.dilution_min = spec_.dilution_min;
+    model.dilution_max = spec_.dilution_max;
+    return model;
+  }
+
+ private:
+  const ModelSpec& spec_;
+  double value_ = 0.0;
+  std::vector<std::unique_ptr<FormulaParser>> parsers_;
+  std::vector<AgeFunction> functions_;  // mu, k, p
+};
+
 // Solves for the calibrated constant; returns the constants with its value.
 Constants calibrate(const ModelSpec& spec, const Calibration& calibration) {
   const std::string field = join(spec.path, "calibrate");
@@ -74,9 +119,10 @@ Constants calibrate(const ModelSpec& spec, const Calibration& calibration) {
     throw InputError(field + ".equilibrium_dilution", format_number(target),
                      "must be a finite number");
   Constants constants = spec.constants;
+  CalibrationFamily family(spec, calibration.constant);
   auto residual = [&](double value) {
     constants[calibration.constant] = value;
-    double r = lotka_sharpe_integral(resolve(spec, constants), target) - 1.0;
+    double r = lotka_sharpe_integral(family.at(value), target) - 1.0;
     if (!std::isfinite(r))
       throw InputError(field, calibration.constant + " = " + format_number(value),
                        "the Lotka-Sharpe integral is not finite for this value");

@@ -67,12 +67,10 @@ class B3Integral {
     // Both interpolants at the ends of each panel (h there is kernel - lambda tail),
     // and the panel's integral of the tail: neither depends on lambda.
     const int n = rule_.points;
-    for (int j = 0; j < rule_.panel_count(); ++j) {
-      const double lo = rule_.edges[j], hi = std::nextafter(rule_.edges[j + 1], lo);
-      ends_.push_back({kernel_interpolant_(lo), kernel_interpolant_(hi), tail_interpolant_(lo),
-                       tail_interpolant_(hi),
+    for (int j = 0; j < rule_.panel_count(); ++j)
+      ends_.push_back({kernel_interpolant_.panel_start(j), kernel_interpolant_.panel_end(j),
+                       tail_interpolant_.panel_start(j), tail_interpolant_.panel_end(j),
                        rule_.weights.segment(j * n, n).dot(tail_.matrix().segment(j * n, n))});
-    }
   }
 
   double operator()(double lambda) const { return evaluate(lambda).value; }
@@ -254,7 +252,12 @@ B3Check check_b3(const Equilibrium& equilibrium) {
   check.value = at_zero.value;
   check.ok = at_zero.value < 1.0;
   // sigma_max: root of g(sigma) = min_lambda f(sigma, lambda) - 1, g increasing.
-  auto g = [&](double sigma) { return minimise_over_lambda(equilibrium, sigma).value - 1.0; };
+  // Every minimum found is kept: sigma_max is one of the points evaluated.
+  std::vector<std::pair<double, B3Minimum>> evaluated;
+  auto g = [&](double sigma) {
+    evaluated.emplace_back(sigma, minimise_over_lambda(equilibrium, sigma));
+    return evaluated.back().second.value - 1.0;
+  };
   const double cap = 600.0 / equilibrium.model().age_max;
   double lo = 0.0, hi = 0.0, g_lo = at_zero.value - 1.0, g_hi = g_lo;
   if (g_lo < 0) {
@@ -272,11 +275,17 @@ B3Check check_b3(const Equilibrium& equilibrium) {
     check.sigma_max = hi;
   } else {
     std::uintmax_t iterations = 100;
-    auto [a, b] = boost::math::tools::toms748_solve(
-        g, lo, hi, g_lo, g_hi, boost::math::tools::eps_tolerance<double>(40), iterations);
-    check.sigma_max = 0.5 * (a + b);
+    // [a, b] brackets the root: g(a) < 0 (the weighted integral < 1 at a) <= g(b).
+    check.sigma_max =
+        boost::math::tools::toms748_solve(g, lo, hi, g_lo, g_hi,
+                                          boost::math::tools::eps_tolerance<double>(40), iterations)
+            .first;
   }
-  check.lambda_at_sigma_max = minimise_over_lambda(equilibrium, check.sigma_max).lambda;
+  const auto at = std::find_if(evaluated.begin(), evaluated.end(),
+                               [&](const auto& e) { return e.first == check.sigma_max; });
+  check.lambda_at_sigma_max = at != evaluated.end()
+                                  ? at->second.lambda
+                                  : minimise_over_lambda(equilibrium, check.sigma_max).lambda;
   const std::string found =
       "min over lambda of int |k~ - lambda tail/mean| = " + significant(check.value) +
       " at lambda = " + significant(check.lambda);

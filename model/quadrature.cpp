@@ -19,6 +19,7 @@ namespace {
 struct Reference {
   Eigen::VectorXd nodes, weights;
   Eigen::MatrixXd legendre;    // legendre(n, k) = P_n(x_k)
+  Eigen::MatrixXd transform;   // T(n, k) = (2n+1)/2 w_k P_n(x_k): Legendre coefficients c = T f
   Eigen::MatrixXd cumulative;  // C as above
 };
 
@@ -101,11 +102,11 @@ Reference make_reference(int points) {
     legendre_values(r.nodes[i], points, r.legendre.col(i), integrals.col(i));
   // Interpolant coefficients c = T f with T(n, j) = (2n+1)/2 w_j P_n(x_j)
   // (discrete orthogonality is exact up to degree 2N-1).
-  Eigen::MatrixXd transform(points, points);
+  r.transform.resize(points, points);
   for (int n = 0; n < points; ++n)
     for (int j = 0; j < points; ++j)
-      transform(n, j) = 0.5 * (2 * n + 1) * r.weights[j] * r.legendre(n, j);
-  r.cumulative = integrals.transpose() * transform;
+      r.transform(n, j) = 0.5 * (2 * n + 1) * r.weights[j] * r.legendre(n, j);
+  r.cumulative = integrals.transpose() * r.transform;
   return r;
 }
 
@@ -213,19 +214,15 @@ Eigen::VectorXd QuadratureRule::tail(const Eigen::VectorXd& values) const {
 PanelInterpolant::PanelInterpolant(const QuadratureRule& rule, const Eigen::VectorXd& values) {
   rule_.edges = rule.edges;
   rule_.points = rule.points;
-  const Reference& ref = reference(rule.points);
-  const int n = rule.points;
-  coefficients_.resize(n, rule.panel_count());
-  before_.resize(rule.panel_count());
+  const int n = rule.points, panels = rule.panel_count();
+  // All panels at once: the columns of the values, one panel each, times T.
+  coefficients_.noalias() =
+      reference(n).transform * Eigen::Map<const Eigen::MatrixXd>(values.data(), n, panels);
+  before_.resize(panels);
   double before = 0.0;
-  for (int j = 0; j < rule.panel_count(); ++j) {
-    const auto f = values.segment(j * n, n);
-    for (int m = 0; m < n; ++m)
-      coefficients_(m, j) =
-          0.5 * (2 * m + 1) *
-          (ref.weights.array() * ref.legendre.row(m).transpose().array() * f.array()).sum();
+  for (int j = 0; j < panels; ++j) {
     before_[j] = before;
-    before += rule.weights.segment(j * n, n).dot(f);
+    before += rule.weights.segment(j * n, n).dot(values.segment(j * n, n));
   }
 }
 
@@ -246,13 +243,28 @@ double PanelInterpolant::operator()(double x) const {
   return sum;
 }
 
+double PanelInterpolant::panel_start(int panel) const {
+  double sum = 0.0, sign = 1.0;
+  for (int m = 0; m < rule_.points; ++m, sign = -sign) sum += sign * coefficients_(m, panel);
+  return sum;
+}
+
+double PanelInterpolant::panel_end(int panel) const { return coefficients_.col(panel).sum(); }
+
 double PanelInterpolant::panel_integral(int panel, double x) const {
   const double lo = rule_.edges[panel], hi = rule_.edges[panel + 1];
   const double xi = std::clamp((2 * x - lo - hi) / (hi - lo), -1.0, 1.0);
-  const int n = rule_.points;
-  Eigen::VectorXd p(n), integral(n);
-  legendre_values(xi, n, p, integral);
-  return 0.5 * (hi - lo) * coefficients_.col(panel).dot(integral);
+  // int_{-1}^{xi} P_0 = xi + 1, int_{-1}^{xi} P_m = (P_{m+1} - P_{m-1}) / (2m+1):
+  // the recurrence summed on the fly, without storage.
+  const auto c = coefficients_.col(panel);
+  double sum = c(0) * (xi + 1.0), p_before = 1.0, p = xi;
+  for (int m = 1; m < rule_.points; ++m) {
+    const double p_after = ((2 * m + 1) * xi * p - m * p_before) / (m + 1);
+    sum += c(m) * (p_after - p_before) / (2 * m + 1);
+    p_before = p;
+    p = p_after;
+  }
+  return 0.5 * (hi - lo) * sum;
 }
 
 double PanelInterpolant::integral(double x) const {

@@ -16,27 +16,40 @@ namespace {
 
 using std::numbers::sqrt2;
 
-double beta_of(const Certificate& c, double sigma, double M) {  // (estimate_Qdot)
-  return std::min(c.terms.observer, sigma - std::exp(2 * sigma * c.age_max) * c.beta2 / M);
+// The factors e^{sigma A} and e^{2 sigma A} of the bounds below, computed once
+// per sigma (a search over M at fixed sigma reuses them).
+struct SigmaFactors {
+  double sigma, e1, e2;
+  SigmaFactors(const Certificate& c, double s)
+      : sigma(s), e1(std::exp(s * c.age_max)), e2(std::exp(2 * s * c.age_max)) {}
+};
+
+double beta_of(const Certificate& c, const SigmaFactors& f, double M) {  // (estimate_Qdot)
+  return std::min(c.terms.observer, f.sigma - f.e2 * c.beta2 / M);
+}
+double beta_of(const Certificate& c, double sigma, double M) {
+  return beta_of(c, SigmaFactors(c, sigma), M);
 }
 
 // 8 (D_max - D_min) [1/(gamma sqrt K1) + sqrt2 e^{sigma A}/sqrt M], the alpha1 numerator.
-double feedback_constant(const Certificate& c, double sigma, double M) {
+double feedback_constant(const Certificate& c, const SigmaFactors& f, double M) {
   return 8 * (c.dilution_max - c.dilution_min) *
-         (1 / (c.gains.gamma * std::sqrt(c.K1)) +
-          sqrt2 * std::exp(sigma * c.age_max) / std::sqrt(M));
+         (1 / (c.gains.gamma * std::sqrt(c.K1)) + sqrt2 * f.e1 / std::sqrt(M));
+}
+double feedback_constant(const Certificate& c, double sigma, double M) {
+  return feedback_constant(c, SigmaFactors(c, sigma), M);
 }
 
 // kappa_Q, kappa_V = V0 and log10 kappa at (sigma, M, alpha1), z = z0.
 struct OvershootTerms {
   double kappa_Q, V0, log10_kappa;
 };
-OvershootTerms overshoot_terms(const Certificate& c, double sigma, double M, double alpha1,
+OvershootTerms overshoot_terms(const Certificate& c, const SigmaFactors& f, double M, double alpha1,
                                double alpha2, double z) {
   double kappa_psi = std::exp(2 * z) * std::expm1(2 * z);               // (kappa_psi)
   double kappa_Q = (c.K2 + M / 2) * (z + kappa_psi) * (z + kappa_psi);  // (kappa_Q)
   double V0 = z * z + alpha1 * std::sqrt(kappa_Q) + alpha2 * kappa_Q;   // (kappa_V)
-  double slope = sqrt2 * std::exp(sigma * c.age_max) / (alpha1 * std::sqrt(M)) +
+  double slope = sqrt2 * f.e1 / (alpha1 * std::sqrt(M)) +
                  1 / (std::sqrt(c.K1) * alpha1);  // (Linf_estimate_V_0)
   double log_kappa = std::log(std::sqrt(V0) + slope * V0) + std::max(0.0, V0 - 1);
   return {kappa_Q, V0, log_kappa / std::log(10.0)};
@@ -168,7 +181,7 @@ class ReducedSelection {
     const auto [log_M, value] = best_over_M(sigma);
     if (!reducible_ || !(value < kInfeasible)) return std::nullopt;
     const double M = std::exp(log_M);
-    return Triple{sigma, M, least_alpha1(sigma, M)};
+    return Triple{sigma, M, least_alpha1(SigmaFactors(*s_.c, sigma), M)};
   }
 
  private:
@@ -176,25 +189,25 @@ class ReducedSelection {
   static constexpr int kBits = 20;  // about 1e-6 in sigma and ln M: kappa to ~1e-12
   static constexpr double kLargest = 1e15, kSmallest = 1e-8;  // COBYLA's bounds on M, alpha1
 
-  double least_alpha1(double sigma, double M) const {
-    return feedback_constant(*s_.c, sigma, M) / (beta_of(*s_.c, sigma, M) - s_.target);
+  double least_alpha1(const SigmaFactors& f, double M) const {
+    return feedback_constant(*s_.c, f, M) / (beta_of(*s_.c, f, M) - s_.target);
   }
   // The best ln M at this sigma and the overshoot there.
   std::pair<double, double> best_over_M(double sigma) {
+    const SigmaFactors f(*s_.c, sigma);
     // beta > T needs M > e^{2 sigma A} beta2 / (sigma - T)
-    const double M_lo =
-        std::exp(2 * sigma * s_.c->age_max) * s_.c->beta2 / (sigma - s_.target) * (1 + 1e-9);
+    const double M_lo = f.e2 * s_.c->beta2 / (sigma - s_.target) * (1 + 1e-9);
     const double lo = std::log(std::max(M_lo, kSmallest)), hi = std::log(kLargest);
     if (!(sigma > s_.target) || !(lo < hi)) return {hi, kInfeasible};
-    auto inner = [&](double log_M) { return overshoot(sigma, std::exp(log_M)); };
+    auto inner = [&](double log_M) { return overshoot(f, std::exp(log_M)); };
     return boost::math::tools::brent_find_minima(inner, lo, hi, kBits);
   }
-  double overshoot(double sigma, double M) {
-    if (!(beta_of(*s_.c, sigma, M) > s_.target)) return kInfeasible;
-    const double alpha1 = least_alpha1(sigma, M);
+  double overshoot(const SigmaFactors& f, double M) {
+    if (!(beta_of(*s_.c, f, M) > s_.target)) return kInfeasible;
+    const double alpha1 = least_alpha1(f, M);
     if (!(alpha1 <= kLargest)) return kInfeasible;
-    const OvershootTerms t = overshoot_terms(*s_.c, sigma, M, alpha1, s_.options->alpha2,
-                                             s_.options->overshoot_deviation);
+    const OvershootTerms t =
+        overshoot_terms(*s_.c, f, M, alpha1, s_.options->alpha2, s_.options->overshoot_deviation);
     if (!(alpha1 >= kSmallest && t.V0 > 1 && alpha1 * std::sqrt(t.kappa_Q) >= 1))
       reducible_ = false;
     return std::isfinite(t.log10_kappa) ? t.log10_kappa : kInfeasible;
@@ -326,7 +339,7 @@ double certified_rate(const Certificate& c, double sigma, double M, double alpha
 
 double log10_overshoot(const Certificate& c, double sigma, double M, double alpha1, double alpha2,
                        double z) {
-  return overshoot_terms(c, sigma, M, alpha1, alpha2, z).log10_kappa;
+  return overshoot_terms(c, SigmaFactors(c, sigma), M, alpha1, alpha2, z).log10_kappa;
 }
 
 double best_b3_lambda(const Equilibrium& equilibrium, double sigma) {

@@ -7,10 +7,9 @@
 namespace yieldtrack::study {
 
 const YieldtrackMpiFunctions& mpi_module() {
-  using Entry = const YieldtrackMpiFunctions* (*)();
-  static const YieldtrackMpiFunctions* const functions =
-      reinterpret_cast<Entry>(module_symbol("yieldtrack_mpi", "yieldtrack_mpi_functions"))();
-  return *functions;
+  static const YieldtrackMpiFunctions& functions =
+      module_table<YieldtrackMpiFunctions>("yieldtrack_mpi", "yieldtrack_mpi_functions");
+  return functions;
 }
 
 }  // namespace yieldtrack::study

@@ -54,6 +54,26 @@ TEST(Quadrature, PanelInterpolantValuesAndIntegrals) {
   EXPECT_NEAR(q(0.9), p(0.9), 1e-15);
 }
 
+// A jump at the breakpoint 0.7: each panel's ends are its own one-sided limits.
+TEST(Quadrature, PanelEndsAreOneSidedLimits) {
+  auto f = [](double a) { return (a < 0.7 ? 1.0 : 2.0) * std::exp(-a); };
+  const QuadratureRule rule = gauss_legendre_rule(0.0, 2.0, 4, 20, {0.7});
+  const PanelInterpolant p(rule, apply(rule, f));
+  int at_jump = 0;
+  for (int j = 0; j < rule.panel_count(); ++j) {
+    const double lo = rule.edges[j], hi = rule.edges[j + 1];
+    const double inside = 1e-9 * (hi - lo);
+    EXPECT_NEAR(p.panel_start(j), f(lo + inside), 1e-8) << j;
+    EXPECT_NEAR(p.panel_end(j), f(hi - inside), 1e-8) << j;
+    if (hi == 0.7) {
+      ++at_jump;
+      EXPECT_NEAR(p.panel_end(j), std::exp(-0.7), 1e-14);
+      EXPECT_NEAR(p.panel_start(j + 1), 2 * std::exp(-0.7), 1e-14);
+    }
+  }
+  EXPECT_EQ(at_jump, 1);
+}
+
 TEST(Quadrature, UnsupportedPointCountIsAnError) {
   EXPECT_FALSE(gauss_legendre_supported(9));
   EXPECT_TRUE(gauss_legendre_supported(20));

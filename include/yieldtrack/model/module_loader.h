@@ -24,4 +24,12 @@ namespace yieldtrack {
 
 void* module_symbol(const std::string& module, const std::string& symbol);
 
+// The table of functions a module hands out through `const Table* symbol()`
+// (the MPI and SQLite modules), called once per call of module_table.
+template <class Table>
+const Table& module_table(const std::string& module, const std::string& symbol) {
+  using Entry = const Table* (*)();
+  return *reinterpret_cast<Entry>(module_symbol(module, symbol))();
+}
+
 }  // namespace yieldtrack

@@ -58,6 +58,9 @@ class PanelInterpolant {
   double operator()(double x) const;
   double integral(double x) const;                   // int_lo^x of the interpolant
   double panel_integral(int panel, double x) const;  // int_{edges[panel]}^x, x in the panel
+  // The panel's polynomial at its two ends (P_n(-1) = (-1)^n, P_n(1) = 1).
+  double panel_start(int panel) const;
+  double panel_end(int panel) const;
   // alpha x + beta y for two interpolants on the same rule.
   static PanelInterpolant linear_combination(double alpha, const PanelInterpolant& x, double beta,
                                              const PanelInterpolant& y);
