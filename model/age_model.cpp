@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "model/formula_parser.h"
@@ -24,14 +25,23 @@ std::string join(const std::string& prefix, const std::string& key) {
   return prefix.empty() ? key : prefix + "." + key;
 }
 
-AgeModel resolve(const ModelSpec& spec, const Constants& constants) {
+// The model of `spec` with the functions mu, k, p given.
+AgeModel assemble(const ModelSpec& spec, AgeFunction mortality, AgeFunction birth_kernel,
+                  AgeFunction output_weight) {
   AgeModel model;
   model.age_max = spec.age_max;
-  model.mortality = make_function(spec.mortality, constants);
-  model.birth_kernel = make_function(spec.birth_kernel, constants);
-  model.output_weight = make_function(spec.output_weight, constants);
+  model.mortality = std::move(mortality);
+  model.birth_kernel = std::move(birth_kernel);
+  model.output_weight = std::move(output_weight);
   model.dilution_min = spec.dilution_min;
   model.dilution_max = spec.dilution_max;
+  return model;
+}
+
+AgeModel resolve(const ModelSpec& spec, const Constants& constants) {
+  AgeModel model = assemble(spec, make_function(spec.mortality, constants),
+                            make_function(spec.birth_kernel, constants),
+                            make_function(spec.output_weight, constants));
   model.constants = constants;
   return model;
 }
@@ -90,14 +100,7 @@ class CalibrationFamily {
 
   AgeModel at(double value) {
     value_ = value;
-    AgeModel model;
-    model.age_max = spec_.age_max;
-    model.mortality = functions_[0];
-    model.birth_kernel = functions_[1];
-    model.output_weight = functions_[2];
-    model.dilution_min = spec_.dilution_min;
-    model.dilution_max = spec_.dilution_max;
-    return model;
+    return assemble(spec_, functions_[0], functions_[1], functions_[2]);
   }
 
  private:

@@ -1,6 +1,6 @@
 // The module libyieldtrack_sqlite.so: SQLite's functions behind the table of
-// study/sqlite_module.h, which study/sqlite_loader.cpp opens when a sweep
-// opens its journal.
+// study/sqlite_module.h, which study/journal.cpp opens when a sweep opens its
+// journal.
 #include "study/sqlite_module.h"
 
 namespace {

@@ -175,13 +175,19 @@ class ReducedSelection {
     const double sigma_lo = std::max(1e-6, s_.target / s_.sigma_max) * s_.sigma_max;
     const double sigma_hi = (1 - 1e-6) * s_.sigma_max;
     if (!(sigma_lo < sigma_hi)) return std::nullopt;
-    auto outer = [&](double sigma) { return best_over_M(sigma).second; };
-    const double sigma =
-        boost::math::tools::brent_find_minima(outer, sigma_lo, sigma_hi, kBits).first;
-    const auto [log_M, value] = best_over_M(sigma);
-    if (!reducible_ || !(value < kInfeasible)) return std::nullopt;
-    const double M = std::exp(log_M);
-    return Triple{sigma, M, least_alpha1(SigmaFactors(*s_.c, sigma), M)};
+    // Brent returns the best sigma it evaluated; its ln M is kept, not searched again.
+    struct Best {
+      double sigma, log_M, value = kInfeasible;
+    } best{};
+    auto outer = [&](double sigma) {
+      const auto [log_M, value] = best_over_M(sigma);
+      if (value < best.value) best = {sigma, log_M, value};
+      return value;
+    };
+    boost::math::tools::brent_find_minima(outer, sigma_lo, sigma_hi, kBits);
+    if (!reducible_ || !(best.value < kInfeasible)) return std::nullopt;
+    const double M = std::exp(best.log_M);
+    return Triple{best.sigma, M, least_alpha1(SigmaFactors(*s_.c, best.sigma), M)};
   }
 
  private:

@@ -43,8 +43,8 @@ std::vector<double> panel_bounds(double lo, double hi, int panels,
 
 }  // namespace
 
-PanelRule::PanelRule(double lo, double hi, int panels, int points, std::vector<double> breakpoints)
-    : points_(points) {
+PanelRule::PanelRule(double lo, double hi, int panels, int points,
+                     std::vector<double> breakpoints) {
   if (!(hi > lo) || panels < 1 || points < 2)
     throw NumericalError("PanelRule: needs hi > lo, panels >= 1, points >= 2");
   const QuadratureRule reference = gauss_legendre_rule(-1.0, 1.0, 1, points);
@@ -71,13 +71,14 @@ PanelRule::PanelRule(double lo, double hi, int panels, int points, std::vector<d
   differentiation_ = slope.leftCols(points) * inverse;
   right_integration_ = (-left * inverse).rowwise() + w.transpose();
 
-  bounds_ = panel_bounds(lo, hi, panels, breakpoints);
-  const Eigen::Index count = static_cast<Eigen::Index>(bounds_.size() - 1) * points;
+  rule_.edges = panel_bounds(lo, hi, panels, breakpoints);
+  rule_.points = points;
+  const Eigen::Index count = static_cast<Eigen::Index>(rule_.panel_count()) * points;
   rule_.nodes.resize(count);
   rule_.weights.resize(count);
-  for (std::size_t p = 0; p + 1 < bounds_.size(); ++p) {
-    const double mid = 0.5 * (bounds_[p] + bounds_[p + 1]);
-    const double half = 0.5 * (bounds_[p + 1] - bounds_[p]);
+  for (int p = 0; p < rule_.panel_count(); ++p) {
+    const double mid = 0.5 * (rule_.edges[p] + rule_.edges[p + 1]);
+    const double half = 0.5 * (rule_.edges[p + 1] - rule_.edges[p]);
     rule_.nodes.segment(p * points, points) = (mid + half * x.array()).matrix();
     rule_.weights.segment(p * points, points) = half * w;
   }
@@ -85,10 +86,10 @@ PanelRule::PanelRule(double lo, double hi, int panels, int points, std::vector<d
 
 Eigen::VectorXd PanelRule::derivative(const Eigen::VectorXd& values) const {
   Eigen::VectorXd result(values.size());
-  for (std::size_t p = 0; p + 1 < bounds_.size(); ++p) {
-    const double half = 0.5 * (bounds_[p + 1] - bounds_[p]);
-    result.segment(p * points_, points_) =
-        differentiation_ * values.segment(p * points_, points_) / half;
+  const int n = rule_.points;
+  for (int p = 0; p < rule_.panel_count(); ++p) {
+    const double half = 0.5 * (rule_.edges[p + 1] - rule_.edges[p]);
+    result.segment(p * n, n) = differentiation_ * values.segment(p * n, n) / half;
   }
   return result;
 }
@@ -96,27 +97,13 @@ Eigen::VectorXd PanelRule::derivative(const Eigen::VectorXd& values) const {
 Eigen::VectorXcd PanelRule::tail_integral(const Eigen::VectorXcd& values) const {
   Eigen::VectorXcd result(values.size());
   std::complex<double> later = 0.0;  // integral over the panels after the current one
-  for (std::size_t p = bounds_.size() - 1; p-- > 0;) {
-    const double half = 0.5 * (bounds_[p + 1] - bounds_[p]);
-    const auto segment = values.segment(p * points_, points_);
-    result.segment(p * points_, points_) =
+  const int n = rule_.points;
+  for (int p = rule_.panel_count() - 1; p >= 0; --p) {
+    const double half = 0.5 * (rule_.edges[p + 1] - rule_.edges[p]);
+    const auto segment = values.segment(p * n, n);
+    result.segment(p * n, n) =
         (half * (right_integration_.cast<std::complex<double>>() * segment)).array() + later;
-    later += rule_.weights.segment(p * points_, points_).cast<std::complex<double>>().dot(segment);
-  }
-  return result;
-}
-
-// On panel p: int_{lo}^{a_i} f = (earlier panels) + int_{panel} f - int_{a_i}^{end} f.
-Eigen::VectorXd PanelRule::cumulative_integral(const Eigen::VectorXd& values) const {
-  Eigen::VectorXd result(values.size());
-  double earlier = 0.0;  // integral over the panels before the current one
-  for (std::size_t p = 0; p + 1 < bounds_.size(); ++p) {
-    const double half = 0.5 * (bounds_[p + 1] - bounds_[p]);
-    const auto segment = values.segment(p * points_, points_);
-    const double through = earlier + rule_.weights.segment(p * points_, points_).dot(segment);
-    result.segment(p * points_, points_) =
-        (through - half * (right_integration_ * segment).array()).matrix();
-    earlier = through;
+    later += rule_.weights.segment(p * n, n).cast<std::complex<double>>().dot(segment);
   }
   return result;
 }

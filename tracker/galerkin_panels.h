@@ -5,7 +5,6 @@
 // the degree (points - 1) interpolant of nodal values:
 //   derivative      f'(a_i)               D = V' V^{-1}
 //   tail integral   int_{a_i}^{hi} f(s) ds (later panels + int_{a_i}^{end} of the interpolant)
-//   cumulative      int_{lo}^{a_i} f(s) ds (earlier panels + the panel - int_{a_i}^{end})
 // with V_in = P_n(x_i) (Legendre), V^{-1} = diag((2n+1)/2) V^T diag(w) exactly
 // (discrete orthogonality at the Gauss nodes) and
 //   int_{-1}^{x} P_n = (P_{n+1}(x) - P_{n-1}(x)) / (2n+1),  n >= 1.
@@ -24,19 +23,18 @@ class PanelRule {
   // `panels` equal panels, split further at `breakpoints` inside (lo, hi).
   PanelRule(double lo, double hi, int panels, int points, std::vector<double> breakpoints);
 
+  // The composite rule with its panel structure (edges, points): its
+  // cumulative() gives int_{lo}^{a_i} f.
   const QuadratureRule& rule() const { return rule_; }
   const Eigen::VectorXd& nodes() const { return rule_.nodes; }
   const Eigen::VectorXd& weights() const { return rule_.weights; }
   Eigen::Index size() const { return rule_.nodes.size(); }
 
-  Eigen::VectorXd derivative(const Eigen::VectorXd& values) const;           // f'(a_i)
-  Eigen::VectorXcd tail_integral(const Eigen::VectorXcd& values) const;      // int_{a_i}^{hi} f
-  Eigen::VectorXd cumulative_integral(const Eigen::VectorXd& values) const;  // int_{lo}^{a_i} f
+  Eigen::VectorXd derivative(const Eigen::VectorXd& values) const;       // f'(a_i)
+  Eigen::VectorXcd tail_integral(const Eigen::VectorXcd& values) const;  // int_{a_i}^{hi} f
 
  private:
-  int points_ = 0;
-  std::vector<double> bounds_;  // panel boundaries
-  QuadratureRule rule_;
+  QuadratureRule rule_;                // nodes, weights, panel edges and points per panel
   Eigen::MatrixXd differentiation_;    // on [-1, 1]
   Eigen::MatrixXd right_integration_;  // R_ij = int_{x_i}^{1} l_j, on [-1, 1]
 };

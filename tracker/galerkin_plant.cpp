@@ -106,8 +106,7 @@ ModelNodes sample_model(const Equilibrium& equilibrium, const PanelRule& panels)
                sample(model.birth_kernel, a),
                {},
                {}};
-  m.survival =
-      (-equilibrium.dilution() * a - panels.cumulative_integral(m.mortality)).array().exp();
+  m.survival = (-equilibrium.dilution() * a - panels.rule().cumulative(m.mortality)).array().exp();
   m.xstar = m.survival * (equilibrium.profile(0.0) / equilibrium.survival(0.0));
   return m;
 }

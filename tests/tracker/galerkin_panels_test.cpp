@@ -35,7 +35,7 @@ TEST(GalerkinPanels, CumulativeIntegralAcrossAKink) {
   const PanelRule rule(0.0, 2.0, 4, 12, {0.7});
   const Eigen::VectorXd a = rule.nodes();
   const Eigen::VectorXd f = (a.array() - 0.7).abs() * (1.5 * a.array()).cos();
-  const Eigen::VectorXd integral = rule.cumulative_integral(f);
+  const Eigen::VectorXd integral = rule.rule().cumulative(f);
   // F(x) = int (x - 0.7) cos(1.5 x) dx = (x - 0.7) sin(1.5 x) / 1.5 + cos(1.5 x) / 2.25
   auto F = [](double x) { return (x - 0.7) * std::sin(1.5 * x) / 1.5 + std::cos(1.5 * x) / 2.25; };
   for (Eigen::Index i = 0; i < a.size(); ++i) {
