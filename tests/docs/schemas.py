@@ -21,6 +21,7 @@ import fnmatch
 import glob
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -50,6 +51,11 @@ TIMEOUT = 120
 class Checker:
     def __init__(self, root, cli, work):
         self.root, self.cli, self.work = os.path.abspath(root), os.path.abspath(cli), work
+        # Documents are read beside copies of their folders (relative paths resolve as
+        # for the originals), never written into the source tree that other tests read.
+        self.mirror = os.path.join(work, "source")
+        for folder in ("examples", os.path.join("tests", "docs", "schema_cases")):
+            shutil.copytree(os.path.join(self.root, folder), os.path.join(self.mirror, folder))
         self.schema_dir = os.path.join(root, "docs", "schema")
         self.failures = []
         self.schemas = {}
@@ -75,9 +81,12 @@ class Checker:
 
     # --- the readers -----------------------------------------------------
     def read(self, fmt, document, base_dir):
-        """Runs the reader of `fmt` on `document` (written into base_dir so
-        that relative paths resolve as for the original file). Returns
+        """Runs the reader of `fmt` on `document` (written into the copy of
+        base_dir so that relative paths resolve as for the original file). Returns
         (exit code, output, whether an output was written)."""
+        relative = os.path.relpath(base_dir, self.root)
+        if not relative.startswith(".."):
+            base_dir = os.path.join(self.mirror, relative)
         handle, path = tempfile.mkstemp(suffix=".json", dir=base_dir, prefix=".schema-case-")
         with os.fdopen(handle, "w", encoding="utf-8") as f:
             json.dump(document, f)
