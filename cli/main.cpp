@@ -1,6 +1,8 @@
 // yieldtrack: plan, verify and certify yield references for age-structured
 // chemostats. Exit codes: 0 success, 2 bad input (the message names the
 // field, the value and the rule), 1 internal or numerical failure.
+#include <malloc.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <exception>
@@ -14,6 +16,14 @@
 
 int main(int argc, char** argv) {
   using namespace yieldtrack;
+  // A command allocates and frees vectors of 100 KB to a few MB many times over
+  // (samples, series, plant tables). glibc's defaults hand every block above
+  // 128 KB to mmap and return freed memory above 128 KB to the system, so each
+  // such vector costs fresh, zero-filled pages (a page fault each, ~10 us on a
+  // virtual machine). Keeping them in the heap, and up to 64 MB of freed memory
+  // for reuse, saves ~80 page faults of a verify-tracking run.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
   CLI::App app{
       "yieldtrack: yield-reference planning, tracking verification and certification\n"
       "for age-structured chemostats (McKendrick-von Foerster model).\n\n"

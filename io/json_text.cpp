@@ -1,5 +1,6 @@
-// The text of Json::dump(indent), written straight into one string (see json_text.h).
+// The text of Json::dump(indent), written straight into a string or a stream (see json_text.h).
 #include <cmath>
+#include <ostream>
 
 #include <yieldtrack/io/json_text.h>
 
@@ -23,7 +24,24 @@ void append_string(std::string& out, const std::string& s) {
   out += '"';
 }
 
-void append_value(std::string& out, const Json& json, int indent, int depth) {
+// The text goes into `out`; with a stream, every finished element moves it
+// there once it holds kChunk bytes, so that a large document is never held whole.
+constexpr std::size_t kChunk = 1 << 15;
+
+struct Writer {
+  std::string& out;
+  std::ostream* stream;
+  int indent;
+
+  void pass_on() {
+    if (stream == nullptr || out.size() < kChunk) return;
+    stream->write(out.data(), static_cast<std::streamsize>(out.size()));
+    out.clear();
+  }
+  void value(const Json& json, int depth);
+};
+
+void Writer::value(const Json& json, int depth) {
   switch (json.type()) {
     case Json::value_t::object:
     case Json::value_t::array: {
@@ -42,7 +60,8 @@ void append_value(std::string& out, const Json& json, int indent, int depth) {
           append_string(out, it.key());
           out += ": ";
         }
-        append_value(out, *it, indent, depth + 1);
+        value(*it, depth + 1);
+        pass_on();
       }
       out += '\n';
       out.append(static_cast<std::size_t>(indent) * depth, ' ');
@@ -76,8 +95,16 @@ void append_json_number(std::string& out, double x) {
 
 std::string json_text(const Json& json, int indent) {
   std::string out;
-  append_value(out, json, indent, 0);
+  Writer{out, nullptr, indent}.value(json, 0);
   return out;
+}
+
+void write_json_text(std::ostream& stream, const Json& json, int indent) {
+  std::string out;
+  out.reserve(2 * kChunk);
+  Writer{out, &stream, indent}.value(json, 0);
+  out += '\n';
+  stream.write(out.data(), static_cast<std::streamsize>(out.size()));
 }
 
 }  // namespace yieldtrack::io

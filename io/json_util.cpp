@@ -195,13 +195,9 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 }
 
 void write_json_atomically(const std::filesystem::path& path, const Json& json) {
-  // Laid out as dump(2) into one string (json_text.h), then one write: nlohmann's
+  // Laid out as dump(2) (json_text.h) and written in 32 KiB pieces: nlohmann's
   // stream adapter costs one ostream::write (with its sentry) per token.
-  std::string text = json_text(json, 2);
-  text += '\n';
-  write_stream_atomically(path, [&](std::ostream& out) {
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  });
+  write_stream_atomically(path, [&](std::ostream& out) { write_json_text(out, json, 2); });
 }
 
 ObjectReader::ObjectReader(const Json& json, std::string path)

@@ -3,33 +3,11 @@
 #include <cmath>
 #include <complex>
 
+#include "model/polynomial_roots.h"
 #include <yieldtrack/model/bspline_reference.h>
 #include <yieldtrack/model/errors.h>
 
 namespace yieldtrack {
-
-namespace {
-
-// Real roots in [0, 1] of the polynomial sum_i a_i x^i (companion matrix).
-std::vector<double> unit_interval_roots(Eigen::VectorXd a) {
-  const double scale = a.cwiseAbs().maxCoeff();
-  if (!(scale > 0.0)) return {};
-  int degree = static_cast<int>(a.size()) - 1;
-  while (degree > 0 && std::abs(a[degree]) <= 1e-13 * scale) --degree;
-  if (degree == 0) return {};
-  Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(degree, degree);
-  for (int i = 1; i < degree; ++i) companion(i, i - 1) = 1.0;
-  for (int i = 0; i < degree; ++i) companion(i, degree - 1) = -a[i] / a[degree];
-  const Eigen::VectorXcd roots =
-      Eigen::EigenSolver<Eigen::MatrixXd>(companion, false).eigenvalues();
-  std::vector<double> result;
-  for (const auto& r : roots)
-    if (std::abs(r.imag()) < 1e-9 && r.real() >= -1e-12 && r.real() <= 1 + 1e-12)
-      result.push_back(std::clamp(r.real(), 0.0, 1.0));
-  return result;
-}
-
-}  // namespace
 
 BsplineLogReference::BsplineLogReference(BsplineBasis basis, Eigen::VectorXd parameters)
     : basis_(std::move(basis)), parameters_(std::move(parameters)) {

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "model/polynomial_roots.h"
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/references.h>
 
@@ -84,6 +85,27 @@ double PolynomialTransitionReference::derivative(double t) const {
 std::pair<double, double> PolynomialTransitionReference::value_and_log_derivative(double t) const {
   double y = transition_value(from_, to_, duration_, t);
   return {y, transition_derivative(from_, to_, duration_, t) / y};
+}
+
+// In s = t/tD: P(s) = y0 + d (10 s^3 - 15 s^4 + 6 s^5), d = yD - y0,
+// P' = 30 d s^2 (1 - s)^2, P'' = 60 d s (1 - s)(1 - 2 s), v' = P'/(tD P).
+// v' = 0 at both ends and after tD; inside, its extrema are the roots of
+//   P'' P - P'^2 = s (1 - s) r(s),  r = 60 d (1 - 2 s) P - 900 d^2 s^3 (1 - s)^3,
+// a polynomial of degree 6.
+std::optional<std::pair<double, double>> PolynomialTransitionReference::exact_log_derivative_range()
+    const {
+  const double d = to_ - from_;
+  const Eigen::VectorXd P = (Eigen::VectorXd(6) << from_, 0, 0, 10 * d, -15 * d, 6 * d).finished();
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(7);
+  r.head(6) += 60 * d * P;
+  r.tail(6) -= 120 * d * P;
+  r.segment(3, 4) -= 900 * d * d * Eigen::Vector4d(1, -3, 3, -1);
+  double lo = 0.0, hi = 0.0;
+  for (double s : unit_interval_roots(r)) {
+    const double v = derivative(s * duration_) / value(s * duration_);
+    lo = std::min(lo, v), hi = std::max(hi, v);
+  }
+  return std::make_pair(lo, hi);
 }
 
 }  // namespace yieldtrack

@@ -2,6 +2,7 @@
 #include <boost/math/tools/minima.hpp>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <sstream>
 
 #include <yieldtrack/model/errors.h>
@@ -168,6 +169,32 @@ void settle_proof(ValidityReport& r, const std::string& smoothness_defect) {
   r.checked_window = {0.0, r.proven ? kInfinity : r.checked_until};
 }
 
+// Without exact bounds inside the limits: sup and inf of v' from the samples
+// (each local extremum refined), overridden by the exact range where there is
+// one, and the intervals where v' leaves the limits.
+std::vector<std::pair<double, double>> sampled_range_and_violations(
+    ValidityReport& r, const YieldReference& reference, double end, const ValidityOptions& options,
+    const std::optional<std::pair<double, double>>& exact) {
+  Sampled s = sample(reference, end, end > 0 ? options.samples : 0);
+  auto [t_max, sup] = refined_extremum(reference, s, 1.0);
+  auto [t_min, inf] = refined_extremum(reference, s, -1.0);
+  if (reference.tail().kind == ReferenceTail::Kind::kConstantAfter) {
+    sup = std::max(sup, 0.0);
+    inf = std::min(inf, 0.0);
+  }
+  if (exact) std::tie(inf, sup) = *exact;
+  r.sup_ratio = sup;
+  r.inf_ratio = inf;
+  auto outside = [&](double v) { return v >= r.limit_upper || v <= r.limit_lower; };
+  auto violates = [&](double t) { return outside(checked_ratio(reference, t)); };
+  std::vector<double> extra;
+  for (double t : {t_max, t_min}) {
+    if (violates(t)) extra.push_back(t);
+  }
+  return end > 0 ? violation_intervals(s, outside, violates, extra)
+                 : std::vector<std::pair<double, double>>{};
+}
+
 }  // namespace
 
 ValidityReport check_validity(const YieldReference& reference, double equilibrium_dilution,
@@ -184,30 +211,18 @@ ValidityReport check_validity(const YieldReference& reference, double equilibriu
     throw InputError("reference", format_number(end), "a periodic reference needs a period > 0");
   }
   r.checked_until = end;
-  Sampled s = sample(reference, end, end > 0 ? options.samples : 0);
-  auto [t_max, sup] = refined_extremum(reference, s, 1.0);
-  auto [t_min, inf] = refined_extremum(reference, s, -1.0);
-  bool constant_tail = tail.kind == ReferenceTail::Kind::kConstantAfter;
-  if (constant_tail) {
-    sup = std::max(sup, 0.0);
-    inf = std::min(inf, 0.0);
-  }
-  auto exact = reference.exact_log_derivative_range();
+  const auto exact = reference.exact_log_derivative_range();
   r.exhaustive = exact.has_value() || tail.kind != ReferenceTail::Kind::kUnbounded;
-  if (exact) std::tie(inf, sup) = *exact;
-  r.sup_ratio = sup;
-  r.inf_ratio = inf;
-  r.margin_lower = r.limit_upper - sup;
-  r.margin_upper = inf - r.limit_lower;
-
-  auto outside = [&](double v) { return v >= r.limit_upper || v <= r.limit_lower; };
-  auto violates = [&](double t) { return outside(checked_ratio(reference, t)); };
-  std::vector<double> extra;
-  for (double t : {t_max, t_min}) {
-    if (violates(t)) extra.push_back(t);
+  const bool exactly_inside =
+      exact && exact->first > r.limit_lower && exact->second < r.limit_upper;
+  if (exactly_inside) {  // no violation to locate: the exact range is the whole answer
+    std::tie(r.inf_ratio, r.sup_ratio) = *exact;
+  } else {
+    r.violations = sampled_range_and_violations(r, reference, end, options, exact);
   }
-  r.violations = end > 0 ? violation_intervals(s, outside, violates, extra)
-                         : std::vector<std::pair<double, double>>{};
+  r.margin_lower = r.limit_upper - r.sup_ratio;
+  r.margin_upper = r.inf_ratio - r.limit_lower;
+  const bool constant_tail = tail.kind == ReferenceTail::Kind::kConstantAfter;
   bool tail_violates = constant_tail && (0.0 >= r.limit_upper || 0.0 <= r.limit_lower);
   if (tail_violates) r.violations.emplace_back(end, kInfinity);
   bool periodic = tail.kind == ReferenceTail::Kind::kPeriodic;
@@ -221,7 +236,7 @@ ValidityReport check_validity(const YieldReference& reference, double equilibriu
   } else {
     r.t_crit = r.violations.back().second;
   }
-  r.in_class = r.violations.empty() && sup < r.limit_upper && inf > r.limit_lower;
+  r.in_class = r.violations.empty() && r.sup_ratio < r.limit_upper && r.inf_ratio > r.limit_lower;
   settle_proof(r, reference.smoothness_defect());
   r.message = describe(r);
   if (open_end) r.message += " (still violated at the end of the checked interval)";

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include <yieldtrack/io/json_text.h>
@@ -68,6 +69,22 @@ TEST(JsonText, SameTextAsDumpForEveryKindOfValue) {
   EXPECT_EQ(json_text(json, 4), json.dump(4));
   EXPECT_EQ(json_text(Json(2.5)), "2.5");
   EXPECT_EQ(Json::parse(json_text(json)), json);
+}
+
+// A document many times the 32 KiB piece write_json_text hands on at a time:
+// the pieces join up to the text of dump(2), nothing lost or doubled at the seams.
+TEST(JsonText, StreamedInPiecesSameTextAsDump) {
+  Json series = Json::object();
+  for (const char* name : {"t", "y", "z"}) {
+    Json values = Json::array();
+    for (int i = 0; i < 5000; ++i) values.push_back(std::sin(0.37 * i) * std::exp(0.01 * i));
+    series[name] = values;
+  }
+  const Json json = {{"series", series}, {"note", "after the series"}, {"count", 5000}};
+  std::ostringstream stream;
+  write_json_text(stream, json, 2);
+  ASSERT_GT(stream.str().size(), std::size_t{4} << 15);
+  EXPECT_EQ(stream.str(), json.dump(2) + "\n");
 }
 
 TEST(JsonText, InvalidUtf8IsRejectedAsByDump) {

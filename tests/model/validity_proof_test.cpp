@@ -7,11 +7,13 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <tuple>
 
 #include "input_error.h"
 #include <yieldtrack/model/bspline_reference.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/formula_reference.h>
+#include <yieldtrack/model/references.h>
 #include <yieldtrack/model/validity.h>
 
 namespace yieldtrack {
@@ -25,6 +27,39 @@ ValidityReport paper_check(const YieldReference& r, const ValidityOptions& o = {
 ReferenceTail unbounded() { return {ReferenceTail::Kind::kUnbounded, 0.0}; }
 
 using testing::input_error;
+
+// The exact range of the polynomial transition (roots of y'' y - y'^2) against
+// a search that knows nothing of them: v' on a grid of 200,001 points, the best
+// point refined by golden sections. Rising and falling transitions.
+TEST(ValidityProof, TransitionExactRangeMatchesADenseSearch) {
+  for (auto [from, to, duration] : {std::tuple{1.0, 3.0, 5.0},
+                                    {3.0, 1.0, 5.0},
+                                    {0.2, 9.0, 2.0},
+                                    {5.0, 0.05, 30.0},
+                                    {2.0, 2.0, 1.0}}) {
+    const PolynomialTransitionReference y(from, to, duration);
+    const auto v = [&](double t) { return y.derivative(t) / y.value(t); };
+    const double sign = to >= from ? 1.0 : -1.0;
+    const auto g = [&](double t) { return sign * v(t); };  // the extremum is a maximum of g
+    int best = 0;
+    const int n = 200000;
+    for (int i = 1; i <= n; ++i)
+      if (g(duration * i / n) > g(duration * best / n)) best = i;
+    double a = duration * std::max(best - 1, 0) / n, b = duration * std::min(best + 1, n) / n;
+    for (int k = 0; k < 100; ++k) {
+      const double m1 = b - 0.618033988749895 * (b - a), m2 = a + 0.618033988749895 * (b - a);
+      if (g(m1) < g(m2)) {
+        a = m1;
+      } else {
+        b = m2;
+      }
+    }
+    const double extreme = v(0.5 * (a + b));
+    const auto [lo, hi] = *y.exact_log_derivative_range();
+    EXPECT_NEAR(sign > 0 ? hi : lo, extreme, 1e-13 * (1 + std::abs(extreme)));
+    EXPECT_EQ(sign > 0 ? lo : hi, 0.0);  // v' = 0 at both ends and after the duration
+  }
+}
 
 TEST(ValidityProof, UnboundedFormulaIsNotProvenOnItsWindow) {
   const ReferencePtr y =

@@ -67,6 +67,9 @@ class PolynomialTransitionReference : public YieldReference {
   double derivative(double t) const override;
   std::pair<double, double> value_and_log_derivative(double t) const override;
   ReferenceTail tail() const override { return {ReferenceTail::Kind::kConstantAfter, duration_}; }
+  // inf and sup of v' = y'/y: 0 and the value at the interior roots of
+  // y'' y - y'^2 (a polynomial of degree 8 in t/tD).
+  std::optional<std::pair<double, double>> exact_log_derivative_range() const override;
   std::string type() const override { return "polynomial_transition"; }
 
  private:
