@@ -103,11 +103,12 @@ int run(const VerifyTrackingArguments& o) {
   certify.known_asymptotic_rate = result.asymptotic_rate;  // its spectrum is searched once
   const Certificate certificate =
       certify_scenario(scenario, certify, &result.validity).certificate;  // Theorem 1
-  io::Json json = io::verification_output_json(result, scenario, certificate);
+  // The series go from their vectors straight into the file (no Json copy).
+  io::Json json = io::verification_output_json(result, scenario, certificate, false);
   const std::string contradiction = certificate_contradiction(certificate, scenario, result.run);
   if (!contradiction.empty()) json["warnings"].push_back(contradiction);
   if (!o.csv.empty()) io::write_file_atomically(o.csv, io::series_to_csv(result));
-  io::write_json_atomically(o.output, json);
+  io::write_json_atomically(o.output, json, io::series_number_arrays(json, result));
   print_summary(result, scenario);
   std::cout << "  " << certificate_summary(certificate, certificate_coverage(scenario)) << "\n";
   if (!contradiction.empty()) {

@@ -17,8 +17,8 @@ Json certificate_coverage_to_json(const CertificateCoverage& coverage) {
 }
 
 Json verification_output_json(const VerificationResult& result, const Scenario& scenario,
-                              const Certificate& certificate) {
-  Json json = verification_to_json(result, scenario);
+                              const Certificate& certificate, bool series_values) {
+  Json json = verification_to_json(result, scenario, series_values);
   add_certificate(json, certificate_to_json(certificate));
   json["certificate_covers"] = certificate_coverage_to_json(certificate_coverage(scenario));
   return json;

@@ -1,4 +1,5 @@
 // The text of Json::dump(indent), written straight into a string or a stream (see json_text.h).
+#include <algorithm>
 #include <cmath>
 #include <ostream>
 
@@ -24,6 +25,15 @@ void append_string(std::string& out, const std::string& s) {
   out += '"';
 }
 
+constexpr std::size_t kNumberChars = 64;
+
+// The text of x as Json(x).dump() writes it, into `buffer` (kNumberChars):
+// nlohmann's own shortest form (Grisu2) and layout; NaN and infinities as null.
+char* number_chars(char* buffer, double x) {
+  if (!std::isfinite(x)) return std::copy_n("null", 4, buffer);
+  return nlohmann::detail::to_chars(buffer, buffer + kNumberChars, x);
+}
+
 // The text goes into `out`; with a stream, every finished element moves it
 // there once it holds kChunk bytes, so that a large document is never held whole.
 constexpr std::size_t kChunk = 1 << 15;
@@ -32,6 +42,7 @@ struct Writer {
   std::string& out;
   std::ostream* stream;
   int indent;
+  const NumberArrays* arrays = nullptr;
 
   void pass_on() {
     if (stream == nullptr || out.size() < kChunk) return;
@@ -39,9 +50,38 @@ struct Writer {
     out.clear();
   }
   void value(const Json& json, int depth);
+  void numbers(const std::vector<double>& values, int depth);
+  const std::vector<double>* numbers_of(const Json& json) const {
+    if (arrays == nullptr || !json.is_array() || !json.empty()) return nullptr;
+    for (const auto& [placeholder, values] : *arrays)
+      if (placeholder == &json) return values;
+    return nullptr;
+  }
 };
 
+// [x0, x1, ...] one number a line, as value() lays out a Json array of them.
+void Writer::numbers(const std::vector<double>& values, int depth) {
+  if (values.empty()) {
+    out += "[]";
+    return;
+  }
+  const std::size_t margin = static_cast<std::size_t>(indent) * (depth + 1);
+  const std::string separator = ",\n" + std::string(margin, ' ');
+  out += "[\n";
+  out.append(margin, ' ');
+  char digits[kNumberChars];
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i > 0) out += separator;
+    out.append(digits, static_cast<std::size_t>(number_chars(digits, values[i]) - digits));
+    if (i % 512 == 511) pass_on();
+  }
+  out += '\n';
+  out.append(static_cast<std::size_t>(indent) * depth, ' ');
+  out += ']';
+}
+
 void Writer::value(const Json& json, int depth) {
+  if (const std::vector<double>* values = numbers_of(json)) return numbers(*values, depth);
   switch (json.type()) {
     case Json::value_t::object:
     case Json::value_t::array: {
@@ -83,14 +123,8 @@ void Writer::value(const Json& json, int depth) {
 }  // namespace
 
 void append_json_number(std::string& out, double x) {
-  if (!std::isfinite(x)) {
-    out += "null";
-    return;
-  }
-  // nlohmann's own shortest form (Grisu2) and layout, as dump() writes it.
-  char buffer[64];
-  const char* end = nlohmann::detail::to_chars(buffer, buffer + sizeof buffer, x);
-  out.append(buffer, static_cast<std::size_t>(end - buffer));
+  char digits[kNumberChars];
+  out.append(digits, static_cast<std::size_t>(number_chars(digits, x) - digits));
 }
 
 std::string json_text(const Json& json, int indent) {
@@ -99,10 +133,11 @@ std::string json_text(const Json& json, int indent) {
   return out;
 }
 
-void write_json_text(std::ostream& stream, const Json& json, int indent) {
+void write_json_text(std::ostream& stream, const Json& json, int indent,
+                     const NumberArrays& arrays) {
   std::string out;
   out.reserve(2 * kChunk);
-  Writer{out, &stream, indent}.value(json, 0);
+  Writer{out, &stream, indent, &arrays}.value(json, 0);
   out += '\n';
   stream.write(out.data(), static_cast<std::streamsize>(out.size()));
 }

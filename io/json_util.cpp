@@ -194,10 +194,11 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
   write_stream_atomically(path, [&](std::ostream& out) { out << text; });
 }
 
-void write_json_atomically(const std::filesystem::path& path, const Json& json) {
+void write_json_atomically(const std::filesystem::path& path, const Json& json,
+                           const NumberArrays& arrays) {
   // Laid out as dump(2) (json_text.h) and written in 32 KiB pieces: nlohmann's
   // stream adapter costs one ostream::write (with its sentry) per token.
-  write_stream_atomically(path, [&](std::ostream& out) { write_json_text(out, json, 2); });
+  write_stream_atomically(path, [&](std::ostream& out) { write_json_text(out, json, 2, arrays); });
 }
 
 ObjectReader::ObjectReader(const Json& json, std::string path)

@@ -98,13 +98,27 @@ Json metrics_to_json(const TrackingMetrics& m) {
           {"saturation_fraction", m.saturation_fraction}};
 }
 
-Json verification_to_json(const VerificationResult& r, const Scenario& s) {
+namespace {
+
+// The keys of "series" and the vectors they hold.
+constexpr std::pair<const char*, std::vector<double> ClosedLoopResult::*> kSeries[] = {
+    {"t", &ClosedLoopResult::t},
+    {"y", &ClosedLoopResult::y},
+    {"y_ref", &ClosedLoopResult::y_ref},
+    {"dilution", &ClosedLoopResult::dilution},
+    {"z1", &ClosedLoopResult::z1},
+    {"z2", &ClosedLoopResult::z2},
+    {"log_error", &ClosedLoopResult::log_error}};
+
+}  // namespace
+
+Json verification_to_json(const VerificationResult& r, const Scenario& s, bool series_values) {
   const ClosedLoopResult& run = r.run;
   Json out;
   out["plant"] = plant_to_json(r, s);
-  out["series"] = {
-      {"t", run.t},   {"y", run.y},   {"y_ref", run.y_ref},        {"dilution", run.dilution},
-      {"z1", run.z1}, {"z2", run.z2}, {"log_error", run.log_error}};
+  Json& series = out["series"] = Json::object();
+  for (const auto& [key, member] : kSeries)
+    series[key] = series_values ? Json(run.*member) : Json::array();
   out["metrics"] = metrics_to_json(r.metrics);
   out["validity"] = validity_to_json(r.validity);
   out["initial_profile"] = {{"a3_ok", r.a3.ok},
@@ -126,6 +140,13 @@ Json verification_to_json(const VerificationResult& r, const Scenario& s) {
   out["asymptotic_rate"] = asymptotic_rate_to_json(r.asymptotic_rate);
   out["certificate"] = nullptr;
   return out;
+}
+
+NumberArrays series_number_arrays(const Json& result, const VerificationResult& r) {
+  NumberArrays arrays;
+  for (const auto& [key, member] : kSeries)
+    arrays.emplace_back(&result.at("series").at(key), &(r.run.*member));
+  return arrays;
 }
 
 void add_certificate(Json& result, Json certificate) {

@@ -87,6 +87,26 @@ TEST(JsonText, StreamedInPiecesSameTextAsDump) {
   EXPECT_EQ(stream.str(), json.dump(2) + "\n");
 }
 
+// Placeholders filled from vectors at any depth (an empty vector, a nested
+// array, a placeholder next to a real empty array) read as the full document.
+TEST(JsonText, NumberArraysFromVectorsSameTextAsTheirJson) {
+  const std::vector<double> t{0.0, 0.01, 0.25, 1e-7, -3.5e20}, none, one{2.0};
+  Json full = {{"series", {{"t", t}, {"none", none}, {"deep", {{"one", one}}}}},
+               {"empty", Json::array()}};
+  Json sparse = {
+      {"series",
+       {{"t", Json::array()}, {"none", Json::array()}, {"deep", {{"one", Json::array()}}}}},
+      {"empty", Json::array()}};
+  const NumberArrays arrays{{&sparse["series"]["t"], &t},
+                            {&sparse["series"]["none"], &none},
+                            {&sparse["series"]["deep"]["one"], &one}};
+  for (int indent : {2, 4}) {
+    std::ostringstream stream;
+    write_json_text(stream, sparse, indent, arrays);
+    EXPECT_EQ(stream.str(), full.dump(indent) + "\n");
+  }
+}
+
 TEST(JsonText, InvalidUtf8IsRejectedAsByDump) {
   const Json json = {{"bad", std::string("\xff")}};
   EXPECT_THROW(json_text(json), Json::type_error);

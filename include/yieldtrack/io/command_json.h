@@ -22,8 +22,9 @@
 namespace yieldtrack::io {
 
 Json certificate_coverage_to_json(const CertificateCoverage& coverage);
+// series_values: as verification_to_json (io/result_json.h).
 Json verification_output_json(const VerificationResult& result, const Scenario& scenario,
-                              const Certificate& certificate);
+                              const Certificate& certificate, bool series_values = true);
 // `series`: also the V series of the Lyapunov check.
 Json certify_output_json(const ScenarioCertificate& result, const std::string& source, bool series);
 Json tuning_output_json(const TuningResult& result, const std::string& source);

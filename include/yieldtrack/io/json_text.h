@@ -22,7 +22,9 @@ std::string json_text(const Json& json, int indent = 2);
 
 // Writes json_text(json, indent) and a newline to `stream`, in pieces of about
 // 32 KiB: a document of any size costs the memory of one piece.
-void write_json_text(std::ostream& stream, const Json& json, int indent = 2);
+// `arrays`: placeholders written with the numbers of their vectors (json_util.h).
+void write_json_text(std::ostream& stream, const Json& json, int indent = 2,
+                     const NumberArrays& arrays = {});
 
 // Appends the JSON text of the double x, as Json(x).dump() writes it.
 void append_json_number(std::string& out, double x);

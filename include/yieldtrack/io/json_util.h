@@ -36,7 +36,12 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 // The same for text produced by `write` straight into the temporary file.
 void write_stream_atomically(const std::filesystem::path& path,
                              const std::function<void(std::ostream&)>& write);
-void write_json_atomically(const std::filesystem::path& path, const Json& json);
+// Arrays of numbers a writer takes from vectors instead of from the document:
+// the document holds an empty array in the place of each (a placeholder whose
+// address is the key), so that a long series is never copied into Json values.
+using NumberArrays = std::vector<std::pair<const Json*, const std::vector<double>*>>;
+void write_json_atomically(const std::filesystem::path& path, const Json& json,
+                           const NumberArrays& arrays = {});
 
 // A view of one JSON object with its path, that rejects unknown keys.
 //   ObjectReader r(json, "model");

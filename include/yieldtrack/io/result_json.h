@@ -25,7 +25,13 @@ Json validity_to_json(const ValidityReport& report);
 // {"type"} and, for a table reference, "fit" (io/table_reference.h).
 Json reference_to_result_json(const YieldReference& reference);
 Json metrics_to_json(const TrackingMetrics& metrics);
-Json verification_to_json(const VerificationResult& result, const Scenario& scenario);
+// series_values = false: "series" holds empty arrays, placeholders for the
+// vectors of series_number_arrays() (a writer takes the numbers from them).
+Json verification_to_json(const VerificationResult& result, const Scenario& scenario,
+                          bool series_values = true);
+// The placeholders of `result` (verification_to_json(..., false)) and r's series;
+// valid while both live and `result` keeps its "series" entries.
+NumberArrays series_number_arrays(const Json& result, const VerificationResult& r);
 // The place for the certificate section (another module computes it).
 void add_certificate(Json& result, Json certificate);
 // CSV: t,y,y_ref,dilution,z1,z2,log_error (and residual for galerkin).
