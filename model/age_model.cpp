@@ -178,14 +178,16 @@ void require_finite_on_ages(const AgeFunction& f, double age_max, const std::str
   constexpr int kSamples = 1024;
   auto check = [&](double a) {
     const double value = f(a);
-    if (!std::isfinite(value))
-      throw InputError(
-          field, format_number(value) + " at a = " + format_number(a),
-          "must be a finite number at every age in [0, " + format_number(age_max) + "]");
+    if (!std::isfinite(value)) throw not_finite_on_ages(field, value, a, age_max);
   };
   for (int i = 0; i <= kSamples; ++i) check(age_max * i / kSamples);
   for (double a : f.breakpoints())
     if (a >= 0 && a <= age_max) check(a);
+}
+
+InputError not_finite_on_ages(const std::string& field, double value, double a, double age_max) {
+  return InputError(field, format_number(value) + " at a = " + format_number(a),
+                    "must be a finite number at every age in [0, " + format_number(age_max) + "]");
 }
 
 std::optional<double> unresolved_positive_age(const AgeFunction& f, double age_max) {

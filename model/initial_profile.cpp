@@ -20,6 +20,7 @@
 #include <cstdio>
 #include <limits>
 
+#include <yieldtrack/model/age_model.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/initial_profile.h>
 #include <yieldtrack/model/number_text.h>
@@ -56,7 +57,8 @@ struct ProfileMinimum {
   double negative_from = 0, negative_to = 0;  // first and last grid point with x0 < 0
 };
 
-// Minimum of x0 on a fine grid (plus breakpoints), refined by Brent's method.
+// Minimum of x0 on a fine grid (plus breakpoints), refined by Brent's method;
+// InputError where x0 is not finite on that grid (which includes a = 0 and A).
 ProfileMinimum minimum_of(const AgeFunction& x0, double age_max) {
   const int n = 2000;
   std::vector<double> grid = x0.breakpoints();
@@ -68,10 +70,7 @@ ProfileMinimum minimum_of(const AgeFunction& x0, double age_max) {
   std::size_t best = 0;
   for (std::size_t i = 0; i < grid.size(); ++i) {
     const double v = x0(grid[i]);
-    if (!std::isfinite(v))
-      throw InputError("initial_profile", x0.description(),
-                       "must be finite on [0, A]; at a = " + format_number(grid[i]) + " it is " +
-                           format_number(v));
+    if (!std::isfinite(v)) throw not_finite_on_ages("initial_profile", v, grid[i], age_max);
     if (v < m.value) m.value = v, m.where = grid[i], best = i;
     if (v < 0) {
       if (!negative) m.negative_from = grid[i];
@@ -92,7 +91,6 @@ ProfileMinimum minimum_of(const AgeFunction& x0, double age_max) {
 
 A3Check check_a3(const Equilibrium& equilibrium, const AgeFunction& x0, double tolerance) {
   const AgeModel& model = equilibrium.model();
-  require_finite_on_ages(x0, model.age_max, "initial_profile");
   const QuadratureRule rule = profile_rule(equilibrium, x0.breakpoints());
   A3Check check;
   const ProfileMinimum m = minimum_of(x0, model.age_max);

@@ -14,6 +14,7 @@
 #include <string>
 
 #include <yieldtrack/model/age_function.h>
+#include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/units.h>
 
 namespace yieldtrack {
@@ -68,6 +69,8 @@ AgeModel build_model(const ModelSpec& spec);
 // not finite, among a = 0, A, the table nodes and 1025 equally spaced ages
 // (a sampled check: a formula singular only between the samples is not seen).
 void require_finite_on_ages(const AgeFunction& f, double age_max, const std::string& field);
+// The error require_finite_on_ages() throws for `value` at age a.
+InputError not_finite_on_ages(const std::string& field, double value, double a, double age_max);
 
 // When a quadrature on [0, A] finds int f = 0: an age a = A 2^{-j}
 // (j = 1..60) where f(a) > 0, so that the error can say the quadrature does
