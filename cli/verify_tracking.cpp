@@ -97,10 +97,13 @@ int run(const VerifyTrackingArguments& o) {
   io::enforce_limits(estimate, {}, o.allow_large_run);
   const RunProgress progress("verify-tracking", estimate);
   progress.step("closed loop on the " + scenario.plant.plant + " plant");
-  VerificationResult result = verify_tracking(scenario, {o.compare});
+  // The equilibria, x0 and the plant once, for the run and the certificate.
+  const auto precomputed = std::make_shared<const PrecomputedPlant>(precompute_plant(scenario));
+  VerificationResult result = verify_tracking(scenario, {o.compare, precomputed});
   progress.step("certificate (Theorem 1) and outputs");
   ScenarioCertificateOptions certify;
   certify.known_asymptotic_rate = result.asymptotic_rate;  // its spectrum is searched once
+  certify.known_plant_equilibrium = precomputed->simulated;
   const Certificate certificate =
       certify_scenario(scenario, certify, &result.validity).certificate;  // Theorem 1
   // The series go from their vectors straight into the file (no Json copy).

@@ -49,7 +49,11 @@ ScenarioCertificate certify_scenario(const Scenario& scenario,
   if (!scenario.reference) throw InputError("reference", "", "is required");
   validate_controller(scenario.controller);
   ScenarioCertificate out;
-  Equilibrium plant = Equilibrium::compute(scenario.simulated_model());
+  const std::shared_ptr<const Equilibrium> plant_equilibrium =
+      options.known_plant_equilibrium
+          ? options.known_plant_equilibrium
+          : std::make_shared<const Equilibrium>(Equilibrium::compute(scenario.simulated_model()));
+  const Equilibrium& plant = *plant_equilibrium;
   CertificateModel model = scenario_certificate_model(scenario, plant);
   out.validity = plant_validity(scenario, model, known_validity);
   out.certificate = compute_certificate(model, certificate_reference(out.validity),

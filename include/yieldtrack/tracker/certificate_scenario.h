@@ -16,6 +16,7 @@
 // Thread safety: the functions keep no state and are safe to call from any thread.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +34,9 @@ struct ScenarioCertificateOptions {
   // The sharp rate when already computed for this scenario's plant model and
   // controller (VerificationResult::asymptotic_rate): its spectrum is not searched again.
   std::optional<AsymptoticRate> known_asymptotic_rate;
+  // The equilibrium of scenario.simulated_model() when already computed
+  // (PrecomputedPlant::simulated); null: computed.
+  std::shared_ptr<const Equilibrium> known_plant_equilibrium;
 };
 
 struct ScenarioCertificate {
