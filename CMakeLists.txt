@@ -108,7 +108,40 @@ function(yieldtrack_module name)
   target_link_options(${name} PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
 endfunction()
 yieldtrack_module(yieldtrack_ipopt planner/ipopt_adapter.cpp planner/ipopt_module.cpp)
-target_link_libraries(yieldtrack_ipopt PRIVATE yieldtrack_model PkgConfig::IPOPT)
+# The Ipopt module holds Ipopt, MUMPS, SCOTCH, LAPACK, BLAS and its own hidden
+# copy of libstdc++, linked from their archives: opening it loads two shared
+# libraries (libgfortran and libquadmath; Debian's libgfortran.a uses
+# local-exec thread-local storage) instead of thirteen. libstdc++ must be static
+# because libipopt.a refers to libstdc++'s stream vtables directly. The archives
+# come with coinor-libipopt-dev, libmumps-seq-dev, liblapack-dev, libblas-dev and
+# libscotch-dev; if one is missing the module links the shared libraries.
+option(YIELDTRACK_STATIC_IPOPT
+       "Link Ipopt and its numerical libraries into libyieldtrack_ipopt.so from their archives" ON)
+set(yieldtrack_ipopt_archives)
+if(YIELDTRACK_STATIC_IPOPT)
+  foreach(archive ipopt dmumps_seq mumps_common_seq pord_seq mpiseq_seq esmumps scotch scotcherr
+                  lapack_pic blas)
+    find_library(yieldtrack_archive_${archive} NAMES lib${archive}.a HINTS ${IPOPT_LIBRARY_DIRS})
+    if(NOT yieldtrack_archive_${archive})
+      message(STATUS "yieldtrack: lib${archive}.a not found, the Ipopt module links the shared Ipopt")
+      set(yieldtrack_ipopt_archives)
+      break()
+    endif()
+    list(APPEND yieldtrack_ipopt_archives ${yieldtrack_archive_${archive}})
+  endforeach()
+endif()
+if(yieldtrack_ipopt_archives)
+  target_include_directories(yieldtrack_ipopt SYSTEM PRIVATE ${IPOPT_INCLUDE_DIRS})
+  target_compile_options(yieldtrack_ipopt PRIVATE ${IPOPT_CFLAGS_OTHER})
+  target_link_options(yieldtrack_ipopt PRIVATE -static-libstdc++ -Wl,--as-needed -Wl,--gc-sections)
+  target_link_libraries(yieldtrack_ipopt PRIVATE yieldtrack_model ${yieldtrack_ipopt_archives}
+                        gfortran quadmath m)
+  set(yieldtrack_ipopt_static ON)
+else()
+  target_link_libraries(yieldtrack_ipopt PRIVATE yieldtrack_model PkgConfig::IPOPT)
+  set(yieldtrack_ipopt_static OFF)
+endif()
+message(STATUS "yieldtrack: Ipopt linked into its module from archives: ${yieldtrack_ipopt_static}")
 yieldtrack_module(yieldtrack_plplot report/plot.cpp report/plot_module.cpp)
 target_link_libraries(yieldtrack_plplot PRIVATE yieldtrack_model PkgConfig::PLPLOT)
 

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <functional>
 #include <iomanip>
+#include <memory>
 #include <sstream>
 
 #include <yieldtrack/io/json_text.h>
@@ -169,9 +170,12 @@ void write_stream_atomically(const std::filesystem::path& path,
   fs::path temporary = target;
   temporary += ".tmp" + std::to_string(::getpid());
   {
-    std::vector<char> buffer(1 << 16);
+    // Not zero-filled: only the pages the stream writes into are touched (a
+    // document written in one block bypasses the buffer).
+    constexpr std::size_t kBufferSize = 1 << 16;
+    const auto buffer = std::make_unique_for_overwrite<char[]>(kBufferSize);
     std::ofstream out;
-    out.rdbuf()->pubsetbuf(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    out.rdbuf()->pubsetbuf(buffer.get(), static_cast<std::streamsize>(kBufferSize));
     out.open(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw InputError(path.string(), "", "cannot write the output file");
     write(out);

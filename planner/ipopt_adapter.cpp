@@ -157,6 +157,7 @@ IpoptOutcome solve_with_ipopt(const NlpProblem& problem, const IpoptSettings& se
   options->SetNumericValue("constr_mult_init_max", settings.constraint_multiplier_init_max);
   options->SetIntegerValue("mumps_pivot_order", settings.mumps_pivot_order);
   options->SetNumericValue("mu_init", settings.barrier_init);
+  options->SetIntegerValue("mumps_mem_percent", settings.mumps_mem_percent);
   if (!settings.output_file.empty()) {
     options->SetStringValue("output_file", settings.output_file);
     options->SetIntegerValue("file_print_level", settings.file_print_level);

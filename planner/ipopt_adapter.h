@@ -27,6 +27,10 @@ struct IpoptSettings {
   double constraint_multiplier_init_max = 0;  // "constr_mult_init_max" (Ipopt: 1000; 0: y0 = 0)
   int mumps_pivot_order = 4;                  // "mumps_pivot_order" (Ipopt: 7 automatic; 4 PORD)
   double barrier_init = 0.1;                  // "mu_init" (Ipopt's default)
+  // Fewer pages touched, same numbers: MUMPS's workspace is its own estimate plus
+  // this percentage (Ipopt: 1000); a factorisation that runs short is redone
+  // with twice the percentage (Ipopt's own retry).
+  int mumps_mem_percent = 100;  // "mumps_mem_percent"
 };
 
 struct IpoptOutcome {
@@ -37,6 +41,7 @@ struct IpoptOutcome {
   double seconds = 0;  // wall time of the solve
   double objective = 0;
   Eigen::VectorXd x;  // the final iterate (also when not converged)
+  std::string error;  // set by the module entry point when the solve threw; the loader throws it
 };
 
 IpoptOutcome solve_with_ipopt(const NlpProblem& problem, const IpoptSettings& settings = {});

@@ -2,6 +2,7 @@
 // libyieldtrack_ipopt.so, loaded at the first solve (model/module_loader.h), so
 // that programs load Ipopt, MUMPS and LAPACK only when they plan.
 #include "planner/ipopt_adapter.h"
+#include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/module_loader.h>
 
 namespace yieldtrack {
@@ -12,6 +13,7 @@ IpoptOutcome solve_with_ipopt(const NlpProblem& problem, const IpoptSettings& se
       reinterpret_cast<Entry>(module_symbol("yieldtrack_ipopt", "yieldtrack_ipopt_solve"));
   IpoptOutcome outcome;
   entry(&problem, &settings, &outcome);
+  if (!outcome.error.empty()) throw NumericalError(outcome.error);
   return outcome;
 }
 

@@ -2,6 +2,7 @@
 // or infeasible plans (exit codes, messages, nothing written on failure).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -44,6 +45,27 @@ fs::path write_plan(const std::string& name, const std::string& text) {
   const fs::path file = fs::temp_directory_path() / name;
   std::ofstream(file) << text;
   return file;
+}
+
+// Ipopt reads ipopt.opt from the working folder; an unknown option there makes
+// its initialisation fail inside the Ipopt module, and the failure reaches the
+// command as an error (exit code 1, nothing written).
+TEST(PlanReferenceCli, AnIpoptFailureInsideItsModuleIsAnError) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("yieldtrack_plan_cli_options_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "ipopt.opt") << "no_such_option 1\n";
+  const fs::path output = dir / "ref.json";
+  const std::string command = "cd " + dir.string() + " && " + YIELDTRACK_CLI + " plan-reference " +
+                              (kSource / "examples/planner/startup_min_time.json").string() +
+                              " --output " + output.string() + " > out.txt 2> err.txt";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  const std::string err = slurp(dir / "err.txt");
+  EXPECT_NE(err.find("Ipopt could not be initialised"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(output));
+  fs::remove_all(dir);
 }
 
 TEST(PlanReferenceCli, WritesExactlyTheReferenceFormat) {

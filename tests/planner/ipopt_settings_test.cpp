@@ -17,7 +17,7 @@ namespace {
 IpoptSettings ipopt_defaults() {
   IpoptSettings s;
   s.min_refinement_steps = 1, s.constraint_multiplier_init_max = 1000;
-  s.mumps_pivot_order = 7, s.barrier_init = 0.1;
+  s.mumps_pivot_order = 7, s.barrier_init = 0.1, s.mumps_mem_percent = 1000;
   return s;
 }
 
@@ -48,6 +48,24 @@ TEST(IpoptSettings, MinTimeStartUpReachesTheDefaultsOptimum) {
   expect_same_optimum(PlanProblem(BsplineBasis::clamped(5, 16, 1.0), spec), 1e-2);
   spec.slew = 1.0, spec.smoothness = 1e-3;  // quadratic slew rows and the T^-3 term
   expect_same_optimum(PlanProblem(BsplineBasis::clamped(3, 12, 1.0), spec), 1e-2);
+}
+
+// MUMPS's workspace decides how much memory it reserves, not a number it
+// computes: with Ipopt's default workspace the start-up takes the same
+// iterations to the same bits.
+TEST(IpoptSettings, MumpsWorkspaceChangesNoNumber) {
+  PlanProblemSpec spec = startup(PlanObjectiveType::kMinTime);
+  spec.start_extra = 3.0;
+  const PlanProblem problem(BsplineBasis::clamped(5, 16, 1.0), spec);
+  IpoptSettings ours;
+  ours.barrier_init = 1e-2;
+  IpoptSettings wide = ours;
+  wide.mumps_mem_percent = 1000;
+  const IpoptOutcome a = solve_with_ipopt(problem, ours), b = solve_with_ipopt(problem, wide);
+  ASSERT_TRUE(a.converged) << a.status;
+  EXPECT_EQ(a.iterations, b.iterations);
+  ASSERT_EQ(a.x.size(), b.x.size());
+  for (Eigen::Index i = 0; i < a.x.size(); ++i) EXPECT_EQ(a.x[i], b.x[i]) << "x[" << i << "]";
 }
 
 TEST(IpoptSettings, MarginAndHarvestTransitionsReachTheDefaultsOptimum) {
