@@ -112,10 +112,10 @@ class FactoredLoop {
   // The plant output and the signals at time t in state w.
   Sample at(double t, const State& w) {
     Sample s;
-    auto [y_ref, log_derivative] = reference_.value_and_log_derivative(t);
-    s.y_ref = y_ref;
-    s.ff = -log_derivative;  // feedforward(), without a second y_ref(t)
-    s.e = log_error(t, w(kTheta), s.y_ref);
+    const TimeTerms& terms = time_terms(t);
+    s.y_ref = terms.y_ref;
+    s.ff = terms.ff;
+    s.e = terms.log_ratio - w(kTheta);
     s.y = s.y_ref * std::exp(s.e);
     // Without delay the sensor reads e itself (noise enters only at samples).
     s.measured = sampled() ? held_.e : o_.measurement.delay > 0 ? measured_error(t, w) : s.e;
@@ -170,15 +170,30 @@ class FactoredLoop {
   long evaluations() const { return evaluations_; }
 
  private:
-  // e = ln y - ln y_ref = ln(h(t) / y_ref(t)) - theta~: one logarithm.
-  double log_error(double t, double theta, double y_ref) {
+  // The terms of at() that depend on t alone, kept for the last t: the last two stages of a
+  // Dormand-Prince step are both at t + h.
+  struct TimeTerms {
+    double t = std::numeric_limits<double>::quiet_NaN();
+    double y_ref = 0, ff = 0, log_ratio = 0;  // ff = feedforward(), log_ratio = ln(h / y_ref)
+  };
+  const TimeTerms& time_terms(double t) {
+    if (t != last_.t) {
+      auto [y_ref, log_derivative] = reference_.value_and_log_derivative(t);
+      last_ = {t, y_ref, -log_derivative, log_ratio(t, y_ref)};
+    }
+    return last_;
+  }
+  // ln(h(t) / y_ref(t)): one logarithm.
+  double log_ratio(double t, double y_ref) {
     ++evaluations_;
     double h = plant_.free_output(t);
     if (!(h > 0)) {
       throw NumericalError("closed loop: plant output not positive at t = " + format_number(t));
     }
-    return std::log(h / y_ref) - theta;
+    return std::log(h / y_ref);
   }
+  // e = ln y - ln y_ref = ln(h(t) / y_ref(t)) - theta~.
+  double log_error(double t, double theta, double y_ref) { return log_ratio(t, y_ref) - theta; }
   // e_m = ln y(t - delay) - ln y_ref(t - delay), without the noise.
   double measured_error(double t, const State& w) {
     double delay = o_.measurement.delay;
@@ -196,6 +211,7 @@ class FactoredLoop {
   NoiseSequence noise_;
   DiscreteObserver observer_;
   Held held_;
+  TimeTerms last_;
   long evaluations_ = 0;
 };
 

@@ -3,7 +3,9 @@
 #include "tracker/galerkin_panels.h"
 
 #include <algorithm>
-#include <numeric>
+#include <array>
+#include <mutex>
+#include <optional>
 
 #include <yieldtrack/model/errors.h>
 
@@ -41,22 +43,11 @@ std::vector<double> panel_bounds(double lo, double hi, int panels,
   return merged;
 }
 
-}  // namespace
-
-PanelRule::PanelRule(double lo, double hi, int panels, int points,
-                     std::vector<double> breakpoints) {
-  if (!(hi > lo) || panels < 1 || points < 2)
-    throw NumericalError("PanelRule: needs hi > lo, panels >= 1, points >= 2");
-  const QuadratureRule reference = gauss_legendre_rule(-1.0, 1.0, 1, points);
-  std::vector<int> order(points);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(),
-            [&](int i, int j) { return reference.nodes(i) < reference.nodes(j); });
-  Eigen::VectorXd x(points), w(points);
-  for (int i = 0; i < points; ++i) {
-    x(i) = reference.nodes(order[i]);
-    w(i) = reference.weights(order[i]);
-  }
+// The differentiation and right-integration matrices on [-1, 1] for `points` Gauss nodes.
+SpectralReference make_spectral_reference(int points) {
+  const GaussLegendreUnit unit = gauss_legendre_unit(points);  // ascending nodes
+  const Eigen::VectorXd& x = unit.nodes;
+  const Eigen::VectorXd& w = unit.weights;
   // V (values), V' (slopes) and W_in = int_{-1}^{x_i} P_n; one extra degree for the integral.
   Eigen::MatrixXd value(points, points + 1), slope(points, points + 1);
   for (int i = 0; i < points; ++i) legendre(x(i), points, value.row(i), slope.row(i));
@@ -68,9 +59,32 @@ PanelRule::PanelRule(double lo, double hi, int panels, int points,
   }
   Eigen::MatrixXd inverse = value.leftCols(points).transpose() * w.asDiagonal();
   for (int n = 0; n < points; ++n) inverse.row(n) *= (2.0 * n + 1.0) / 2.0;
-  differentiation_ = slope.leftCols(points) * inverse;
-  right_integration_ = (-left * inverse).rowwise() + w.transpose();
+  SpectralReference r{x, w, slope.leftCols(points) * inverse, {}};
+  r.right_integration = (-left * inverse).rowwise() + w.transpose();
+  return r;
+}
 
+constexpr int kMostPoints = 40;  // as gauss_legendre_rule
+
+// Built at the first use of each count (std::call_once: thread-safe initialisation, then
+// reads of immutable data without a lock).
+const SpectralReference& spectral_reference(int points) {
+  gauss_legendre_unit(points);  // an unsupported count throws here, as in gauss_legendre_rule
+  static std::array<std::once_flag, kMostPoints + 1> built;
+  static std::array<std::optional<SpectralReference>, kMostPoints + 1> table;
+  std::call_once(built[points], [points] { table[points] = make_spectral_reference(points); });
+  return *table[points];
+}
+
+}  // namespace
+
+PanelRule::PanelRule(double lo, double hi, int panels, int points,
+                     std::vector<double> breakpoints) {
+  if (!(hi > lo) || panels < 1 || points < 2)
+    throw NumericalError("PanelRule: needs hi > lo, panels >= 1, points >= 2");
+  reference_ = &spectral_reference(points);
+  const Eigen::VectorXd& x = reference_->nodes;
+  const Eigen::VectorXd& w = reference_->weights;
   rule_.edges = panel_bounds(lo, hi, panels, breakpoints);
   rule_.points = points;
   const Eigen::Index count = static_cast<Eigen::Index>(rule_.panel_count()) * points;
@@ -85,11 +99,29 @@ PanelRule::PanelRule(double lo, double hi, int panels, int points,
 }
 
 Eigen::VectorXd PanelRule::derivative(const Eigen::VectorXd& values) const {
+  // All panels in one product: column p of the n x panels matrix is panel p's values.
+  const int n = rule_.points, panels = rule_.panel_count();
   Eigen::VectorXd result(values.size());
+  Eigen::Map<Eigen::MatrixXd> slopes(result.data(), n, panels);
+  slopes.noalias() =
+      reference_->differentiation * Eigen::Map<const Eigen::MatrixXd>(values.data(), n, panels);
+  for (int p = 0; p < panels; ++p) slopes.col(p) /= 0.5 * (rule_.edges[p + 1] - rule_.edges[p]);
+  return result;
+}
+
+Eigen::VectorXcd PanelRule::exponential(std::complex<double> z) const {
   const int n = rule_.points;
+  Eigen::VectorXcd result(size());
+  Eigen::ArrayXcd local(n);  // e^{z half x_k} for the current half-width
+  double local_half = -1.0;
   for (int p = 0; p < rule_.panel_count(); ++p) {
+    const double mid = 0.5 * (rule_.edges[p] + rule_.edges[p + 1]);
     const double half = 0.5 * (rule_.edges[p + 1] - rule_.edges[p]);
-    result.segment(p * n, n) = differentiation_ * values.segment(p * n, n) / half;
+    if (half != local_half) {
+      local = ((z * half) * reference_->nodes.cast<std::complex<double>>().array()).exp();
+      local_half = half;
+    }
+    result.segment(p * n, n) = std::exp(z * mid) * local;
   }
   return result;
 }
@@ -102,7 +134,8 @@ Eigen::VectorXcd PanelRule::tail_integral(const Eigen::VectorXcd& values) const 
     const double half = 0.5 * (rule_.edges[p + 1] - rule_.edges[p]);
     const auto segment = values.segment(p * n, n);
     result.segment(p * n, n) =
-        (half * (right_integration_.cast<std::complex<double>>() * segment)).array() + later;
+        (half * (reference_->right_integration.cast<std::complex<double>>() * segment)).array() +
+        later;
     later += rule_.weights.segment(p * n, n).cast<std::complex<double>>().dot(segment);
   }
   return result;

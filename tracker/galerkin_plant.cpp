@@ -114,18 +114,17 @@ ModelNodes sample_model(const Equilibrium& equilibrium, const PanelRule& panels)
 // x*, then cos/sin pairs for the given roots (sigma + j omega = -s).
 TrialFunctions equilibrium_modes(double dilution, const PanelRule& panels, const ModelNodes& model,
                                  const std::vector<Complex>& roots) {
-  const Eigen::VectorXd& a = panels.nodes();
   const Eigen::VectorXd& xstar = model.xstar;
   const Eigen::ArrayXd decay = dilution + model.mortality.array();  // -x*'/x*
   const Eigen::Index m = 1 + 2 * static_cast<Eigen::Index>(roots.size());
-  TrialFunctions basis{Eigen::MatrixXd(a.size(), m), Eigen::MatrixXd(a.size(), m)};
+  TrialFunctions basis{Eigen::MatrixXd(panels.size(), m), Eigen::MatrixXd(panels.size(), m)};
   basis.value.col(0) = xstar;
   basis.slope.col(0) = -(decay * xstar.array()).matrix();
   for (std::size_t k = 0; k < roots.size(); ++k) {
     const double sigma = -roots[k].real(), omega = -roots[k].imag();
-    const Eigen::ArrayXd envelope = (sigma * a.array()).exp() * xstar.array();
-    const Eigen::ArrayXd c = (omega * a.array()).cos() * envelope;
-    const Eigen::ArrayXd s = (omega * a.array()).sin() * envelope;
+    // e^{(sigma + j omega) a} x* = (cos + j sin)(omega a) e^{sigma a} x*
+    const Eigen::ArrayXcd wave = panels.exponential({sigma, omega}).array() * xstar.array();
+    const Eigen::ArrayXd c = wave.real(), s = wave.imag();
     basis.value.col(1 + 2 * k) = c.matrix();
     basis.value.col(2 + 2 * k) = s.matrix();
     basis.slope.col(1 + 2 * k) = ((sigma - decay) * c - omega * s).matrix();
@@ -143,13 +142,12 @@ double weighted_norm(const PanelRule& panels, const Eigen::VectorXd& f) {
 // [x*, C_k, S_k]: c_0, 2 Re c_k, -2 Im c_k.
 Eigen::VectorXd modal_coefficients(const PanelRule& panels, const ModelNodes& m,
                                    const Eigen::VectorXd& x0, const std::vector<Complex>& roots) {
-  const Eigen::VectorXd& a = panels.nodes();
   const Eigen::VectorXd kernel = m.kernel.cwiseProduct(m.survival);  // k~
   const Eigen::VectorXd& survival = m.survival;
   const Eigen::VectorXd& xstar = m.xstar;
   const Eigen::VectorXcd w = panels.weights().cast<Complex>();
   auto coefficient = [&](Complex s) {
-    const Eigen::ArrayXcd shift = (-s * a.cast<Complex>().array()).exp();  // e^{-s a}
+    const Eigen::ArrayXcd shift = panels.exponential(-s).array();  // e^{-s a}
     const Eigen::VectorXcd tail =
         panels.tail_integral((kernel.cast<Complex>().array() * shift).matrix());
     const Eigen::ArrayXcd adjoint = tail.array() / (shift * survival.cast<Complex>().array());
@@ -167,21 +165,115 @@ Eigen::VectorXd modal_coefficients(const PanelRule& panels, const ModelNodes& m,
   return lambda0;
 }
 
-double scaled_condition(const Eigen::MatrixXd& mass) {
+template <class Matrix>
+double condition_number(const Matrix& m) {
+  const Eigen::VectorXd singular = m.jacobiSvd().singularValues();
+  return singular(0) / singular(singular.size() - 1);
+}
+
+// The 2-norm condition number of an eigenvector matrix V of a real matrix, from a real
+// matrix with the same singular values: a pair of conjugate columns [v, conj(v)] equals
+// [sqrt2 Re v, sqrt2 Im v] U with the unitary U = [[1, 1], [j, -j]] / sqrt2. (Eigen stores
+// a complex pair as adjacent conjugate columns; any other layout takes the complex SVD.)
+double spectral_condition(const Eigen::MatrixXcd& vectors) {
+  const Eigen::Index n = vectors.cols();
+  Eigen::MatrixXd real(vectors.rows(), n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (vectors.col(j).imag().isZero(0.0)) {
+      real.col(j) = vectors.col(j).real();
+    } else if (j + 1 < n && vectors.col(j + 1) == vectors.col(j).conjugate()) {
+      real.col(j) = std::sqrt(2.0) * vectors.col(j).real();
+      real.col(j + 1) = std::sqrt(2.0) * vectors.col(j).imag();
+      ++j;
+    } else {
+      return condition_number(vectors);
+    }
+  }
+  return condition_number(real);
+}
+
+// A^T B for A, B with many rows and few columns, one (vectorised) dot product per entry:
+// cheaper than Eigen's blocked product at these shapes (a few columns of 320 rows).
+Eigen::MatrixXd inner_products(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  Eigen::MatrixXd result(a.cols(), b.cols());
+  for (Eigen::Index j = 0; j < b.cols(); ++j)
+    for (Eigen::Index i = 0; i < a.cols(); ++i) result(i, j) = a.col(i).dot(b.col(j));
+  return result;
+}
+
+// <f_i, f_j> = (W F)_i . F_j, symmetric: the lower triangle, mirrored.
+Eigen::MatrixXd gram(const Eigen::VectorXd& weights, const Eigen::MatrixXd& f) {
+  const Eigen::MatrixXd weighted = weights.asDiagonal() * f;
+  Eigen::MatrixXd result(f.cols(), f.cols());
+  for (Eigen::Index j = 0; j < f.cols(); ++j)
+    for (Eigen::Index i = j; i < f.cols(); ++i)
+      result(j, i) = result(i, j) = weighted.col(i).dot(f.col(j));
+  return result;
+}
+
+// The extreme eigenvalues of D M D, D = diag(M)^{-1/2} (unit diagonal, so computed to
+// about 1e-15 absolute).
+struct ScaledSpectrum {
+  double smallest = 0, largest = 0;
+  double condition() const {
+    return smallest > 0.0 ? largest / smallest : std::numeric_limits<double>::infinity();
+  }
+};
+
+ScaledSpectrum scaled_spectrum(const Eigen::MatrixXd& mass) {
   const Eigen::VectorXd scale = mass.diagonal().cwiseSqrt().cwiseInverse();
   const Eigen::MatrixXd scaled = scale.asDiagonal() * mass * scale.asDiagonal();
   const Eigen::VectorXd values =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(scaled).eigenvalues();
-  return values(0) > 0.0 ? values(values.size() - 1) / values(0)
-                         : std::numeric_limits<double>::infinity();
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(scaled, Eigen::EigenvaluesOnly).eigenvalues();
+  return {values(0), values(values.size() - 1)};
 }
+
+// v^T A v for a small A, without temporaries (a product A v would allocate one).
+double quadratic_form(const Eigen::MatrixXd& a, const Eigen::VectorXd& v) {
+  double sum = 0;
+  for (Eigen::Index j = 0; j < v.size(); ++j) sum += v(j) * a.col(j).dot(v);
+  return sum;
+}
+
+// e^{r_i t_k} at ascending times t_k. From an anchor t_a (a direct exponential),
+//   e^{r_i t_k} = e^{r_i t_{k-1}} e^{r_i delta},   delta = t_{a+1} - t_a,
+// as long as t_k lies within 4 ulp of t_a + (k - a) delta, and for at most 16 times: the
+// phase then errs by |r_i| 4 ulp(t_k) plus 16 roundings, of the order of the rounding of
+// r_i t_k itself. Elsewhere (an uneven step, the 17th time) it anchors again.
+class PhaseSeries {
+ public:
+  explicit PhaseSeries(const Eigen::VectorXcd& rates) : rates_(rates) {}
+  const Eigen::VectorXcd& at(double t) {
+    constexpr int kRestart = 16;
+    const double slack = 4.0 * std::numeric_limits<double>::epsilon() * std::abs(t);
+    if (count_ == 1 && !(std::abs((t - anchor_) - delta_) <= slack)) {
+      delta_ = t - anchor_;
+      rotation_ = (rates_ * delta_).array().exp();
+    }
+    if (count_ >= 1 && count_ < kRestart && std::abs(t - (anchor_ + count_ * delta_)) <= slack) {
+      phase_.array() *= rotation_.array();
+      ++count_;
+    } else {
+      anchor_ = t;
+      phase_ = (rates_ * t).array().exp();
+      count_ = 1;
+    }
+    return phase_;
+  }
+
+ private:
+  const Eigen::VectorXcd& rates_;
+  Eigen::VectorXcd phase_, rotation_;
+  double anchor_ = 0, delta_ = std::numeric_limits<double>::quiet_NaN();
+  int count_ = 0;  // times since the anchor, itself included
+};
 
 }  // namespace
 
 struct GalerkinPlant::Impl {
   GalerkinOptions options;
   double dilution = 0, horizon = 0;
-  Eigen::MatrixXd mass, stiffness, dynamics, residual_gram;
+  Eigen::MatrixXd mass, stiffness, dynamics;
   Eigen::VectorXd lambda0, output;
   bool diagonal = true;                // else matrix exponential per call
   Eigen::VectorXcd rates;              // nu_i - D*
@@ -201,6 +293,23 @@ struct GalerkinPlant::Impl {
   }
   double representation_error = 0, invariance_defect = 0;
 
+  // The residual Gram matrix G, built at the first residual asked for (a closed loop needs
+  // none) from what assemble() keeps: phi, phi' + mu phi and the weights at the nodes.
+  Eigen::MatrixXd trial_values, generator;
+  Eigen::VectorXd node_weights;
+  mutable std::once_flag gram_built;
+  mutable Eigen::MatrixXd gram_matrix;
+  const Eigen::MatrixXd& residual_gram() const {
+    std::call_once(gram_built, [this] {
+      Eigen::MatrixXd residual = generator;  // phi' + mu phi + phi K, column by column
+      for (Eigen::Index j = 0; j < residual.cols(); ++j)
+        for (Eigen::Index k = 0; k < trial_values.cols(); ++k)
+          residual.col(j) += dynamics(k, j) * trial_values.col(k);
+      gram_matrix = gram(node_weights, residual);
+    });
+    return gram_matrix;
+  }
+
   Eigen::VectorXd weights(double t) const {
     if (!diagonal) return std::exp(-dilution * t) * ((dynamics * t).exp() * lambda0);
     return (weight_modes * (rates * t).array().exp().matrix()).real();
@@ -212,34 +321,58 @@ struct GalerkinPlant::Impl {
   }
   double output_at(double t) const {
     if (!diagonal) return output.dot(weights(t));
-    const long j = nearest_node(t / table_step);
+    const long j = nearest_node(t * inverse_step);
     if (j < 0 || j >= table_points) return modal_sum(t);
-    const double delta = t - j * table_step;
-    const double* c = &taylor[j * (kTableOrder + 1)];
-    double sum = c[kTableOrder];  // Horner, unrolled by the compiler (fixed order)
-    for (int n = kTableOrder - 1; n >= 0; --n) sum = sum * delta + c[n];
-    return sum;
+    return taylor_polynomial(taylor.col(j).data(), t - j * table_step);
+  }
+  // sum_n c_n d^n by Estrin's scheme: four levels of independent products (pairs, then
+  // powers d^2, d^4, d^8) instead of Horner's chain of 15 (the closed loop waits for h).
+  static double taylor_polynomial(const double* c, double d) {
+    static_assert(kTableOrder == 15, "the scheme is written for 16 coefficients");
+    const double d2 = d * d, d4 = d2 * d2, d8 = d4 * d4;
+    double pair[8], quad[4];
+    for (int k = 0; k < 8; ++k) pair[k] = c[2 * k] + c[2 * k + 1] * d;
+    for (int k = 0; k < 4; ++k) quad[k] = pair[2 * k] + pair[2 * k + 1] * d2;
+    return (quad[0] + quad[1] * d4) + (quad[2] + quad[3] * d4) * d8;
   }
   void tabulate();
 
-  // Taylor coefficients of h at t_j = j table_step: [j][n] = h^(n)(t_j) / n!.
-  double table_step = 0;
+  // Taylor coefficients of h at t_j = j table_step: (n, j) = h^(n)(t_j) / n!.
+  double table_step = 0, inverse_step = 0;  // 1 / table_step
   long table_points = 0;
   static constexpr int kTableOrder = 15;
-  std::vector<double> taylor;
+  Eigen::Matrix<double, kTableOrder + 1, Eigen::Dynamic> taylor;  // column j: point t_j
 
   void build_paper(const PanelRule& panels, const TrialFunctions& modes, const Eigen::VectorXd& x0,
                    const Eigen::VectorXd& x0_slope, const std::string& x0_text,
                    TrialFunctions& basis);
-  void assemble(const PanelRule& panels, const TrialFunctions& basis,
-                const Eigen::VectorXd& mortality, const Eigen::VectorXd& weight);
+  // M, the condition number of its diagonally scaled form, and that form's least eigenvalue.
+  double set_mass(Eigen::MatrixXd m);
+  double mass_condition = 0;
+  // M (computed here unless build_paper() did), N, M^{-1}N and p; keeps phi and
+  // phi' + mu phi for residual_gram().
+  void assemble(const PanelRule& panels, TrialFunctions basis, const Eigen::VectorXd& mortality,
+                const Eigen::VectorXd& weight);
   void diagonalise();
   void classify(const std::vector<Complex>& used, const std::vector<Complex>& all, bool with_x0);
 };
 
+// The paper basis [x0, modes], unless x0 lies in (or too close to) span{modes}. In the
+// unit-diagonal D M D the Schur complement of the x0 entry is the squared relative L2
+// distance d^2 of x0 from that span, and it is at least the smallest eigenvalue; so an
+// eigenvalue above kClearlyIndependent (d > 1e-3, far above kDependenceTolerance) settles
+// it without the least-squares fit.
 void GalerkinPlant::Impl::build_paper(const PanelRule& panels, const TrialFunctions& modes,
                                       const Eigen::VectorXd& x0, const Eigen::VectorXd& x0_slope,
                                       const std::string& x0_text, TrialFunctions& basis) {
+  constexpr double kClearlyIndependent = 1e-6;
+  const Eigen::Index m = modes.value.cols();
+  basis.value.resize(x0.size(), m + 1);
+  basis.slope.resize(x0.size(), m + 1);
+  basis.value << x0, modes.value;
+  basis.slope << x0_slope, modes.slope;
+  lambda0 = Eigen::VectorXd::Unit(m + 1, 0);
+  if (set_mass(gram(panels.weights(), basis.value)) > kClearlyIndependent) return;
   // Distance of x0 from span{x*, pairs} in L2, by weighted least squares.
   const Eigen::VectorXd root_w = panels.weights().cwiseSqrt();
   const Eigen::MatrixXd design = root_w.asDiagonal() * modes.value;
@@ -249,6 +382,7 @@ void GalerkinPlant::Impl::build_paper(const PanelRule& panels, const TrialFuncti
   if (distance < kSpanTolerance) {
     basis = modes;
     lambda0 = c;
+    set_mass(mass.bottomRightCorner(m, m));  // M of the modes alone
     pending_warnings.push_back([distance, n = c.size()] {
       return "initial profile lies in the span of x* and the cos/sin pairs (relative "
              "L2 distance " +
@@ -266,31 +400,33 @@ void GalerkinPlant::Impl::build_paper(const PanelRule& panels, const TrialFuncti
                          format_number(distance) +
                          "), so the paper basis (phi1 = x0) has an ill-conditioned M; use "
                          "\"simulation.basis\": \"modal\"");
-  const Eigen::Index m = modes.value.cols();
-  basis.value.resize(x0.size(), m + 1);
-  basis.slope.resize(x0.size(), m + 1);
-  basis.value << x0, modes.value;
-  basis.slope << x0_slope, modes.slope;
-  lambda0 = Eigen::VectorXd::Unit(m + 1, 0);
 }
 
-void GalerkinPlant::Impl::assemble(const PanelRule& panels, const TrialFunctions& basis,
+double GalerkinPlant::Impl::set_mass(Eigen::MatrixXd m) {
+  mass = std::move(m);
+  const ScaledSpectrum spectrum = scaled_spectrum(mass);
+  mass_condition = spectrum.condition();
+  return spectrum.smallest;
+}
+
+void GalerkinPlant::Impl::assemble(const PanelRule& panels, TrialFunctions basis,
                                    const Eigen::VectorXd& mortality,
                                    const Eigen::VectorXd& weight) {
   const auto w = panels.weights().asDiagonal();
-  mass = basis.value.transpose() * w * basis.value;
-  const Eigen::MatrixXd generator = basis.slope + mortality.asDiagonal() * basis.value;
-  stiffness = -basis.value.transpose() * w * generator;
-  const double condition = scaled_condition(mass);
+  const Eigen::MatrixXd weighted = w * basis.value;  // W phi
+  if (mass.size() == 0) set_mass(gram(panels.weights(), basis.value));
+  generator = basis.slope + mortality.asDiagonal() * basis.value;
+  stiffness = -inner_products(weighted, generator);
+  const double condition = mass_condition;
   if (!(condition < kMassConditionLimit))
     throw InputError("simulation.pairs", std::to_string(options.pairs),
                      "gives numerically dependent trial functions (condition number of the "
                      "diagonally scaled M: " +
                          format_number(condition) + "); use fewer pairs");
   dynamics = mass.llt().solve(stiffness);
-  output = basis.value.transpose() * w * weight;
-  const Eigen::MatrixXd residual = generator + basis.value * dynamics;
-  residual_gram = residual.transpose() * w * residual;
+  output.noalias() = weighted.transpose() * weight;
+  trial_values = std::move(basis.value);
+  node_weights = panels.weights();
 }
 
 void GalerkinPlant::Impl::diagonalise() {
@@ -299,8 +435,7 @@ void GalerkinPlant::Impl::diagonalise() {
     throw NumericalError("galerkin: eigen-decomposition of M^{-1}N failed");
   const Eigen::MatrixXcd vectors = solver.eigenvectors();
   rates = solver.eigenvalues().array() - dilution;
-  const Eigen::VectorXd singular = vectors.jacobiSvd().singularValues();
-  const double condition = singular(0) / singular(singular.size() - 1);
+  const double condition = spectral_condition(vectors);
   diagonal = std::isfinite(condition) && condition < kEigenvectorConditionLimit;
   const Eigen::VectorXcd modal = vectors.fullPivLu().solve(lambda0.cast<Complex>());
   weight_modes = vectors * modal.asDiagonal();
@@ -313,38 +448,50 @@ void GalerkinPlant::Impl::diagonalise() {
   });
 }
 
-// Around t_j, h(t_j + d) = sum_n d^n Re sum_i b_i r_i^n e^{r_i t_j} / n!, |d| <=
-// step / 2. With step <= 1 / max|r_i| each term is below (1/2)^n / n! of the
-// size of the modes, so order 15 leaves a truncation error below 3e-17 of it.
-// e^{r_i t_j} advances by exact rotations e^{r_i step}, restarted from a direct
-// exponential every 8 points (rounding stays at a few ulp).
+// Around t_j, h(t_j + d) = sum_n d^n c_jn, |d| <= step / 2, with
+//   c_jn = h^(n)(t_j) / n! = Re sum_i B_in e^{r_i t_j},   B_in = b_i r_i^n / n!,
+// so a table point costs two real products per (mode, term) once B is known. A conjugate
+// pair r_k = conj(r_i) (K is real) enters once, with b_i + conj(b_k) for b_i:
+// Re(b_k r_k^n e^{r_k t}) = Re(conj(b_k) r_i^n e^{r_i t}). With step <= 1 / max|r_i|
+// each term is below (1/2)^n / n! of the size of the modes, so order 15 leaves a
+// truncation error below 3e-17 of it. e^{r_i t_j} advances by rotations e^{r_i step},
+// restarted from a direct exponential every 8 points (rounding stays at a few ulp).
 void GalerkinPlant::Impl::tabulate() {
   constexpr int kTerms = kTableOrder + 1, kRestart = 8;
   const double fastest = rates.cwiseAbs().maxCoeff();
   table_step = std::min(0.125, fastest > 0 ? 1.0 / fastest : 0.125);
+  inverse_step = 1.0 / table_step;
   table_points = static_cast<long>(std::ceil(horizon / table_step)) + 2;
-  taylor.assign(table_points * kTerms, 0.0);
-  const Eigen::Index modes = rates.size();
-  const Eigen::ArrayXcd rotation = (rates * table_step).array().exp();
-  // ratio(n, i) = r_i / (n + 1): term n + 1 of mode i is term n times it.
-  Eigen::Matrix<Complex, kTerms, Eigen::Dynamic> ratio(kTerms, modes);
-  for (Eigen::Index i = 0; i < modes; ++i)
-    for (int n = 0; n < kTerms; ++n) ratio(n, i) = rates(i) * (1.0 / (n + 1));
+  std::vector<Complex> rate, amplitude;  // one entry per real mode or conjugate pair
+  for (Eigen::Index i = 0; i < rates.size(); ++i) {
+    rate.push_back(rates(i));
+    amplitude.push_back(output_amplitudes(i));
+    if (rates(i).imag() != 0.0 && i + 1 < rates.size() && rates(i + 1) == std::conj(rates(i)))
+      amplitude.back() += std::conj(output_amplitudes(++i));
+  }
+  const Eigen::Index modes = static_cast<Eigen::Index>(rate.size());
+  const Eigen::Map<const Eigen::ArrayXcd> r(rate.data(), modes);
+  Eigen::Matrix<double, kTerms, Eigen::Dynamic> re(kTerms, modes), im(kTerms, modes);  // B
+  for (Eigen::Index i = 0; i < modes; ++i) {
+    Complex term = amplitude[i];
+    for (int n = 0; n < kTerms; ++n) {
+      re(n, i) = term.real();
+      im(n, i) = term.imag();
+      term *= r(i) * (1.0 / (n + 1));
+    }
+  }
+  taylor.resize(kTerms, table_points);
+  const Eigen::ArrayXcd rotation = (r * table_step).exp();
   Eigen::ArrayXcd phase(modes);  // e^{r_i t_j}, updated in place
   for (long j = 0; j < table_points; ++j) {
     if (j % kRestart == 0)
-      phase = (rates * (j * table_step)).array().exp();
+      phase = (r * (j * table_step)).exp();
     else
       phase *= rotation;
-    double* c = &taylor[j * kTerms];
-    for (Eigen::Index i = 0; i < modes; ++i) {
-      Complex term = output_amplitudes(i) * phase(i);  // b_i r_i^n e^{r_i t_j} / n!
-      const Complex* next = &ratio(0, i);
-      for (int n = 0; n < kTerms; ++n) {
-        c[n] += term.real();
-        term *= next[n];
-      }
-    }
+    Eigen::Matrix<double, kTerms, 1> c = Eigen::Matrix<double, kTerms, 1>::Zero();
+    for (Eigen::Index i = 0; i < modes; ++i)
+      c += re.col(i) * phase(i).real() - im.col(i) * phase(i).imag();
+    taylor.col(j) = c;
   }
 }
 
@@ -449,9 +596,10 @@ GalerkinPlant::GalerkinPlant(const Equilibrium& equilibrium, const Spectrum& spe
   }
   impl->representation_error =
       weighted_norm(panels, initial - basis.value * impl->lambda0) / weighted_norm(panels, initial);
-  impl->assemble(panels, basis, nodes.mortality, nodes.weight);
+  const bool with_x0 = basis.value.cols() == modes.value.cols() + 1;
+  impl->assemble(panels, std::move(basis), nodes.mortality, nodes.weight);
   impl->diagonalise();
-  impl->classify(used, all, basis.value.cols() == modes.value.cols() + 1);
+  impl->classify(used, all, with_x0);
   if (impl->diagonal) impl->tabulate();
   if (!std::isfinite(impl->output_at(horizon)))
     throw NumericalError("galerkin: the free output is not finite at the horizon t = " +
@@ -465,13 +613,41 @@ double GalerkinPlant::horizon() const { return impl_->horizon; }
 
 double GalerkinPlant::free_residual(double t) const {
   const Eigen::VectorXd lambda = impl_->weights(t);
-  return std::sqrt(std::max(0.0, lambda.dot(impl_->residual_gram * lambda)));
+  return std::sqrt(std::max(0.0, lambda.dot(impl_->residual_gram() * lambda)));
 }
 
 double GalerkinPlant::free_residual_relative(double t) const {
   const Eigen::VectorXd lambda = impl_->weights(t);
   const double norm = std::sqrt(std::max(0.0, lambda.dot(impl_->mass * lambda)));
-  return std::sqrt(std::max(0.0, lambda.dot(impl_->residual_gram * lambda))) / norm;
+  return std::sqrt(std::max(0.0, lambda.dot(impl_->residual_gram() * lambda))) / norm;
+}
+
+GalerkinPlant::ResidualSeries GalerkinPlant::free_residuals(
+    const std::vector<double>& times) const {
+  const Impl& plant = *impl_;
+  const Eigen::MatrixXd& gram = plant.residual_gram();
+  const Eigen::MatrixXd modes_re = plant.weight_modes.real(), modes_im = plant.weight_modes.imag();
+  PhaseSeries phases(plant.rates);
+  ResidualSeries out;
+  out.absolute.reserve(times.size());
+  out.relative.reserve(times.size());
+  const Eigen::Index n = plant.lambda0.size();
+  Eigen::VectorXd lambda(
+      n);  // e^{-D* t} lambda_free(t) = Re V diag(V^{-1} lambda0) e^{(nu - D*) t}
+  for (double t : times) {
+    if (plant.diagonal) {
+      const Eigen::VectorXcd& phase = phases.at(t);
+      lambda.setZero();
+      for (Eigen::Index k = 0; k < n; ++k)
+        lambda += modes_re.col(k) * phase(k).real() - modes_im.col(k) * phase(k).imag();
+    } else {
+      lambda = plant.weights(t);
+    }
+    const double residual = std::sqrt(std::max(0.0, quadratic_form(gram, lambda)));
+    out.absolute.push_back(residual);
+    out.relative.push_back(residual / std::sqrt(std::max(0.0, quadratic_form(plant.mass, lambda))));
+  }
+  return out;
 }
 
 const std::vector<GalerkinEigenvalue>& GalerkinPlant::eigenvalues() const {

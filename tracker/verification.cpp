@@ -41,11 +41,11 @@ GalerkinDiagnostics galerkin_diagnostics(const GalerkinPlant& plant, const Close
   d.eigenvalues = plant.eigenvalues();
   d.basis = plant.options().basis;
   d.pairs = plant.options().pairs;
-  for (std::size_t i = 0; i < run.t.size(); ++i) {
-    double scale = std::exp(-(run.theta[i] - run.plant_dilution * run.t[i]));
-    d.residual.push_back(scale * plant.free_residual(run.t[i]));
-    d.residual_relative.push_back(plant.free_residual_relative(run.t[i]));
-  }
+  GalerkinPlant::ResidualSeries free = plant.free_residuals(run.t);
+  for (std::size_t i = 0; i < run.t.size(); ++i)
+    free.absolute[i] *= std::exp(-(run.theta[i] - run.plant_dilution * run.t[i]));
+  d.residual = std::move(free.absolute);
+  d.residual_relative = std::move(free.relative);
   return d;
 }
 

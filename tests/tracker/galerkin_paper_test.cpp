@@ -161,6 +161,25 @@ TEST(GalerkinPaper, ResidualMatchesDirectEvaluation) {
   EXPECT_LT(g.free_residual(5.0), 1e-9 * g.free_residual(0.0));
 }
 
+// The series on a closed loop's output grid (0.01 apart, a last uneven step, a repeated
+// time) against one evaluation per time.
+TEST(GalerkinPaper, ResidualSeriesMatchesSingleEvaluations) {
+  const GalerkinPlant g = plant(smooth_profile(), 2);
+  std::vector<double> times;
+  for (int i = 0; i <= 700; ++i) times.push_back(0.01 * i);
+  times.push_back(7.004);
+  times.push_back(7.004);
+  times.push_back(7.5);
+  const GalerkinPlant::ResidualSeries series = g.free_residuals(times);
+  ASSERT_EQ(series.absolute.size(), times.size());
+  ASSERT_EQ(series.relative.size(), times.size());
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const double r = g.free_residual(times[i]), q = g.free_residual_relative(times[i]);
+    EXPECT_NEAR(series.absolute[i], r, 1e-12 * r + 1e-18) << times[i];
+    EXPECT_NEAR(series.relative[i], q, 1e-12 * q + 1e-18) << times[i];
+  }
+}
+
 TEST(GalerkinPaper, ProfileInTheSpanDropsPhi1) {
   const Equilibrium& e = galerkin_paper().equilibrium;
   const AgeFunction x0 =

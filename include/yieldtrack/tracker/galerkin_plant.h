@@ -15,9 +15,9 @@
 // x0 entering through the adjoint (biorthogonal) projection, so the x*
 // coefficient is exactly Pi(x0) and no spurious eigenvalue appears.
 //
-// Thread safety: immutable after construction (the warnings' text is written once, under
-// std::call_once, at the first warnings() call); one plant may drive any number of closed loops on
-// different threads at once.
+// Thread safety: immutable after construction (the warnings' text and the residual's Gram
+// matrix are made once, under std::call_once, at the first warnings() and the first residual
+// call); one plant may drive any number of closed loops on different threads at once.
 #pragma once
 
 #include <Eigen/Dense>
@@ -67,6 +67,13 @@ class GalerkinPlant : public FactoredPlant {
   // multiplies by exp(-int_0^t (D - D*)). Also relative to ||x~[t]||_2.
   double free_residual(double t) const;
   double free_residual_relative(double t) const;
+  // Both at ascending times (a closed loop's output times): the same values, to rounding
+  // (about 1e-13 relative), with e^{(nu_i - D*) t} advanced by products on an evenly
+  // spaced stretch of times instead of N complex exponentials per time.
+  struct ResidualSeries {
+    std::vector<double> absolute, relative;  // free_residual, free_residual_relative
+  };
+  ResidualSeries free_residuals(const std::vector<double>& times) const;
 
   const std::vector<GalerkinEigenvalue>& eigenvalues() const;
   // Non-empty when the spurious eigenvalue is slower than the slowest true mode
