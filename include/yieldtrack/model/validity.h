@@ -23,8 +23,9 @@
 //
 // Method: when the reference certifies exact bounds (exact_log_derivative_range)
 // they are used, and when they lie inside the limits they are the whole answer
-// (nothing is sampled: no violation can exist); otherwise v' is sampled densely over one period (periodic),
-// up to the switch time (constant after; the tail contributes v' = 0) or up to
+// (nothing is sampled: no violation can exist); otherwise v' is sampled densely
+// over one period (periodic), up to the switch time (constant after; the tail
+// contributes v' = 0) or up to
 // a horizon (unbounded; not exhaustive, the value at the horizon is noted),
 // every local extremum is refined by Brent's method and every violation
 // boundary by bisection. y_ref must be positive and finite (InputError).
