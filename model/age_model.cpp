@@ -124,7 +124,6 @@ Constants calibrate(const ModelSpec& spec, const Calibration& calibration) {
   Constants constants = spec.constants;
   CalibrationFamily family(spec, calibration.constant);
   auto residual = [&](double value) {
-    constants[calibration.constant] = value;
     double r = lotka_sharpe_integral(family.at(value), target) - 1.0;
     if (!std::isfinite(r))
       throw InputError(field, calibration.constant + " = " + format_number(value),
@@ -133,7 +132,10 @@ Constants calibrate(const ModelSpec& spec, const Calibration& calibration) {
   };
   const double start = it->second != 0.0 ? it->second : 1.0;
   double lo = start, r_lo = residual(lo);
-  if (r_lo == 0.0) return constants;
+  if (r_lo == 0.0) {
+    constants[calibration.constant] = lo;
+    return constants;
+  }
   double hi = lo, r_hi = r_lo;
   // Geometric search on both sides of the written value for a sign change.
   bool found = false;

@@ -110,15 +110,13 @@ Reference make_reference(int points) {
   return r;
 }
 
-constexpr int kMostPoints = 40;
-
 // Each rule is built at its first use (std::call_once per number of points:
 // thread-safe initialisation, then reads of immutable data without a lock; a
 // process builds only the rules it uses).
 const Reference& reference(int points) {
-  if (points < 0 || points > kMostPoints) nodes_for(points);  // throws
-  static std::array<std::once_flag, kMostPoints + 1> built;
-  static std::array<std::optional<Reference>, kMostPoints + 1> table;
+  if (points < 0 || points > kMostGaussPoints) nodes_for(points);  // throws
+  static std::array<std::once_flag, kMostGaussPoints + 1> built;
+  static std::array<std::optional<Reference>, kMostGaussPoints + 1> table;
   // An unsupported count throws (InputError) and leaves its flag unset.
   std::call_once(built[points], [points] { table[points] = make_reference(points); });
   return *table[points];

@@ -64,14 +64,12 @@ SpectralReference make_spectral_reference(int points) {
   return r;
 }
 
-constexpr int kMostPoints = 40;  // as gauss_legendre_rule
-
 // Built at the first use of each count (std::call_once: thread-safe initialisation, then
 // reads of immutable data without a lock).
 const SpectralReference& spectral_reference(int points) {
   gauss_legendre_unit(points);  // an unsupported count throws here, as in gauss_legendre_rule
-  static std::array<std::once_flag, kMostPoints + 1> built;
-  static std::array<std::optional<SpectralReference>, kMostPoints + 1> table;
+  static std::array<std::once_flag, kMostGaussPoints + 1> built;
+  static std::array<std::optional<SpectralReference>, kMostGaussPoints + 1> table;
   std::call_once(built[points], [points] { table[points] = make_spectral_reference(points); });
   return *table[points];
 }

@@ -235,6 +235,12 @@ double quadratic_form(const Eigen::MatrixXd& a, const Eigen::VectorXd& v) {
   return sum;
 }
 
+// sqrt(v^T G v) for a Gram matrix G, clamped at 0 against rounding: the L2 norm of the
+// function whose coefficients are v.
+double gram_norm(const Eigen::MatrixXd& g, const Eigen::VectorXd& v) {
+  return std::sqrt(std::max(0.0, quadratic_form(g, v)));
+}
+
 // e^{r_i t_k} at ascending times t_k. From an anchor t_a (a direct exponential),
 //   e^{r_i t_k} = e^{r_i t_{k-1}} e^{r_i delta},   delta = t_{a+1} - t_a,
 // as long as t_k lies within 4 ulp of t_a + (k - a) delta, and for at most 16 times: the
@@ -310,9 +316,13 @@ struct GalerkinPlant::Impl {
     return gram_matrix;
   }
 
+  // e^{-D* t} lambda_free(t) = Re V diag(V^{-1} lambda0) phase, phase_i = e^{(nu_i - D*) t}.
+  Eigen::VectorXd modal_weights(const Eigen::VectorXcd& phase) const {
+    return (weight_modes * phase).real();
+  }
   Eigen::VectorXd weights(double t) const {
     if (!diagonal) return std::exp(-dilution * t) * ((dynamics * t).exp() * lambda0);
-    return (weight_modes * (rates * t).array().exp().matrix()).real();
+    return modal_weights((rates * t).array().exp().matrix());
   }
   // h(t) = Re sum_i b_i e^{r_i t} (b = output_amplitudes, r = rates): without
   // a complex exponential per call, from the Taylor table of tabulate().
@@ -612,40 +622,28 @@ double GalerkinPlant::free_output(double t) const { return impl_->output_at(t); 
 double GalerkinPlant::horizon() const { return impl_->horizon; }
 
 double GalerkinPlant::free_residual(double t) const {
-  const Eigen::VectorXd lambda = impl_->weights(t);
-  return std::sqrt(std::max(0.0, lambda.dot(impl_->residual_gram() * lambda)));
+  return gram_norm(impl_->residual_gram(), impl_->weights(t));
 }
 
 double GalerkinPlant::free_residual_relative(double t) const {
   const Eigen::VectorXd lambda = impl_->weights(t);
-  const double norm = std::sqrt(std::max(0.0, lambda.dot(impl_->mass * lambda)));
-  return std::sqrt(std::max(0.0, lambda.dot(impl_->residual_gram() * lambda))) / norm;
+  return gram_norm(impl_->residual_gram(), lambda) / gram_norm(impl_->mass, lambda);
 }
 
 GalerkinPlant::ResidualSeries GalerkinPlant::free_residuals(
     const std::vector<double>& times) const {
   const Impl& plant = *impl_;
   const Eigen::MatrixXd& gram = plant.residual_gram();
-  const Eigen::MatrixXd modes_re = plant.weight_modes.real(), modes_im = plant.weight_modes.imag();
   PhaseSeries phases(plant.rates);
   ResidualSeries out;
   out.absolute.reserve(times.size());
   out.relative.reserve(times.size());
-  const Eigen::Index n = plant.lambda0.size();
-  Eigen::VectorXd lambda(
-      n);  // e^{-D* t} lambda_free(t) = Re V diag(V^{-1} lambda0) e^{(nu - D*) t}
   for (double t : times) {
-    if (plant.diagonal) {
-      const Eigen::VectorXcd& phase = phases.at(t);
-      lambda.setZero();
-      for (Eigen::Index k = 0; k < n; ++k)
-        lambda += modes_re.col(k) * phase(k).real() - modes_im.col(k) * phase(k).imag();
-    } else {
-      lambda = plant.weights(t);
-    }
-    const double residual = std::sqrt(std::max(0.0, quadratic_form(gram, lambda)));
+    const Eigen::VectorXd lambda =
+        plant.diagonal ? plant.modal_weights(phases.at(t)) : plant.weights(t);
+    const double residual = gram_norm(gram, lambda);
     out.absolute.push_back(residual);
-    out.relative.push_back(residual / std::sqrt(std::max(0.0, quadratic_form(plant.mass, lambda))));
+    out.relative.push_back(residual / gram_norm(plant.mass, lambda));
   }
   return out;
 }

@@ -38,8 +38,10 @@ struct QuadratureRule {
 QuadratureRule gauss_legendre_rule(double lo, double hi, int panels, int points = 20,
                                    const std::vector<double>& breakpoints = {});
 
-// Points per panel supported by gauss_legendre_rule.
+// Points per panel supported by gauss_legendre_rule; none above kMostGaussPoints
+// (tables indexed by the count may use it as their size).
 bool gauss_legendre_supported(int points);
+constexpr int kMostGaussPoints = 40;
 
 // The `points`-point rule on [-1, 1] (ascending nodes), built once and immutable: a rule on
 // one panel [lo, hi] without building a QuadratureRule has the nodes mid + half x_i and the
