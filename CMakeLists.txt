@@ -133,7 +133,12 @@ endif()
 if(yieldtrack_ipopt_archives)
   target_include_directories(yieldtrack_ipopt SYSTEM PRIVATE ${IPOPT_INCLUDE_DIRS})
   target_compile_options(yieldtrack_ipopt PRIVATE ${IPOPT_CFLAGS_OTHER})
-  target_link_options(yieldtrack_ipopt PRIVATE -static-libstdc++ -Wl,--as-needed -Wl,--gc-sections)
+  # Small KKT systems are factorised dense (planner/dense_kkt.h): Ipopt's calls
+  # of MUMPS's entry point dmumps_c go to planner/dense_kkt.cpp first.
+  target_sources(yieldtrack_ipopt PRIVATE planner/dense_kkt.cpp planner/symmetric_ldlt.cpp)
+  target_compile_definitions(yieldtrack_ipopt PRIVATE YIELDTRACK_DENSE_KKT)
+  target_link_options(yieldtrack_ipopt PRIVATE -static-libstdc++ -Wl,--as-needed -Wl,--gc-sections
+                      -Wl,--wrap=dmumps_c)
   target_link_libraries(yieldtrack_ipopt PRIVATE yieldtrack_model ${yieldtrack_ipopt_archives}
                         gfortran quadmath m)
   set(yieldtrack_ipopt_static ON)
@@ -148,7 +153,7 @@ target_link_libraries(yieldtrack_plplot PRIVATE yieldtrack_model PkgConfig::PLPL
 yieldtrack_library(yieldtrack_tracker tracker)
 target_link_libraries(yieldtrack_tracker PUBLIC yieldtrack_model PRIVATE NLopt::nlopt Boost::headers)
 
-yieldtrack_library(yieldtrack_planner planner ipopt_adapter.cpp ipopt_module.cpp)
+yieldtrack_library(yieldtrack_planner planner ipopt_adapter.cpp ipopt_module.cpp dense_kkt.cpp)
 target_link_libraries(yieldtrack_planner PUBLIC yieldtrack_model)
 add_dependencies(yieldtrack_planner yieldtrack_ipopt)
 

@@ -31,6 +31,10 @@ struct IpoptSettings {
   // this percentage (Ipopt: 1000); a factorisation that runs short is redone
   // with twice the percentage (Ipopt's own retry).
   int mumps_mem_percent = 100;  // "mumps_mem_percent"
+  // KKT systems of at most this many unknowns are factorised dense by LAPACK
+  // instead of MUMPS (planner/dense_kkt.h; 0: all by MUMPS). Only where the
+  // module links Ipopt from its archives (YIELDTRACK_STATIC_IPOPT).
+  int dense_kkt_limit = 160;
 };
 
 struct IpoptOutcome {
@@ -42,6 +46,10 @@ struct IpoptOutcome {
   double objective = 0;
   Eigen::VectorXd x;  // the final iterate (also when not converged)
   std::string error;  // set by the module entry point when the solve threw; the loader throws it
+  // Factorisations of the KKT system, dense and by MUMPS; -1 when not counted
+  // (a module linked with the shared Ipopt, where MUMPS does them all).
+  int dense_factorisations = -1;
+  int mumps_factorisations = -1;
 };
 
 IpoptOutcome solve_with_ipopt(const NlpProblem& problem, const IpoptSettings& settings = {});
