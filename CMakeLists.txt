@@ -134,11 +134,14 @@ if(yieldtrack_ipopt_archives)
   target_include_directories(yieldtrack_ipopt SYSTEM PRIVATE ${IPOPT_INCLUDE_DIRS})
   target_compile_options(yieldtrack_ipopt PRIVATE ${IPOPT_CFLAGS_OTHER})
   # Small KKT systems are factorised dense (planner/dense_kkt.h): Ipopt's calls
-  # of MUMPS's entry point dmumps_c go to planner/dense_kkt.cpp first.
-  target_sources(yieldtrack_ipopt PRIVATE planner/dense_kkt.cpp planner/symmetric_ldlt.cpp)
+  # of MUMPS's entry point dmumps_c go to planner/dense_kkt.cpp first; Ipopt's
+  # CPU and system clocks avoid getrusage (planner/ipopt_clocks.cpp).
+  target_sources(yieldtrack_ipopt PRIVATE planner/dense_kkt.cpp planner/symmetric_ldlt.cpp
+                 planner/ipopt_clocks.cpp)
   target_compile_definitions(yieldtrack_ipopt PRIVATE YIELDTRACK_DENSE_KKT)
   target_link_options(yieldtrack_ipopt PRIVATE -static-libstdc++ -Wl,--as-needed -Wl,--gc-sections
-                      -Wl,--wrap=dmumps_c)
+                      -Wl,--wrap=dmumps_c -Wl,--wrap=_ZN5Ipopt7CpuTimeEv
+                      -Wl,--wrap=_ZN5Ipopt7SysTimeEv)
   target_link_libraries(yieldtrack_ipopt PRIVATE yieldtrack_model ${yieldtrack_ipopt_archives}
                         gfortran quadmath m)
   set(yieldtrack_ipopt_static ON)
@@ -153,7 +156,8 @@ target_link_libraries(yieldtrack_plplot PRIVATE yieldtrack_model PkgConfig::PLPL
 yieldtrack_library(yieldtrack_tracker tracker)
 target_link_libraries(yieldtrack_tracker PUBLIC yieldtrack_model PRIVATE NLopt::nlopt Boost::headers)
 
-yieldtrack_library(yieldtrack_planner planner ipopt_adapter.cpp ipopt_module.cpp dense_kkt.cpp)
+yieldtrack_library(yieldtrack_planner planner ipopt_adapter.cpp ipopt_module.cpp dense_kkt.cpp
+                  ipopt_clocks.cpp)
 target_link_libraries(yieldtrack_planner PUBLIC yieldtrack_model)
 add_dependencies(yieldtrack_planner yieldtrack_ipopt)
 
