@@ -154,7 +154,12 @@ yieldtrack_module(yieldtrack_plplot report/plot.cpp report/plot_module.cpp)
 target_link_libraries(yieldtrack_plplot PRIVATE yieldtrack_model PkgConfig::PLPLOT)
 
 yieldtrack_library(yieldtrack_tracker tracker)
-target_link_libraries(yieldtrack_tracker PUBLIC yieldtrack_model PRIVATE NLopt::nlopt Boost::headers)
+# NLopt is opened at its first use, not linked (tracker/nlopt_library.cpp).
+target_link_libraries(yieldtrack_tracker PUBLIC yieldtrack_model PRIVATE Boost::headers)
+target_include_directories(yieldtrack_tracker SYSTEM PRIVATE
+                           $<TARGET_PROPERTY:NLopt::nlopt,INTERFACE_INCLUDE_DIRECTORIES>)
+set_source_files_properties(tracker/nlopt_library.cpp PROPERTIES COMPILE_DEFINITIONS
+  "YIELDTRACK_NLOPT_SONAME=\"$<TARGET_SONAME_FILE_NAME:NLopt::nlopt>\"")
 
 yieldtrack_library(yieldtrack_planner planner ipopt_adapter.cpp ipopt_module.cpp dense_kkt.cpp
                   ipopt_clocks.cpp)

@@ -64,4 +64,13 @@ void* module_symbol(const std::string& module, const std::string& symbol) {
       " (set YIELDTRACK_MODULE_DIR to the directory that holds it); tried:" + tried);
 }
 
+void* library_symbol(const std::string& soname, const std::string& symbol) {
+  // Never closed: the functions stay valid for the life of the process.
+  void* handle = dlopen(soname.c_str(), RTLD_LAZY | RTLD_LOCAL);
+  if (handle == nullptr)
+    throw NumericalError("cannot load the library " + soname + ": " + dlerror());
+  if (void* address = dlsym(handle, symbol.c_str())) return address;
+  throw NumericalError("the library " + soname + " has no function " + symbol);
+}
+
 }  // namespace yieldtrack

@@ -24,6 +24,12 @@ namespace yieldtrack {
 
 void* module_symbol(const std::string& module, const std::string& symbol);
 
+// A function of a system library opened by its soname (the loader's own
+// search: LD_LIBRARY_PATH, the cache, the default directories), the first time
+// one is asked for: NLopt, which only the certificate and gain tuning use
+// (tracker/nlopt_library.cpp). NumericalError names the library and symbol.
+void* library_symbol(const std::string& soname, const std::string& symbol);
+
 // The table of functions a module hands out through `const Table* symbol()`
 // (the MPI and SQLite modules), called once per call of module_table.
 template <class Table>
