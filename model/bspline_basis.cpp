@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -108,15 +109,14 @@ int BsplineBasis::span(double t) const {
   return j;
 }
 
-Eigen::VectorXd BsplineBasis::de_boor_values(const Eigen::VectorXd& knots, int degree, double t) {
+int BsplineBasis::local_basis(const Eigen::VectorXd& knots, int degree, double t, double* local,
+                              double* left, double* right) {
   const int n = static_cast<int>(knots.size()) - degree - 1;
-  Eigen::VectorXd values = Eigen::VectorXd::Zero(n);
   int j = static_cast<int>(std::upper_bound(knots.data() + degree, knots.data() + n, t) -
                            knots.data()) -
           1;
   j = std::clamp(j, degree, n - 1);
   while (j > degree && knots[j] >= knots[j + 1]) --j;
-  std::vector<double> local(degree + 1, 0.0), left(degree + 1), right(degree + 1);
   local[0] = 1.0;
   for (int r = 1; r <= degree; ++r) {
     left[r] = t - knots[j + 1 - r];
@@ -130,6 +130,14 @@ Eigen::VectorXd BsplineBasis::de_boor_values(const Eigen::VectorXd& knots, int d
     }
     local[r] = saved;
   }
+  return j;
+}
+
+Eigen::VectorXd BsplineBasis::de_boor_values(const Eigen::VectorXd& knots, int degree, double t) {
+  const int n = static_cast<int>(knots.size()) - degree - 1;
+  Eigen::VectorXd values = Eigen::VectorXd::Zero(n);
+  std::vector<double> local(degree + 1), left(degree + 1), right(degree + 1);
+  const int j = local_basis(knots, degree, t, local.data(), left.data(), right.data());
   for (int s = 0; s <= degree; ++s) values[j - degree + s] = local[s];
   return values;
 }
@@ -143,7 +151,29 @@ Eigen::VectorXd BsplineBasis::basis_values(double t, int derivative) const {
 }
 
 double BsplineBasis::evaluate(const Eigen::VectorXd& parameters, double t, int derivative) const {
-  return basis_values(t, derivative).dot(parameters);
+  if (derivative < 0 || derivative > degree_) return 0.0;
+  return evaluate_coefficients(derivative_coefficients(parameters, derivative), t, derivative);
+}
+
+Eigen::VectorXd BsplineBasis::derivative_coefficients(const Eigen::VectorXd& parameters,
+                                                      int derivative) const {
+  return parameter_maps_.at(derivative) * parameters;
+}
+
+double BsplineBasis::evaluate_coefficients(const Eigen::VectorXd& coefficients, double t,
+                                           int derivative) const {
+  if (derivative < 0 || derivative > degree_) return 0.0;
+  const int degree = degree_ - derivative;
+  constexpr int kOnStack = 16;
+  std::array<double, 3 * kOnStack> fixed;
+  std::vector<double> large(degree < kOnStack ? 0 : 3 * (degree + 1));
+  double* local = degree < kOnStack ? fixed.data() : large.data();
+  const int size = degree < kOnStack ? kOnStack : degree + 1;
+  const int j = local_basis(derivative_knots_[derivative], degree, reduce(t), local, local + size,
+                            local + 2 * size);
+  double sum = 0.0;
+  for (int s = 0; s <= degree; ++s) sum += local[s] * coefficients[j - degree + s];
+  return sum;
 }
 
 Eigen::SparseMatrix<double> BsplineBasis::derivative_map(int derivative) const {

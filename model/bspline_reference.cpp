@@ -16,6 +16,8 @@ BsplineLogReference::BsplineLogReference(BsplineBasis basis, Eigen::VectorXd par
                      "must have " + std::to_string(basis_.num_parameters()) + " entries");
   if (!parameters_.allFinite())
     throw InputError("coefficients", "", "must be finite (they are ln y_ref)");
+  for (int r = 0; r <= std::min(2, basis_.degree()); ++r)
+    coefficients_[r] = basis_.derivative_coefficients(parameters_, r);
 }
 
 Eigen::VectorXd BsplineLogReference::de_boor_coefficients() const {
@@ -32,17 +34,17 @@ double BsplineLogReference::local_time(double t) const {
 }
 
 double BsplineLogReference::log_value(double t) const {
-  return basis_.evaluate(parameters_, local_time(t), 0);
+  return basis_.evaluate_coefficients(coefficients_[0], local_time(t), 0);
 }
 
 double BsplineLogReference::log_derivative(double t) const {
   if (beyond_hold(t) || t < 0.0) return 0.0;
-  return basis_.evaluate(parameters_, local_time(t), 1);
+  return basis_.evaluate_coefficients(coefficients_[1], local_time(t), 1);
 }
 
 double BsplineLogReference::log_second_derivative(double t) const {
   if (beyond_hold(t) || t < 0.0 || basis_.degree() < 2) return 0.0;
-  return basis_.evaluate(parameters_, local_time(t), 2);
+  return basis_.evaluate_coefficients(coefficients_[2], local_time(t), 2);
 }
 
 double BsplineLogReference::value(double t) const { return std::exp(log_value(t)); }
@@ -67,7 +69,7 @@ std::string BsplineLogReference::smoothness_defect() const {
            "needed)";
   if (basis_.is_periodic()) return {};
   const double T = basis_.domain_end();
-  const double end_slope = basis_.evaluate(parameters_, T, 1);
+  const double end_slope = basis_.evaluate_coefficients(coefficients_[1], T, 1);
   const auto [lo, hi] = convex_hull_log_derivative_range();
   if (std::abs(end_slope) <= 1e-9 * std::max({std::abs(lo), std::abs(hi), 1.0 / T})) return {};
   return "v' = " + format_number(end_slope) + " at the end of the domain t = " + format_number(T) +
@@ -87,7 +89,7 @@ std::optional<std::pair<double, double>> BsplineLogReference::exact_log_derivati
   const int k = basis_.degree();
   double lo = basis_.is_periodic() ? INFINITY : 0.0, hi = basis_.is_periodic() ? -INFINITY : 0.0;
   auto include = [&](double t) {
-    const double d = basis_.evaluate(parameters_, t, 1);
+    const double d = basis_.evaluate_coefficients(coefficients_[1], t, 1);
     lo = std::min(lo, d), hi = std::max(hi, d);
   };
   for (std::size_t s = 0; s + 1 < points.size(); ++s) {
@@ -102,7 +104,7 @@ std::optional<std::pair<double, double>> BsplineLogReference::exact_log_derivati
     Eigen::VectorXd samples(n);
     for (int i = 0; i < n; ++i) {
       const double x = 0.5 - 0.5 * std::cos(M_PI * (i + 0.5) / n);
-      samples[i] = basis_.evaluate(parameters_, a + x * h, 2);
+      samples[i] = basis_.evaluate_coefficients(coefficients_[2], a + x * h, 2);
       for (int j = 0; j < n; ++j) vandermonde(i, j) = std::pow(x, j);
     }
     const Eigen::VectorXd power = vandermonde.colPivHouseholderQr().solve(samples);

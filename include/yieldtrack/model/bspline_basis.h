@@ -54,6 +54,13 @@ class BsplineBasis {
   Eigen::VectorXd basis_values(double t, int derivative = 0) const;
   double evaluate(const Eigen::VectorXd& parameters, double t, int derivative = 0) const;
 
+  // The de Boor coefficients of s^(r) for parameters p (size N - r; the map of
+  // derivative_knots), and s^(r)(t) from them: the k + 1 - r basis functions
+  // that are nonzero at t, without allocating. For a spline evaluated many
+  // times (a planned reference) the coefficients are computed once.
+  Eigen::VectorXd derivative_coefficients(const Eigen::VectorXd& parameters, int derivative) const;
+  double evaluate_coefficients(const Eigen::VectorXd& coefficients, double t, int derivative) const;
+
   // The coefficients of s^(r) (a B-spline of degree k - r on the knots
   // t_r..t_{N+k-r}) as a linear map of the parameters. Rows: all N - r
   // coefficients (clamped) or the `intervals` distinct ones (periodic; the
@@ -74,6 +81,10 @@ class BsplineBasis {
  private:
   BsplineBasis(int degree, int intervals, double end, bool periodic, Eigen::VectorXd knots);
   double reduce(double t) const;  // into [0, T]
+  // The span j of t on `knots` and the degree + 1 values B_{j-degree..j}(t)
+  // into local (left, right: scratch of the same size).
+  static int local_basis(const Eigen::VectorXd& knots, int degree, double t, double* local,
+                         double* left, double* right);
 
   int degree_ = 3;
   int intervals_ = 1;

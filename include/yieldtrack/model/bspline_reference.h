@@ -51,6 +51,7 @@ class BsplineLogReference : public YieldReference {
 
   BsplineBasis basis_;
   Eigen::VectorXd parameters_;
+  Eigen::VectorXd coefficients_[3];  // de Boor coefficients of v, v', v'' (those that exist)
 };
 
 }  // namespace yieldtrack
