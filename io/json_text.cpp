@@ -1,6 +1,8 @@
 // The text of Json::dump(indent), written straight into a string or a stream (see json_text.h).
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <ostream>
 
 #include <yieldtrack/io/json_text.h>
@@ -27,11 +29,59 @@ void append_string(std::string& out, const std::string& s) {
 
 constexpr std::size_t kNumberChars = 64;
 
-// The text of x as Json(x).dump() writes it, into `buffer` (kNumberChars):
-// nlohmann's own shortest form (Grisu2) and layout; NaN and infinities as null.
+// "e+05", "e-07", "e+100": the exponent as nlohmann writes it.
+char* append_exponent(char* out, int e) {
+  *out++ = 'e';
+  *out++ = e < 0 ? '-' : '+';
+  e = std::abs(e);
+  if (e >= 100) *out++ = static_cast<char>('0' + e / 100), e %= 100;
+  *out++ = static_cast<char>('0' + e / 10);
+  *out++ = static_cast<char>('0' + e % 10);
+  return out;
+}
+
+// The text of x in Json(x).dump()'s layout, into `buffer` (kNumberChars):
+// the shortest digits that read back to x (std::to_chars, Ryu), d_1..d_k with
+// the decimal point after position n, written "d.dd" or "dd00.0" for
+// 0 < n <= 15, "0.000dd" for -3 <= n <= 0, else "d.ddde+XX"; NaN and
+// infinities as null.
 char* number_chars(char* buffer, double x) {
   if (!std::isfinite(x)) return std::copy_n("null", 4, buffer);
-  return nlohmann::detail::to_chars(buffer, buffer + kNumberChars, x);
+  char* out = buffer;
+  if (std::signbit(x)) *out++ = '-', x = -x;
+  if (x == 0) return std::copy_n("0.0", 3, out);
+  // "d.ddde+XX", "de-XX" or with a three-digit exponent.
+  char scientific[32];
+  const char* end =
+      std::to_chars(scientific, scientific + sizeof scientific, x, std::chars_format::scientific)
+          .ptr;
+  const char* e = end[-4] == 'e' ? end - 4 : end - 5;
+  int exponent = 0;
+  for (const char* c = e + 2; c != end; ++c) exponent = 10 * exponent + (*c - '0');
+  if (e[1] == '-') exponent = -exponent;
+  // The digits d_1..d_k: d_1, then those after the point.
+  const char* rest = scientific + 2;
+  const int tail = e > scientific + 1 ? static_cast<int>(e - rest) : 0, k = 1 + tail;
+  const int n = exponent + 1;  // x = 0.d_1...d_k 10^n
+  if (0 < n && n <= 15) {
+    *out++ = scientific[0];
+    if (k <= n) {  // dd00.0
+      out = std::copy_n(rest, tail, out);
+      out = std::fill_n(out, n - k, '0');
+      return std::copy_n(".0", 2, out);
+    }
+    out = std::copy_n(rest, n - 1, out);  // dd.dd
+    *out++ = '.';
+    return std::copy_n(rest + n - 1, k - n, out);
+  }
+  if (-4 < n && n <= 0) {  // 0.000dd
+    out = std::copy_n("0.", 2, out);
+    out = std::fill_n(out, -n, '0');
+    *out++ = scientific[0];
+    return std::copy_n(rest, tail, out);
+  }
+  out = std::copy(static_cast<const char*>(scientific), e, out);  // d.ddd or d
+  return append_exponent(out, exponent);
 }
 
 // The text goes into `out`; with a stream, every finished element moves it

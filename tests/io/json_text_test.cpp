@@ -1,8 +1,10 @@
-// json_text: the bytes of nlohmann's dump(indent), doubles that read back exactly.
+// json_text: nlohmann's dump(indent) layout, doubles in their shortest digits
+// that read back exactly.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <limits>
@@ -27,11 +29,23 @@ std::uint64_t bits(double x) {
   return b;
 }
 
-// Each finite double is written as dump() writes it and reads back bit for
-// bit (through strtod, independent of both writers).
-TEST(JsonText, DoublesAreDumpsTextAndReadBackExactly) {
+// The significant digits of a number's text (no sign, point, leading zeros or exponent).
+std::string significant_digits(const std::string& text) {
+  std::string digits;
+  for (char c : text.substr(0, text.find('e')))
+    if (c >= '0' && c <= '9' && !(digits.empty() && c == '0')) digits += c;
+  while (digits.size() > 1 && digits.back() == '0') digits.pop_back();
+  return digits;
+}
+
+// Each finite double reads back bit for bit (through strtod, independent of
+// the writer); no shorter decimal reads back to it (printf's correctly rounded
+// digits, one fewer); it has at most the digits of dump(), and wherever the
+// digits agree the text is dump()'s, character for character.
+TEST(JsonText, DoublesAreShortestInDumpsLayoutAndReadBackExactly) {
   std::mt19937_64 random(12);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int fewer_digits_than_dump = 0;
   for (int i = 0; i < 100000; ++i) {
     double x;
     if (i % 2 == 0) {  // any bit pattern: every exponent
@@ -41,10 +55,21 @@ TEST(JsonText, DoublesAreDumpsTextAndReadBackExactly) {
     } else {  // values like the outputs: moderate magnitudes
       x = unit(random) * std::pow(10.0, static_cast<int>(random() % 24) - 12);
     }
-    const std::string text = number_text(x);
-    ASSERT_EQ(text, Json(x).dump());
+    const std::string text = number_text(x), dump = Json(x).dump();
     ASSERT_EQ(bits(std::strtod(text.c_str(), nullptr)), bits(x)) << text;
+    const std::string digits = significant_digits(text), dump_digits = significant_digits(dump);
+    ASSERT_LE(digits.size(), dump_digits.size()) << text << " vs " << dump;
+    if (digits == dump_digits)
+      ASSERT_EQ(text, dump);
+    else
+      ++fewer_digits_than_dump;
+    if (digits.size() > 1) {
+      char shorter[40];
+      std::snprintf(shorter, sizeof shorter, "%.*e", static_cast<int>(digits.size()) - 2, x);
+      ASSERT_NE(bits(std::strtod(shorter, nullptr)), bits(x)) << text << ": " << shorter;
+    }
   }
+  EXPECT_LT(fewer_digits_than_dump, 200);  // Grisu2 is shortest nearly always
 }
 
 TEST(JsonText, LaysOutSpecialNumbersLikeDump) {
@@ -72,8 +97,9 @@ TEST(JsonText, SameTextAsDumpForEveryKindOfValue) {
 }
 
 // A document many times the 32 KiB piece write_json_text hands on at a time:
-// the pieces join up to the text of dump(2), nothing lost or doubled at the seams.
-TEST(JsonText, StreamedInPiecesSameTextAsDump) {
+// the pieces join up to the text written as one string, nothing lost or
+// doubled at the seams, and it reads back as the document.
+TEST(JsonText, StreamedInPiecesSameTextAsOneString) {
   Json series = Json::object();
   for (const char* name : {"t", "y", "z"}) {
     Json values = Json::array();
@@ -84,7 +110,8 @@ TEST(JsonText, StreamedInPiecesSameTextAsDump) {
   std::ostringstream stream;
   write_json_text(stream, json, 2);
   ASSERT_GT(stream.str().size(), std::size_t{4} << 15);
-  EXPECT_EQ(stream.str(), json.dump(2) + "\n");
+  EXPECT_EQ(stream.str(), json_text(json, 2) + "\n");
+  EXPECT_EQ(Json::parse(stream.str()), json);
 }
 
 // Placeholders filled from vectors at any depth (an empty vector, a nested
