@@ -435,7 +435,10 @@ double kernel_extent(const Equilibrium& equilibrium) {
   return extent > 0.5 * age_max ? age_max : extent;
 }
 
-Spectrum search(const Equilibrium& equilibrium, const SpectrumBox& options, double tolerance) {
+// `quadrature`: the box the quadrature of F is chosen for (the searched box or
+// one containing it, so that a part of a box finds the same roots as the whole).
+Spectrum search(const Equilibrium& equilibrium, const SpectrumBox& options, double tolerance,
+                const SpectrumBox& quadrature) {
   const double age_max = equilibrium.model().age_max;
   if (!(options.re_min < options.re_max) || !(options.im_max > 0) ||
       !std::isfinite(options.re_min) || !std::isfinite(options.re_max) ||
@@ -447,7 +450,7 @@ Spectrum search(const Equilibrium& equilibrium, const SpectrumBox& options, doub
   if (-options.re_min * age_max > 600)
     throw InputError("spectrum_box", format_number(options.re_min),
                      "RE_MIN * A must be > -600 (e^{-s a} would overflow)");
-  const Characteristic f = characteristic(equilibrium, options);
+  const Characteristic f = characteristic(equilibrium, quadrature);
   Sampler sampler(f, 2.5 / age_max);  // each term e^{-s a} turns by at most 2.5 rad per step
   Box box{options.re_min, options.re_max, -options.im_max, options.im_max};
   std::optional<std::pair<Region, Region>> regions;
@@ -496,7 +499,32 @@ SpectrumBox spectrum_box(const Equilibrium& equilibrium, const SpectrumOptions& 
 }
 
 Spectrum compute_spectrum(const Equilibrium& equilibrium, const SpectrumOptions& options) {
-  return search(equilibrium, spectrum_box(equilibrium, options), options.tolerance);
+  const SpectrumBox box = spectrum_box(equilibrium, options);
+  return search(equilibrium, box, options.tolerance, box);
+}
+
+Spectrum rightmost_roots(const Equilibrium& equilibrium, const SpectrumOptions& options) {
+  const SpectrumBox box = spectrum_box(equilibrium, options);
+  const Characteristic f = characteristic(equilibrium, box);
+  // Newton from 16 points above the real axis, Re s = -1/(2l) and -2/l, Im s
+  // spaced by pi/(2l) (l: the age below which the kernel lives); the starts only
+  // decide how much of the box is searched, never which roots are reported.
+  const double l = kernel_extent(equilibrium);
+  std::optional<Complex> rightmost;
+  for (double re : {-0.5 / l, -2.0 / l})
+    for (int k = 1; k <= 8; ++k) {
+      const auto s = newton(f, {re, k * std::numbers::pi / (2 * l)}, options.tolerance);
+      if (!s || std::abs(*s) < 1e-8 || !(s->real() > box.re_min && s->real() < box.re_max) ||
+          !(std::abs(s->imag()) < box.im_max))
+        continue;
+      if (!rightmost || s->real() > rightmost->real()) rightmost = s;
+    }
+  if (!rightmost) return search(equilibrium, box, options.tolerance, box);
+  SpectrumBox part = box;
+  part.re_min = std::max(box.re_min, rightmost->real() - 0.1 * (box.re_max - rightmost->real()));
+  Spectrum spectrum = search(equilibrium, part, options.tolerance, box);
+  spectrum.rightmost_only = part.re_min > box.re_min;
+  return spectrum;
 }
 
 }  // namespace yieldtrack

@@ -61,7 +61,7 @@ ScenarioCertificate certify_scenario(const Scenario& scenario,
   out.certificate.asymptotic_rate =
       options.known_asymptotic_rate
           ? *options.known_asymptotic_rate
-          : asymptotic_rate(compute_spectrum(plant), scenario.controller.gains,
+          : asymptotic_rate(rightmost_roots(plant), scenario.controller.gains,
                             scenario.controller.sample_period);
   if (scenario.plant_model) {
     out.warnings.push_back("certified for the simulated plant model (D* = " +

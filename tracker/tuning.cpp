@@ -195,7 +195,7 @@ PolePlacementResult tune_by_pole_placement(const Scenario& scenario, double rate
                                            const std::string& field) {
   if (!scenario.reference) throw InputError("reference", "", "is required");
   Equilibrium plant = Equilibrium::compute(scenario.simulated_model());
-  Spectrum spectrum = compute_spectrum(plant);
+  const Spectrum spectrum = rightmost_roots(plant);  // for |Re s1|
   PolePlacementResult r;
   r.requested_rate = rate;
   r.gains = place_gains(rate, spectral_gap(spectrum), field);

@@ -63,9 +63,10 @@ std::shared_ptr<const FactoredPlant> make_factored_plant(const std::string& name
   if (name == "characteristics")
     return std::make_shared<CharacteristicsPlant>(plant_eq, x0, s.simulation.horizon,
                                                   s.plant.characteristics);
-  if (name == "galerkin")
-    return std::make_shared<GalerkinPlant>(plant_eq, spectrum, x0, s.simulation.horizon,
-                                           s.plant.galerkin);
+  if (name == "galerkin")  // its modes need every root of the box, not only the rightmost
+    return std::make_shared<GalerkinPlant>(
+        plant_eq, spectrum.rightmost_only ? compute_spectrum(plant_eq) : spectrum, x0,
+        s.simulation.horizon, s.plant.galerkin);
   return nullptr;
 }
 
@@ -139,7 +140,7 @@ PrecomputedPlant precompute_equilibria(const Scenario& s) {
                     ? std::make_shared<const Equilibrium>(Equilibrium::compute(*s.plant_model))
                     : p.planning;
   p.initial_profile = resolve_initial_profile(s.initial_profile, *p.simulated);
-  p.spectrum = std::make_shared<const Spectrum>(compute_spectrum(*p.simulated));
+  p.spectrum = std::make_shared<const Spectrum>(rightmost_roots(*p.simulated));
   return p;
 }
 
@@ -167,7 +168,7 @@ VerificationResult verify_tracking(const Scenario& s, const VerificationOptions&
   const AgeFunction& x0 = shared.initial_profile;
   const std::shared_ptr<const Spectrum> spectrum =  // null in a PrecomputedPlant built by hand
       shared.spectrum ? shared.spectrum
-                      : std::make_shared<const Spectrum>(compute_spectrum(plant_eq));
+                      : std::make_shared<const Spectrum>(rightmost_roots(plant_eq));
   result.planning_dilution = planning.dilution();
   result.plant_dilution = plant_eq.dilution();
   check_initial_profile(result, plant_eq, x0);

@@ -41,12 +41,23 @@ struct Spectrum {
   // s = 0 first, then by decreasing real part; conjugates both listed
   // (positive imaginary part first).
   std::vector<std::complex<double>> roots;
-  int counted = 0;        // roots in the box by the argument principle
-  bool complete = false;  // counted == roots.size()
-  SpectrumBox box;        // where they were counted
+  int counted = 0;              // roots in the box by the argument principle
+  bool complete = false;        // counted == roots.size()
+  SpectrumBox box;              // where they were counted
+  bool rightmost_only = false;  // box is the right part of the default box (rightmost_roots)
 };
 
 Spectrum compute_spectrum(const Equilibrium& equilibrium, const SpectrumOptions& options = {});
+
+// The roots of the box of `options` with the largest real parts, for the
+// spectral gap |Re s1| alone: Newton's method from 16 points finds some
+// root r != 0, and only the part Re s > Re r - (re_max - Re r) / 10 of the box
+// is searched, as compute_spectrum() searches (argument principle: every root
+// in it found). The part left out lies to the left of r, so the rightmost
+// non-zero root found is the rightmost of the whole box. When Newton finds no
+// root the whole box is searched (rightmost_only false). On the paper's model
+// the part holds 3 of the 25 roots and costs a quarter of the whole search.
+Spectrum rightmost_roots(const Equilibrium& equilibrium, const SpectrumOptions& options = {});
 
 // F(s) + 1 = int k~(a) exp(-s a) da, and its derivative, for tests and tools.
 std::complex<double> characteristic_integral(const Equilibrium& equilibrium,

@@ -35,7 +35,9 @@ struct PrecomputedPlant {
   std::shared_ptr<const Equilibrium> simulated;  // of scenario.simulated_model()
   AgeFunction initial_profile;                   // x0, resolved on `simulated`
   std::shared_ptr<const FactoredPlant> plant;    // scenario.plant.plant; null for upwind
-  std::shared_ptr<const Spectrum> spectrum;      // of `simulated` (the sharp rate's |Re s1|)
+  // Of `simulated`: its rightmost roots (rightmost_roots), which give the sharp
+  // rate's |Re s1|; a Galerkin plant searches the whole box for its modes.
+  std::shared_ptr<const Spectrum> spectrum;
 };
 
 // The shared part of a scenario (whose plant is characteristics or galerkin
