@@ -8,6 +8,8 @@
 #include <exception>
 #include <iostream>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "cli/commands.h"
@@ -32,13 +34,18 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("yieldtrack ") + YIELDTRACK_VERSION);
   app.require_subcommand(1);
   cli::Action action;
-  cli::add_analyze_model_command(app, action);
-  cli::add_verify_tracking_command(app, action);
-  cli::add_certify_command(app, action);
-  cli::add_tune_command(app, action);
-  cli::add_plan_reference_command(app, action);
-  cli::add_pipeline_command(app, action);
-  cli::add_sweep_command(app, action);
+  const std::pair<const char*, void (*)(CLI::App&, cli::Action&, bool)> commands[] = {
+      {"analyze-model", cli::add_analyze_model_command},
+      {"verify-tracking", cli::add_verify_tracking_command},
+      {"certify", cli::add_certify_command},
+      {"tune", cli::add_tune_command},
+      {"plan-reference", cli::add_plan_reference_command},
+      {"pipeline", cli::add_pipeline_command},
+      {"sweep", cli::add_sweep_command}};
+  for (const auto& [name, add] : commands)
+    add(app, action, std::any_of(argv + 1, argv + argc, [&](const char* a) {
+          return a == std::string_view(name);
+        }));
   if (argc > 1 && argv[1][0] != '-') {  // name the unknown command, suggest the nearest
     std::vector<std::string> names;
     for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
