@@ -123,8 +123,8 @@ class B3Integral {
 
 // The minimiser of the convex f over [lo, hi]: the root of its slope (TOMS 748),
 // or Brent's method on f where the slope does not change sign in the bracket.
-B3Minimum minimise(const B3Integral& f, double lo, double hi, int bits) {
-  const B3Integral::Value at_lo = f.evaluate(lo), at_hi = f.evaluate(hi);
+B3Minimum minimise(const B3Integral& f, double lo, const B3Integral::Value& at_lo, double hi,
+                   const B3Integral::Value& at_hi, int bits) {
   std::uintmax_t iterations = 200;
   if (at_lo.slope < 0 && at_hi.slope > 0) {
     auto [a, b] = boost::math::tools::toms748_solve(
@@ -138,9 +138,34 @@ B3Minimum minimise(const B3Integral& f, double lo, double hi, int bits) {
   return {lambda, value};
 }
 
+B3Minimum minimise(const B3Integral& f, double lo, double hi, int bits) {
+  return minimise(f, lo, f.evaluate(lo), hi, f.evaluate(hi), bits);
+}
+
 B3Minimum minimise_over_lambda(const Equilibrium& e, double sigma) {
   const B3Integral f(e, sigma);
   return minimise(f, 0.0, f.upper_lambda(), std::numeric_limits<double>::digits / 2);
+}
+
+// The same minimum from a bracket around `guess` (the minimiser at a nearby
+// sigma): the slope f' changes sign inside it, so TOMS 748 starts close to the
+// root; it is widened fourfold until it does (or reaches [0, upper]).
+B3Minimum minimise_over_lambda_near(const Equilibrium& e, double sigma, double guess,
+                                    double half_width) {
+  constexpr int kBits = std::numeric_limits<double>::digits / 2;
+  const B3Integral f(e, sigma);
+  const double upper = f.upper_lambda();
+  if (!(guess > 0 && guess < upper)) return minimise(f, 0.0, upper, kBits);
+  double lo = std::max(0.0, guess - half_width), hi = std::min(upper, guess + half_width);
+  B3Integral::Value at_lo = f.evaluate(lo), at_hi = f.evaluate(hi);
+  for (int widening = 0; widening < 12; ++widening) {
+    const bool lo_ok = at_lo.slope < 0 || lo == 0.0, hi_ok = at_hi.slope > 0 || hi == upper;
+    if (lo_ok && hi_ok) break;
+    half_width *= 4;
+    if (!lo_ok) lo = std::max(0.0, guess - half_width), at_lo = f.evaluate(lo);
+    if (!hi_ok) hi = std::min(upper, guess + half_width), at_hi = f.evaluate(hi);
+  }
+  return minimise(f, lo, at_lo, hi, at_hi, kBits);
 }
 
 std::string where_negative(const AgeFunction& f, double age_max, const std::string& name,
@@ -253,9 +278,20 @@ B3Check check_b3(const Equilibrium& equilibrium) {
   check.ok = at_zero.value < 1.0;
   // sigma_max: root of g(sigma) = min_lambda f(sigma, lambda) - 1, g increasing.
   // Every minimum found is kept: sigma_max is one of the points evaluated.
-  std::vector<std::pair<double, B3Minimum>> evaluated;
+  std::vector<std::pair<double, B3Minimum>> evaluated{{0.0, at_zero}};
+  // The minimiser moves smoothly with sigma: each search starts from the one
+  // at the nearest sigma evaluated, in a bracket as wide as the change from
+  // the next nearest (at least 1e-3 of lambda).
   auto g = [&](double sigma) {
-    evaluated.emplace_back(sigma, minimise_over_lambda(equilibrium, sigma));
+    auto by_distance = evaluated;
+    std::sort(by_distance.begin(), by_distance.end(), [&](const auto& a, const auto& b) {
+      return std::abs(a.first - sigma) < std::abs(b.first - sigma);
+    });
+    const double guess = by_distance[0].second.lambda;
+    const double change =
+        by_distance.size() > 1 ? std::abs(by_distance[1].second.lambda - guess) : guess;
+    evaluated.emplace_back(sigma, minimise_over_lambda_near(equilibrium, sigma, guess,
+                                                            std::max(change, 1e-3 * guess)));
     return evaluated.back().second.value - 1.0;
   };
   const double cap = 600.0 / equilibrium.model().age_max;
