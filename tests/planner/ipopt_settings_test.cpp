@@ -71,44 +71,47 @@ TEST(IpoptSettings, MinTimeStartUpReachesTheDefaultsOptimum) {
   expect_same_optimum(PlanProblem(BsplineBasis::clamped(3, 12, 1.0), spec), 1e-2);
 }
 
+// The start-up min-time problem of the two tests below (102 KKT unknowns).
+PlanProblem startup_min_time() {
+  PlanProblemSpec spec = startup(PlanObjectiveType::kMinTime);
+  spec.start_extra = 3.0;
+  return PlanProblem(BsplineBasis::clamped(5, 16, 1.0), spec);
+}
+
+// Two settings solve the problem in the same iterations to the same bits.
+void expect_same_solve(const PlanProblem& problem, const IpoptSettings& first,
+                       const IpoptSettings& second) {
+  const IpoptOutcome a = solve_with_ipopt(problem, first), b = solve_with_ipopt(problem, second);
+  ASSERT_TRUE(a.converged) << a.status;
+  expect_factorised_by(a, first.dense_kkt_limit >= kkt_dimension(problem));
+  expect_factorised_by(b, second.dense_kkt_limit >= kkt_dimension(problem));
+  EXPECT_EQ(a.iterations, b.iterations);
+  ASSERT_EQ(a.x.size(), b.x.size());
+  for (Eigen::Index i = 0; i < a.x.size(); ++i) EXPECT_EQ(a.x[i], b.x[i]) << "x[" << i << "]";
+}
+
 // MUMPS's workspace decides how much memory it reserves, not a number it
 // computes: with Ipopt's default workspace the start-up takes the same
 // iterations to the same bits (both factorised by MUMPS).
 TEST(IpoptSettings, MumpsWorkspaceChangesNoNumber) {
-  PlanProblemSpec spec = startup(PlanObjectiveType::kMinTime);
-  spec.start_extra = 3.0;
-  const PlanProblem problem(BsplineBasis::clamped(5, 16, 1.0), spec);
   IpoptSettings ours;
   ours.barrier_init = 1e-2, ours.dense_kkt_limit = 0;
   IpoptSettings wide = ours;
   wide.mumps_mem_percent = 1000;
-  const IpoptOutcome a = solve_with_ipopt(problem, ours), b = solve_with_ipopt(problem, wide);
-  ASSERT_TRUE(a.converged) << a.status;
-  EXPECT_EQ(a.iterations, b.iterations);
-  ASSERT_EQ(a.x.size(), b.x.size());
-  for (Eigen::Index i = 0; i < a.x.size(); ++i) EXPECT_EQ(a.x[i], b.x[i]) << "x[" << i << "]";
+  expect_same_solve(startup_min_time(), ours, wide);
 }
 
 // A system larger than the dense limit goes to MUMPS, which is then
 // initialised late with the controls Ipopt set before: the solve must be the
 // one MUMPS makes when it holds the system from the start, to the bit.
 TEST(IpoptSettings, SystemsAboveTheDenseLimitGoToMumpsUnchanged) {
-  PlanProblemSpec spec = startup(PlanObjectiveType::kMinTime);
-  spec.start_extra = 3.0;
-  const PlanProblem problem(BsplineBasis::clamped(5, 16, 1.0), spec);
+  const PlanProblem problem = startup_min_time();
   IpoptSettings mumps;
   mumps.barrier_init = 1e-2, mumps.dense_kkt_limit = 0;
   IpoptSettings handed_over = mumps;
   handed_over.dense_kkt_limit = 10;
   ASSERT_GT(kkt_dimension(problem), handed_over.dense_kkt_limit);
-  const IpoptOutcome a = solve_with_ipopt(problem, mumps);
-  const IpoptOutcome b = solve_with_ipopt(problem, handed_over);
-  ASSERT_TRUE(a.converged) << a.status;
-  expect_factorised_by(a, false);
-  expect_factorised_by(b, false);
-  EXPECT_EQ(a.iterations, b.iterations);
-  ASSERT_EQ(a.x.size(), b.x.size());
-  for (Eigen::Index i = 0; i < a.x.size(); ++i) EXPECT_EQ(a.x[i], b.x[i]) << "x[" << i << "]";
+  expect_same_solve(problem, mumps, handed_over);
 }
 
 TEST(IpoptSettings, MarginAndHarvestTransitionsReachTheDefaultsOptimum) {
