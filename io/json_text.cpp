@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <ostream>
+#include <vector>
 
 #include <yieldtrack/io/json_text.h>
 
@@ -109,20 +110,24 @@ struct Writer {
   }
 };
 
-// [x0, x1, ...] one number a line, as value() lays out a Json array of them.
+// [x0, x1, ...] one number a line, as value() lays out a Json array of them:
+// each number is written after its separator into one buffer, appended once.
 void Writer::numbers(const std::vector<double>& values, int depth) {
   if (values.empty()) {
     out += "[]";
     return;
   }
   const std::size_t margin = static_cast<std::size_t>(indent) * (depth + 1);
-  const std::string separator = ",\n" + std::string(margin, ' ');
+  std::vector<char> line(2 + margin + kNumberChars);  // ",\n", the margin, the number
+  line[0] = ',', line[1] = '\n';
+  std::fill_n(line.begin() + 2, margin, ' ');
+  char* digits = line.data() + 2 + margin;
   out += "[\n";
   out.append(margin, ' ');
-  char digits[kNumberChars];
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (i > 0) out += separator;
-    out.append(digits, static_cast<std::size_t>(number_chars(digits, values[i]) - digits));
+  out.append(digits, static_cast<std::size_t>(number_chars(digits, values[0]) - digits));
+  for (std::size_t i = 1; i < values.size(); ++i) {
+    out.append(line.data(),
+               static_cast<std::size_t>(number_chars(digits, values[i]) - line.data()));
     if (i % 512 == 511) pass_on();
   }
   out += '\n';
