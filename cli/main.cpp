@@ -2,9 +2,13 @@
 // chemostats. Exit codes: 0 success, 2 bad input (the message names the
 // field, the value and the rule), 1 internal or numerical failure.
 #include <malloc.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cstdint>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -16,6 +20,36 @@
 #include <yieldtrack/io/json_util.h>
 #include <yieldtrack/model/errors.h>
 
+namespace {
+
+// The heap on transparent huge pages. On a virtual machine every fresh 4 KB
+// page costs a fault of about 9 us (measured here: 500 pages, 4.6 ms), while a
+// fresh 2 MB page costs about as much as one: a command's 100 to 300 heap
+// faults cost it 1 to 3 ms. The heap is made to grow 16 MB at a time
+// (untouched pages cost nothing), a block that is never touched fills the
+// free space at its top (where the next blocks come from: the break minus
+// mallinfo2's keepcost) up to a page before the next 2 MB boundary, and the
+// range from the boundary on is advised MADV_HUGEPAGE, so that the blocks
+// malloc hands out next lie in huge pages. The page left before the boundary
+// takes malloc's header of the free space, which would otherwise map the first
+// huge page with small pages before the advice. Where transparent huge pages
+// are off the advice changes nothing; under a sanitizer, whose allocator does
+// not use this heap, nothing is advised. The filler stays allocated (at most
+// 2 MB of address space, no memory), held by a static so that leak checkers
+// see it reachable.
+void use_huge_pages_for_the_heap() {
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20, kPage = 4096;
+  static void* filler = nullptr;
+  mallopt(M_TOP_PAD, 16 << 20);
+  const auto top = reinterpret_cast<std::uintptr_t>(sbrk(0)) - mallinfo2().keepcost;
+  const std::uintptr_t boundary = (top + 2 * kPage + kHuge - 1) & ~(kHuge - 1);
+  if ((filler = std::malloc(boundary - top - kPage)) == nullptr) return;
+  const std::uintptr_t end = reinterpret_cast<std::uintptr_t>(sbrk(0)) & ~(kHuge - 1);
+  if (end > boundary) madvise(reinterpret_cast<void*>(boundary), end - boundary, MADV_HUGEPAGE);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace yieldtrack;
   // A command allocates and frees vectors of 100 KB to a few MB many times over
@@ -26,6 +60,7 @@ int main(int argc, char** argv) {
   // for reuse, saves ~80 page faults of a verify-tracking run.
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  use_huge_pages_for_the_heap();
   CLI::App app{
       "yieldtrack: yield-reference planning, tracking verification and certification\n"
       "for age-structured chemostats (McKendrick-von Foerster model).\n\n"
