@@ -230,13 +230,7 @@ class CharacteristicsPlant::RowCache {
   int shift() const { return shift_; }
 
   // Coefficients of psi_{n+e} at index e + shift(); stencils end at node hi.
-  // Valid until the next call. A row of fewer than m panels (n < m) has a
-  // signature of its own and is assembled into scratch memory, not kept.
   const double* row(int n, int hi) {
-    if (n < plant_.m_) {
-      assemble(n, hi, scratch_);
-      return scratch_.data();
-    }
     signature(n, hi);
     auto [it, inserted] = rows_.try_emplace(key_);
     if (inserted) assemble(n, hi, it->second);
@@ -274,7 +268,6 @@ class CharacteristicsPlant::RowCache {
   int width_, shift_;
   std::vector<double> collapsed_;  // W[j][o][r]
   std::vector<int> key_;           // signature of the current row
-  std::vector<double> scratch_;    // the current row when it is not kept
   struct Hash {
     std::size_t operator()(const std::vector<int>& key) const {
       std::size_t h = key.size();
