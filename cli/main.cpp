@@ -33,19 +33,22 @@ namespace {
 // malloc hands out next lie in huge pages. The page left before the boundary
 // takes malloc's header of the free space, which would otherwise map the first
 // huge page with small pages before the advice. Where transparent huge pages
-// are off the advice changes nothing; under a sanitizer, whose allocator does
-// not use this heap, nothing is advised. The filler stays allocated (at most
-// 2 MB of address space, no memory), held by a static so that leak checkers
-// see it reachable.
+// are off the advice changes nothing. Under a sanitizer, whose allocator does
+// not use this heap, nothing is done. The filler stays allocated (at most 2 MB
+// of address space, no memory), held by a static that the compiler may not
+// drop, so that leak checkers see it reachable.
 void use_huge_pages_for_the_heap() {
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
   constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20, kPage = 4096;
-  static void* filler = nullptr;
+  static void* volatile filler = nullptr;
   mallopt(M_TOP_PAD, 16 << 20);
   const auto top = reinterpret_cast<std::uintptr_t>(sbrk(0)) - mallinfo2().keepcost;
   const std::uintptr_t boundary = (top + 2 * kPage + kHuge - 1) & ~(kHuge - 1);
-  if ((filler = std::malloc(boundary - top - kPage)) == nullptr) return;
+  filler = std::malloc(boundary - top - kPage);
+  if (filler == nullptr) return;
   const std::uintptr_t end = reinterpret_cast<std::uintptr_t>(sbrk(0)) & ~(kHuge - 1);
   if (end > boundary) madvise(reinterpret_cast<void*>(boundary), end - boundary, MADV_HUGEPAGE);
+#endif
 }
 
 }  // namespace
