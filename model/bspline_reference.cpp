@@ -20,10 +20,6 @@ BsplineLogReference::BsplineLogReference(BsplineBasis basis, Eigen::VectorXd par
     coefficients_[r] = basis_.derivative_coefficients(parameters_, r);
 }
 
-Eigen::VectorXd BsplineLogReference::de_boor_coefficients() const {
-  return basis_.expansion() * parameters_;
-}
-
 bool BsplineLogReference::beyond_hold(double t) const {
   return !basis_.is_periodic() && t > basis_.domain_end();
 }

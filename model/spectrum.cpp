@@ -121,7 +121,7 @@ class Characteristic {
     std::vector<Panel> panels;
     bool symmetric;  // offsets[points - 1 - k] = -offsets[k] (Gauss nodes)
   };
-  static constexpr Eigen::Index kMostPoints = 40;  // of the rules (quadrature.h)
+  static constexpr Eigen::Index kMostPoints = kMostGaussPoints;  // of the rules
   // e^{-s x} = (re, im), |e^{-s x}| = magnitude.
   static void exponential(Complex s, double x, double& re, double& im, double& magnitude) {
     magnitude = std::exp(-s.real() * x);
@@ -435,11 +435,8 @@ double kernel_extent(const Equilibrium& equilibrium) {
   return extent > 0.5 * age_max ? age_max : extent;
 }
 
-// `quadrature`: the box the quadrature of F is chosen for (the searched box or
-// one containing it, so that a part of a box finds the same roots as the whole).
-Spectrum search(const Equilibrium& equilibrium, const SpectrumBox& options, double tolerance,
-                const SpectrumBox& quadrature) {
-  const double age_max = equilibrium.model().age_max;
+// A searchable box (InputError otherwise), checked before F's quadrature is chosen for it.
+void check_box(const Equilibrium& equilibrium, const SpectrumBox& options) {
   if (!(options.re_min < options.re_max) || !(options.im_max > 0) ||
       !std::isfinite(options.re_min) || !std::isfinite(options.re_max) ||
       !std::isfinite(options.im_max))
@@ -447,10 +444,16 @@ Spectrum search(const Equilibrium& equilibrium, const SpectrumBox& options, doub
                      format_number(options.re_min) + "," + format_number(options.re_max) + "," +
                          format_number(options.im_max),
                      "needs RE_MIN < RE_MAX and IM_MAX > 0, all finite");
-  if (-options.re_min * age_max > 600)
+  if (-options.re_min * equilibrium.model().age_max > 600)
     throw InputError("spectrum_box", format_number(options.re_min),
                      "RE_MIN * A must be > -600 (e^{-s a} would overflow)");
-  const Characteristic f = characteristic(equilibrium, quadrature);
+}
+
+// The roots in `options` (a checked box, or a part of one), with F's
+// quadrature chosen for the whole box, so that a part finds the same roots.
+Spectrum search(const Equilibrium& equilibrium, const Characteristic& f, const SpectrumBox& options,
+                double tolerance) {
+  const double age_max = equilibrium.model().age_max;
   Sampler sampler(f, 2.5 / age_max);  // each term e^{-s a} turns by at most 2.5 rad per step
   Box box{options.re_min, options.re_max, -options.im_max, options.im_max};
   std::optional<std::pair<Region, Region>> regions;
@@ -500,11 +503,13 @@ SpectrumBox spectrum_box(const Equilibrium& equilibrium, const SpectrumOptions& 
 
 Spectrum compute_spectrum(const Equilibrium& equilibrium, const SpectrumOptions& options) {
   const SpectrumBox box = spectrum_box(equilibrium, options);
-  return search(equilibrium, box, options.tolerance, box);
+  check_box(equilibrium, box);
+  return search(equilibrium, characteristic(equilibrium, box), box, options.tolerance);
 }
 
 Spectrum rightmost_roots(const Equilibrium& equilibrium, const SpectrumOptions& options) {
   const SpectrumBox box = spectrum_box(equilibrium, options);
+  check_box(equilibrium, box);
   const Characteristic f = characteristic(equilibrium, box);
   // Newton from 16 points above the real axis, Re s = -1/(2l) and -2/l, Im s
   // spaced by pi/(2l) (l: the age below which the kernel lives); the starts only
@@ -519,10 +524,10 @@ Spectrum rightmost_roots(const Equilibrium& equilibrium, const SpectrumOptions& 
         continue;
       if (!rightmost || s->real() > rightmost->real()) rightmost = s;
     }
-  if (!rightmost) return search(equilibrium, box, options.tolerance, box);
+  if (!rightmost) return search(equilibrium, f, box, options.tolerance);
   SpectrumBox part = box;
   part.re_min = std::max(box.re_min, rightmost->real() - 0.1 * (box.re_max - rightmost->real()));
-  Spectrum spectrum = search(equilibrium, part, options.tolerance, box);
+  Spectrum spectrum = search(equilibrium, f, part, options.tolerance);
   spectrum.rightmost_only = part.re_min > box.re_min;
   return spectrum;
 }

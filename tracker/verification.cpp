@@ -140,7 +140,9 @@ PrecomputedPlant precompute_equilibria(const Scenario& s) {
                     ? std::make_shared<const Equilibrium>(Equilibrium::compute(*s.plant_model))
                     : p.planning;
   p.initial_profile = resolve_initial_profile(s.initial_profile, *p.simulated);
-  p.spectrum = std::make_shared<const Spectrum>(rightmost_roots(*p.simulated));
+  // A Galerkin plant needs every root of the box; the others only |Re s1|.
+  p.spectrum = std::make_shared<const Spectrum>(
+      s.plant.plant == "galerkin" ? compute_spectrum(*p.simulated) : rightmost_roots(*p.simulated));
   return p;
 }
 

@@ -28,7 +28,9 @@ class BsplineLogReference : public YieldReference {
 
   const BsplineBasis& basis() const { return basis_; }
   const Eigen::VectorXd& parameters() const { return parameters_; }
-  Eigen::VectorXd de_boor_coefficients() const;  // c = E p, size N
+  const Eigen::VectorXd& de_boor_coefficients() const {
+    return coefficients_[0];
+  }  // c = E p, size N
 
   double log_value(double t) const;                // v(t)
   double log_derivative(double t) const override;  // v'(t)
