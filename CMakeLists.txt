@@ -34,6 +34,13 @@ function(yieldtrack_precompile target)
 endfunction()
 
 add_compile_options(-Wall -Wextra)
+# One section per function: the program's linker script (cli/hot_text.ld)
+# places the functions the common commands run side by side.
+option(YIELDTRACK_HOT_TEXT
+       "Group the code the common commands run in the yieldtrack program (cli/hot_text.ld)" ON)
+if(YIELDTRACK_HOT_TEXT)
+  add_compile_options(-ffunction-sections)
+endif()
 if(YIELDTRACK_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -253,6 +260,17 @@ set_target_properties(yieldtrack_cli PROPERTIES OUTPUT_NAME yieldtrack)
 target_link_libraries(yieldtrack_cli PRIVATE yieldtrack CLI11::CLI11)
 target_include_directories(yieldtrack_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(yieldtrack_cli PRIVATE YIELDTRACK_VERSION="${PROJECT_VERSION}")
+# The functions analyze-model, verify-tracking, plan-reference and certify run,
+# in one block of the program's text (written by scripts/order-text): a command
+# faults in about 15 code pages instead of 35 (docs/performance.md).
+function(yieldtrack_hot_text target)
+  if(YIELDTRACK_HOT_TEXT)
+    set(script ${CMAKE_CURRENT_SOURCE_DIR}/cli/hot_text.ld)
+    target_link_options(${target} PRIVATE "LINKER:-T,${script}")
+    set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${script})
+  endif()
+endfunction()
+yieldtrack_hot_text(yieldtrack_cli)
 
 if(YIELDTRACK_BUILD_TESTS)
   enable_testing()
@@ -283,7 +301,8 @@ if(YIELDTRACK_BUILD_TESTS)
         YIELDTRACK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
         YIELDTRACK_CLI="$<TARGET_FILE:yieldtrack_cli>"
         YIELDTRACK_HAVE_MPI=$<BOOL:${YIELDTRACK_HAVE_MPI}>
-        YIELDTRACK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+        YIELDTRACK_MPIEXEC="${MPIEXEC_EXECUTABLE}"
+        YIELDTRACK_HOT_TEXT=$<BOOL:${YIELDTRACK_HOT_TEXT}>)
       if(NOT DEFINED test_filter_${folder})
         set(test_filter_${folder} "*")
       endif()
@@ -316,6 +335,7 @@ if(YIELDTRACK_BUILD_BENCH)
   list(REMOVE_ITEM floor_sources ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
   add_executable(yieldtrack_process_floor bench/floor/process_floor.cpp ${floor_sources})
   target_link_libraries(yieldtrack_process_floor PRIVATE yieldtrack CLI11::CLI11)
+  yieldtrack_hot_text(yieldtrack_process_floor)
   target_include_directories(yieldtrack_process_floor PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(yieldtrack_process_floor PRIVATE
                              YIELDTRACK_VERSION="${PROJECT_VERSION}")

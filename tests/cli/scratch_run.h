@@ -25,16 +25,19 @@ struct CliResult {
   std::string out;
 };
 
-// Runs `yieldtrack ARGUMENTS` with its output captured in `folder`/out.txt.
-inline CliResult run_cli(const std::filesystem::path& folder, const std::string& arguments) {
+// Runs the shell command COMMAND with its output captured in `folder`/out.txt.
+inline CliResult run_command(const std::filesystem::path& folder, const std::string& command) {
   const std::filesystem::path out = folder / "out.txt";
-  const std::string command =
-      std::string(YIELDTRACK_CLI) + " " + arguments + " >" + out.string() + " 2>&1";
-  const int status = std::system(command.c_str());
+  const int status = std::system((command + " >" + out.string() + " 2>&1").c_str());
   std::ifstream in(out);
   std::stringstream text;
   text << in.rdbuf();
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
+}
+
+// Runs `yieldtrack ARGUMENTS` with its output captured in `folder`/out.txt.
+inline CliResult run_cli(const std::filesystem::path& folder, const std::string& arguments) {
+  return run_command(folder, std::string(YIELDTRACK_CLI) + " " + arguments);
 }
 
 }  // namespace yieldtrack::testing
