@@ -1,7 +1,7 @@
 // The program's code layout (cli/hot_text.ld, written by scripts/order-text):
-// the functions the common commands run sit in the output section
-// .text.yieldtrack_hot, in the listed order, and the list still names the
-// program's functions (a stale list would silently bring the page faults back).
+// the functions the common commands run open .text, side by side in the listed
+// order, and the list still names the program's functions (a stale list would
+// silently bring the page faults back).
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -64,27 +64,28 @@ Section program_section(const std::string& name) {
   return {};
 }
 
-TEST(HotText, TheListedFunctionsFillOneBlockInTheirOrder) {
+TEST(HotText, TheListedFunctionsOpenTheTextInTheirOrder) {
   if (!YIELDTRACK_HOT_TEXT) GTEST_SKIP() << "built with YIELDTRACK_HOT_TEXT=OFF";
-  const Section hot = program_section(".text.yieldtrack_hot"), text = program_section(".text");
-  ASSERT_GT(hot.size, 0u) << "the program has no section .text.yieldtrack_hot";
-  EXPECT_LT(hot.size, text.size) << "the block holds most of the code: it groups nothing";
+  const Section text = program_section(".text");
+  ASSERT_GT(text.size, 0u);
   const auto symbols = program_symbols();
-  ASSERT_TRUE(symbols.contains("main"));
-  const std::uint64_t main_address = symbols.at("main");
-  EXPECT_TRUE(main_address >= hot.address && main_address < hot.address + hot.size);
-  std::uint64_t previous = 0;
+  std::uint64_t previous = text.address;
   int found = 0, out_of_order = 0;
   for (const std::string& name : listed_functions()) {
     const auto symbol = symbols.find(name);
     if (symbol == symbols.end() || symbol->second == 0) continue;
     ++found;
-    EXPECT_TRUE(symbol->second >= hot.address && symbol->second < hot.address + hot.size) << name;
     if (symbol->second < previous) ++out_of_order;
     previous = symbol->second;
   }
-  EXPECT_GT(found, 0);
+  ASSERT_GT(found, 100);
   EXPECT_EQ(out_of_order, 0) << "of " << found << " listed functions";
+  // The block ends where the last listed function starts: well inside .text,
+  // and it holds main, which every command runs.
+  EXPECT_LT(previous - text.address, text.size / 2) << "the listed functions are spread out";
+  ASSERT_TRUE(symbols.contains("main"));
+  EXPECT_GE(symbols.at("main"), text.address);
+  EXPECT_LE(symbols.at("main"), previous);
 }
 
 // In the optimised build the list was written from, nearly every entry names a
