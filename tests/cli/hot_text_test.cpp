@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -19,14 +18,17 @@ namespace {
 using yieldtrack::testing::run_command;
 using yieldtrack::testing::scratch_folder;
 
-// The function names of the script's patterns "*(.text.NAME)", in order.
+// The function names of the list's lines "*(.text.NAME)" (also .text.startup.
+// and .text.unlikely. sections), in order.
 std::vector<std::string> listed_functions() {
-  std::ifstream script(std::string(YIELDTRACK_SOURCE_DIR) + "/cli/hot_text.ld");
-  const std::regex pattern(R"(\*\(\.text\.(?:startup\.|unlikely\.)?([^)\s]+)\))");
+  std::ifstream list(std::string(YIELDTRACK_SOURCE_DIR) + "/cli/hot_text.ld");
   std::vector<std::string> names;
-  for (std::string line; std::getline(script, line);) {
-    std::smatch match;
-    if (std::regex_search(line, match, pattern)) names.push_back(match[1]);
+  for (std::string line; std::getline(list, line);) {
+    if (!line.starts_with("*(.text.") || !line.ends_with(")")) continue;
+    std::string name = line.substr(8, line.size() - 9);
+    for (const char* group : {"startup.", "unlikely."})
+      if (name.starts_with(group)) name.erase(0, std::string(group).size());
+    names.push_back(name);
   }
   return names;
 }
