@@ -18,16 +18,15 @@ namespace {
 using yieldtrack::testing::run_command;
 using yieldtrack::testing::scratch_folder;
 
-// The function names of the list's lines "*(.text.NAME)" (also .text.startup.
-// and .text.unlikely. sections), in order.
+// The function names of the list's lines "*(.text.NAME .text.startup.NAME)"
+// (or "*(.text.unlikely.NAME)", a function's cold part), in order.
 std::vector<std::string> listed_functions() {
   std::ifstream list(std::string(YIELDTRACK_SOURCE_DIR) + "/cli/hot_text.ld");
   std::vector<std::string> names;
   for (std::string line; std::getline(list, line);) {
     if (!line.starts_with("*(.text.") || !line.ends_with(")")) continue;
-    std::string name = line.substr(8, line.size() - 9);
-    for (const char* group : {"startup.", "unlikely."})
-      if (name.starts_with(group)) name.erase(0, std::string(group).size());
+    std::string name = line.substr(8, line.find_first_of(" )") - 8);
+    if (name.starts_with("unlikely.")) name.erase(0, 9);
     names.push_back(name);
   }
   return names;
