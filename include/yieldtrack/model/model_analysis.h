@@ -30,7 +30,7 @@ struct ModelAnalysis {
   double dilution = 0;  // D*, (LotkaSharpe)
   double mean_age = 0;  // int a k~(a) da
   Spectrum spectrum;
-  SpectrumBox box;  // the box searched (the defaults resolved)
+  SpectrumBox box;                             // the box searched (the defaults resolved)
   std::optional<AgeFunction> initial_profile;  // x0 after the optional projection
   std::optional<A3Check> a3;
   double projection = 0;  // Pi(x0), (def_Pi), when x0 is given
