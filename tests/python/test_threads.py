@@ -97,10 +97,12 @@ def overlap(a, b):
 def test_two_simulations_run_at_the_same_time(workdir):
     # compute_interval is taken inside the C++ call, after the GIL is released: a lock
     # serialising the library would make the two intervals disjoint on every attempt.
+    # The upwind plant computes for tens of ms (the exact plant's half millisecond can
+    # end before a busy machine starts the other thread).
     scenario = yt.Scenario.load("examples/paper/transition.json")
     attempts = []
     for _ in range(5):
-        a, b = run_in_threads([lambda: yt.simulate(scenario)] * 2)
+        a, b = run_in_threads([lambda: yt.simulate(scenario, plant="upwind")] * 2)
         attempts.append(overlap(a.compute_interval, b.compute_interval))
         if attempts[-1] > 0:
             break
