@@ -92,6 +92,7 @@ find_package(muparser REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(fmt 9 REQUIRED)  # header-only: the shortest digits of the JSON numbers
 find_package(Boost 1.74 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
@@ -203,6 +204,7 @@ yieldtrack_precompile(yieldtrack_planner)
 yieldtrack_library(yieldtrack_io io)
 target_link_libraries(yieldtrack_io PUBLIC yieldtrack_model yieldtrack_tracker yieldtrack_planner
                       nlohmann_json::nlohmann_json)
+target_link_libraries(yieldtrack_io PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only>)
 
 yieldtrack_precompile(yieldtrack_io <nlohmann/json.hpp>)
 yieldtrack_library(yieldtrack_report report plot.cpp plot_module.cpp)

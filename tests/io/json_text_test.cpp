@@ -2,6 +2,7 @@
 // that read back exactly.
 #include <gtest/gtest.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <yieldtrack/io/json_text.h>
 
@@ -70,6 +72,43 @@ TEST(JsonText, DoublesAreShortestInDumpsLayoutAndReadBackExactly) {
     }
   }
   EXPECT_LT(fewer_digits_than_dump, 200);  // Grisu2 is shortest nearly always
+}
+
+// The digits are those of std::to_chars (Ryu in libstdc++, a second
+// shortest-digit algorithm, independent of the writer's Dragonbox), for
+// every kind of double: any bit pattern, outputs' magnitudes, grid values
+// like t = 5.12, integers, powers of ten and the ends of the range.
+TEST(JsonText, DigitsAreThoseOfToChars) {
+  std::mt19937_64 random(7);
+  std::vector<double> values{5e-324,
+                             2.2250738585072009e-308,
+                             2.2250738585072014e-308,
+                             std::numeric_limits<double>::max(),
+                             9007199254740993.0,
+                             1e23};
+  for (int e = -320; e <= 308; ++e) values.push_back(std::pow(10.0, e));
+  for (int i = 0; i < 300000; ++i) {
+    std::uint64_t b = random();
+    double x;
+    std::memcpy(&x, &b, sizeof x);
+    values.push_back(x);
+    values.push_back(static_cast<double>(b % 200001) / 100.0);
+    values.push_back(static_cast<double>(b >> (b % 64)));
+    values.push_back((static_cast<double>(b % 1000000) + 0.5) *
+                     std::pow(10.0, static_cast<int>(b % 40) - 20));
+  }
+  for (double x : values) {
+    if (!std::isfinite(x) || x == 0) continue;
+    char scientific[40];
+    const char* end = std::to_chars(scientific, scientific + sizeof scientific, std::abs(x),
+                                    std::chars_format::scientific)
+                          .ptr;
+    const std::string text = number_text(x);
+    ASSERT_EQ(significant_digits(text),
+              significant_digits(std::string(static_cast<const char*>(scientific), end)))
+        << text;
+    ASSERT_EQ(bits(std::strtod(text.c_str(), nullptr)), bits(x)) << text;
+  }
 }
 
 TEST(JsonText, LaysOutSpecialNumbersLikeDump) {
