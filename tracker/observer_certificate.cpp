@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <nlopt.hpp>
+#include <optional>
 #include <vector>
 
 #include <yieldtrack/model/errors.h>
@@ -66,6 +67,32 @@ std::vector<Start> grid_starts(const UnitBox& box, const ObserverOptimisationOpt
   return starts;
 }
 
+// The supergradient test of the point where P~ = p1 I (see the header): the
+// U >= 0 with tr U = 1 and <U, dP~/dp_i> = 4 beta1 d lambda_max(P)/dp_i,
+// dP~/dp1 = [[-l2, -l1/2], [-l1/2, 1]], dP~/dp2 = [[0, l2], [l2, 0]],
+// dP/dp1 = [[0, -1/2], [-1/2, 0]], dP/dp2 = [[0, 0], [0, 1]].
+// Returns the smallest eigenvalue of that U (>= 0: the point is optimal).
+double scalar_point_condition(const ObserverAnalysis& a) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig;
+  eig.computeDirect(a.P);
+  const Eigen::Vector2d v = eig.eigenvectors().col(1);  // of K2
+  const double g1 = -v[0] * v[1], g2 = v[1] * v[1], t4 = 4.0 * a.beta1;
+  const double u12 = t4 * g2 / (2.0 * a.l2);
+  const double u11 = (1.0 - a.l1 * u12 - t4 * g1) / (1.0 + a.l2), u22 = 1.0 - u11;
+  const double half_trace = 0.5, gap = std::hypot(0.5 * (u11 - u22), u12);
+  return half_trace - gap;
+}
+
+// beta1 at the point where P~ = p1 I, when that point is admissible (inside
+// (ineq_p12) with the margin kept from p1^2 = 4 p2) and passes the test.
+std::optional<ObserverAnalysis> scalar_point_optimum(double l1, double l2, double margin) {
+  const double p1 = 2.0 * l1 / (1.0 + l2), p2 = (1.0 + 0.5 * l1 * p1) / l2;
+  ObserverAnalysis a = analyse_observer(l1, l2, p1, p2);
+  if (!a.feasible || p1 * p1 - 4.0 * p2 * (1.0 - margin) > 0) return std::nullopt;
+  if (!(scalar_point_condition(a) >= 1e-12)) return std::nullopt;
+  return a;
+}
+
 }  // namespace
 
 Eigen::Matrix2d observer_matrix(double l1, double l2) {
@@ -111,6 +138,14 @@ ObserverOptimum optimise_observer(double l1, double l2,
   if (!(l1 > 0) || !(l2 > 0) || !std::isfinite(l1) || !std::isfinite(l2)) {
     result.message = "(ineq_p12) has no solution (p1, p2) for l1 = " + format_number(l1) +
                      ", l2 = " + format_number(l2) + ": both observer gains must be positive";
+    return result;
+  }
+  if (const auto optimum = options.scalar_point
+                               ? scalar_point_optimum(l1, l2, options.boundary_margin)
+                               : std::nullopt) {
+    result.feasible = result.proven_optimal = true;
+    result.best = *optimum;
+    result.evaluations = 1;
     return result;
   }
   LocalProblem problem{UnitBox{l1, l2}, options.boundary_margin};

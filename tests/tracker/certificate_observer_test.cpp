@@ -62,6 +62,35 @@ TEST(CertificateObserver, PaperGainsOptimum) {
   EXPECT_LT(opt.best.beta1 - grid_best, 1e-3);
 }
 
+// The point where P~ = p1 I is proven optimal for gains over six decades,
+// and the numerical search (grid and COBYLA, a second method) never finds a
+// larger beta1; it stops within 1 % of it (within 1e-6 at the paper's gains,
+// where the kinks are milder). At l1 = 1000, l2 = 0.001 the test matrix U is
+// singular to rounding (smallest eigenvalue 1e-15): optimality is not
+// proven there and optimise_observer searches.
+TEST(CertificateObserver, ScalarPointIsTheOptimumTheSearchFinds) {
+  ObserverOptimisationOptions search_only;
+  search_only.scalar_point = false;
+  for (double l1 : {1e-3, 0.1, 0.5, 4.0, 20.0, 1e3}) {
+    for (double l2 : {1e-3, 0.5, 8.0, 50.0, 1e3}) {
+      const ObserverOptimum proven = optimise_observer(l1, l2);
+      const ObserverOptimum searched = optimise_observer(l1, l2, search_only);
+      ASSERT_TRUE(proven.feasible && searched.feasible) << l1 << " " << l2;
+      EXPECT_FALSE(searched.proven_optimal);
+      if (l1 == 1e3 && l2 == 1e-3) continue;
+      EXPECT_TRUE(proven.proven_optimal) << l1 << " " << l2;
+      EXPECT_EQ(proven.evaluations, 1);
+      EXPECT_NEAR(proven.best.p1, 2 * l1 / (1 + l2), 1e-15 * proven.best.p1);
+      EXPECT_NEAR(proven.best.P_tilde(0, 1), 0.0, 1e-12 * proven.best.P_tilde.norm());
+      EXPECT_LE(searched.best.beta1, proven.best.beta1 * (1 + 1e-12)) << l1 << " " << l2;
+      EXPECT_GT(searched.best.beta1, 0.99 * proven.best.beta1) << l1 << " " << l2;
+    }
+  }
+  const ObserverOptimum paper = optimise_observer(4, 8),
+                        paper_searched = optimise_observer(4, 8, search_only);
+  EXPECT_NEAR(paper_searched.best.beta1, paper.best.beta1, 1e-6 * paper.best.beta1);
+}
+
 TEST(CertificateObserver, DerivativeOfJSatisfiesLemma) {
   // Along e' = L e + l delta with an arbitrary delta(t), dJ/dt (exact, from
   // the ODE) stays below -2 beta1 J + beta2 delta^2 at every sample.

@@ -16,7 +16,23 @@
 //   (2 + l1 p1 - 2 l2 p2)^2 < 8 l1 p1 - 4 l2 p1^2   and   p1^2 < 4 p2.
 // The first inequality says p1 in (0, 2 l1 / l2) and p2 in an explicit
 // interval around (2 + l1 p1) / (2 l2); optimise_observer() maximises beta1
-// over that bounded set with NLopt.
+// over that bounded set.
+//
+// beta1 is quasi-concave there: lambda_min(P~) is concave and lambda_max(P)
+// = K2 convex in (p1, p2) (extreme eigenvalues of matrices affine in them),
+// so {beta1 >= t} = {lambda_min(P~) - 4 t K2 >= 0} is convex. A point p* with
+// beta1(p*) = t* is therefore the global maximiser exactly when it maximises
+// the concave phi = lambda_min(P~) - 4 t* K2, i.e. when 0 is a supergradient
+// of phi at p*. The candidate is the point where P~ = p1 I (equal diagonal,
+// zero off-diagonal), p1 = 2 l1 / (1 + l2), p2 = (1 + l1 p1 / 2) / l2, where
+// both kinks of lambda_min(P~) meet: there its supergradients are
+// (<U, dP~/dp1>, <U, dP~/dp2>) over U >= 0 with trace 1, K2 is smooth, and
+// the two equations <U, dP~/dp_i> = 4 t* dK2/dp_i fix U; p* is optimal iff
+// that U is positive semidefinite (checked with a margin of 1e-12 on its
+// smallest eigenvalue). It holds for the paper's gains and across the gains
+// the tests try (1e-3 to 1e3), except where U is singular to rounding
+// (l1 = 1000, l2 = 0.001); where it is not shown (or the point is not
+// admissible), a grid and NLopt LN_COBYLA search instead.
 //
 // Thread safety: the functions keep no state (their NLopt optimisers are local to each call) and
 // are safe to call from any thread.
@@ -55,17 +71,22 @@ struct ObserverOptimisationOptions {
   double relative_tolerance = 1e-12;
   int max_evaluations = 2000;     // per local run
   double boundary_margin = 1e-9;  // relative distance kept from p1^2 = 4 p2
+  bool scalar_point = true;       // try the point where P~ = p1 I first (false: search only)
 };
 
 struct ObserverOptimum {
   bool feasible = false;  // some (p1, p2) satisfies (ineq_p12) for these gains
   std::string message;    // why not, when infeasible
   ObserverAnalysis best;  // maximiser of beta1 (when feasible)
-  int evaluations = 0;
+  // `best` is the point where P~ = p1 I and its optimality condition holds
+  // (the global maximum); false: the best point the numerical search found.
+  bool proven_optimal = false;
+  int evaluations = 0;  // of beta1: 1 for the proven point
 };
 
-// Maximises beta1 = K~1/(4 K2) over (p1, p2) subject to (ineq_p12):
-// a grid over the bounded feasible set for starting points, then NLopt
+// Maximises beta1 = K~1/(4 K2) over (p1, p2) subject to (ineq_p12): the
+// point where P~ = p1 I when its optimality condition holds (above); else a
+// grid over the bounded feasible set for starting points, then NLopt
 // LN_COBYLA (p1^2 < 4 p2 as an inequality constraint) from the best ones.
 ObserverOptimum optimise_observer(double l1, double l2,
                                   const ObserverOptimisationOptions& options = {});
