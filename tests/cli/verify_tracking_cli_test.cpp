@@ -128,9 +128,10 @@ TEST(VerifyTrackingCli, BadInputExitsWithTwoAndWritesNothing) {
 }
 
 // Only the commands that plan, plot or journal a sweep load Ipopt, PLplot or
-// SQLite (their modules are opened at first use): the dynamic loader lists
-// every file it opens.
-TEST(VerifyTrackingCli, LoadsNeitherIpoptNorPlplotNorSqlite) {
+// SQLite (their modules are opened at first use), and NLopt only where an
+// optimiser runs (at the paper's gains the observer's (p1, p2) is proven in
+// closed form): the dynamic loader lists every file it opens.
+TEST(VerifyTrackingCli, LoadsNeitherIpoptNorPlplotNorSqliteNorNlopt) {
   const fs::path out = fs::temp_directory_path() / "vt_libraries.json";
   const fs::path trace = fs::temp_directory_path() / "vt_libraries.txt";
   const std::string command = "LD_DEBUG=files " + std::string(YIELDTRACK_CLI) +
@@ -140,7 +141,8 @@ TEST(VerifyTrackingCli, LoadsNeitherIpoptNorPlplotNorSqlite) {
   std::ifstream in(trace);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("file=libmuparser.so"), std::string::npos) << "no loader trace";
-  for (const char* library : {"libipopt", "libdmumps", "libplplot", "libsqlite3", "libyieldtrack_"})
+  for (const char* library :
+       {"libipopt", "libdmumps", "libplplot", "libsqlite3", "libnlopt", "libyieldtrack_"})
     EXPECT_EQ(text.find(library), std::string::npos) << library << " loaded:\n" << text;
 }
 
