@@ -374,6 +374,68 @@ class Finder {
   std::vector<Complex> roots_;
 };
 
+// Roots of `region` by Newton's method before any subdivision. Starts lie on
+// rows `spacing` apart in Im (a quarter of the spacing 2 pi / l of the roots
+// of an exponential sum over ages [0, l]). First up the box's middle, each
+// root found giving the next start by extrapolating the last two (the roots
+// of a renewal kernel lie on chains, evenly spaced far from the real axis),
+// a row higher where no new root is reached; then five starts per row across
+// the box.
+// A run that leaves the box (enlarged by its own size) is abandoned. The starts
+// run until as many distinct roots strictly inside the box as the argument
+// principle counted there have been found; then those are all of them (two
+// different limits of Newton's method are two roots, and the count includes
+// multiplicities), and the box need not be subdivided. Returns nothing when
+// the starts find fewer.
+std::optional<std::vector<Complex>> newton_sweep(const Characteristic& f, const Region& region,
+                                                 int count, double spacing, double tolerance) {
+  const Box& box = region.box;
+  std::vector<Complex> found;
+  if (count <= 0) return found;
+  const double width = box.re1 - box.re0, height = box.im1 - box.im0;
+  const Box reach{box.re0 - width, box.re1 + width, box.im0 - height, box.im1 + height};
+  const int rows = std::max(1, static_cast<int>(std::ceil(height / spacing)));
+  if (rows > 4096) return std::nullopt;  // a box far taller than its roots' spacing
+  auto run = [&](Complex start) {
+    Complex s = start;
+    for (int iteration = 0; iteration < 40; ++iteration) {
+      auto [value, slope] = f.value_and_slope(s);
+      if (slope == 0.0) return false;
+      const Complex step = value / slope;
+      s -= step;
+      if (!reach.contains(s, 0.0)) return false;
+      if (std::abs(step) > tolerance * std::max(1.0, std::abs(s))) continue;
+      if (!box.contains(s, 0.0)) return false;  // strictly inside: no edge meets a root
+      for (Complex t : found)
+        if (std::abs(s - t) < 1e-8 * std::max(1.0, std::abs(t))) return false;
+      found.push_back(s);
+      return true;
+    }
+    return false;
+  };
+  auto row_im = [&](int row) { return box.im0 + (row + 0.5) * height / rows; };
+  // Up the chain: the next start extrapolates the last two roots (one row
+  // further when that is not above the last root), else the next row.
+  Complex start{box.centre().real(), row_im(0)};
+  while (start.imag() < box.im1) {
+    if (run(start)) {
+      if (static_cast<int>(found.size()) == count) return found;
+      const Complex last = found.back();
+      const Complex next =
+          found.size() >= 2 ? 2.0 * last - found[found.size() - 2] : last + Complex(0, 4 * spacing);
+      start = next.imag() > last.imag() + 0.5 * spacing ? next : last + Complex(0, spacing);
+    } else {
+      start += Complex(0, spacing);
+    }
+  }
+  for (int row = 0; row < rows; ++row)
+    for (double column : {0.5, 0.25, 0.75, 0.0, 1.0}) {
+      run({box.re0 + column * width, row_im(row)});
+      if (static_cast<int>(found.size()) == count) return found;
+    }
+  return std::nullopt;
+}
+
 // Real roots exactly real, conjugate pairs exactly conjugate, duplicates merged.
 std::vector<Complex> tidy(std::vector<Complex> roots) {
   for (auto& s : roots)
@@ -452,7 +514,7 @@ void check_box(const Equilibrium& equilibrium, const SpectrumBox& options) {
 // The roots in `options` (a checked box, or a part of one), with F's
 // quadrature chosen for the whole box, so that a part finds the same roots.
 Spectrum search(const Equilibrium& equilibrium, const Characteristic& f, const SpectrumBox& options,
-                double tolerance) {
+                double tolerance, bool newton_first) {
   const double age_max = equilibrium.model().age_max;
   Sampler sampler(f, 2.5 / age_max);  // each term e^{-s a} turns by at most 2.5 rad per step
   Box box{options.re_min, options.re_max, -options.im_max, options.im_max};
@@ -471,11 +533,19 @@ Spectrum search(const Equilibrium& equilibrium, const Characteristic& f, const S
   const int in_upper = upper.count(), in_strip = strip.count();
   const int counted = 2 * in_upper + in_strip;
   Finder finder(f, sampler, tolerance);
-  finder.solve(upper, in_upper, 0);
+  const double spacing = 0.5 * std::numbers::pi / kernel_extent(equilibrium);
+  auto solve = [&](const Region& region, int count) {
+    if (auto roots =
+            newton_first ? newton_sweep(f, region, count, spacing, tolerance) : std::nullopt)
+      finder.roots().insert(finder.roots().end(), roots->begin(), roots->end());
+    else
+      finder.solve(region, count, 0);
+  };
+  solve(upper, in_upper);
   const std::size_t upper_found = finder.roots().size();
   for (std::size_t i = 0; i < upper_found; ++i)
     finder.roots().push_back(std::conj(finder.roots()[i]));
-  finder.solve(strip, in_strip, 0);
+  solve(strip, in_strip);
   Spectrum spectrum;
   spectrum.roots = tidy(std::move(finder.roots()));
   spectrum.counted = counted;
@@ -504,7 +574,8 @@ SpectrumBox spectrum_box(const Equilibrium& equilibrium, const SpectrumOptions& 
 Spectrum compute_spectrum(const Equilibrium& equilibrium, const SpectrumOptions& options) {
   const SpectrumBox box = spectrum_box(equilibrium, options);
   check_box(equilibrium, box);
-  return search(equilibrium, characteristic(equilibrium, box), box, options.tolerance);
+  return search(equilibrium, characteristic(equilibrium, box), box, options.tolerance,
+                options.newton_first);
 }
 
 Spectrum rightmost_roots(const Equilibrium& equilibrium, const SpectrumOptions& options) {
@@ -524,10 +595,10 @@ Spectrum rightmost_roots(const Equilibrium& equilibrium, const SpectrumOptions& 
         continue;
       if (!rightmost || s->real() > rightmost->real()) rightmost = s;
     }
-  if (!rightmost) return search(equilibrium, f, box, options.tolerance);
+  if (!rightmost) return search(equilibrium, f, box, options.tolerance, options.newton_first);
   SpectrumBox part = box;
   part.re_min = std::max(box.re_min, rightmost->real() - 0.1 * (box.re_max - rightmost->real()));
-  Spectrum spectrum = search(equilibrium, f, part, options.tolerance);
+  Spectrum spectrum = search(equilibrium, f, part, options.tolerance, options.newton_first);
   spectrum.rightmost_only = part.re_min > box.re_min;
   return spectrum;
 }

@@ -101,7 +101,9 @@ py::tuple simulate(const ScenarioDocument& doc, const std::optional<std::string>
   const io::Json json = compute([&] {
     started = steady_seconds();
     s->result = verify_tracking(s->scenario, {compare});
-    s->certificate = certify_scenario(s->scenario).certificate;  // Theorem 1
+    ScenarioCertificateOptions certify;  // as verify-tracking: the spectrum is searched once
+    certify.known_asymptotic_rate = s->result.asymptotic_rate;
+    s->certificate = certify_scenario(s->scenario, certify, &s->result.validity).certificate;
     io::Json out = io::verification_output_json(s->result, s->scenario, s->certificate);
     finished = steady_seconds();
     return out;

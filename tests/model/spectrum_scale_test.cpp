@@ -7,6 +7,7 @@
 //                and a method that compute_spectrum does not use).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -81,6 +82,22 @@ TEST_P(SpectrumScale, RootsInsideACircleMatchAnIndependentCount) {
   for (Complex r : s.roots) inside += std::abs(r - centre) < radius;
   EXPECT_EQ(inside, 3);  // 0 and -2.0169 +- 4.4134j
   EXPECT_EQ(count_in_circle(e, centre, radius), inside);
+}
+
+// Newton from spread starts and the subdivision alone (a second way to
+// locate the counted roots) find the same roots.
+TEST_P(SpectrumScale, NewtonStartsAndSubdivisionFindTheSameRoots) {
+  const double c = GetParam();
+  const Equilibrium e = Equilibrium::compute(build_model(scaled_paper(c)));
+  SpectrumOptions subdivision;
+  subdivision.newton_first = false;
+  const Spectrum fast = compute_spectrum(e), reference = compute_spectrum(e, subdivision);
+  ASSERT_TRUE(fast.complete && reference.complete);
+  ASSERT_EQ(fast.roots.size(), reference.roots.size());
+  for (std::size_t i = 0; i < fast.roots.size(); ++i)
+    EXPECT_LT(std::abs(fast.roots[i] - reference.roots[i]),
+              1e-10 * std::max(1.0 / c, std::abs(reference.roots[i])))
+        << i << ": " << fast.roots[i] << " vs " << reference.roots[i];
 }
 
 INSTANTIATE_TEST_SUITE_P(AgeUnits, SpectrumScale, ::testing::Values(0.005, 1.0, 50.0, 500.0));

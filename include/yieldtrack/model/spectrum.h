@@ -3,7 +3,10 @@
 //   F(s) = int_0^A k~(a) exp(-s a) da - 1 = 0.
 // s = 0 is a simple root; all others have Re s < 0. Inside a box
 // re_min < Re s < re_max, |Im s| < im_max the roots are counted by the
-// argument principle and located by Newton's method from subdivided boxes.
+// argument principle and located by Newton's method: first from starts
+// spread over the box (when they reach as many distinct roots inside it as
+// were counted, those are all of them), else from boxes subdivided until each
+// holds one root.
 // Note (docs/equations.md): the paper prints these s; its trial functions use
 // sigma + j omega = -s.
 //
@@ -29,6 +32,7 @@ namespace yieldtrack {
 struct SpectrumOptions {
   std::optional<double> re_min, re_max, im_max;
   double tolerance = 1e-12;  // on |s|
+  bool newton_first = true;  // Newton from starts before subdividing (false: subdivision only)
 };
 
 // The box compute_spectrum() searches for these options.
