@@ -374,6 +374,28 @@ class Finder {
   std::vector<Complex> roots_;
 };
 
+// The box grown by its own width and height on every side.
+Box enlarged(const Box& box) {
+  const double width = box.re1 - box.re0, height = box.im1 - box.im0;
+  return {box.re0 - width, box.re1 + width, box.im0 - height, box.im1 + height};
+}
+
+// Newton's method abandoned as soon as an iterate leaves `reach` (a run that
+// wanders off costs a few steps, not sixty, nor the slow sines and cosines of
+// huge arguments) or after 40 steps.
+std::optional<Complex> newton_within(const Characteristic& f, Complex s, const Box& reach,
+                                     double tolerance) {
+  for (int iteration = 0; iteration < 40; ++iteration) {
+    auto [value, slope] = f.value_and_slope(s);
+    if (slope == 0.0) return std::nullopt;
+    const Complex step = value / slope;
+    s -= step;
+    if (!reach.contains(s, 0.0)) return std::nullopt;
+    if (std::abs(step) <= tolerance * std::max(1.0, std::abs(s))) return s;
+  }
+  return std::nullopt;
+}
+
 // Roots of `region` by Newton's method before any subdivision. Starts lie on
 // rows `spacing` apart in Im (a quarter of the spacing 2 pi / l of the roots
 // of an exponential sum over ages [0, l]). First up the box's middle, each
@@ -393,25 +415,16 @@ std::optional<std::vector<Complex>> newton_sweep(const Characteristic& f, const 
   std::vector<Complex> found;
   if (count <= 0) return found;
   const double width = box.re1 - box.re0, height = box.im1 - box.im0;
-  const Box reach{box.re0 - width, box.re1 + width, box.im0 - height, box.im1 + height};
+  const Box reach = enlarged(box);
   const int rows = std::max(1, static_cast<int>(std::ceil(height / spacing)));
   if (rows > 4096) return std::nullopt;  // a box far taller than its roots' spacing
   auto run = [&](Complex start) {
-    Complex s = start;
-    for (int iteration = 0; iteration < 40; ++iteration) {
-      auto [value, slope] = f.value_and_slope(s);
-      if (slope == 0.0) return false;
-      const Complex step = value / slope;
-      s -= step;
-      if (!reach.contains(s, 0.0)) return false;
-      if (std::abs(step) > tolerance * std::max(1.0, std::abs(s))) continue;
-      if (!box.contains(s, 0.0)) return false;  // strictly inside: no edge meets a root
-      for (Complex t : found)
-        if (std::abs(s - t) < 1e-8 * std::max(1.0, std::abs(t))) return false;
-      found.push_back(s);
-      return true;
-    }
-    return false;
+    const auto s = newton_within(f, start, reach, tolerance);
+    if (!s || !box.contains(*s, 0.0)) return false;  // strictly inside: no edge meets a root
+    for (Complex t : found)
+      if (std::abs(*s - t) < 1e-8 * std::max(1.0, std::abs(t))) return false;
+    found.push_back(*s);
+    return true;
   };
   auto row_im = [&](int row) { return box.im0 + (row + 0.5) * height / rows; };
   // Up the chain: the next start extrapolates the last two roots (one row
@@ -586,10 +599,12 @@ Spectrum rightmost_roots(const Equilibrium& equilibrium, const SpectrumOptions& 
   // spaced by pi/(2l) (l: the age below which the kernel lives); the starts only
   // decide how much of the box is searched, never which roots are reported.
   const double l = kernel_extent(equilibrium);
+  const Box reach = enlarged({box.re_min, box.re_max, -box.im_max, box.im_max});
   std::optional<Complex> rightmost;
   for (double re : {-0.5 / l, -2.0 / l})
     for (int k = 1; k <= 8; ++k) {
-      const auto s = newton(f, {re, k * std::numbers::pi / (2 * l)}, options.tolerance);
+      const auto s =
+          newton_within(f, {re, k * std::numbers::pi / (2 * l)}, reach, options.tolerance);
       if (!s || std::abs(*s) < 1e-8 || !(s->real() > box.re_min && s->real() < box.re_max) ||
           !(std::abs(s->imag()) < box.im_max))
         continue;
