@@ -123,11 +123,16 @@ Constants calibrate(const ModelSpec& spec, const Calibration& calibration) {
                      "must be a finite number");
   Constants constants = spec.constants;
   CalibrationFamily family(spec, calibration.constant);
+  // Each value's residual once: TOMS 748 evaluates the end points it returns.
+  std::vector<std::pair<double, double>> evaluated;
   auto residual = [&](double value) {
+    for (const auto& [x, r] : evaluated)
+      if (x == value) return r;
     double r = lotka_sharpe_integral(family.at(value), target) - 1.0;
     if (!std::isfinite(r))
       throw InputError(field, calibration.constant + " = " + format_number(value),
                        "the Lotka-Sharpe integral is not finite for this value");
+    evaluated.emplace_back(value, r);
     return r;
   };
   const double start = it->second != 0.0 ? it->second : 1.0;
