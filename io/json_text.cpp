@@ -101,28 +101,23 @@ int decimal_digits(std::uint64_t s) {
   return t + 1 - (s < kPowersOfTen[t]);
 }
 
-// Writes the 2 `pairs` lowest digits of v, two at a time, ending at `end`.
-char* put_pairs_before(char* end, std::uint32_t v, int pairs) {
-  for (; pairs > 0; --pairs, v /= 100) std::memcpy(end -= 2, kDigitPairs + 2 * (v % 100), 2);
-  return end;
+// Writes the `count` lowest decimal digits of v, two at a time, ending at `end`.
+void put_digits_before(char* end, std::uint32_t v, int count) {
+  for (; count >= 2; count -= 2, v /= 100) std::memcpy(end -= 2, kDigitPairs + 2 * (v % 100), 2);
+  if (count == 1) end[-1] = static_cast<char>('0' + v % 10);
 }
 
 int shortest_digits(double x, char* digits, int& n) {
   const auto decimal = fmt::detail::dragonbox::to_decimal(x);  // significand 10^exponent
-  std::uint64_t s = decimal.significand;                       // < 10^17
+  const std::uint64_t s = decimal.significand;                 // < 10^17
   const int k = decimal_digits(s);
   n = decimal.exponent + k;
-  char* end = digits + k;
-  if (s >= 100000000) {  // the low eight digits, then at most nine
-    end = put_pairs_before(end, static_cast<std::uint32_t>(s % 100000000), 4);
-    s /= 100000000;
+  if (k <= 8) {
+    put_digits_before(digits + k, static_cast<std::uint32_t>(s), k);
+  } else {  // the low eight digits, then at most nine
+    put_digits_before(digits + k, static_cast<std::uint32_t>(s % 100000000), 8);
+    put_digits_before(digits + k - 8, static_cast<std::uint32_t>(s / 100000000), k - 8);
   }
-  auto v = static_cast<std::uint32_t>(s);
-  for (; v >= 100; v /= 100) std::memcpy(end -= 2, kDigitPairs + 2 * (v % 100), 2);
-  if (v >= 10)
-    std::memcpy(end - 2, kDigitPairs + 2 * v, 2);
-  else
-    end[-1] = static_cast<char>('0' + v);
   return k;
 }
 #else

@@ -312,17 +312,25 @@ std::pair<Region, Region> cut_region(const Region& r, double fraction, Sampler& 
   return {first, second};
 }
 
-std::optional<Complex> newton(const Characteristic& f, Complex s, double tolerance) {
-  for (int iteration = 0; iteration < 60; ++iteration) {
+// Newton's method from s, abandoned when an iterate leaves `reach` (not
+// finite, by default) or after `steps` steps.
+std::optional<Complex> newton(const Characteristic& f, Complex s, double tolerance,
+                              const Box& reach = {-HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL},
+                              int steps = 60) {
+  for (int iteration = 0; iteration < steps; ++iteration) {
     auto [value, slope] = f.value_and_slope(s);
     if (slope == 0.0) return std::nullopt;
     const Complex step = value / slope;
     s -= step;
-    if (!std::isfinite(s.real()) || !std::isfinite(s.imag())) return std::nullopt;
+    if (!std::isfinite(s.real()) || !std::isfinite(s.imag()) || !reach.contains(s, 0.0))
+      return std::nullopt;
     if (std::abs(step) <= tolerance * std::max(1.0, std::abs(s))) return s;
   }
   return std::nullopt;
 }
+
+// Two Newton limits within 1e-8 (relative) of each other are one root.
+bool same_root(Complex s, Complex t) { return std::abs(s - t) < 1e-8 * std::max(1.0, std::abs(s)); }
 
 class Finder {
  public:
@@ -380,23 +388,15 @@ Box enlarged(const Box& box) {
   return {box.re0 - width, box.re1 + width, box.im0 - height, box.im1 + height};
 }
 
-// Newton's method abandoned as soon as an iterate leaves `reach` (a run that
-// wanders off costs a few steps, not sixty, nor the slow sines and cosines of
-// huge arguments) or after 40 steps.
+// Newton's method from a spread start, abandoned as soon as an iterate leaves
+// the enlarged box (a run that wanders off costs a few steps, not sixty, nor
+// the slow sines and cosines of huge arguments) or after 40 steps.
 std::optional<Complex> newton_within(const Characteristic& f, Complex s, const Box& reach,
                                      double tolerance) {
-  for (int iteration = 0; iteration < 40; ++iteration) {
-    auto [value, slope] = f.value_and_slope(s);
-    if (slope == 0.0) return std::nullopt;
-    const Complex step = value / slope;
-    s -= step;
-    if (!reach.contains(s, 0.0)) return std::nullopt;
-    if (std::abs(step) <= tolerance * std::max(1.0, std::abs(s))) return s;
-  }
-  return std::nullopt;
+  return newton(f, s, tolerance, reach, 40);
 }
 
-// Roots of `region` by Newton's method before any subdivision. Starts lie on
+// Roots in `box` by Newton's method before any subdivision. Starts lie on
 // rows `spacing` apart in Im (a quarter of the spacing 2 pi / l of the roots
 // of an exponential sum over ages [0, l]). First up the box's middle, each
 // root found giving the next start by extrapolating the last two (the roots
@@ -409,9 +409,8 @@ std::optional<Complex> newton_within(const Characteristic& f, Complex s, const B
 // different limits of Newton's method are two roots, and the count includes
 // multiplicities), and the box need not be subdivided. Returns nothing when
 // the starts find fewer.
-std::optional<std::vector<Complex>> newton_sweep(const Characteristic& f, const Region& region,
-                                                 int count, double spacing, double tolerance) {
-  const Box& box = region.box;
+std::optional<std::vector<Complex>> newton_sweep(const Characteristic& f, const Box& box, int count,
+                                                 double spacing, double tolerance) {
   std::vector<Complex> found;
   if (count <= 0) return found;
   const double width = box.re1 - box.re0, height = box.im1 - box.im0;
@@ -422,7 +421,7 @@ std::optional<std::vector<Complex>> newton_sweep(const Characteristic& f, const 
     const auto s = newton_within(f, start, reach, tolerance);
     if (!s || !box.contains(*s, 0.0)) return false;  // strictly inside: no edge meets a root
     for (Complex t : found)
-      if (std::abs(*s - t) < 1e-8 * std::max(1.0, std::abs(t))) return false;
+      if (same_root(*s, t)) return false;
     found.push_back(*s);
     return true;
   };
@@ -456,14 +455,13 @@ std::vector<Complex> tidy(std::vector<Complex> roots) {
   std::vector<Complex> unique;
   for (const auto& s : roots) {
     bool seen = false;
-    for (const auto& t : unique) seen = seen || std::abs(s - t) < 1e-8 * std::max(1.0, std::abs(s));
+    for (const auto& t : unique) seen = seen || same_root(s, t);
     if (!seen) unique.push_back(s);
   }
   for (auto& s : unique)
     if (s.imag() < 0)
       for (const auto& t : unique)
-        if (t.imag() > 0 && std::abs(s - std::conj(t)) < 1e-8 * std::max(1.0, std::abs(s)))
-          s = std::conj(t);
+        if (t.imag() > 0 && same_root(s, std::conj(t))) s = std::conj(t);
   std::sort(unique.begin(), unique.end(), [](Complex x, Complex y) {
     if (x.real() != y.real()) return x.real() > y.real();
     return x.imag() > y.imag();
@@ -549,7 +547,7 @@ Spectrum search(const Equilibrium& equilibrium, const Characteristic& f, const S
   const double spacing = 0.5 * std::numbers::pi / kernel_extent(equilibrium);
   auto solve = [&](const Region& region, int count) {
     if (auto roots =
-            newton_first ? newton_sweep(f, region, count, spacing, tolerance) : std::nullopt)
+            newton_first ? newton_sweep(f, region.box, count, spacing, tolerance) : std::nullopt)
       finder.roots().insert(finder.roots().end(), roots->begin(), roots->end());
     else
       finder.solve(region, count, 0);
