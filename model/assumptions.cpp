@@ -3,10 +3,12 @@
 // B3: f(sigma, lambda) = int_0^A e^{sigma a} |k~(a) - lambda T(a)/m| da with
 // T(a) = int_a^A k~ and m = int_0^A a k~. f is convex in lambda (|affine|)
 // and increasing in sigma, so min_lambda f is the root of the slope
-// f'(lambda) = -int e^{sigma a} sign(k~ - lambda T/m) T/m (TOMS 748), and
-// sigma_max, the root of min_lambda f(sigma, .) = 1, by TOMS 748 after
-// bracketing. |h| has kinks where h = k~ - lambda T/m changes sign: on every
-// panel the sign changes of h's Legendre interpolant are located and the
+// f'(lambda) = -int e^{sigma a} sign(k~ - lambda T/m) T/m, found by Newton's
+// method with f''(lambda) = sum over the sign changes c of k~ - lambda T/m of
+// 2 (e^{sigma c} T(c)/m)^2 / |d/da (e^{sigma a}(k~ - lambda T/m))(c)| (TOMS 748
+// where Newton does not settle), and sigma_max, the root of
+// min_lambda f(sigma, .) = 1, by TOMS 748 after bracketing. |h| has kinks where h = k~ - lambda T/m
+// changes sign: on every panel the sign changes of h's Legendre interpolant are located and the
 // integral is split there, so f is accurate to near machine precision.
 #include <algorithm>
 #include <boost/math/tools/minima.hpp>
@@ -14,6 +16,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include <yieldtrack/model/assumptions.h>
@@ -54,7 +57,7 @@ std::vector<double> sign_changes(const PanelInterpolant& h, const QuadratureRule
 class B3Integral {
  public:
   struct Value {
-    double value, slope;
+    double value, slope, curvature;  // f, f' and f'' in lambda
   };
 
   B3Integral(const Equilibrium& e, double sigma)
@@ -81,7 +84,7 @@ class B3Integral {
     const PanelInterpolant hi =
         PanelInterpolant::linear_combination(1.0, kernel_interpolant_, -lambda, tail_interpolant_);
     const int n = rule_.points;
-    Value total{0.0, 0.0};
+    Value total{0.0, 0.0, 0.0};
     for (int j = 0; j < rule_.panel_count(); ++j) {
       const Ends& e = ends_[j];
       const std::vector<double> cuts = sign_changes(
@@ -101,6 +104,10 @@ class B3Integral {
         total.value += std::abs(piece);
         total.slope -= piece < 0 ? -tail : tail;
         previous = current, previous_tail = current_tail;
+        if (k < cuts.size()) {
+          const double tail_at_cut = tail_interpolant_(x);
+          total.curvature += 2 * tail_at_cut * tail_at_cut / std::abs(hi.derivative(x));
+        }
       }
     }
     return total;
@@ -121,10 +128,36 @@ class B3Integral {
   std::vector<Ends> ends_;
 };
 
+// The minimiser of the convex f by Newton's method on its slope from `guess`,
+// each step kept inside (lo, hi), the nearest points where the slope was seen
+// < 0 and > 0 (bisection where a step would leave it). A step shorter than
+// half the tolerance is taken twice as long, to land past the minimiser. Ends
+// when two such points are within `tolerance` (relative) of each other: the
+// slope being monotone, the minimiser lies between them; the one with the
+// smaller value is returned. nullopt after 16 evaluations.
+std::optional<B3Minimum> newton_minimum(const B3Integral& f, double guess, double upper,
+                                        double tolerance) {
+  double lo = 0.0, hi = upper;
+  std::optional<B3Minimum> below, above;  // the last points with slope < 0 and > 0
+  double x = guess > 0 && guess < upper ? guess : 0.5 * upper;
+  for (int evaluation = 0; evaluation < 16; ++evaluation) {
+    const B3Integral::Value v = f.evaluate(x);
+    if (v.slope == 0) return B3Minimum{x, v.value};
+    if (v.slope < 0) lo = x, below = B3Minimum{x, v.value};
+    if (v.slope > 0) hi = x, above = B3Minimum{x, v.value};
+    if (below && above && hi - lo <= tolerance * hi)
+      return below->value <= above->value ? *below : *above;
+    double step = v.curvature > 0 ? -v.slope / v.curvature : 0.0;
+    if (2 * std::abs(step) <= tolerance * x) step *= 2;
+    x = x + step > lo && x + step < hi ? x + step : 0.5 * (lo + hi);
+  }
+  return std::nullopt;
+}
+
 // The minimiser of the convex f over [lo, hi]: the root of its slope (TOMS 748),
 // or Brent's method on f where the slope does not change sign in the bracket.
-B3Minimum minimise(const B3Integral& f, double lo, const B3Integral::Value& at_lo, double hi,
-                   const B3Integral::Value& at_hi, int bits) {
+B3Minimum bracketed_minimum(const B3Integral& f, double lo, const B3Integral::Value& at_lo,
+                            double hi, const B3Integral::Value& at_hi, int bits) {
   std::uintmax_t iterations = 200;
   if (at_lo.slope < 0 && at_hi.slope > 0) {
     auto [a, b] = boost::math::tools::toms748_solve(
@@ -138,24 +171,12 @@ B3Minimum minimise(const B3Integral& f, double lo, const B3Integral::Value& at_l
   return {lambda, value};
 }
 
-B3Minimum minimise(const B3Integral& f, double lo, double hi, int bits) {
-  return minimise(f, lo, f.evaluate(lo), hi, f.evaluate(hi), bits);
-}
-
-B3Minimum minimise_over_lambda(const Equilibrium& e, double sigma) {
-  const B3Integral f(e, sigma);
-  return minimise(f, 0.0, f.upper_lambda(), std::numeric_limits<double>::digits / 2);
-}
-
-// The same minimum from a bracket around `guess` (the minimiser at a nearby
-// sigma): the slope f' changes sign inside it, so TOMS 748 starts close to the
-// root; it is widened fourfold until it does (or reaches [0, upper]).
-B3Minimum minimise_over_lambda_near(const Equilibrium& e, double sigma, double guess,
-                                    double half_width) {
-  constexpr int kBits = std::numeric_limits<double>::digits / 2;
-  const B3Integral f(e, sigma);
-  const double upper = f.upper_lambda();
-  if (!(guess > 0 && guess < upper)) return minimise(f, 0.0, upper, kBits);
+// The minimiser over [0, upper] to `bits` bits: Newton from `guess`, else
+// TOMS 748 in a bracket around it, widened fourfold (from `half_width`) until
+// the slope changes sign inside it (or it reaches [0, upper]).
+B3Minimum minimise(const B3Integral& f, double upper, double guess, double half_width, int bits) {
+  if (auto m = newton_minimum(f, guess, upper, std::ldexp(1.0, -bits))) return *m;
+  if (!(guess > 0 && guess < upper)) guess = 0.5 * upper, half_width = guess;
   double lo = std::max(0.0, guess - half_width), hi = std::min(upper, guess + half_width);
   B3Integral::Value at_lo = f.evaluate(lo), at_hi = f.evaluate(hi);
   for (int widening = 0; widening < 12; ++widening) {
@@ -165,7 +186,15 @@ B3Minimum minimise_over_lambda_near(const Equilibrium& e, double sigma, double g
     if (!lo_ok) lo = std::max(0.0, guess - half_width), at_lo = f.evaluate(lo);
     if (!hi_ok) hi = std::min(upper, guess + half_width), at_hi = f.evaluate(hi);
   }
-  return minimise(f, lo, at_lo, hi, at_hi, kBits);
+  return bracketed_minimum(f, lo, at_lo, hi, at_hi, bits);
+}
+
+constexpr int kLambdaBits = std::numeric_limits<double>::digits / 2;
+
+B3Minimum minimise_over_lambda(const Equilibrium& e, double sigma, double guess = 0.0,
+                               double half_width = 0.0) {
+  const B3Integral f(e, sigma);
+  return minimise(f, f.upper_lambda(), guess, half_width, kLambdaBits);
 }
 
 std::string where_negative(const AgeFunction& f, double age_max, const std::string& name,
@@ -195,7 +224,7 @@ double b3_integral(const Equilibrium& equilibrium, double lambda, double sigma) 
 B3Minimum minimise_b3(const Equilibrium& equilibrium, double sigma) {
   // The integral of |k~ - lambda tail/mean| exceeds lambda - 1 >= 1 for
   // lambda >= 2 (both functions integrate to 1 and lambda).
-  return minimise(B3Integral(equilibrium, sigma), 0.0, 2.0, 40);
+  return minimise(B3Integral(equilibrium, sigma), 2.0, 1.0, 1.0, 40);
 }
 
 AssumptionCheck check_a1(const AgeModel& model) {
@@ -279,19 +308,24 @@ B3Check check_b3(const Equilibrium& equilibrium) {
   // sigma_max: root of g(sigma) = min_lambda f(sigma, lambda) - 1, g increasing.
   // Every minimum found is kept: sigma_max is one of the points evaluated.
   std::vector<std::pair<double, B3Minimum>> evaluated{{0.0, at_zero}};
-  // The minimiser moves smoothly with sigma: each search starts from the one
-  // at the nearest sigma evaluated, in a bracket as wide as the change from
-  // the next nearest (at least 1e-3 of lambda).
+  // The minimiser moves smoothly with sigma: each search starts from the line
+  // through the minimisers at the two nearest sigma evaluated (the nearest
+  // one's where only one is), TOMS 748's fallback bracket as wide as their
+  // difference (at least 1e-3 of lambda).
   auto g = [&](double sigma) {
     auto by_distance = evaluated;
     std::sort(by_distance.begin(), by_distance.end(), [&](const auto& a, const auto& b) {
       return std::abs(a.first - sigma) < std::abs(b.first - sigma);
     });
-    const double guess = by_distance[0].second.lambda;
-    const double change =
-        by_distance.size() > 1 ? std::abs(by_distance[1].second.lambda - guess) : guess;
-    evaluated.emplace_back(sigma, minimise_over_lambda_near(equilibrium, sigma, guess,
-                                                            std::max(change, 1e-3 * guess)));
+    const auto& [s1, m1] = by_distance[0];
+    double guess = m1.lambda, change = guess;
+    if (by_distance.size() > 1) {
+      const auto& [s2, m2] = by_distance[1];
+      change = std::abs(m2.lambda - m1.lambda);
+      guess += (sigma - s1) * (m2.lambda - m1.lambda) / (s2 - s1);
+    }
+    evaluated.emplace_back(
+        sigma, minimise_over_lambda(equilibrium, sigma, guess, std::max(change, 1e-3 * m1.lambda)));
     return evaluated.back().second.value - 1.0;
   };
   const double cap = 600.0 / equilibrium.model().age_max;

@@ -241,6 +241,22 @@ double PanelInterpolant::operator()(double x) const {
   return sum;
 }
 
+double PanelInterpolant::derivative(double x) const {
+  const int j = rule_.panel_of(x);
+  const double lo = rule_.edges[j], hi = rule_.edges[j + 1];
+  const double xi = std::clamp((2 * x - lo - hi) / (hi - lo), -1.0, 1.0);
+  // P_m and P_m' together: P'_{m+1} = P'_{m-1} + (2m+1) P_m.
+  double p0 = 1.0, p1 = xi, d0 = 0.0, d1 = 1.0, sum = 0.0;
+  const int n = rule_.points;
+  if (n > 1) sum += coefficients_(1, j);
+  for (int m = 1; m + 1 < n; ++m) {
+    const double p2 = ((2 * m + 1) * xi * p1 - m * p0) / (m + 1), d2 = d0 + (2 * m + 1) * p1;
+    sum += coefficients_(m + 1, j) * d2;
+    p0 = p1, p1 = p2, d0 = d1, d1 = d2;
+  }
+  return 2.0 / (hi - lo) * sum;
+}
+
 double PanelInterpolant::panel_start(int panel) const {
   double sum = 0.0, sign = 1.0;
   for (int m = 0; m < rule_.points; ++m, sign = -sign) sum += sign * coefficients_(m, panel);

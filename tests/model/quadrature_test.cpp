@@ -49,6 +49,7 @@ TEST(Quadrature, PanelInterpolantValuesAndIntegrals) {
   for (double a : {0.0, 0.1234, 0.7, 1.5, 2.0}) {
     EXPECT_NEAR(p(a), std::exp(-a) * a, 1e-14);
     EXPECT_NEAR(p.integral(a), 1 - (1 + a) * std::exp(-a), 1e-15);
+    EXPECT_NEAR(p.derivative(a), (1 - a) * std::exp(-a), 1e-11);  // n^2 eps at the ends
   }
   const PanelInterpolant q = PanelInterpolant::linear_combination(2.0, p, -1.0, p);
   EXPECT_NEAR(q(0.9), p(0.9), 1e-15);

@@ -53,11 +53,12 @@ struct GaussLegendreUnit {
 GaussLegendreUnit gauss_legendre_unit(int points);
 
 // The polynomial interpolant of node values on each panel, in Legendre form:
-// its value and its integral from the rule's lower end at any x.
+// its value, its slope and its integral from the rule's lower end at any x.
 class PanelInterpolant {
  public:
   PanelInterpolant(const QuadratureRule& rule, const Eigen::VectorXd& values);
   double operator()(double x) const;
+  double derivative(double x) const;                 // d/dx of the interpolant
   double integral(double x) const;                   // int_lo^x of the interpolant
   double panel_integral(int panel, double x) const;  // int_{edges[panel]}^x, x in the panel
   // The panel's polynomial at its two ends (P_n(-1) = (-1)^n, P_n(1) = 1).
