@@ -16,19 +16,27 @@ namespace yieldtrack {
 
 namespace {
 
-// Names muparser met that are neither the variable nor a constant. The
-// factory gives each a dummy slot so that parsing can continue and every
-// undefined name is reported at once.
-struct UndefinedNames {
-  std::vector<std::string> names;
+// The names muparser met that are not constants, in its one pass over the
+// text: the variable gets its slot (so the formula uses it), every other name
+// a dummy slot so that parsing can continue and each undefined name is
+// reported at once.
+struct NamesMet {
+  const std::string& variable;
+  double* variable_slot;
+  bool uses_variable = false;
+  std::vector<std::string> undefined;
   std::deque<double> slots;
 };
 
-double* collect_undefined(const char* name, void* user_data) {
-  auto* undefined = static_cast<UndefinedNames*>(user_data);
-  undefined->names.emplace_back(name);
-  undefined->slots.push_back(0.0);
-  return &undefined->slots.back();
+double* slot_for_name(const char* name, void* user_data) {
+  auto* met = static_cast<NamesMet*>(user_data);
+  if (name == met->variable) {
+    met->uses_variable = true;
+    return met->variable_slot;
+  }
+  met->undefined.emplace_back(name);
+  met->slots.push_back(0.0);
+  return &met->slots.back();
 }
 
 std::string parser_message(const mu::Parser::exception_type& error) {
@@ -94,33 +102,31 @@ void check_constant_names(const Constants& constants, const std::string& variabl
 
 // Parses the formula once, reporting syntax errors (with their position), all
 // undefined names at once and evaluation errors as InputError; tells whether it
-// uses the variable. (muparser's GetUsedVar parses the text again and drops the
-// compiled form, so it is asked once, before the first evaluation compiles it.)
+// uses the variable. The variable is left undefined until muparser meets it
+// (its name factory then defines it), so the one parse that compiles the
+// formula also answers that (muparser's GetUsedVar would parse it again).
 std::unique_ptr<FormulaParser> validated_parser(const FormulaSource& source,
                                                 const std::string& field, bool& uses_variable) {
   const std::string quoted = "\"" + source.expression + "\"";
-  UndefinedNames undefined;
-  std::unique_ptr<FormulaParser> compiled;
+  std::unique_ptr<FormulaParser> compiled = build_parser(source);
+  NamesMet met{source.variable, &compiled->variable, false, {}, {}};
   try {
-    compiled = build_parser(source, collect_undefined, &undefined);
-    uses_variable = compiled->parser.GetUsedVar().contains(source.variable);  // parses it all
+    compiled->parser.RemoveVar(source.variable);
+    compiled->parser.SetVarFactory(slot_for_name, &met);
+    compiled->eval(0.0);  // parses it all
   } catch (const mu::Parser::exception_type& error) {
     throw InputError(field, quoted, "the formula does not parse: " + parser_message(error));
   }
-  if (!undefined.names.empty()) {
+  if (!met.undefined.empty()) {
     std::string list;
-    for (const auto& name : undefined.names) list += (list.empty() ? "'" : ", '") + name + "'";
+    for (const auto& name : met.undefined) list += (list.empty() ? "'" : ", '") + name + "'";
     throw InputError(field, quoted,
                      "undefined name(s) " + list + "; known names are " +
                          known_names(source.constants, source.variable) +
                          " (define constants in \"constants\")");
   }
-  try {  // evaluation errors (e.g. division by zero checks) surface now, not later
-    compiled->eval(0.0);
-    compiled->parser.SetVarFactory(nullptr, nullptr);
-  } catch (const mu::Parser::exception_type& error) {
-    throw InputError(field, quoted, "the formula cannot be evaluated: " + parser_message(error));
-  }
+  compiled->parser.SetVarFactory(nullptr, nullptr);
+  uses_variable = met.uses_variable;
   return compiled;
 }
 

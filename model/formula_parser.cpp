@@ -64,15 +64,13 @@ ParserCache& this_thread_cache() {
 
 }  // namespace
 
-std::unique_ptr<FormulaParser> build_parser(const FormulaSource& source, mu::facfun_type factory,
-                                            void* factory_data) {
+std::unique_ptr<FormulaParser> build_parser(const FormulaSource& source) {
   auto compiled = std::make_unique<FormulaParser>();
   mu::Parser& parser = compiled->parser;
   parser.DefineVar(source.variable, &compiled->variable);
   parser.DefineConst("pi", std::numbers::pi);
   for (const auto& [name, value] : source.constants)
     if (name != "pi") parser.DefineConst(name, value);
-  if (factory) parser.SetVarFactory(factory, factory_data);
   parser.SetExpr(source.expression);
   return compiled;
 }

@@ -34,11 +34,8 @@ struct FormulaParser {
 };
 
 // Defines the variable, `pi` and the constants and sets the expression.
-// Throws muparser's exception on a syntax error (reported at the first Eval or
-// GetUsedVar); `factory` (optional) creates slots for undefined names.
-std::unique_ptr<FormulaParser> build_parser(const FormulaSource& source,
-                                            mu::facfun_type factory = nullptr,
-                                            void* factory_data = nullptr);
+// Throws muparser's exception on a syntax error (reported at the first Eval).
+std::unique_ptr<FormulaParser> build_parser(const FormulaSource& source);
 
 // The calling thread's parser for the formula `owner` (built from `source` on
 // first use). Parsers of destroyed formulas are released as the cache grows.
