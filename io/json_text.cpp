@@ -101,10 +101,20 @@ int decimal_digits(std::uint64_t s) {
   return t + 1 - (s < kPowersOfTen[t]);
 }
 
-// Writes the `count` lowest decimal digits of v, two at a time, ending at `end`.
-void put_digits_before(char* end, std::uint32_t v, int count) {
-  for (; count >= 2; count -= 2, v /= 100) std::memcpy(end -= 2, kDigitPairs + 2 * (v % 100), 2);
-  if (count == 1) end[-1] = static_cast<char>('0' + v % 10);
+// The 8 decimal digits of v < 10^8, leading zeros included, two at a time
+// and without a division: y = v 2^57 / 10^6 in fixed point (the factor
+// rounded up, an error that stays below the last pair's resolution), whose
+// integer part is the first pair; the fraction times 100 gives the next.
+void put_eight_digits(char* out, std::uint32_t v) {
+  constexpr std::uint64_t kFraction = (std::uint64_t{1} << 57) - 1;
+  std::uint64_t y = v * std::uint64_t{144115188076};  // ceil(2^57 / 10^6)
+  std::memcpy(out, kDigitPairs + 2 * (y >> 57), 2);
+  y = (y & kFraction) * 100;
+  std::memcpy(out + 2, kDigitPairs + 2 * (y >> 57), 2);
+  y = (y & kFraction) * 100;
+  std::memcpy(out + 4, kDigitPairs + 2 * (y >> 57), 2);
+  y = (y & kFraction) * 100;
+  std::memcpy(out + 6, kDigitPairs + 2 * (y >> 57), 2);
 }
 
 int shortest_digits(double x, char* digits, int& n) {
@@ -112,12 +122,15 @@ int shortest_digits(double x, char* digits, int& n) {
   const std::uint64_t s = decimal.significand;                 // < 10^17
   const int k = decimal_digits(s);
   n = decimal.exponent + k;
-  if (k <= 8) {
-    put_digits_before(digits + k, static_cast<std::uint32_t>(s), k);
-  } else {  // the low eight digits, then at most nine
-    put_digits_before(digits + k, static_cast<std::uint32_t>(s % 100000000), 8);
-    put_digits_before(digits + k - 8, static_cast<std::uint32_t>(s / 100000000), k - 8);
+  // s as 17 digits, leading zeros included: its last k are the digits.
+  char all[17 + kDigitBlock];
+  put_eight_digits(all + 9, static_cast<std::uint32_t>(s % 100000000));
+  if (k > 8) {
+    const std::uint64_t high = s / 100000000;  // < 10^9
+    all[0] = static_cast<char>('0' + high / 100000000);
+    put_eight_digits(all + 1, static_cast<std::uint32_t>(high % 100000000));
   }
+  std::memcpy(digits, all + 17 - k, kDigitBlock);
   return k;
 }
 #else
