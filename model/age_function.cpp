@@ -7,6 +7,7 @@
 #include <deque>
 #include <numbers>
 #include <optional>
+#include <stdexcept>
 
 #include "model/formula_parser.h"
 #include <yieldtrack/model/age_function.h>
@@ -230,6 +231,33 @@ double AgeFunction::operator()(double x) const {
       return f.function(x);
   }
   return 0.0;
+}
+
+void AgeFunction::evaluate(std::span<const double> x, std::span<double> values) const {
+  if (x.size() != values.size())
+    throw std::invalid_argument("AgeFunction::evaluate: " + std::to_string(x.size()) +
+                                " abscissae but room for " + std::to_string(values.size()) +
+                                " values");
+  const Impl& f = *impl_;
+  switch (f.kind) {
+    case Impl::Kind::kFormula: {
+      FormulaParser& parser = thread_parser(impl_, f.source);
+      for (std::size_t i = 0; i < x.size(); ++i) values[i] = parser.eval(x[i]);
+      return;
+    }
+    case Impl::Kind::kConstant:
+      std::fill(values.begin(), values.end(), f.value);
+      return;
+    default:
+      for (std::size_t i = 0; i < x.size(); ++i) values[i] = (*this)(x[i]);
+      return;
+  }
+}
+
+std::vector<double> AgeFunction::evaluate(std::span<const double> x) const {
+  std::vector<double> values(x.size());
+  evaluate(x, values);
+  return values;
 }
 
 const std::vector<double>& AgeFunction::breakpoints() const { return impl_->breakpoints; }

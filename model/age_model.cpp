@@ -183,13 +183,13 @@ void require_finite_functions(const ModelSpec& spec, const AgeModel& model) {
 
 void require_finite_on_ages(const AgeFunction& f, double age_max, const std::string& field) {
   constexpr int kSamples = 1024;
-  auto check = [&](double a) {
-    const double value = f(a);
-    if (!std::isfinite(value)) throw not_finite_on_ages(field, value, a, age_max);
-  };
-  for (int i = 0; i <= kSamples; ++i) check(age_max * i / kSamples);
+  std::vector<double> ages;
+  for (int i = 0; i <= kSamples; ++i) ages.push_back(age_max * i / kSamples);
   for (double a : f.breakpoints())
-    if (a >= 0 && a <= age_max) check(a);
+    if (a >= 0 && a <= age_max) ages.push_back(a);
+  const std::vector<double> values = f.evaluate(ages);
+  for (std::size_t i = 0; i < ages.size(); ++i)
+    if (!std::isfinite(values[i])) throw not_finite_on_ages(field, values[i], ages[i], age_max);
 }
 
 InputError not_finite_on_ages(const std::string& field, double value, double a, double age_max) {

@@ -202,9 +202,10 @@ std::string where_negative(const AgeFunction& f, double age_max, const std::stri
   minimum = std::numeric_limits<double>::infinity(), argmin = 0;
   std::vector<double> grid = f.breakpoints();
   for (int i = 0; i <= 2000; ++i) grid.push_back(age_max * i / 2000.0);
-  for (double a : grid) {
-    if (a < 0 || a > age_max) continue;
-    const double value = f(a);
+  std::erase_if(grid, [&](double a) { return a < 0 || a > age_max; });
+  const std::vector<double> values = f.evaluate(grid);
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const double a = grid[i], value = values[i];
     if (!std::isfinite(value)) {  // reported with its age, never hidden by the next sample
       minimum = value, argmin = a;
       return name + " = " + significant(value) + " at a = " + significant(a);
@@ -247,9 +248,10 @@ AssumptionCheck check_a1(const AgeModel& model) {
     }
     if (!negative.empty()) problems.push_back(negative);
     if (item.needs_integral) {
-      double integral = 0.0;
-      for (Eigen::Index i = 0; i < rule.nodes.size(); ++i)
-        integral += rule.weights[i] * (*item.f)(rule.nodes[i]);
+      Eigen::VectorXd values(rule.nodes.size());
+      item.f->evaluate(std::span(rule.nodes.data(), rule.nodes.size()),
+                       std::span(values.data(), values.size()));
+      const double integral = rule.integrate(values);
       facts.push_back(std::string("int ") + item.name + " = " + significant(integral));
       const auto unseen = integral > 0 ? std::nullopt : unresolved_positive_age(*item.f, A);
       if (unseen)

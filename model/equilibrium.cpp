@@ -22,8 +22,8 @@ struct NodeData {
 Eigen::VectorXd sample(const AgeFunction& f, const Eigen::VectorXd& nodes,
                        const std::string& field) {
   Eigen::VectorXd values(nodes.size());
+  f.evaluate(std::span(nodes.data(), nodes.size()), std::span(values.data(), values.size()));
   for (Eigen::Index i = 0; i < nodes.size(); ++i) {
-    values[i] = f(nodes[i]);
     if (!std::isfinite(values[i]))
       throw InputError(field, f.description(),
                        "must be finite on [0, A]; at a = " + format_number(nodes[i]) + " it is " +

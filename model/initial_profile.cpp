@@ -40,9 +40,10 @@ QuadratureRule profile_rule(const Equilibrium& e, std::vector<double> b) {
 
 double inner(const QuadratureRule& rule, const AgeFunction& f,
              const std::function<double(double)>& g) {
+  const std::vector<double> values = f.evaluate(std::span(rule.nodes.data(), rule.nodes.size()));
   double sum = 0.0;
   for (Eigen::Index i = 0; i < rule.nodes.size(); ++i)
-    sum += rule.weights[i] * f(rule.nodes[i]) * g(rule.nodes[i]);
+    sum += rule.weights[i] * values[i] * g(rule.nodes[i]);
   return sum;
 }
 
@@ -68,8 +69,9 @@ ProfileMinimum minimum_of(const AgeFunction& x0, double age_max) {
   ProfileMinimum m{std::numeric_limits<double>::infinity(), 0.0};
   bool negative = false;
   std::size_t best = 0;
+  const std::vector<double> values = x0.evaluate(grid);
   for (std::size_t i = 0; i < grid.size(); ++i) {
-    const double v = x0(grid[i]);
+    const double v = values[i];
     if (!std::isfinite(v)) throw not_finite_on_ages("initial_profile", v, grid[i], age_max);
     if (v < m.value) m.value = v, m.where = grid[i], best = i;
     if (v < 0) {

@@ -172,15 +172,17 @@ void CharacteristicsPlant::precompute_panels(const Equilibrium& equilibrium,
   // One survival S(a) per node: k~ = k S, x* = S / <p, S>, g = x* p.
   const AgeModel& model = equilibrium.model();
   const double normalise = equilibrium.profile(0.0) / equilibrium.survival(0.0);
-  for (int j = 0; j < m_; ++j) {
-    for (int k = 0; k < q_; ++k) {
-      double a = (j + gauss_x_[k]) * dt_;
-      int idx = j * q_ + k;
-      double survival = equilibrium.survival(a), profile = survival * normalise;
-      kernel_[idx] = model.birth_kernel(a) * survival;
-      output_kernel_[idx] = profile * model.output_weight(a);
-      psi0_[idx] = x0(a) / (profile * projection_) - 1.0;
-    }
+  std::vector<double> ages(m_ * q_);
+  for (int j = 0; j < m_; ++j)
+    for (int k = 0; k < q_; ++k) ages[j * q_ + k] = (j + gauss_x_[k]) * dt_;
+  model.birth_kernel.evaluate(ages, kernel_);
+  model.output_weight.evaluate(ages, output_kernel_);
+  x0.evaluate(ages, psi0_);
+  for (std::size_t idx = 0; idx < ages.size(); ++idx) {
+    double survival = equilibrium.survival(ages[idx]), profile = survival * normalise;
+    kernel_[idx] *= survival;
+    output_kernel_[idx] = profile * output_kernel_[idx];
+    psi0_[idx] = psi0_[idx] / (profile * projection_) - 1.0;
   }
 }
 

@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <vector>
 
 #include <yieldtrack/model/age_function.h>
 #include <yieldtrack/model/errors.h>
@@ -83,6 +85,24 @@ TEST(AgeFunction, CallableAndConstant) {
   const AgeFunction f = AgeFunction::callable([](double a) { return a * a; }, "a^2", {0.5, 0.2});
   EXPECT_DOUBLE_EQ(f(3.0), 9.0);
   EXPECT_EQ(f.breakpoints().front(), 0.2);
+}
+
+// evaluate() gives what operator() gives, for every kind of function.
+TEST(AgeFunction, EvaluateManyEqualsOneByOne) {
+  const std::vector<AgeFunction> functions = {
+      AgeFunction::formula("k0*a*(2-a) + exp(-a)", {{"k0", 3.0}}, "k"),
+      AgeFunction::formula("2*k0", {{"k0", 3.0}}, "k"),
+      AgeFunction::table({0.0, 1.0, 3.0}, {1.0, 3.0, 2.0}, "k"),
+      AgeFunction::callable([](double a) { return a * a; }, "a^2")};
+  const std::vector<double> ages = {-1.0, 0.0, 0.25, 1.0, 1.7, 3.0, 4.5};
+  for (const AgeFunction& f : functions) {
+    const std::vector<double> values = f.evaluate(ages);
+    ASSERT_EQ(values.size(), ages.size());
+    for (std::size_t i = 0; i < ages.size(); ++i)
+      EXPECT_EQ(values[i], f(ages[i])) << f.description() << " at " << ages[i];
+  }
+  std::vector<double> too_few(2);
+  EXPECT_THROW(functions[0].evaluate(ages, too_few), std::invalid_argument);
 }
 
 }  // namespace

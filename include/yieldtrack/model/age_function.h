@@ -13,6 +13,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,11 @@ class AgeFunction {
                               std::vector<double> breakpoints = {});
 
   double operator()(double x) const;
+  // The function at each of `x` into `values` (the same numbers as
+  // operator(), with one look-up of the calling thread's parser for all).
+  // Throws std::invalid_argument when the sizes differ.
+  void evaluate(std::span<const double> x, std::span<double> values) const;
+  std::vector<double> evaluate(std::span<const double> x) const;
   // Abscissae where the function (or its derivative) may jump: table nodes.
   // Quadratures put panel boundaries there.
   const std::vector<double>& breakpoints() const;
