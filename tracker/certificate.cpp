@@ -198,14 +198,29 @@ class ReducedSelection {
   double least_alpha1(const SigmaFactors& f, double M) const {
     return feedback_constant(*s_.c, f, M) / (beta_of(*s_.c, f, M) - s_.target);
   }
-  // The best ln M at this sigma and the overshoot there.
+  // The best ln M at this sigma and the overshoot there. beta = min(beta1,
+  // sigma - e^{2 sigma A} beta2 / M) has a kink where its second term reaches
+  // beta1, at M_kink = e^{2 sigma A} beta2 / (sigma - beta1), and so has the
+  // overshoot; on each side it is smooth. Where the overshoot rises on both
+  // sides of the kink, the kink is the minimum (the overshoot being unimodal
+  // in ln M, as the search assumes everywhere), exactly; otherwise Brent's
+  // method runs on the side where it falls (a smooth function there, where a
+  // search across the kink falls back to golden sections).
   std::pair<double, double> best_over_M(double sigma) {
     const SigmaFactors f(*s_.c, sigma);
     // beta > T needs M > e^{2 sigma A} beta2 / (sigma - T)
     const double M_lo = f.e2 * s_.c->beta2 / (sigma - s_.target) * (1 + 1e-9);
-    const double lo = std::log(std::max(M_lo, kSmallest)), hi = std::log(kLargest);
+    double lo = std::log(std::max(M_lo, kSmallest)), hi = std::log(kLargest);
     if (!(sigma > s_.target) || !(lo < hi)) return {hi, kInfeasible};
     auto inner = [&](double log_M) { return overshoot(f, std::exp(log_M)); };
+    const double beta1 = s_.c->terms.observer;
+    const double kink = sigma > beta1 ? std::log(f.e2 * s_.c->beta2 / (sigma - beta1)) : hi;
+    if (kink > lo && kink < hi) {
+      const double step = 1e-7 * std::max(1.0, std::abs(kink)), at_kink = inner(kink);
+      const double below = inner(kink - step), above = inner(kink + step);
+      if (at_kink <= below && at_kink <= above) return {kink, at_kink};
+      (above < at_kink ? lo : hi) = kink;
+    }
     return boost::math::tools::brent_find_minima(inner, lo, hi, kBits);
   }
   double overshoot(const SigmaFactors& f, double M) {

@@ -198,6 +198,34 @@ TEST(CertificateTheorem, TradeoffRowsBeatAGridSearch) {
   }
 }
 
+// At each row's sigma, the M chosen is the kink of beta = min(beta1,
+// sigma - e^{2 sigma A} beta2 / M), and a fine scan of ln M around it (with
+// the least alpha1 that reaches the row's rate) finds no smaller overshoot.
+TEST(CertificateTheorem, TradeoffMIsTheKinkOfBetaAndNoNearbyMIsBetter) {
+  Certificate c = transition_certificate();
+  const double z = c.overshoot_deviation;
+  for (const CertificateTradeoff& row : c.tradeoff) {
+    const double target = row.fraction * c.rate_supremum, s = row.sigma;
+    const double kink = std::exp(4 * s) * c.beta2 / (s - c.terms.observer);
+    EXPECT_NEAR(row.M, kink, 1e-12 * kink) << "fraction " << row.fraction;
+    int below = 0, above = 0;  // feasible M compared on each side
+    for (int j = -400; j <= 400; ++j) {
+      const double M = row.M * std::exp(0.005 * j);
+      const double beta = std::min(c.terms.observer, s - std::exp(4 * s) * c.beta2 / M);
+      if (j == 0 || !(beta > target)) continue;
+      const double F =
+          8 * (1.5 - 0.5) *
+          (1 / (2 * std::sqrt(c.K1)) + std::sqrt(2.0) * std::exp(2 * s) / std::sqrt(M));
+      const double a_least = F / (beta - target);
+      EXPECT_GE(log10_overshoot(c, s, M, a_least, 1.0, z), row.log10_overshoot)
+          << "fraction " << row.fraction << ", M = " << M;
+      ++(j < 0 ? below : above);
+    }
+    EXPECT_GT(below, 0) << row.fraction;  // below the kink beta falls, and soon reaches T
+    EXPECT_EQ(above, 400) << row.fraction;
+  }
+}
+
 TEST(CertificateTheorem, OvershootCapIsRespected) {
   Certificate base = transition_certificate();
   double cap = base.tradeoff[1].log10_overshoot;  // what 50 % costs
