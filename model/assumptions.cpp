@@ -3,12 +3,12 @@
 // B3: f(sigma, lambda) = int_0^A e^{sigma a} |k~(a) - lambda T(a)/m| da with
 // T(a) = int_a^A k~ and m = int_0^A a k~. f is convex in lambda (|affine|)
 // and increasing in sigma, so min_lambda f is the root of the slope
-// f'(lambda) = -int e^{sigma a} sign(k~ - lambda T/m) T/m, found by Newton's
-// method with f''(lambda) = sum over the sign changes c of k~ - lambda T/m of
-// 2 (e^{sigma c} T(c)/m)^2 / |d/da (e^{sigma a}(k~ - lambda T/m))(c)| (TOMS 748
-// where Newton does not settle), and sigma_max, the root of
-// min_lambda f(sigma, .) = 1, by TOMS 748 after bracketing. |h| has kinks where h = k~ - lambda T/m
-// changes sign: on every panel the sign changes of h's Legendre interpolant are located and the
+// f'(lambda) = -int e^{sigma a} sign(h) T/m, h = k~ - lambda T/m, found by
+// Newton's method with f''(lambda) = sum over the sign changes c of h of
+// 2 (e^{sigma c} T(c)/m)^2 / |d/da (e^{sigma a} h)(c)| (TOMS 748 where Newton
+// does not settle), and sigma_max, the root of min_lambda f(sigma, .) = 1, by
+// TOMS 748 after bracketing. |h| has kinks where h changes sign: on every
+// panel the sign changes of h's Legendre interpolant are located and the
 // integral is split there, so f is accurate to near machine precision.
 #include <algorithm>
 #include <boost/math/tools/minima.hpp>

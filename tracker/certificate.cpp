@@ -208,13 +208,15 @@ class ReducedSelection {
   // search across the kink falls back to golden sections).
   std::pair<double, double> best_over_M(double sigma) {
     const SigmaFactors f(*s_.c, sigma);
-    // beta > T needs M > e^{2 sigma A} beta2 / (sigma - T)
-    const double M_lo = f.e2 * s_.c->beta2 / (sigma - s_.target) * (1 + 1e-9);
+    // The M where sigma - e^{2 sigma A} beta2 / M equals b (for b < sigma).
+    auto M_reaching = [&](double b) { return f.e2 * s_.c->beta2 / (sigma - b); };
+    // beta > T needs M > M_reaching(T)
+    const double M_lo = M_reaching(s_.target) * (1 + 1e-9);
     double lo = std::log(std::max(M_lo, kSmallest)), hi = std::log(kLargest);
     if (!(sigma > s_.target) || !(lo < hi)) return {hi, kInfeasible};
     auto inner = [&](double log_M) { return overshoot(f, std::exp(log_M)); };
     const double beta1 = s_.c->terms.observer;
-    const double kink = sigma > beta1 ? std::log(f.e2 * s_.c->beta2 / (sigma - beta1)) : hi;
+    const double kink = sigma > beta1 ? std::log(M_reaching(beta1)) : hi;
     if (kink > lo && kink < hi) {
       const double step = 1e-7 * std::max(1.0, std::abs(kink)), at_kink = inner(kink);
       const double below = inner(kink - step), above = inner(kink + step);

@@ -181,7 +181,7 @@ void CharacteristicsPlant::precompute_panels(const Equilibrium& equilibrium,
   for (std::size_t idx = 0; idx < ages.size(); ++idx) {
     double survival = equilibrium.survival(ages[idx]), profile = survival * normalise;
     kernel_[idx] *= survival;
-    output_kernel_[idx] = profile * output_kernel_[idx];
+    output_kernel_[idx] *= profile;
     psi0_[idx] = psi0_[idx] / (profile * projection_) - 1.0;
   }
 }
