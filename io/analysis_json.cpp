@@ -4,7 +4,7 @@ namespace yieldtrack::io {
 namespace {
 
 Json check_json(const AssumptionCheck& check) {
-  return {{"ok", check.ok}, {"message", check.message}};
+  return {{"ok", check.ok}, {"proven", check.proven}, {"message", check.message}};
 }
 
 Json assumptions_json(const ModelAnalysis& r) {
@@ -17,6 +17,7 @@ Json assumptions_json(const ModelAnalysis& r) {
                        {"lambda_at_sigma_max", r.b3.lambda_at_sigma_max}};
   if (r.a3) {
     assumptions["A3"] = {{"ok", r.a3->ok},
+                         {"proven", r.a3->proven},
                          {"message", r.a3->message},
                          {"minimum", r.a3->minimum},
                          {"argmin", r.a3->argmin},

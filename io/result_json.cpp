@@ -122,6 +122,7 @@ Json verification_to_json(const VerificationResult& r, const Scenario& s, bool s
   out["metrics"] = metrics_to_json(r.metrics);
   out["validity"] = validity_to_json(r.validity);
   out["initial_profile"] = {{"a3_ok", r.a3.ok},
+                            {"a3_proven", r.a3.proven},
                             {"a3_message", r.a3.message},
                             {"output", r.a3.output},
                             {"minimum", r.a3.minimum}};

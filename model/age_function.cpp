@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "model/formula_enclosure.h"
 #include "model/formula_parser.h"
 #include <yieldtrack/model/age_function.h>
 #include <yieldtrack/model/errors.h>
@@ -64,6 +65,7 @@ struct AgeFunction::Impl {
   std::vector<double> x, y;  // table
   double value = 0.0;        // constant (also a formula that does not use the variable)
   std::function<double(double)> function;
+  Enclosure enclosure;  // callable, optional
   std::vector<double> breakpoints;
   std::string description;
 };
@@ -202,10 +204,11 @@ AgeFunction AgeFunction::constant(double value) {
 }
 
 AgeFunction AgeFunction::callable(std::function<double(double)> f, std::string description,
-                                  std::vector<double> breakpoints) {
+                                  std::vector<double> breakpoints, Enclosure enclosure) {
   auto impl = std::make_shared<Impl>();
   impl->kind = Impl::Kind::kCallable;
   impl->function = std::move(f);
+  impl->enclosure = std::move(enclosure);
   impl->description = std::move(description);
   std::sort(breakpoints.begin(), breakpoints.end());
   impl->breakpoints = std::move(breakpoints);
@@ -258,6 +261,38 @@ std::vector<double> AgeFunction::evaluate(std::span<const double> x) const {
   std::vector<double> values(x.size());
   evaluate(x, values);
   return values;
+}
+
+namespace {
+
+// The values of a table on [from, to]: those of the nodes inside and of the
+// nodes around each end (constant extrapolation outside the nodes).
+Interval table_enclosure(const std::vector<double>& x, const std::vector<double>& y, double from,
+                         double to) {
+  const auto index = [&](double a) {
+    return static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), a) - x.begin());
+  };
+  const std::size_t first = index(from) > 0 ? index(from) - 1 : 0;
+  const std::size_t last = std::min(index(to), x.size() - 1);
+  const auto [lo, hi] = std::minmax_element(y.begin() + first, y.begin() + last + 1);
+  return {*lo, *hi, true};
+}
+
+}  // namespace
+
+std::optional<Interval> AgeFunction::enclose(double from, double to) const {
+  const Impl& f = *impl_;
+  switch (f.kind) {
+    case Impl::Kind::kFormula:
+      return enclose_formula(thread_parser(impl_, f.source), {from, to, true});
+    case Impl::Kind::kTable:
+      return table_enclosure(f.x, f.y, from, to);
+    case Impl::Kind::kConstant:
+      return Interval::point(f.value);
+    case Impl::Kind::kCallable:
+      return f.enclosure ? f.enclosure(from, to) : std::nullopt;
+  }
+  return std::nullopt;
 }
 
 const std::vector<double>& AgeFunction::breakpoints() const { return impl_->breakpoints; }

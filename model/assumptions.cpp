@@ -21,6 +21,7 @@
 
 #include <yieldtrack/model/assumptions.h>
 #include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/function_bounds.h>
 #include <yieldtrack/model/number_text.h>
 
 namespace yieldtrack {
@@ -197,23 +198,24 @@ B3Minimum minimise_over_lambda(const Equilibrium& e, double sigma, double guess 
   return minimise(f, f.upper_lambda(), guess, half_width, kLambdaBits);
 }
 
-std::string where_negative(const AgeFunction& f, double age_max, const std::string& name,
-                           double& minimum, double& argmin) {
-  minimum = std::numeric_limits<double>::infinity(), argmin = 0;
-  std::vector<double> grid = f.breakpoints();
-  for (int i = 0; i <= 2000; ++i) grid.push_back(age_max * i / 2000.0);
-  std::erase_if(grid, [&](double a) { return a < 0 || a > age_max; });
-  const std::vector<double> values = f.evaluate(grid);
-  for (std::size_t i = 0; i < grid.size(); ++i) {
-    const double a = grid[i], value = values[i];
-    if (!std::isfinite(value)) {  // reported with its age, never hidden by the next sample
-      minimum = value, argmin = a;
-      return name + " = " + significant(value) + " at a = " + significant(a);
-    }
-    if (value < minimum) minimum = value, argmin = a;
-  }
-  if (minimum >= 0) return "";
-  return name + " = " + significant(minimum) + " < 0 at a = " + significant(argmin);
+// A value of f that breaks f >= 0 on [0, A] (negative or not finite), or "".
+std::string sign_violation(const MinimumBound& m, const std::string& name) {
+  const std::string at = " at a = " + significant(m.where);
+  if (!m.finite) return name + " = " + significant(m.value) + at + " is not finite";
+  if (m.value < 0) return name + " = " + significant(m.value) + " < 0" + at;
+  return "";
+}
+
+// Why f >= 0 is not proven although no value breaks it, or "".
+std::string sign_unproven(const MinimumBound& m, const std::string& name, int samples) {
+  if (!m.proven)
+    return name + " is a callable: no enclosure, checked at " + std::to_string(samples) +
+           " ages and its breakpoints only";
+  if (!m.nonnegative())
+    return name + " >= 0: interval arithmetic bounds it below by " + significant(m.lower) +
+           " only (least value found " + significant(m.value) + " at a = " + significant(m.where) +
+           ")";
+  return "";
 }
 
 }  // namespace
@@ -230,7 +232,7 @@ B3Minimum minimise_b3(const Equilibrium& equilibrium, double sigma) {
 
 AssumptionCheck check_a1(const AgeModel& model) {
   const double A = model.age_max;
-  std::vector<std::string> problems, facts;
+  std::vector<std::string> problems, facts, unproven;
   const QuadratureRule rule = gauss_legendre_rule(0.0, A, 16, 20, breakpoints(model));
   struct Item {
     const AgeFunction* f;
@@ -240,13 +242,15 @@ AssumptionCheck check_a1(const AgeModel& model) {
   for (const Item& item :
        {Item{&model.mortality, "mu(a)", false}, Item{&model.birth_kernel, "k(a)", true},
         Item{&model.output_weight, "p(a)", true}}) {
-    double minimum, argmin;
-    std::string negative = where_negative(*item.f, A, item.name, minimum, argmin);
-    if (!std::isfinite(minimum)) {
-      problems.push_back(negative + " is not finite");
-      continue;
+    const MinimumOptions options;
+    const MinimumBound minimum = bound_minimum(*item.f, 0.0, A, options);
+    if (const std::string violation = sign_violation(minimum, item.name); !violation.empty()) {
+      problems.push_back(violation);
+      if (!minimum.finite) continue;
+    } else if (const std::string why = sign_unproven(minimum, item.name, options.samples);
+               !why.empty()) {
+      unproven.push_back(why);
     }
-    if (!negative.empty()) problems.push_back(negative);
     if (item.needs_integral) {
       Eigen::VectorXd values(rule.nodes.size());
       item.f->evaluate(std::span(rule.nodes.data(), rule.nodes.size()),
@@ -265,15 +269,25 @@ AssumptionCheck check_a1(const AgeModel& model) {
         problems.push_back(std::string("int ") + item.name + " da = " + significant(integral) +
                            " is not > 0");
     }
-    facts.push_back(std::string("min ") + item.name + " = " + significant(minimum));
+    facts.push_back(std::string("min ") + item.name + " = " + significant(minimum.value));
   }
   AssumptionCheck check;
   check.ok = problems.empty();
-  std::string list;
-  for (const auto& s : (check.ok ? facts : problems)) list += (list.empty() ? "" : "; ") + s;
-  check.message = check.ok ? "A1 holds: k, p >= 0 with positive integral, mu >= 0 (" + list + ")"
-                           : "A1 fails: " + list +
-                                 " (needs k, p >= 0 with positive integral and mu >= 0 on [0, A])";
+  check.proven = check.ok && unproven.empty();
+  const auto joined = [](const std::vector<std::string>& items) {
+    std::string list;
+    for (const auto& s : items) list += (list.empty() ? "" : "; ") + s;
+    return list;
+  };
+  const std::string claim = "k, p >= 0 with positive integral, mu >= 0";
+  if (check.proven)
+    check.message =
+        "A1 holds: " + claim + ", the signs proven by interval arithmetic (" + joined(facts) + ")";
+  else if (check.ok)
+    check.message = "A1 not proven: " + joined(unproven) + "; no value found breaks " + claim +
+                    " (" + joined(facts) + ")";
+  else
+    check.message = "A1 fails: " + joined(problems) + " (needs " + claim + " on [0, A])";
   return check;
 }
 

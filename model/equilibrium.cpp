@@ -202,6 +202,13 @@ double Equilibrium::mean_age() const { return mean_age_; }
 
 double Equilibrium::profile(double a) const { return survival(a) / output_normaliser_; }
 
+std::optional<Interval> Equilibrium::profile_enclosure(double from, double to) const {
+  const std::optional<Interval> mu = model_.mortality.enclose(0.0, to);
+  if (!mu) return std::nullopt;
+  const Interval rate = Interval::point(dilution_) + *mu;
+  return exp(-(rate * Interval{from, to, true})) / Interval::point(output_normaliser_);
+}
+
 double Equilibrium::output_kernel(double a) const { return profile(a) * model_.output_weight(a); }
 
 double Equilibrium::adjoint(double a) const { return kernel_tail(a) / survival(a); }

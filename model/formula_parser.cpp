@@ -6,6 +6,8 @@
 #include <unordered_map>
 #include <utility>
 
+#include "model/formula_enclosure.h"
+
 namespace yieldtrack {
 
 namespace {
@@ -67,6 +69,7 @@ ParserCache& this_thread_cache() {
 std::unique_ptr<FormulaParser> build_parser(const FormulaSource& source) {
   auto compiled = std::make_unique<FormulaParser>();
   mu::Parser& parser = compiled->parser;
+  define_sign_operators(parser);
   parser.DefineVar(source.variable, &compiled->variable);
   parser.DefineConst("pi", std::numbers::pi);
   for (const auto& [name, value] : source.constants)

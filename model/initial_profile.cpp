@@ -22,6 +22,7 @@
 
 #include <yieldtrack/model/age_model.h>
 #include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/function_bounds.h>
 #include <yieldtrack/model/initial_profile.h>
 #include <yieldtrack/model/number_text.h>
 
@@ -51,6 +52,15 @@ double bump(double a, double width) {
   if (a >= width) return 0.0;
   const double t = a / width, u = 1.0 - t * t;
   return u * u * u * u;
+}
+
+// phi on [from, to] (from <= to, from >= 0), by interval arithmetic: on
+// [0, width] phi = (1 - (a/width)^2)^4 falls from 1 to 0, after it phi = 0.
+Interval bump_enclosure(double from, double to, double width) {
+  if (from >= width) return Interval::point(0.0);
+  const Interval t = Interval{from, std::min(to, width), true} / Interval::point(width);
+  const Interval u = pow(Interval::point(1.0) - pow(t, Interval::point(2)), Interval::point(4));
+  return to > width ? hull(u, Interval::point(0.0)) : u;
 }
 
 struct ProfileMinimum {
@@ -89,13 +99,26 @@ ProfileMinimum minimum_of(const AgeFunction& x0, double age_max) {
   return m;
 }
 
+// x0 > 0 on [0, A]: proven by bound_minimum() (then `m` holds its least
+// value), or, where that cannot prove it, the sampled minimum with the range
+// where x0 < 0. Throws where x0 is not finite.
+ProfileMinimum positivity(const AgeFunction& x0, double age_max, bool& proven) {
+  const MinimumBound bound = bound_minimum(x0, 0.0, age_max);
+  if (!bound.finite) throw not_finite_on_ages("initial_profile", bound.value, bound.where, age_max);
+  proven = bound.proven && bound.positive();
+  if (proven) return {bound.value, bound.where};
+  ProfileMinimum sampled = minimum_of(x0, age_max);
+  if (bound.value < sampled.value) sampled.value = bound.value, sampled.where = bound.where;
+  return sampled;
+}
+
 }  // namespace
 
 A3Check check_a3(const Equilibrium& equilibrium, const AgeFunction& x0, double tolerance) {
   const AgeModel& model = equilibrium.model();
   const QuadratureRule rule = profile_rule(equilibrium, x0.breakpoints());
   A3Check check;
-  const ProfileMinimum m = minimum_of(x0, model.age_max);
+  const ProfileMinimum m = positivity(x0, model.age_max, check.proven);
   check.minimum = m.value;
   check.argmin = m.where;
   check.boundary_value = x0(0.0);
@@ -106,10 +129,13 @@ A3Check check_a3(const Equilibrium& equilibrium, const AgeFunction& x0, double t
       std::abs(check.boundary_value - check.birth_integral) <=
       tolerance * std::max(std::abs(check.boundary_value), std::abs(check.birth_integral));
   check.ok = positive && compatible;
-  std::string message = check.ok ? "A3 holds: " : "A3 fails: ";
+  std::string message = !check.ok ? "A3 fails: " : check.proven ? "A3 holds: " : "A3 not proven: ";
   if (positive) {
-    message += "x0 > 0 on [0, " + short_number(model.age_max) + "] (minimum " +
-               short_number(m.value) + " at a = " + short_number(m.where) + "); ";
+    message += "x0 > 0 on [0, " + short_number(model.age_max) + "]" +
+               (check.proven ? ", proven by interval arithmetic"
+                             : " at the " + std::to_string(MinimumOptions{}.samples) +
+                                   " sampled ages, not between them (x0 has no enclosure)") +
+               " (minimum " + short_number(m.value) + " at a = " + short_number(m.where) + "); ";
   } else {
     message += "x0 is not positive: x0 < 0 on about [" + short_number(m.negative_from) + ", " +
                short_number(m.negative_to) + "], minimum " + short_number(m.value) +
@@ -169,9 +195,16 @@ AgeFunction make_compatible(const Equilibrium& equilibrium, const AgeFunction& x
                 " made compatible: c (1 + beta phi), c = %.6g, "
                 "beta = %.6g, eps = %.6g",
                 scale, beta, width);
+  auto enclosure = [x0, scale, beta, width](double from, double to) -> std::optional<Interval> {
+    const std::optional<Interval> x = x0.enclose(from, to);
+    if (!x) return std::nullopt;
+    const Interval one = Interval::point(1.0);
+    return Interval::point(scale) * *x *
+           (one + Interval::point(beta) * bump_enclosure(from, to, width));
+  };
   return AgeFunction::callable(
       [x0, scale, beta, width](double a) { return scale * x0(a) * (1.0 + beta * bump(a, width)); },
-      x0.description() + description, breakpoints);
+      x0.description() + description, breakpoints, enclosure);
 }
 
 }  // namespace yieldtrack

@@ -242,6 +242,7 @@ class ReducedSelection {
 
 void check_assumptions(Certificate& c, const CertificateModel& model,
                        const CertificateReference& reference, const ObserverOptimum& observer) {
+  if (!model.a1) c.reasons.push_back(model.a1_message);
   if (!model.b1) {
     c.reasons.push_back("B1 fails: D* = " + format_number(model.equilibrium_dilution) +
                         " is not inside (D_min, D_max) = (" + format_number(model.dilution_min) +
@@ -376,6 +377,9 @@ CertificateModel certificate_model(const Equilibrium& equilibrium) {
   m.dilution_min = model.dilution_min;
   m.dilution_max = model.dilution_max;
   m.age_max = model.age_max;
+  const AssumptionCheck a1 = check_a1(model);
+  m.a1 = a1.ok && a1.proven;
+  m.a1_message = a1.message;
   m.b1 = check_b1(model, equilibrium.dilution()).ok;
   B3Check b3 = check_b3(equilibrium);
   m.b3 = b3.ok;

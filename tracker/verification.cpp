@@ -16,7 +16,8 @@ DilutionBounds controller_bounds(const AgeModel& model) {
 void check_initial_profile(VerificationResult& result, const Equilibrium& plant,
                            const AgeFunction& x0) {
   result.a3 = check_a3(plant, x0);
-  if (!result.a3.ok) throw InputError("initial_profile", "", "A3 fails: " + result.a3.message);
+  if (!result.a3.ok) throw InputError("initial_profile", "", result.a3.message);
+  if (!result.a3.proven) result.warnings.push_back(result.a3.message);
 }
 
 void check_reference(VerificationResult& result, const Scenario& s, double planning_dilution,
@@ -126,8 +127,13 @@ AgeFunction resolve_initial_profile(const InitialProfileSpec& spec, const Equili
     }
     auto eq = std::make_shared<Equilibrium>(plant);
     double y0 = spec.equilibrium_output;
-    return AgeFunction::callable([eq, y0](double a) { return y0 * eq->profile(a); },
-                                 format_number(y0) + " x*(a)");
+    return AgeFunction::callable(
+        [eq, y0](double a) { return y0 * eq->profile(a); }, format_number(y0) + " x*(a)", {},
+        [eq, y0](double from, double to) -> std::optional<Interval> {
+          const std::optional<Interval> x = eq->profile_enclosure(from, to);
+          if (!x) return std::nullopt;
+          return Interval::point(y0) * *x;
+        });
   }
   return spec.make_compatible ? make_compatible(plant, *spec.function) : *spec.function;
 }

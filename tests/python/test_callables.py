@@ -67,7 +67,11 @@ def test_same_closed_loop(plant):
     np.testing.assert_array_equal(c.t, f.t)
     np.testing.assert_allclose(c.y, f.y, rtol=1e-8)
     np.testing.assert_allclose(c.dilution, f.dilution, rtol=1e-8, atol=1e-10)
-    assert c.certificate.rate == pytest.approx(f.certificate.rate, rel=1e-6)
+    # Formulas are proven to satisfy A1 by interval arithmetic; callables can
+    # only be sampled, so their certificate is not valid and says why.
+    assert f.certificate.valid
+    assert not c.certificate.valid
+    assert any(r.startswith("A1 not proven") and "callable" in r for r in c.certificate.reasons)
 
 
 def test_callable_initial_profile_in_analyze():

@@ -290,6 +290,31 @@ TEST(CertificateTheorem, InvalidCasesGiveReasons) {
   EXPECT_NE(c1.reasons.front().find("B1"), std::string::npos);
 }
 
+// VALID needs A1 proven: the paper's model with its kernel as a callable (the
+// same values, no enclosure) gets the same terms but NOT VALID, with A1's
+// message as the reason; the formula model's certificate names no A1 reason.
+TEST(CertificateTheorem, SampledA1IsNotEnoughForValid) {
+  const CertificatePaper& p = certificate_paper();
+  EXPECT_TRUE(p.model.a1) << p.model.a1_message;
+  AgeModel sampled = p.eq.model();
+  const AgeFunction k = sampled.birth_kernel;
+  sampled.birth_kernel = AgeFunction::callable([k](double a) { return k(a); }, "k as a callable");
+  const Equilibrium eq = Equilibrium::compute(sampled);
+  const CertificateModel model = certificate_model(eq);
+  EXPECT_FALSE(model.a1);
+  PolynomialTransitionReference ref(1, 3, 5);
+  const CertificateReference r =
+      certificate_reference(check_validity(ref, eq.dilution(), 0.5, 1.5));
+  const Certificate c = compute_certificate(model, r, ControllerGains{2, 4, 8});
+  EXPECT_FALSE(c.valid);
+  ASSERT_FALSE(c.reasons.empty());
+  EXPECT_EQ(c.reasons.front().rfind("A1 not proven: k(a) is a callable", 0), 0u)
+      << c.reasons.front();
+  const Certificate proven = compute_certificate(p.model, r, ControllerGains{2, 4, 8});
+  EXPECT_TRUE(proven.valid);
+  EXPECT_NEAR(c.terms.internal, proven.terms.internal, 1e-12);
+}
+
 TEST(CertificateTheorem, FastTransitionOutsideClass) {
   // t_Delta = 4 < 4.25 (docs/equations.md, item 3): sup y'/y > 0.5, so B2 fails.
   PolynomialTransitionReference ref(1, 3, 4);

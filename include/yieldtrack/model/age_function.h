@@ -13,9 +13,12 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
+
+#include <yieldtrack/model/interval.h>
 
 namespace yieldtrack {
 
@@ -35,8 +38,12 @@ class AgeFunction {
   static AgeFunction table(std::vector<double> abscissae, std::vector<double> values,
                            const std::string& field);
   static AgeFunction constant(double value);
+  // An interval containing the function on [from, to], or nullopt.
+  using Enclosure = std::function<std::optional<Interval>(double from, double to)>;
+  // A callable; with `enclosure` (which must contain f on every [from, to]
+  // asked), its bounds are proven like a formula's.
   static AgeFunction callable(std::function<double(double)> f, std::string description,
-                              std::vector<double> breakpoints = {});
+                              std::vector<double> breakpoints = {}, Enclosure enclosure = {});
 
   double operator()(double x) const;
   // The function at each of `x` into `values` (the same numbers as
@@ -44,6 +51,12 @@ class AgeFunction {
   // Throws std::invalid_argument when the sizes differ.
   void evaluate(std::span<const double> x, std::span<double> values) const;
   std::vector<double> evaluate(std::span<const double> x) const;
+  // An interval that contains f(x) for every x in [from, to] (from <= to),
+  // proven: a formula by interval arithmetic (model/interval.h), a table by
+  // its nodes (a linear piece lies between its ends), a constant exactly.
+  // nullopt for a callable without enclosure: nothing bounds its values
+  // between samples.
+  std::optional<Interval> enclose(double from, double to) const;
   // Abscissae where the function (or its derivative) may jump: table nodes.
   // Quadratures put panel boundaries there.
   const std::vector<double>& breakpoints() const;

@@ -1,5 +1,7 @@
 // The paper's standing assumptions, checked, never assumed:
-//   A1  k, p >= 0 with positive integral; mu >= 0
+//   A1  k, p >= 0 with positive integral; mu >= 0 (the signs proven by
+//       interval arithmetic, model/function_bounds.h; `proven` is false when a
+//       callable could only be sampled)
 //   A2  D_min < D_max (and D_min >= 0)
 //   B1  D* in (D_min, D_max)
 //   B3  exists lambda > 0: int_0^A |k~(a) - lambda int_a^A k~ / int s k~| da < 1
@@ -18,7 +20,8 @@
 namespace yieldtrack {
 
 struct AssumptionCheck {
-  bool ok = false;
+  bool ok = false;      // nothing contradicts the assumption
+  bool proven = true;   // ... and it is proven (A1: false when a sign rests on samples only)
   std::string message;  // what was found, with numbers; the fix where one exists
 };
 

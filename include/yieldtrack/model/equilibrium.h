@@ -15,6 +15,7 @@
 
 #include <Eigen/Dense>
 #include <functional>
+#include <optional>
 
 #include <yieldtrack/model/age_model.h>
 #include <yieldtrack/model/quadrature.h>
@@ -41,8 +42,13 @@ class Equilibrium {
   double kernel_tail(double a) const;           // int_a^A k~(s) ds
   double mean_age() const;                      // int_0^A a k~(a) da  (= <pi, x*> <p, S>)
   double profile(double a) const;               // x*(a), (x*(a))
-  double output_kernel(double a) const;         // g(a) = x*(a) p(a), (g(a))
-  double adjoint(double a) const;               // pi(a), (pi_0)
+  // x* on [from, to] (0 <= from <= to) by interval arithmetic: with mu in
+  // [m_lo, m_hi] on [0, to] (its enclosure), int_0^a mu lies in a [m_lo, m_hi],
+  // so x*(a) = S(a)/<p, S> lies in exp(-(D* + [m_lo, m_hi]) [from, to]) / <p, S>
+  // (<p, S> the computed normaliser). nullopt if mu has no enclosure.
+  std::optional<Interval> profile_enclosure(double from, double to) const;
+  double output_kernel(double a) const;                             // g(a) = x*(a) p(a), (g(a))
+  double adjoint(double a) const;                                   // pi(a), (pi_0)
   double projection(const std::function<double(double)>& f) const;  // Pi(f), (def_Pi)
 
   // The age quadrature used throughout, and the derived functions at its nodes.

@@ -62,8 +62,10 @@ struct CertificateModel {
   double equilibrium_dilution = 0;  // D*
   double dilution_min = 0, dilution_max = 0;
   double age_max = 0;  // A
-  bool b1 = false;     // D* in (D_min, D_max)
-  bool b3 = false;     // check_b3().ok
+  bool a1 = false;     // check_a1(): k, p, mu >= 0 proven (a sampled A1 is not enough)
+  std::string a1_message;
+  bool b1 = false;  // D* in (D_min, D_max)
+  bool b3 = false;  // check_b3().ok
   std::string b3_message;
   double b3_value = 0;   // unweighted B3 integral at its best lambda
   double sigma_max = 0;  // from check_b3
@@ -94,7 +96,7 @@ struct CertificateTradeoff {
 
 struct Certificate {
   bool valid = false;
-  std::vector<std::string> reasons;  // why not valid (B1, B2, B3, ineq_p12, parameters)
+  std::vector<std::string> reasons;  // why not valid (A1, B1, B2, B3, ineq_p12, parameters)
   std::vector<std::string> notes;    // other remarks (e.g. an unattainable overshoot cap)
   double rate = 0;                   // L(y_ref) with the parameters used (def_L(yref))
   double rate_supremum = 0;          // min(beta1, sigma_max, mu1)
