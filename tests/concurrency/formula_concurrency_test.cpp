@@ -8,6 +8,7 @@
 
 #include "tests/concurrency/parallel.h"
 #include <yieldtrack/model/age_function.h>
+#include <yieldtrack/model/function_bounds.h>
 
 namespace yieldtrack {
 namespace {
@@ -38,6 +39,21 @@ TEST(FormulaConcurrency, SharedInstanceGivesTheSerialValuesOnEightThreads) {
     EXPECT_NEAR(serial[0][i], 2 * a * (2 - a) * std::exp(-0.1 * a) + std::sin(std::numbers::pi * a),
                 1e-14);
   }
+}
+
+// Enclosures run each thread's own parser's bytecode: the proven minimum of
+// a shared formula on eight threads is the serial one, bit for bit.
+TEST(FormulaConcurrency, SharedInstanceGivesTheSerialBoundsOnEightThreads) {
+  const AgeFunction f = AgeFunction::formula("1 + 0.5*sin(3*a) + 0.1*a", {}, "x0");
+  const std::function<std::vector<double>(int)> job = [&](int i) {
+    const MinimumBound m = bound_minimum(f, 0.0, 1.0 + 0.25 * (i % 8));
+    return std::vector<double>{m.lower, m.value, m.where, double(m.cells)};
+  };
+  const auto serial = testing::run_serially(4 * kFormulaThreads, job);
+  const auto parallel = testing::run_in_parallel(kFormulaThreads, 4 * kFormulaThreads, job);
+  for (int i = 0; i < 4 * kFormulaThreads; ++i) EXPECT_EQ(parallel[i], serial[i]) << "job " << i;
+  EXPECT_NE(serial[0], serial[7]);  // the intervals differ, so equality is not vacuous
+  EXPECT_GT(serial[0][0], 0.0);     // positive, proven
 }
 
 TEST(FormulaConcurrency, CopiesEvaluatedOnOtherThreadsAreIndependent) {

@@ -5,9 +5,10 @@
 //
 // Thread safety: immutable after construction; copies share only immutable
 // data, and one instance may be evaluated from many threads at once (each
-// thread evaluates a formula with a parser of its own). A callable is as
-// thread-safe as the function it wraps. A formula that does not use its
-// variable (a number, a constant's name, "2*k0") is stored as its value.
+// thread evaluates or encloses a formula with a parser of its own). A
+// callable is as thread-safe as the function (and enclosure) it wraps. A
+// formula that does not use its variable (a number, a constant's name,
+// "2*k0") is stored as its value.
 #pragma once
 
 #include <functional>
