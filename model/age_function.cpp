@@ -266,14 +266,15 @@ std::vector<double> AgeFunction::evaluate(std::span<const double> x) const {
 namespace {
 
 // The values of a table on [from, to]: those of the nodes inside and of the
-// nodes around each end (constant extrapolation outside the nodes).
+// nodes around each end, the last node <= from and the first >= to
+// (constant extrapolation outside the nodes).
 Interval table_enclosure(const std::vector<double>& x, const std::vector<double>& y, double from,
                          double to) {
-  const auto index = [&](double a) {
-    return static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), a) - x.begin());
-  };
-  const std::size_t first = index(from) > 0 ? index(from) - 1 : 0;
-  const std::size_t last = std::min(index(to), x.size() - 1);
+  const auto node_after = [&](auto it) { return static_cast<std::size_t>(it - x.begin()); };
+  const std::size_t above_from = node_after(std::upper_bound(x.begin(), x.end(), from));
+  const std::size_t first = above_from > 0 ? above_from - 1 : 0;
+  const std::size_t last =
+      std::min(node_after(std::lower_bound(x.begin(), x.end(), to)), x.size() - 1);
   const auto [lo, hi] = std::minmax_element(y.begin() + first, y.begin() + last + 1);
   return {*lo, *hi, true};
 }

@@ -111,6 +111,9 @@ TEST(TableEnclosure, IsTheRangeOfTheNodesAroundTheInterval) {
   const Interval piece = *t.enclose(2.25, 2.75);  // one linear piece: its ends
   EXPECT_EQ(piece.lo, 2.0);
   EXPECT_EQ(piece.hi, 4.0);
+  const Interval between_nodes = *t.enclose(1, 2);  // a cell of bound_minimum: its two nodes
+  EXPECT_EQ(between_nodes.lo, -0.5);
+  EXPECT_EQ(between_nodes.hi, 2.0);
   const Interval outside = *t.enclose(5, 6);  // constant extrapolation
   EXPECT_EQ(outside.lo, 4.0);
   EXPECT_EQ(outside.hi, 4.0);
