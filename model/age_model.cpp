@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -179,9 +180,27 @@ void require_finite_functions(const ModelSpec& spec, const AgeModel& model) {
   require_finite_on_ages(model.output_weight, model.age_max, spec.output_weight.field);
 }
 
+// f finite on [0, A], proven by enclosures on at most 16 cells (bounds within
+// +-1e300, so that no computed value overflows either); false when that does
+// not prove it (a callable, a pole, a loose enclosure).
+bool proven_finite(const AgeFunction& f, double age_max) {
+  std::vector<std::pair<double, double>> cells{{0.0, age_max}};
+  for (int enclosures = 0; !cells.empty(); ++enclosures) {
+    const auto [from, to] = cells.back();
+    cells.pop_back();
+    const std::optional<Interval> e = f.enclose(from, to);
+    if (!e || enclosures == 16) return false;
+    if (e->defined && std::abs(e->lo) < 1e300 && std::abs(e->hi) < 1e300) continue;
+    const double middle = 0.5 * (from + to);
+    cells.insert(cells.end(), {{from, middle}, {middle, to}});
+  }
+  return true;
+}
+
 }  // namespace
 
 void require_finite_on_ages(const AgeFunction& f, double age_max, const std::string& field) {
+  if (proven_finite(f, age_max)) return;
   constexpr int kSamples = 1024;
   std::vector<double> ages;
   for (int i = 0; i <= kSamples; ++i) ages.push_back(age_max * i / kSamples);

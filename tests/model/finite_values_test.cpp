@@ -23,6 +23,28 @@ TEST(FiniteValues, NanMortalityAtAgeZeroIsAnInputError) {
   EXPECT_EQ(e.value(), "nan at a = 0");
 }
 
+// A function whose enclosure is finite on [0, A] is proven finite without a
+// sample; one whose enclosure is not is sampled (and a NaN found is an error).
+TEST(FiniteValues, EnclosureProvesFinitenessElseTheAgesAreSampled) {
+  int calls = 0;
+  const auto counted = [&calls](double a) { return ++calls, 1 + a; };
+  const AgeFunction bounded =
+      AgeFunction::callable(counted, "1 + a", {}, [](double from, double to) {
+        return Interval{1 + from, 1 + to, true};
+      });
+  require_finite_on_ages(bounded, 2.0, "f");
+  EXPECT_EQ(calls, 0);
+  const AgeFunction unbounded = AgeFunction::callable(counted, "1 + a", {}, [](double, double) {
+    return std::optional<Interval>(Interval::entire());
+  });
+  require_finite_on_ages(unbounded, 2.0, "f");
+  EXPECT_EQ(calls, 1025);
+  const InputError e = input_error([] {
+    require_finite_on_ages(AgeFunction::formula("1/(a - 1)", {}, "f"), 2.0, "model.birth_kernel");
+  });
+  EXPECT_EQ(e.value(), "inf at a = 1");
+}
+
 TEST(FiniteValues, InfiniteKernelAtTheEndIsAnInputError) {
   ModelSpec spec = testing::paper_spec(false);
   spec.birth_kernel = testing::formula_spec("2*a*(2-a) + 1/(2-a) - 1/(2-a)", "model.birth_kernel");

@@ -65,9 +65,11 @@ struct AgeModel {
 // reported by check_assumptions().
 AgeModel build_model(const ModelSpec& spec);
 
-// InputError(field, "<value> at a = <age>", ...) at the first age where f is
-// not finite, among a = 0, A, the table nodes and 1025 equally spaced ages
-// (a sampled check: a formula singular only between the samples is not seen).
+// Nothing when f is proven finite on [0, A] by its enclosures (at most 16
+// cells, model/function_bounds.h); otherwise InputError(field, "<value> at
+// a = <age>", ...) at the first age where f is not finite, among a = 0, A,
+// the table nodes and 1025 equally spaced ages (a sampled check: a callable
+// or a formula singular only between the samples passes it).
 void require_finite_on_ages(const AgeFunction& f, double age_max, const std::string& field);
 // The error require_finite_on_ages() throws for `value` at age a.
 InputError not_finite_on_ages(const std::string& field, double value, double a, double age_max);
