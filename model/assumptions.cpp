@@ -239,10 +239,10 @@ AssumptionCheck check_a1(const AgeModel& model) {
     const char* name;
     bool needs_integral;
   };
+  const MinimumOptions options;
   for (const Item& item :
        {Item{&model.mortality, "mu(a)", false}, Item{&model.birth_kernel, "k(a)", true},
         Item{&model.output_weight, "p(a)", true}}) {
-    const MinimumOptions options;
     const MinimumBound minimum = bound_minimum(*item.f, 0.0, A, options);
     if (const std::string violation = sign_violation(minimum, item.name); !violation.empty()) {
       problems.push_back(violation);

@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 #include <yieldtrack/model/age_model.h>
 #include <yieldtrack/model/errors.h>
@@ -101,14 +102,22 @@ ProfileMinimum minimum_of(const AgeFunction& x0, double age_max) {
 
 // x0 > 0 on [0, A]: proven by bound_minimum() (then `m` holds its least
 // value), or, where that cannot prove it, the sampled minimum with the range
-// where x0 < 0. Throws where x0 is not finite.
+// where x0 < 0. A profile without enclosure is sampled once, by minimum_of()
+// (bound_minimum() would only sample the same grid first). Throws where x0 is
+// not finite.
 ProfileMinimum positivity(const AgeFunction& x0, double age_max, bool& proven) {
-  const MinimumBound bound = bound_minimum(x0, 0.0, age_max);
-  if (!bound.finite) throw not_finite_on_ages("initial_profile", bound.value, bound.where, age_max);
-  proven = bound.proven && bound.positive();
-  if (proven) return {bound.value, bound.where};
+  proven = false;
+  std::optional<MinimumBound> bound;
+  if (x0.enclose(0.0, age_max)) {
+    bound = bound_minimum(x0, 0.0, age_max);
+    if (!bound->finite)
+      throw not_finite_on_ages("initial_profile", bound->value, bound->where, age_max);
+    proven = bound->proven && bound->positive();
+    if (proven) return {bound->value, bound->where};
+  }
   ProfileMinimum sampled = minimum_of(x0, age_max);
-  if (bound.value < sampled.value) sampled.value = bound.value, sampled.where = bound.where;
+  if (bound && bound->value < sampled.value)
+    sampled.value = bound->value, sampled.where = bound->where;
   return sampled;
 }
 
