@@ -282,6 +282,9 @@ Interval table_enclosure(const std::vector<double>& x, const std::vector<double>
 }  // namespace
 
 std::optional<Interval> AgeFunction::enclose(double from, double to) const {
+  if (!(from <= to) || !std::isfinite(from) || !std::isfinite(to))
+    throw std::invalid_argument("AgeFunction::enclose: [from, to] = [" + format_number(from) +
+                                ", " + format_number(to) + "] needs finite from <= to");
   const Impl& f = *impl_;
   switch (f.kind) {
     case Impl::Kind::kFormula:

@@ -2,8 +2,11 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
+#include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/function_bounds.h>
 
 namespace yieldtrack {
@@ -95,6 +98,12 @@ MinimumBound sampled_minimum(const AgeFunction& f, double from, double to, int s
 
 MinimumBound bound_minimum(const AgeFunction& f, double from, double to,
                            const MinimumOptions& options) {
+  if (!(from <= to) || !std::isfinite(from) || !std::isfinite(to) || options.max_cells < 1 ||
+      options.samples < 1)
+    throw std::invalid_argument("bound_minimum: needs finite from <= to (got [" +
+                                format_number(from) + ", " + format_number(to) +
+                                "]), max_cells >= 1 (got " + std::to_string(options.max_cells) +
+                                ") and samples >= 1 (got " + std::to_string(options.samples) + ")");
   BranchAndBound search(f, options);
   std::vector<double> edges{from};
   for (double b : f.breakpoints())

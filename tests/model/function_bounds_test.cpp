@@ -4,8 +4,10 @@
 #include <muParser.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -194,6 +196,18 @@ TEST(BoundMinimum, TableMinimumIsItsLeastNode) {
   EXPECT_EQ(m.lower, 0.25);
   EXPECT_EQ(m.value, 0.25);
   EXPECT_EQ(m.where, 0.5);
+}
+
+TEST(BoundMinimum, BadIntervalOrOptionsAreErrors) {
+  const AgeFunction f = formula("a");
+  EXPECT_THROW(bound_minimum(f, 2.0, 1.0), std::invalid_argument);
+  EXPECT_THROW(bound_minimum(f, 0.0, std::numeric_limits<double>::infinity()),
+               std::invalid_argument);
+  MinimumOptions none;
+  none.max_cells = 0;
+  EXPECT_THROW(bound_minimum(f, 0.0, 1.0, none), std::invalid_argument);
+  EXPECT_THROW(f.enclose(1.0, 0.0), std::invalid_argument);
+  EXPECT_THROW(f.enclose(std::nan(""), 1.0), std::invalid_argument);
 }
 
 TEST(AssumptionA1, PaperModelProven) {

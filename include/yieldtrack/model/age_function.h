@@ -56,7 +56,7 @@ class AgeFunction {
   // proven: a formula by interval arithmetic (model/interval.h), a table by
   // its nodes (a linear piece lies between its ends), a constant exactly.
   // nullopt for a callable without enclosure: nothing bounds its values
-  // between samples.
+  // between samples. Throws std::invalid_argument unless from <= to, both finite.
   std::optional<Interval> enclose(double from, double to) const;
   // Abscissae where the function (or its derivative) may jump: table nodes.
   // Quadratures put panel boundaries there.

@@ -42,6 +42,8 @@ struct MinimumBound {
   bool positive() const { return finite && lower > 0; }
 };
 
+// Throws std::invalid_argument unless from <= to (both finite), max_cells >= 1
+// and samples >= 1.
 MinimumBound bound_minimum(const AgeFunction& f, double from, double to,
                            const MinimumOptions& options = {});
 
