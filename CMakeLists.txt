@@ -34,37 +34,6 @@ function(yieldtrack_precompile target)
 endfunction()
 
 add_compile_options(-Wall -Wextra)
-# The functions analyze-model, verify-tracking, plan-reference and certify run
-# (cli/hot_text.ld, written by scripts/order-text) go first into the program's
-# .text: a command faults in about 15 blocks of code instead of 35
-# (docs/performance.md). Each function gets a section of its own; the linker
-# script is the linker's own, as it prints it for a program linked like ours,
-# with the list included at the start of .text; a linker whose script has no
-# such place links without it.
-option(YIELDTRACK_HOT_TEXT
-       "Group the code the common commands run in the yieldtrack program (cli/hot_text.ld)" ON)
-if(YIELDTRACK_HOT_TEXT)
-  add_compile_options(-ffunction-sections)
-  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/empty_main.cpp "int main() { return 0; }\n")
-  execute_process(
-    COMMAND ${CMAKE_CXX_COMPILER} ${CMAKE_CURRENT_BINARY_DIR}/empty_main.cpp
-            -o ${CMAKE_CURRENT_BINARY_DIR}/empty_main -Wl,--verbose
-    OUTPUT_VARIABLE linker_verbose ERROR_QUIET RESULT_VARIABLE linker_result)
-  string(REGEX MATCH "\n=+\n(.*)\n=+\n" linker_script "${linker_verbose}")
-  set(linker_script "${CMAKE_MATCH_1}")
-  set(text_start "*(.text.unlikely .text.*_unlikely .text.unlikely.*)")
-  string(FIND "${linker_script}" "${text_start}" text_position)
-  if(linker_result EQUAL 0 AND text_position GREATER 0)
-    string(REPLACE "${text_start}"
-                   "INCLUDE \"${CMAKE_CURRENT_SOURCE_DIR}/cli/hot_text.ld\"\n    ${text_start}"
-                   linker_script "${linker_script}")
-    set(yieldtrack_text_script ${CMAKE_CURRENT_BINARY_DIR}/yieldtrack_text.ld)
-    file(WRITE ${yieldtrack_text_script} "${linker_script}\n")
-  else()
-    message(STATUS "yieldtrack: the linker's script has no .text rule to extend; "
-                   "the program links without cli/hot_text.ld")
-  endif()
-endif()
 if(YIELDTRACK_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -286,15 +255,6 @@ set_target_properties(yieldtrack_cli PROPERTIES OUTPUT_NAME yieldtrack)
 target_link_libraries(yieldtrack_cli PRIVATE yieldtrack CLI11::CLI11)
 target_include_directories(yieldtrack_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(yieldtrack_cli PRIVATE YIELDTRACK_VERSION="${PROJECT_VERSION}")
-# Links TARGET (the program, the floor) with the script of YIELDTRACK_HOT_TEXT.
-function(yieldtrack_hot_text target)
-  if(yieldtrack_text_script)
-    target_link_options(${target} PRIVATE "LINKER:-T,${yieldtrack_text_script}")
-    set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${yieldtrack_text_script}
-                                                                ${CMAKE_CURRENT_SOURCE_DIR}/cli/hot_text.ld)
-  endif()
-endfunction()
-yieldtrack_hot_text(yieldtrack_cli)
 
 if(YIELDTRACK_BUILD_TESTS)
   enable_testing()
@@ -325,8 +285,7 @@ if(YIELDTRACK_BUILD_TESTS)
         YIELDTRACK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
         YIELDTRACK_CLI="$<TARGET_FILE:yieldtrack_cli>"
         YIELDTRACK_HAVE_MPI=$<BOOL:${YIELDTRACK_HAVE_MPI}>
-        YIELDTRACK_MPIEXEC="${MPIEXEC_EXECUTABLE}"
-        YIELDTRACK_HOT_TEXT=$<BOOL:${YIELDTRACK_HOT_TEXT}>)
+        YIELDTRACK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
       if(NOT DEFINED test_filter_${folder})
         set(test_filter_${folder} "*")
       endif()
@@ -359,7 +318,6 @@ if(YIELDTRACK_BUILD_BENCH)
   list(REMOVE_ITEM floor_sources ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
   add_executable(yieldtrack_process_floor bench/floor/process_floor.cpp ${floor_sources})
   target_link_libraries(yieldtrack_process_floor PRIVATE yieldtrack CLI11::CLI11)
-  yieldtrack_hot_text(yieldtrack_process_floor)
   target_include_directories(yieldtrack_process_floor PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(yieldtrack_process_floor PRIVATE
                              YIELDTRACK_VERSION="${PROJECT_VERSION}")
