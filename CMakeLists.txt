@@ -3,7 +3,9 @@ project(yieldtrack VERSION 0.1.0 LANGUAGES CXX)
 
 # yieldtrack: planning and certifying yield references for age-structured
 # chemostats. One library per source folder; data flows one way:
-#   model -> {tracker, planner} -> io -> report -> cli
+#   model -> {tracker, planner} -> io -> report -> study -> cli
+# The libraries export cxx_std_20 (their public headers use <span>); the
+# standard is also the default of every target built here.
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -24,14 +26,6 @@ if(YIELDTRACK_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON)
   set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 endif()
-
-# Precompiled third-party headers for a target (no effect on the code).
-function(yieldtrack_precompile target)
-  if(YIELDTRACK_PCH)
-    target_precompile_headers(${target} PRIVATE <string> <vector> <memory> <functional>
-                              <Eigen/Dense> ${ARGN})
-  endif()
-endfunction()
 
 add_compile_options(-Wall -Wextra)
 if(YIELDTRACK_WERROR)
@@ -61,153 +55,124 @@ find_package(muparser REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(fmt 9 REQUIRED)  # header-only: the shortest digits of the JSON numbers
 find_package(Boost 1.74 REQUIRED)
+find_package(SQLite3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
 
 include(GNUInstallDirs)
 
-# A library made of every .cpp in a source folder. Its public headers live in
-# include/yieldtrack/<folder>/ and are included everywhere as
-# <yieldtrack/<folder>/name.h>; headers private to a folder stay beside its
-# sources and are included as "folder/name.h" from the project root.
-# Files named in ARGN (relative to the folder) are left out (they go into a module).
+# Precompiled headers: each group of targets compiled with the same flags
+# shares one (REUSE_FROM), built by a target of its own that compiles an
+# empty file with the group's headers and no flags of any one member (a macro
+# defined when a header is precompiled must be defined where it is used).
+# Libraries are position-independent code (the Python module links them),
+# test programs are not, and a header a target does not use stays out of its
+# precompiled header:
+#   yieldtrack_pch_numerics: the standard headers and Eigen (model, tracker, planner)
+#   yieldtrack_pch_json:     the same and nlohmann/json (io, report, study, the commands)
+#   yieldtrack_pch_tests:    the same and GoogleTest (every test_<folder>)
+# -Winvalid-pch: a precompiled header that the compiler refuses is an error
+# under YIELDTRACK_WERROR instead of a silently slower build.
+function(yieldtrack_precompiled_headers name pic)
+  cmake_parse_arguments(PARSE_ARGV 2 pch "" "" "LINK;HEADERS")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${name}.cpp "// precompiles the headers of ${name}\n")
+  add_library(${name} OBJECT ${CMAKE_CURRENT_BINARY_DIR}/${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${pch_LINK})
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ${pic} UNITY_BUILD OFF)
+  if(YIELDTRACK_PCH)
+    target_precompile_headers(${name} PRIVATE <string> <vector> <memory> <functional>
+                              <Eigen/Dense> ${pch_HEADERS})
+    target_compile_options(${name} PRIVATE -Winvalid-pch)
+  endif()
+endfunction()
+function(yieldtrack_reuse_precompiled target from)
+  if(YIELDTRACK_PCH)
+    target_precompile_headers(${target} REUSE_FROM ${from})
+    target_compile_options(${target} PRIVATE -Winvalid-pch)
+  endif()
+endfunction()
+yieldtrack_precompiled_headers(yieldtrack_pch_numerics ON LINK Eigen3::Eigen)
+yieldtrack_precompiled_headers(yieldtrack_pch_json ON LINK Eigen3::Eigen nlohmann_json::nlohmann_json
+                               HEADERS <nlohmann/json.hpp>)
+
+# A library made of every .cpp in a source folder (not in its subfolders).
+# Its public headers live in include/yieldtrack/<folder>/ and are included
+# everywhere as <yieldtrack/<folder>/name.h>; headers private to a folder stay
+# beside its sources and are included as "folder/name.h" from the project root.
 function(yieldtrack_library name folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
-  foreach(excluded ${ARGN})
-    list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/${excluded})
-  endforeach()
   add_library(${name} ${sources})
   add_library(yieldtrack::${name} ALIAS ${name})
   target_include_directories(${name}
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_features(${name} PUBLIC cxx_std_20)
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
-yieldtrack_library(yieldtrack_model model)
-target_link_libraries(yieldtrack_model PUBLIC Eigen3::Eigen ${CMAKE_DL_LIBS}
-                      PRIVATE muparser::muparser Boost::headers)
+# Header-only dependencies of the libraries' sources, not of their headers:
+# nothing for a consumer of the installed package to find.
+set(yieldtrack_boost $<BUILD_INTERFACE:Boost::headers>)
 
-# Ipopt (with MUMPS, BLAS, LAPACK) and PLplot live in modules opened at first
-# use (include/yieldtrack/model/module_loader.h): a command that neither plans
-# nor plots does not load them at start-up.
-set(yieldtrack_module_dir ${CMAKE_INSTALL_LIBDIR}/yieldtrack)
-file(RELATIVE_PATH yieldtrack_module_relative ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
-     ${CMAKE_INSTALL_PREFIX}/${yieldtrack_module_dir})
-set_source_files_properties(model/module_loader.cpp PROPERTIES COMPILE_DEFINITIONS
-  "YIELDTRACK_MODULE_RELATIVE_DIR=\"${yieldtrack_module_relative}\";YIELDTRACK_MODULE_INSTALL_DIR=\"${CMAKE_INSTALL_PREFIX}/${yieldtrack_module_dir}\";YIELDTRACK_MODULE_BUILD_DIR=\"${CMAKE_CURRENT_BINARY_DIR}\"")
-function(yieldtrack_module name)
-  add_library(${name} MODULE ${ARGN})
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
-                             ${CMAKE_CURRENT_SOURCE_DIR})
-  set_target_properties(${name} PROPERTIES CXX_VISIBILITY_PRESET hidden
-                        VISIBILITY_INLINES_HIDDEN ON)
-  target_link_options(${name} PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
-endfunction()
-yieldtrack_module(yieldtrack_ipopt planner/ipopt_adapter.cpp planner/ipopt_module.cpp)
-# The Ipopt module holds Ipopt, MUMPS, SCOTCH, LAPACK, BLAS and its own hidden
-# copy of libstdc++, linked from their archives: opening it loads two shared
-# libraries (libgfortran and libquadmath; Debian's libgfortran.a uses
-# local-exec thread-local storage) instead of thirteen. libstdc++ must be static
-# because libipopt.a refers to libstdc++'s stream vtables directly. The archives
-# come with coinor-libipopt-dev, libmumps-seq-dev, liblapack-dev, libblas-dev and
-# libscotch-dev; if one is missing the module links the shared libraries.
-option(YIELDTRACK_STATIC_IPOPT
-       "Link Ipopt and its numerical libraries into libyieldtrack_ipopt.so from their archives" ON)
-set(yieldtrack_ipopt_archives)
-if(YIELDTRACK_STATIC_IPOPT)
-  foreach(archive ipopt dmumps_seq mumps_common_seq pord_seq mpiseq_seq esmumps scotch scotcherr
-                  lapack_pic blas)
-    find_library(yieldtrack_archive_${archive} NAMES lib${archive}.a HINTS ${IPOPT_LIBRARY_DIRS})
-    if(NOT yieldtrack_archive_${archive})
-      message(STATUS "yieldtrack: lib${archive}.a not found, the Ipopt module links the shared Ipopt")
-      set(yieldtrack_ipopt_archives)
-      break()
-    endif()
-    list(APPEND yieldtrack_ipopt_archives ${yieldtrack_archive_${archive}})
-  endforeach()
-endif()
-if(yieldtrack_ipopt_archives)
-  target_include_directories(yieldtrack_ipopt SYSTEM PRIVATE ${IPOPT_INCLUDE_DIRS})
-  target_compile_options(yieldtrack_ipopt PRIVATE ${IPOPT_CFLAGS_OTHER})
-  # Small KKT systems are factorised dense (planner/dense_kkt.h): Ipopt's calls
-  # of MUMPS's entry point dmumps_c go to planner/dense_kkt.cpp first; Ipopt's
-  # CPU and system clocks avoid getrusage (planner/ipopt_clocks.cpp).
-  target_sources(yieldtrack_ipopt PRIVATE planner/dense_kkt.cpp planner/symmetric_ldlt.cpp
-                 planner/ipopt_clocks.cpp)
-  target_compile_definitions(yieldtrack_ipopt PRIVATE YIELDTRACK_DENSE_KKT)
-  target_link_options(yieldtrack_ipopt PRIVATE -static-libstdc++ -Wl,--as-needed -Wl,--gc-sections
-                      -Wl,--wrap=dmumps_c -Wl,--wrap=_ZN5Ipopt7CpuTimeEv
-                      -Wl,--wrap=_ZN5Ipopt7SysTimeEv)
-  target_link_libraries(yieldtrack_ipopt PRIVATE yieldtrack_model ${yieldtrack_ipopt_archives}
-                        gfortran quadmath m)
-  set(yieldtrack_ipopt_static ON)
-else()
-  target_link_libraries(yieldtrack_ipopt PRIVATE yieldtrack_model PkgConfig::IPOPT)
-  set(yieldtrack_ipopt_static OFF)
-endif()
-message(STATUS "yieldtrack: Ipopt linked into its module from archives: ${yieldtrack_ipopt_static}")
-yieldtrack_module(yieldtrack_plplot report/plot.cpp report/plot_module.cpp)
-target_link_libraries(yieldtrack_plplot PRIVATE yieldtrack_model PkgConfig::PLPLOT)
+yieldtrack_library(yieldtrack_model model)
+target_link_libraries(yieldtrack_model PUBLIC Eigen3::Eigen
+                      PRIVATE muparser::muparser ${yieldtrack_boost})
+yieldtrack_reuse_precompiled(yieldtrack_model yieldtrack_pch_numerics)
 
 yieldtrack_library(yieldtrack_tracker tracker)
-# NLopt is opened at its first use, not linked (tracker/nlopt_library.cpp).
-target_link_libraries(yieldtrack_tracker PUBLIC yieldtrack_model PRIVATE Boost::headers)
-target_include_directories(yieldtrack_tracker SYSTEM PRIVATE
-                           $<TARGET_PROPERTY:NLopt::nlopt,INTERFACE_INCLUDE_DIRECTORIES>)
-set_source_files_properties(tracker/nlopt_library.cpp PROPERTIES COMPILE_DEFINITIONS
-  "YIELDTRACK_NLOPT_SONAME=\"$<TARGET_SONAME_FILE_NAME:NLopt::nlopt>\"")
+target_link_libraries(yieldtrack_tracker PUBLIC yieldtrack_model
+                      PRIVATE NLopt::nlopt ${yieldtrack_boost})
+yieldtrack_reuse_precompiled(yieldtrack_tracker yieldtrack_pch_numerics)
 
-yieldtrack_library(yieldtrack_planner planner ipopt_adapter.cpp ipopt_module.cpp dense_kkt.cpp
-                  ipopt_clocks.cpp)
-target_link_libraries(yieldtrack_planner PUBLIC yieldtrack_model)
-add_dependencies(yieldtrack_planner yieldtrack_ipopt)
+# Ipopt: Debian's shared library and its linear solver (pkg-config ipopt).
+yieldtrack_library(yieldtrack_planner planner)
+target_link_libraries(yieldtrack_planner PUBLIC yieldtrack_model PRIVATE PkgConfig::IPOPT)
+yieldtrack_reuse_precompiled(yieldtrack_planner yieldtrack_pch_numerics)
 
-yieldtrack_precompile(yieldtrack_model)
-yieldtrack_precompile(yieldtrack_tracker)
-yieldtrack_precompile(yieldtrack_planner)
 yieldtrack_library(yieldtrack_io io)
 target_link_libraries(yieldtrack_io PUBLIC yieldtrack_model yieldtrack_tracker yieldtrack_planner
                       nlohmann_json::nlohmann_json)
-target_link_libraries(yieldtrack_io PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only>)
+yieldtrack_reuse_precompiled(yieldtrack_io yieldtrack_pch_json)
 
-yieldtrack_precompile(yieldtrack_io <nlohmann/json.hpp>)
-yieldtrack_library(yieldtrack_report report plot.cpp plot_module.cpp)
-target_link_libraries(yieldtrack_report PUBLIC yieldtrack_io)
-add_dependencies(yieldtrack_report yieldtrack_plplot)
-yieldtrack_precompile(yieldtrack_report <nlohmann/json.hpp>)
+yieldtrack_library(yieldtrack_report report)
+target_link_libraries(yieldtrack_report PUBLIC yieldtrack_io PRIVATE PkgConfig::PLPLOT)
+yieldtrack_reuse_precompiled(yieldtrack_report yieldtrack_pch_json)
 
-# Design studies (yieldtrack sweep): SQLite journal; MPI (study/mpi/) whenever
-# an MPI is found (Open MPI: libopenmpi-dev), otherwise a one-process stand-in
-# that refuses to run under mpirun. -DYIELDTRACK_MPI=OFF builds without MPI.
-# MPI itself is linked only into the module libyieldtrack_mpi.so, opened by a
-# process that an MPI launcher started (study/mpi/mpi_module.h).
-find_package(SQLite3 REQUIRED)
+# Design studies (yieldtrack sweep): the SQLite journal, and MPI (study/mpi/)
+# whenever an MPI is found (Open MPI: libopenmpi-dev), otherwise a
+# one-process stand-in that refuses to run under mpirun. -DYIELDTRACK_MPI=OFF
+# builds without MPI. MPI is the one dependency that must stay optional at run
+# time (a process not started by an MPI launcher must not load Open MPI): it
+# is linked only into the plugin libyieldtrack_mpi.so, which the study
+# library opens in a process an MPI launcher started (study/mpi/mpi_plugin.h).
 option(YIELDTRACK_MPI "Build the sweep with MPI when MPI is found (OFF: never)" ON)
 if(YIELDTRACK_MPI)
   set(MPI_CXX_SKIP_MPICXX ON)  # the C API only (no MPI-2 C++ bindings)
   find_package(MPI COMPONENTS CXX)
 endif()
-# SQLite is linked only into the module libyieldtrack_sqlite.so, opened when a
-# sweep opens its journal (study/sqlite_module.h): the other commands start
-# without it.
-yieldtrack_library(yieldtrack_study study sqlite_module.cpp)
-target_link_libraries(yieldtrack_study PUBLIC yieldtrack_report PRIVATE Boost::headers)
-target_include_directories(yieldtrack_study PRIVATE ${SQLite3_INCLUDE_DIRS})
-yieldtrack_module(yieldtrack_sqlite study/sqlite_module.cpp)
-target_link_libraries(yieldtrack_sqlite PRIVATE SQLite::SQLite3)
-add_dependencies(yieldtrack_study yieldtrack_sqlite)
+yieldtrack_library(yieldtrack_study study)
+target_link_libraries(yieldtrack_study PUBLIC yieldtrack_report
+                      PRIVATE SQLite::SQLite3 ${yieldtrack_boost})
 target_sources(yieldtrack_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/launcher.cpp)
+set(yieldtrack_plugin_dir ${CMAKE_INSTALL_LIBDIR}/yieldtrack)
 if(MPI_CXX_FOUND)
+  set(mpi_plugin_loader ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/mpi_plugin_loader.cpp)
   target_sources(yieldtrack_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/mpi_session.cpp
-                 ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/mpi_distribution.cpp
-                 ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/mpi_loader.cpp)
-  yieldtrack_module(yieldtrack_mpi study/mpi/mpi_module.cpp)
+                 ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/mpi_distribution.cpp ${mpi_plugin_loader})
+  target_link_libraries(yieldtrack_study PRIVATE ${CMAKE_DL_LIBS})
+  # Where the loader looks after its environment variable and its own
+  # directory: lib/yieldtrack relative to bin/, and in the installation prefix.
+  file(RELATIVE_PATH plugin_relative_dir ${CMAKE_INSTALL_FULL_BINDIR}
+       ${CMAKE_INSTALL_PREFIX}/${yieldtrack_plugin_dir})
+  set_source_files_properties(${mpi_plugin_loader} PROPERTIES COMPILE_DEFINITIONS
+    "YIELDTRACK_MPI_PLUGIN_RELATIVE_DIR=\"${plugin_relative_dir}\";YIELDTRACK_MPI_PLUGIN_INSTALL_DIR=\"${CMAKE_INSTALL_PREFIX}/${yieldtrack_plugin_dir}\"")
+  add_library(yieldtrack_mpi MODULE ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/mpi_plugin.cpp)
+  target_include_directories(yieldtrack_mpi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(yieldtrack_mpi PRIVATE MPI::MPI_CXX)
+  target_link_options(yieldtrack_mpi PRIVATE -Wl,--no-undefined)
   add_dependencies(yieldtrack_study yieldtrack_mpi)
   set(YIELDTRACK_HAVE_MPI ON)
 else()
@@ -215,7 +180,7 @@ else()
   set(YIELDTRACK_HAVE_MPI OFF)
 endif()
 message(STATUS "yieldtrack: sweep with MPI: ${YIELDTRACK_HAVE_MPI}")
-yieldtrack_precompile(yieldtrack_study <nlohmann/json.hpp>)
+yieldtrack_reuse_precompiled(yieldtrack_study yieldtrack_pch_json)
 
 # The umbrella target users link: yieldtrack::yieldtrack.
 add_library(yieldtrack INTERFACE)
@@ -248,20 +213,29 @@ else()
 endif()
 option(YIELDTRACK_PYTHON "Build the Python module (python/)" ${yieldtrack_python_default})
 
+# The program: the commands (cli/*.cpp but main.cpp) compiled once, linked
+# into yieldtrack and into the process floor of bench_process.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-add_executable(yieldtrack_cli ${cli_sources})
-yieldtrack_precompile(yieldtrack_cli <CLI/CLI.hpp> <nlohmann/json.hpp>)
+list(REMOVE_ITEM cli_sources ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
+add_library(yieldtrack_commands OBJECT ${cli_sources})
+target_link_libraries(yieldtrack_commands PUBLIC yieldtrack CLI11::CLI11)
+target_include_directories(yieldtrack_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(yieldtrack_commands PUBLIC YIELDTRACK_VERSION="${PROJECT_VERSION}")
+set_target_properties(yieldtrack_commands PROPERTIES POSITION_INDEPENDENT_CODE ON)
+yieldtrack_reuse_precompiled(yieldtrack_commands yieldtrack_pch_json)
+add_executable(yieldtrack_cli ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
 set_target_properties(yieldtrack_cli PROPERTIES OUTPUT_NAME yieldtrack)
-target_link_libraries(yieldtrack_cli PRIVATE yieldtrack CLI11::CLI11)
-target_include_directories(yieldtrack_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(yieldtrack_cli PRIVATE YIELDTRACK_VERSION="${PROJECT_VERSION}")
+target_link_libraries(yieldtrack_cli PRIVATE yieldtrack_commands)
 
 if(YIELDTRACK_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  yieldtrack_precompiled_headers(yieldtrack_pch_tests OFF LINK Eigen3::Eigen
+    nlohmann_json::nlohmann_json GTest::gtest HEADERS <nlohmann/json.hpp> <gtest/gtest.h>)
   # One test program per source folder: tests/<folder>/*.cpp -> test_<folder>.
-  # Each links only its own folder's library (cli tests run the program).
+  # Each links only its own folder's library; tests/cli runs the program
+  # (YIELDTRACK_CLI), so test_cli alone depends on it.
   set(test_library_model yieldtrack_model)
   set(test_library_tracker yieldtrack_tracker)
   set(test_library_planner yieldtrack_planner)
@@ -277,15 +251,9 @@ if(YIELDTRACK_BUILD_TESTS)
       add_executable(test_${folder} ${test_sources})
       target_link_libraries(test_${folder} PRIVATE ${test_library_${folder}} GTest::gtest_main)
       target_include_directories(test_${folder} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-      yieldtrack_precompile(test_${folder} <gtest/gtest.h> <nlohmann/json.hpp>)
-      if(NOT folder STREQUAL "concurrency")
-        add_dependencies(test_${folder} yieldtrack_cli)
-      endif()
+      yieldtrack_reuse_precompiled(test_${folder} yieldtrack_pch_tests)
       target_compile_definitions(test_${folder} PRIVATE
-        YIELDTRACK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-        YIELDTRACK_CLI="$<TARGET_FILE:yieldtrack_cli>"
-        YIELDTRACK_HAVE_MPI=$<BOOL:${YIELDTRACK_HAVE_MPI}>
-        YIELDTRACK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+                                 YIELDTRACK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
       if(NOT DEFINED test_filter_${folder})
         set(test_filter_${folder} "*")
       endif()
@@ -294,10 +262,35 @@ if(YIELDTRACK_BUILD_TESTS)
                            DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS ${folder})
     endif()
   endforeach()
+  add_dependencies(test_cli yieldtrack_cli)
+  target_compile_definitions(test_cli PRIVATE YIELDTRACK_CLI="$<TARGET_FILE:yieldtrack_cli>"
+    YIELDTRACK_HAVE_MPI=$<BOOL:${YIELDTRACK_HAVE_MPI}> YIELDTRACK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  # The study and CLI tests read and edit a journal with SQLite.
+  target_link_libraries(test_study PRIVATE SQLite::SQLite3)
+  target_link_libraries(test_cli PRIVATE SQLite::SQLite3)
+  # The report tests decode the PNG that rsvg-convert renders, with zlib.
+  find_package(ZLIB)
+  if(ZLIB_FOUND)
+    target_link_libraries(test_report PRIVATE ZLIB::ZLIB)
+  endif()
+  # The sweep under mpirun (tests/cli/sweep_mpi_cli_test.cpp): a short
+  # timeout, so that a rank waiting forever fails the test instead of the CI
+  # run, and no LeakSanitizer for these tests only: Open MPI leaves memory
+  # allocated at exit, much of it in components it has unloaded (no module a
+  # suppression could name).
+  gtest_discover_tests(test_cli TEST_FILTER "SweepMpi.*" WORKING_DIRECTORY
+                       ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 60 LABELS cli ENVIRONMENT
+                       "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
 
 if(YIELDTRACK_BUILD_BENCH)
   find_package(benchmark REQUIRED)
+  # The process floor of bench_process: a main that returns at once, linked
+  # with the commands' objects so that it loads the same shared libraries and
+  # relocates the same code as yieldtrack (scripts/bench compares the lists).
+  add_executable(yieldtrack_process_floor bench/floor/process_floor.cpp)
+  target_link_libraries(yieldtrack_process_floor PRIVATE yieldtrack_commands)
   file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
   foreach(source ${bench_sources})
     get_filename_component(bench_name ${source} NAME_WE)
@@ -305,22 +298,17 @@ if(YIELDTRACK_BUILD_BENCH)
     target_link_libraries(${bench_name} PRIVATE yieldtrack benchmark::benchmark)
     target_include_directories(${bench_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${bench_name} PRIVATE
-      YIELDTRACK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+      YIELDTRACK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  endforeach()
+  # The benchmarks that run the program (and, for bench_process, the floor).
+  foreach(bench_name bench_model bench_process bench_sweep)
+    add_dependencies(${bench_name} yieldtrack_cli)
+    target_compile_definitions(${bench_name} PRIVATE
       YIELDTRACK_CLI="$<TARGET_FILE:yieldtrack_cli>"
       YIELDTRACK_PROCESS_FLOOR="$<TARGET_FILE:yieldtrack_process_floor>"
       YIELDTRACK_HAVE_MPI=$<BOOL:${YIELDTRACK_HAVE_MPI}> YIELDTRACK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
-    add_dependencies(${bench_name} yieldtrack_cli)
   endforeach()
-  # The process floor of bench_process: a main that returns at once, linked
-  # with the CLI's other objects so that it loads the same shared libraries and
-  # relocates the same code as yieldtrack (scripts/bench compares the lists).
-  set(floor_sources ${cli_sources})
-  list(REMOVE_ITEM floor_sources ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
-  add_executable(yieldtrack_process_floor bench/floor/process_floor.cpp ${floor_sources})
-  target_link_libraries(yieldtrack_process_floor PRIVATE yieldtrack CLI11::CLI11)
-  target_include_directories(yieldtrack_process_floor PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(yieldtrack_process_floor PRIVATE
-                             YIELDTRACK_VERSION="${PROJECT_VERSION}")
+  add_dependencies(bench_process yieldtrack_process_floor)
 endif()
 
 if(YIELDTRACK_PYTHON)
@@ -330,15 +318,15 @@ endif()
 # --- install ---
 # `cmake --install` puts the libraries, the public headers
 # include/yieldtrack/<folder>/*.h, the umbrella header
-# include/yieldtrack/yieldtrack.h, the yieldtrack program and an exported CMake
-# package, so that a consumer writes
+# include/yieldtrack/yieldtrack.h, the yieldtrack program, the MPI plugin
+# (lib/yieldtrack/libyieldtrack_mpi.so) and an exported CMake package, so that
+# a consumer writes
 #   find_package(yieldtrack REQUIRED)
 #   target_link_libraries(app PRIVATE yieldtrack::yieldtrack)
-# The libraries are static by default; their private dependencies (muparser,
-# NLopt, Boost headers) are found again by yieldtrackConfig.cmake because a
-# static library's consumer links them. Ipopt, PLplot and MPI are linked only
-# into the modules lib/yieldtrack/libyieldtrack_{ipopt,plplot,mpi}.so, opened at
-# first use.
+# The libraries are static by default; the libraries they link (muparser,
+# NLopt, Ipopt, PLplot, SQLite) are found again by yieldtrackConfig.cmake
+# because a static library's consumer links them, as are Eigen and
+# nlohmann_json, which the public headers include.
 include(CMakePackageConfigHelpers)
 target_include_directories(yieldtrack INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -351,10 +339,8 @@ install(TARGETS yieldtrack_model yieldtrack_tracker yieldtrack_planner yieldtrac
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS yieldtrack_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS yieldtrack_ipopt yieldtrack_plplot yieldtrack_sqlite
-        LIBRARY DESTINATION ${yieldtrack_module_dir})
 if(YIELDTRACK_HAVE_MPI)
-  install(TARGETS yieldtrack_mpi LIBRARY DESTINATION ${yieldtrack_module_dir})
+  install(TARGETS yieldtrack_mpi LIBRARY DESTINATION ${yieldtrack_plugin_dir})
 endif()
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/yieldtrack
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
@@ -366,8 +352,10 @@ find_dependency(Eigen3 3.4 NO_MODULE)
 find_dependency(nlohmann_json 3.10)
 find_dependency(muparser)
 find_dependency(NLopt)
-find_dependency(Boost 1.74)
+find_dependency(SQLite3)
 find_dependency(PkgConfig)
+pkg_check_modules(IPOPT REQUIRED QUIET IMPORTED_TARGET ipopt)
+pkg_check_modules(PLPLOT REQUIRED QUIET IMPORTED_TARGET plplot-c++)
 include(${CMAKE_CURRENT_LIST_DIR}/yieldtrackTargets.cmake)
 check_required_components(yieldtrack)
 ]=])
@@ -379,37 +367,18 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/yieldtrackConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/yieldtrackConfigVersion.cmake
         DESTINATION ${yieldtrack_package_dir})
 
-# The sweep under mpirun (tests/cli/sweep_mpi_cli_test.cpp): a short timeout,
-# so that a rank waiting forever fails the test instead of the CI run, and no
-# LeakSanitizer for these tests only: Open MPI leaves memory allocated at exit,
-# much of it in components it has unloaded (no module a suppression could name).
-if(YIELDTRACK_BUILD_TESTS AND TARGET test_cli)
-  gtest_discover_tests(test_cli TEST_FILTER "SweepMpi.*" WORKING_DIRECTORY
-                       ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 60 LABELS cli ENVIRONMENT
-                       "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
-endif()
-# Test-only: the study and CLI tests read and edit a journal with SQLite.
-if(YIELDTRACK_BUILD_TESTS AND TARGET test_study)
-  target_link_libraries(test_study PRIVATE SQLite::SQLite3)
-  target_link_libraries(test_cli PRIVATE SQLite::SQLite3)
-endif()
-# Test-only: the report tests decode the PNG that rsvg-convert renders, with zlib.
-find_package(ZLIB)
-if(YIELDTRACK_BUILD_TESTS AND TARGET test_report AND ZLIB_FOUND)
-  target_link_libraries(test_report PRIVATE ZLIB::ZLIB)
-endif()
-# Installs into a temporary prefix, builds examples/library against it, runs it.
 if(YIELDTRACK_BUILD_TESTS)
+  # Installs into a temporary prefix, builds examples/library against it, runs
+  # it, and runs the installed program under mpirun (the MPI plugin found in
+  # the installation, and a clear error once it is removed).
   add_test(NAME install_package
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_CURRENT_BINARY_DIR}
                    -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-test
                    -DSANITIZE=${YIELDTRACK_SANITIZE} -DHAVE_MPI=${YIELDTRACK_HAVE_MPI}
+                   -DMPIEXEC=${MPIEXEC_EXECUTABLE}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/examples/library/install_test.cmake)
   set_tests_properties(install_package PROPERTIES TIMEOUT 300)
-endif()
-# The manual: snippets run, C++ blocks and the umbrella header compile.
-if(YIELDTRACK_BUILD_TESTS)
+  # The manual: snippets run, C++ blocks and the umbrella header compile.
   include(tests/docs/docs_tests.cmake)
 endif()

@@ -1,6 +1,4 @@
 // The text of Json::dump(indent), written straight into a string or a stream (see json_text.h).
-#include <fmt/format.h>  // header-only (FMT_HEADER_ONLY): nothing more to load at start
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -11,12 +9,6 @@
 #include <vector>
 
 #include <yieldtrack/io/json_text.h>
-
-#if defined(FMT_VERSION) && FMT_VERSION >= 90000 && FMT_VERSION < 120000
-#define YIELDTRACK_DRAGONBOX 1
-#else
-#define YIELDTRACK_DRAGONBOX 0
-#endif
 
 namespace yieldtrack::io {
 
@@ -62,78 +54,9 @@ char* put_digits(char* out, const char* digits, int count) {
 
 // The shortest decimal digits d_1..d_k of x > 0 (finite) that read back to
 // x, at the start of `digits` (2 kDigitBlock chars); returns k and sets n so
-// that x = 0.d_1...d_k 10^n. With fmt 9 to 11 the digits are Dragonbox's
-// (fmt::detail::dragonbox::to_decimal, the core of fmt's own float output,
-// header-only); otherwise std::to_chars's (Ryu). Both are the shortest
-// digits nearest to x, the same for every double (json_text_test); Dragonbox
-// and the writing below take 30 ns a number here, std::to_chars 50 ns.
-#if YIELDTRACK_DRAGONBOX
-constexpr char kDigitPairs[] =
-    "0001020304050607080910111213141516171819202122232425262728293031323334353637383940414243444546"
-    "474849505152535455565758596061626364656667686970717273747576777879808182838485868788899091"
-    "9293949596979899";
-
-constexpr std::uint64_t kPowersOfTen[] = {1,
-                                          10,
-                                          100,
-                                          1000,
-                                          10000,
-                                          100000,
-                                          1000000,
-                                          10000000,
-                                          100000000,
-                                          1000000000,
-                                          10000000000,
-                                          100000000000,
-                                          1000000000000,
-                                          10000000000000,
-                                          100000000000000,
-                                          1000000000000000,
-                                          10000000000000000,
-                                          100000000000000000,
-                                          1000000000000000000,
-                                          10000000000000000000u};
-
-// The number of decimal digits of s >= 1: from its bit length b, t =
-// floor(b log10 2) (1233/4096 ~ log10 2), one less when s < 10^t.
-int decimal_digits(std::uint64_t s) {
-  const int t = (64 - __builtin_clzll(s)) * 1233 >> 12;
-  return t + 1 - (s < kPowersOfTen[t]);
-}
-
-// The 8 decimal digits of v < 10^8, leading zeros included, two at a time
-// and without a division: y = v 2^57 / 10^6 in fixed point (the factor
-// rounded up, an error that stays below the last pair's resolution), whose
-// integer part is the first pair; the fraction times 100 gives the next.
-void put_eight_digits(char* out, std::uint32_t v) {
-  constexpr std::uint64_t kFraction = (std::uint64_t{1} << 57) - 1;
-  std::uint64_t y = v * std::uint64_t{144115188076};  // ceil(2^57 / 10^6)
-  std::memcpy(out, kDigitPairs + 2 * (y >> 57), 2);
-  y = (y & kFraction) * 100;
-  std::memcpy(out + 2, kDigitPairs + 2 * (y >> 57), 2);
-  y = (y & kFraction) * 100;
-  std::memcpy(out + 4, kDigitPairs + 2 * (y >> 57), 2);
-  y = (y & kFraction) * 100;
-  std::memcpy(out + 6, kDigitPairs + 2 * (y >> 57), 2);
-}
-
-int shortest_digits(double x, char* digits, int& n) {
-  const auto decimal = fmt::detail::dragonbox::to_decimal(x);  // significand 10^exponent
-  const std::uint64_t s = decimal.significand;                 // < 10^17
-  const int k = decimal_digits(s);
-  n = decimal.exponent + k;
-  // s as 17 digits, leading zeros included: its last k are the digits.
-  char all[17 + kDigitBlock];
-  put_eight_digits(all + 9, static_cast<std::uint32_t>(s % 100000000));
-  if (k > 8) {
-    const std::uint64_t high = s / 100000000;  // < 10^9
-    all[0] = static_cast<char>('0' + high / 100000000);
-    put_eight_digits(all + 1, static_cast<std::uint32_t>(high % 100000000));
-  }
-  std::memcpy(digits, all + 17 - k, kDigitBlock);
-  return k;
-}
-#else
+// that x = 0.d_1...d_k 10^n. std::to_chars in scientific form without a
+// precision writes the shortest digits that round-trip, the nearest to x
+// when several are as short (C++17 [charconv.to.chars]); they are unique.
 int shortest_digits(double x, char* digits, int& n) {
   char scientific[32];  // "d.ddde+XX", "de-XX" or with a three-digit exponent
   const char* end =
@@ -147,7 +70,6 @@ int shortest_digits(double x, char* digits, int& n) {
   const char* rest = scientific + 2;
   return 1 + static_cast<int>(std::copy(rest, std::max(rest, e), digits + 1) - (digits + 1));
 }
-#endif
 
 // The text of x in Json(x).dump()'s layout, into `buffer` (kNumberChars):
 // the shortest digits d_1..d_k that read back to x with the decimal point

@@ -1,16 +1,15 @@
 #include "planner/ipopt_adapter.h"
 
+// Ipopt's headers from pkg-config's include directory: coin/ (Ipopt 3.11,
+// Debian 12) or coin-or/ (Ipopt >= 3.13) is on the include path itself.
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
 #include <chrono>
 #include <cmath>
-#include <coin/IpIpoptApplication.hpp>
-#include <coin/IpSolveStatistics.hpp>
-#include <coin/IpTNLP.hpp>
 #include <mutex>
 
 #include <yieldtrack/model/errors.h>
-#ifdef YIELDTRACK_DENSE_KKT
-#include "planner/dense_kkt.h"
-#endif
 
 namespace yieldtrack {
 
@@ -169,9 +168,6 @@ IpoptOutcome solve_with_ipopt(const NlpProblem& problem, const IpoptSettings& se
     throw NumericalError("Ipopt could not be initialised");
 
   Ipopt::SmartPtr<Adapter> adapter = new Adapter(problem);
-#ifdef YIELDTRACK_DENSE_KKT
-  const DenseKktScope dense_kkt(settings.dense_kkt_limit);
-#endif
   const auto start = std::chrono::steady_clock::now();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(adapter);
   const auto stop = std::chrono::steady_clock::now();
@@ -187,10 +183,6 @@ IpoptOutcome solve_with_ipopt(const NlpProblem& problem, const IpoptSettings& se
     outcome.objective = app->Statistics()->FinalObjective();
   }
   outcome.x = adapter->solution.size() > 0 ? adapter->solution : problem.starting_point();
-#ifdef YIELDTRACK_DENSE_KKT
-  outcome.dense_factorisations = dense_kkt.counts().dense;
-  outcome.mumps_factorisations = dense_kkt.counts().mumps;
-#endif
   return outcome;
 }
 

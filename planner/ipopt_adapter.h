@@ -1,10 +1,12 @@
 // The thin bridge from an NlpProblem (planner/nlp_problem.h) to Ipopt's TNLP:
 // it copies bounds, values and derivatives, sets the options and reports the
-// solver's status. All the mathematics lives in the NlpProblem.
+// solver's status. All the mathematics lives in the NlpProblem. Ipopt is
+// Debian's shared library (pkg-config ipopt) with its linear solver, the
+// sequential MUMPS.
 //
 // Thread safety: solve_with_ipopt may be called from any thread; every solve
-// holds one library-wide lock (Ipopt over the sequential MUMPS is not
-// thread-safe), so concurrent solves run one after the other.
+// holds one library-wide lock (the sequential MUMPS keeps global Fortran
+// state), so concurrent solves run one after the other.
 #pragma once
 
 #include <string>
@@ -21,8 +23,9 @@ struct IpoptSettings {
   std::string derivative_test = "none";  // "none", "first-order", "second-order"
   std::string output_file;               // Ipopt "output_file" (empty: none)
   int file_print_level = 5;
-  // Cheaper linear algebra, same solutions (docs/planner.md, "Solver options"):
-  // every MUMPS call costs about 0.3 M instructions of fixed overhead.
+  // Fewer linear solves, same solutions (docs/planner.md, "Solver options"):
+  // on a plan's small KKT systems each MUMPS call costs more than the
+  // factorisation itself.
   int min_refinement_steps = 0;  // "min_refinement_steps" (Ipopt: 1); refines when needed
   double constraint_multiplier_init_max = 0;  // "constr_mult_init_max" (Ipopt: 1000; 0: y0 = 0)
   int mumps_pivot_order = 4;                  // "mumps_pivot_order" (Ipopt: 7 automatic; 4 PORD)
@@ -31,10 +34,6 @@ struct IpoptSettings {
   // this percentage (Ipopt: 1000); a factorisation that runs short is redone
   // with twice the percentage (Ipopt's own retry).
   int mumps_mem_percent = 100;  // "mumps_mem_percent"
-  // KKT systems of at most this many unknowns are factorised dense by LAPACK
-  // instead of MUMPS (planner/dense_kkt.h; 0: all by MUMPS). Only where the
-  // module links Ipopt from its archives (YIELDTRACK_STATIC_IPOPT).
-  int dense_kkt_limit = 160;
 };
 
 struct IpoptOutcome {
@@ -45,11 +44,6 @@ struct IpoptOutcome {
   double seconds = 0;  // wall time of the solve
   double objective = 0;
   Eigen::VectorXd x;  // the final iterate (also when not converged)
-  std::string error;  // set by the module entry point when the solve threw; the loader throws it
-  // Factorisations of the KKT system, dense and by MUMPS; -1 when not counted
-  // (a module linked with the shared Ipopt, where MUMPS does them all).
-  int dense_factorisations = -1;
-  int mumps_factorisations = -1;
 };
 
 IpoptOutcome solve_with_ipopt(const NlpProblem& problem, const IpoptSettings& settings = {});

@@ -1,48 +1,39 @@
-// The SQLite journal of a sweep. SQLite's functions come from the module
-// libyieldtrack_sqlite.so (study/sqlite_module.h), opened with the first journal.
-#include "study/sqlite_module.h"
+// The SQLite journal of a sweep (Debian's shared SQLite, linked).
+#include <sqlite3.h>
+
 #include <yieldtrack/model/errors.h>
-#include <yieldtrack/model/module_loader.h>
 #include <yieldtrack/study/journal.h>
 
 namespace yieldtrack::study {
 
 namespace {
 
-// SQLite's functions, the module being opened at the first call.
-const YieldtrackSqliteFunctions& sqlite_module() {
-  static const YieldtrackSqliteFunctions& functions =
-      module_table<YieldtrackSqliteFunctions>("yieldtrack_sqlite", "yieldtrack_sqlite_functions");
-  return functions;
-}
-
 // A prepared statement, finalised on scope exit.
 class Statement {
  public:
   Statement(sqlite3* db, const char* sql) : db_(db) {
-    if (sqlite_module().prepare_v2(db, sql, -1, &statement_, nullptr) != SQLITE_OK)
-      throw NumericalError(std::string("journal: ") + sqlite_module().errmsg(db));
+    if (sqlite3_prepare_v2(db, sql, -1, &statement_, nullptr) != SQLITE_OK)
+      throw NumericalError(std::string("journal: ") + sqlite3_errmsg(db));
   }
-  ~Statement() { sqlite_module().finalize(statement_); }
+  ~Statement() { sqlite3_finalize(statement_); }
   Statement(const Statement&) = delete;
   Statement& operator=(const Statement&) = delete;
   void bind(int i, const std::string& text) {
-    sqlite_module().bind_text(statement_, i, text.c_str(), static_cast<int>(text.size()),
-                              SQLITE_TRANSIENT);
+    sqlite3_bind_text(statement_, i, text.c_str(), static_cast<int>(text.size()), SQLITE_TRANSIENT);
   }
-  void bind(int i, long value) { sqlite_module().bind_int64(statement_, i, value); }
+  void bind(int i, long value) { sqlite3_bind_int64(statement_, i, value); }
   bool step() {
-    const int rc = sqlite_module().step(statement_);
+    const int rc = sqlite3_step(statement_);
     if (rc == SQLITE_ROW) return true;
     if (rc == SQLITE_DONE) return false;
-    throw NumericalError(std::string("journal: ") + sqlite_module().errmsg(db_));
+    throw NumericalError(std::string("journal: ") + sqlite3_errmsg(db_));
   }
   std::string text(int column) const {
-    const auto* p = sqlite_module().column_text(statement_, column);
+    const auto* p = sqlite3_column_text(statement_, column);
     return p ? reinterpret_cast<const char*>(p) : "";
   }
   long integer(int column) const {
-    return static_cast<long>(sqlite_module().column_int64(statement_, column));
+    return static_cast<long>(sqlite3_column_int64(statement_, column));
   }
 
  private:
@@ -63,13 +54,13 @@ Journal::Journal(const std::filesystem::path& file, const std::string& identity,
     throw InputError("--out-dir", file.parent_path().string(),
                      "holds the journal of a sweep (journal.sqlite): pass --resume to continue "
                      "it, or choose another folder");
-  if (sqlite_module().open(file.string().c_str(), &db_) != SQLITE_OK) {
-    const std::string message = db_ ? sqlite_module().errmsg(db_) : "out of memory";
-    sqlite_module().close(db_);
+  if (sqlite3_open(file.string().c_str(), &db_) != SQLITE_OK) {
+    const std::string message = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
     db_ = nullptr;
     throw InputError("--out-dir", file.string(), "cannot open the journal: " + message);
   }
-  sqlite_module().busy_timeout(db_, 10000);
+  sqlite3_busy_timeout(db_, 10000);
   execute("pragma journal_mode = wal");
   execute("pragma synchronous = normal");
   execute("create table if not exists meta (key text primary key, value text)");
@@ -82,7 +73,7 @@ Journal::Journal(const std::filesystem::path& file, const std::string& identity,
     s.bind(1, identity);
     s.step();
   } else if (stored != identity) {
-    sqlite_module().close(db_);
+    sqlite3_close(db_);
     db_ = nullptr;
     throw InputError("--resume", file.string(),
                      "the journal was written by a different sweep (spec or base changed); "
@@ -91,14 +82,14 @@ Journal::Journal(const std::filesystem::path& file, const std::string& identity,
 }
 
 Journal::~Journal() {
-  if (db_) sqlite_module().close(db_);
+  if (db_) sqlite3_close(db_);
 }
 
 void Journal::execute(const std::string& sql) const {
   char* error = nullptr;
-  if (sqlite_module().exec(db_, sql.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
+  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
     const std::string message = error ? error : "unknown error";
-    sqlite_module().free(error);
+    sqlite3_free(error);
     throw NumericalError("journal: " + message);
   }
 }

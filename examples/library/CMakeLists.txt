@@ -3,9 +3,7 @@
 #   cmake --build build-example && build-example/yieldtrack_library_example
 cmake_minimum_required(VERSION 3.20)
 project(yieldtrack_library_example LANGUAGES CXX)
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-
+# No C++ standard set here: yieldtrack::yieldtrack brings cxx_std_20.
 find_package(yieldtrack 0.1 REQUIRED)
 
 add_executable(yieldtrack_library_example main.cpp)

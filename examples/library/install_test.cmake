@@ -1,8 +1,10 @@
 # CTest script (test "install_package"): installs the build tree into a
 # temporary prefix, configures and builds examples/library against that
-# prefix only, runs the example and the installed program, checks the output.
-#   cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... [-DSANITIZE=ON] [-DHAVE_MPI=ON]
-#         -P install_test.cmake
+# prefix only, runs the example and the installed program, checks the output;
+# with MPI, runs the installed program under mpirun (the MPI plugin found in
+# the installation) and again without the plugin (a clear error, exit code 1).
+#   cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... [-DSANITIZE=ON]
+#         [-DHAVE_MPI=ON -DMPIEXEC=...] -P install_test.cmake
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 
@@ -22,16 +24,10 @@ foreach(file include/yieldtrack/yieldtrack.h include/yieldtrack/model/equilibriu
     message(FATAL_ERROR "not installed: ${file}")
   endif()
 endforeach()
-# The modules opened at first use; the MPI one in a build with MPI.
-set(modules ipopt plplot)
-if(HAVE_MPI)
-  list(APPEND modules mpi)
+set(plugin ${prefix}/lib/yieldtrack/libyieldtrack_mpi.so)
+if(HAVE_MPI AND NOT EXISTS ${plugin})
+  message(FATAL_ERROR "not installed: lib/yieldtrack/libyieldtrack_mpi.so")
 endif()
-foreach(module ${modules})
-  if(NOT EXISTS ${prefix}/lib/yieldtrack/libyieldtrack_${module}.so)
-    message(FATAL_ERROR "not installed: lib/yieldtrack/libyieldtrack_${module}.so")
-  endif()
-endforeach()
 
 set(flags "")
 if(SANITIZE)
@@ -42,9 +38,7 @@ run("configure examples/library" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/libr
     -B ${WORK_DIR}/build -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix}
     -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF ${flags})
 run("build examples/library" ${CMAKE_COMMAND} --build ${WORK_DIR}/build -j 2)
-# The modules (Ipopt, PLplot) are taken from the installation, not the build tree.
-run("run the example" ${CMAKE_COMMAND} -E env YIELDTRACK_MODULE_DIR=${prefix}/lib/yieldtrack
-    ${WORK_DIR}/build/yieldtrack_library_example
+run("run the example" ${WORK_DIR}/build/yieldtrack_library_example
     ${SOURCE_DIR}/examples/paper/model.json)
 message(STATUS "example output:\n${run_output}")
 if(NOT run_output MATCHES "certified rate L\\(y_ref\\) = [0-9]")
@@ -53,4 +47,21 @@ endif()
 run("installed yieldtrack --help" ${prefix}/bin/yieldtrack --help)
 if(NOT run_output MATCHES "pipeline")
   message(FATAL_ERROR "the installed program does not list its commands")
+endif()
+
+if(HAVE_MPI)
+  # Open MPI leaves memory allocated at exit (see the SweepMpi tests).
+  set(mpirun ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 ${MPIEXEC} --allow-run-as-root
+      --oversubscribe -np 1 ${prefix}/bin/yieldtrack sweep ${SOURCE_DIR}/examples/sweep/gains.json
+      --quiet --no-figures)
+  run("the installed program under mpirun" ${mpirun} --out-dir ${WORK_DIR}/sweep-mpi)
+  if(NOT EXISTS ${WORK_DIR}/sweep-mpi/cases.csv)
+    message(FATAL_ERROR "the sweep under mpirun wrote no cases.csv")
+  endif()
+  file(REMOVE ${plugin})
+  execute_process(COMMAND ${mpirun} --out-dir ${WORK_DIR}/sweep-no-plugin RESULT_VARIABLE rc
+                  OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc EQUAL 0 OR NOT "${out}${err}" MATCHES "cannot open the MPI plugin libyieldtrack_mpi.so")
+    message(FATAL_ERROR "without the plugin, mpirun ended with ${rc}:\n${out}\n${err}")
+  endif()
 endif()

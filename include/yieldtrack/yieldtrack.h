@@ -48,7 +48,6 @@
 #include <yieldtrack/model/initial_profile.h>
 #include <yieldtrack/model/interval.h>
 #include <yieldtrack/model/model_analysis.h>
-#include <yieldtrack/model/module_loader.h>
 #include <yieldtrack/model/number_text.h>
 #include <yieldtrack/model/quadrature.h>
 #include <yieldtrack/model/reference.h>

@@ -10,7 +10,7 @@
 // Messages (MPI_COMM_WORLD): rank r -> 0, tag 1: JSON text
 //   {"results": [case, ...], "want": n}   or   {"error": "...", "want": 0}
 // 0 -> rank r, tag 2: n' <= n case indices (MPI_LONG); none means stop.
-// The messages go through the MPI module (study/mpi/mpi_module.h).
+// The messages go through the MPI plugin (study/mpi/mpi_plugin.h).
 
 #include <chrono>
 #include <condition_variable>
@@ -23,7 +23,7 @@
 #include <thread>
 #include <vector>
 
-#include "study/mpi/mpi_module.h"
+#include "study/mpi/mpi_plugin.h"
 #include <yieldtrack/study/distribution.h>
 
 namespace yieldtrack::study {
@@ -53,13 +53,13 @@ CaseResult from_json(const Json& j) {
 
 void send_request(const Json& message) {
   const std::string text = message.dump();
-  mpi_module().send(text.data(), static_cast<int>(text.size()), YIELDTRACK_MPI_TEXT, 0,
+  mpi_plugin().send(text.data(), static_cast<int>(text.size()), YIELDTRACK_MPI_TEXT, 0,
                     kRequestTag);
 }
 
 // The next request from any rank (blocking when `wait`), with its sender.
 bool receive_request(bool wait, Json& message, int& rank) {
-  const YieldtrackMpiFunctions& mpi = mpi_module();
+  const YieldtrackMpiFunctions& mpi = mpi_plugin();
   int length = 0;
   if (!mpi.probe(-1, kRequestTag, wait ? 1 : 0, YIELDTRACK_MPI_TEXT, &rank, &length)) return false;
   std::string text(static_cast<std::size_t>(length), '\0');
@@ -69,12 +69,12 @@ bool receive_request(bool wait, Json& message, int& rank) {
 }
 
 void send_indices(const std::vector<long>& indices, int rank) {
-  mpi_module().send(indices.data(), static_cast<int>(indices.size()), YIELDTRACK_MPI_INDICES, rank,
+  mpi_plugin().send(indices.data(), static_cast<int>(indices.size()), YIELDTRACK_MPI_INDICES, rank,
                     kAssignTag);
 }
 
 std::vector<long> receive_indices() {
-  const YieldtrackMpiFunctions& mpi = mpi_module();
+  const YieldtrackMpiFunctions& mpi = mpi_plugin();
   int sender = 0, count = 0;
   mpi.probe(0, kAssignTag, 1, YIELDTRACK_MPI_INDICES, &sender, &count);
   std::vector<long> indices(static_cast<std::size_t>(count));
@@ -194,7 +194,7 @@ RemoteRanks::~RemoteRanks() {
     }
   } catch (const std::exception& e) {
     std::cerr << "yieldtrack: error: stopping the MPI ranks failed: " << e.what() << "\n";
-    mpi_module().abort(1);
+    mpi_plugin().abort(1);
   }
 }
 

@@ -1,9 +1,9 @@
 // MPI for the sweep (built only when MPI is found): initialised on first use,
 // and only in a process started by an MPI launcher, which is the only one to
-// open the MPI module (study/mpi/mpi_module.h), so that a plain
+// open the MPI plugin (study/mpi/mpi_plugin.h), so that a plain
 // `yieldtrack sweep` needs none; finalised when the program exits.
 #include "study/mpi/launcher.h"
-#include "study/mpi/mpi_module.h"
+#include "study/mpi/mpi_plugin.h"
 #include <yieldtrack/study/distribution.h>
 
 namespace yieldtrack::study {
@@ -14,11 +14,11 @@ class MpiSession {
  public:
   MpiSession() {
     if (!mpi_launcher().present) return;
-    mpi_module().initialize(&context_.rank, &context_.size);
+    mpi_plugin().initialize(&context_.rank, &context_.size);
     active_ = true;
   }
   ~MpiSession() {
-    if (active_) mpi_module().finalize();
+    if (active_) mpi_plugin().finalize();
   }
   MpiSession(const MpiSession&) = delete;
   MpiSession& operator=(const MpiSession&) = delete;

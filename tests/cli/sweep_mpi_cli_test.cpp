@@ -5,7 +5,7 @@
 // forever: ctest gives these tests a timeout). Without MPI, a build started
 // as one of several ranks refuses to run instead of running the sweep twice.
 // Started without a launcher, a sweep loads no MPI library (MPI lives in the
-// module libyieldtrack_mpi.so, opened only under a launcher).
+// plugin libyieldtrack_mpi.so, opened only under a launcher).
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 

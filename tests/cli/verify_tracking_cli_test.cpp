@@ -5,7 +5,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -125,25 +124,6 @@ TEST(VerifyTrackingCli, BadInputExitsWithTwoAndWritesNothing) {
   bad = s;
   bad["initial_profile"] = "-0.054*a + exp(-1.30*a)";
   expect_exit_2(bad, "printed x0 fails A3");
-}
-
-// Only the commands that plan, plot or journal a sweep load Ipopt, PLplot or
-// SQLite (their modules are opened at first use), and NLopt only where an
-// optimiser runs (at the paper's gains the observer's (p1, p2) is proven in
-// closed form): the dynamic loader lists every file it opens.
-TEST(VerifyTrackingCli, LoadsNeitherIpoptNorPlplotNorSqliteNorNlopt) {
-  const fs::path out = fs::temp_directory_path() / "vt_libraries.json";
-  const fs::path trace = fs::temp_directory_path() / "vt_libraries.txt";
-  const std::string command = "LD_DEBUG=files " + std::string(YIELDTRACK_CLI) +
-                              " verify-tracking " + example("transition.json") + " --output " +
-                              out.string() + " > " + trace.string() + " 2>&1";
-  ASSERT_EQ(WEXITSTATUS(std::system(command.c_str())), 0);
-  std::ifstream in(trace);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("file=libmuparser.so"), std::string::npos) << "no loader trace";
-  for (const char* library :
-       {"libipopt", "libdmumps", "libplplot", "libsqlite3", "libnlopt", "libyieldtrack_"})
-    EXPECT_EQ(text.find(library), std::string::npos) << library << " loaded:\n" << text;
 }
 
 }  // namespace verify_tracking_cli_test

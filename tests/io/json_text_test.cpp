@@ -2,7 +2,6 @@
 // that read back exactly.
 #include <gtest/gtest.h>
 
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -74,11 +73,25 @@ TEST(JsonText, DoublesAreShortestInDumpsLayoutAndReadBackExactly) {
   EXPECT_LT(fewer_digits_than_dump, 200);  // Grisu2 is shortest nearly always
 }
 
-// The digits are those of std::to_chars (Ryu in libstdc++, a second
-// shortest-digit algorithm, independent of the writer's Dragonbox), for
-// every kind of double: any bit pattern, outputs' magnitudes, grid values
-// like t = 5.12, integers, powers of ten and the ends of the range.
-TEST(JsonText, DigitsAreThoseOfToChars) {
+// The shortest correctly rounded digits of x that read back to it, found by
+// glibc's printf (exact decimal conversion, an algorithm independent of the
+// writer's std::to_chars): those of the first precision that round-trips.
+std::string printf_shortest_digits(double x) {
+  char text[40];
+  for (int precision = 0; precision < 17; ++precision) {
+    std::snprintf(text, sizeof text, "%.*e", precision, x);
+    if (bits(std::strtod(text, nullptr)) == bits(x)) break;
+  }
+  return significant_digits(text);
+}
+
+// The digits are the shortest that read back, and the nearest to x among
+// those (printf's correctly rounded ones), for every kind of double: any bit
+// pattern, outputs' magnitudes, grid values like t = 5.12, integers, powers
+// of ten and the ends of the range. Only where the nearest decimal of the
+// shortest length does not read back (at a power of two, where the doubles
+// below are closer together) may the writer's be shorter than printf's.
+TEST(JsonText, DigitsAreTheShortestNearestOnes) {
   std::mt19937_64 random(7);
   std::vector<double> values{5e-324,
                              2.2250738585072009e-308,
@@ -87,7 +100,8 @@ TEST(JsonText, DigitsAreThoseOfToChars) {
                              9007199254740993.0,
                              1e23};
   for (int e = -320; e <= 308; ++e) values.push_back(std::pow(10.0, e));
-  for (int i = 0; i < 300000; ++i) {
+  for (int e = -1074; e <= 1023; ++e) values.push_back(std::ldexp(1.0, e));
+  for (int i = 0; i < 100000; ++i) {
     std::uint64_t b = random();
     double x;
     std::memcpy(&x, &b, sizeof x);
@@ -97,18 +111,19 @@ TEST(JsonText, DigitsAreThoseOfToChars) {
     values.push_back((static_cast<double>(b % 1000000) + 0.5) *
                      std::pow(10.0, static_cast<int>(b % 40) - 20));
   }
+  int shorter_at_powers_of_two = 0;
   for (double x : values) {
     if (!std::isfinite(x) || x == 0) continue;
-    char scientific[40];
-    const char* end = std::to_chars(scientific, scientific + sizeof scientific, std::abs(x),
-                                    std::chars_format::scientific)
-                          .ptr;
     const std::string text = number_text(x);
-    ASSERT_EQ(significant_digits(text),
-              significant_digits(std::string(static_cast<const char*>(scientific), end)))
-        << text;
     ASSERT_EQ(bits(std::strtod(text.c_str(), nullptr)), bits(x)) << text;
+    const std::string digits = significant_digits(text), nearest = printf_shortest_digits(x);
+    if (digits == nearest) continue;
+    int exponent = 0;
+    ASSERT_EQ(std::frexp(std::abs(x), &exponent), 0.5) << text << " vs printf's " << nearest;
+    ASSERT_LT(digits.size(), nearest.size()) << text << " vs printf's " << nearest;
+    ++shorter_at_powers_of_two;
   }
+  EXPECT_LT(shorter_at_powers_of_two, 200);
 }
 
 TEST(JsonText, LaysOutSpecialNumbersLikeDump) {

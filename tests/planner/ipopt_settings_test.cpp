@@ -3,9 +3,8 @@
 // kind of plan objective both configurations reach the same optimum to the
 // solver's tolerance. Ipopt's defaults take a different path (least-squares
 // multipliers, other pivot ordering, refinement on every solve, larger
-// barrier start, every KKT system factorised by MUMPS instead of the dense
-// Bunch-Kaufman LDL^T of planner/dense_kkt.h), so the agreement is a check by
-// a second solve.
+// barrier start, a larger MUMPS workspace), so the agreement is a check by a
+// second solve.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,16 +19,7 @@ IpoptSettings ipopt_defaults() {
   IpoptSettings s;
   s.min_refinement_steps = 1, s.constraint_multiplier_init_max = 1000;
   s.mumps_pivot_order = 7, s.barrier_init = 0.1, s.mumps_mem_percent = 1000;
-  s.dense_kkt_limit = 0;
   return s;
-}
-
-// Which solver factorised the KKT systems (-1: not counted, a module linked
-// with the shared Ipopt, where MUMPS does them all).
-void expect_factorised_by(const IpoptOutcome& outcome, bool dense) {
-  if (outcome.dense_factorisations < 0) return;
-  EXPECT_EQ(outcome.dense_factorisations > 0, dense);
-  EXPECT_EQ(outcome.mumps_factorisations > 0, !dense);
 }
 
 // The paper's start-up 1 -> 3 with margin 0.05: |v'| <= 0.45.
@@ -42,14 +32,6 @@ PlanProblemSpec startup(PlanObjectiveType type) {
   return spec;
 }
 
-// Unknowns of Ipopt's augmented system: x, a slack per inequality, a
-// multiplier per constraint.
-int kkt_dimension(const NlpProblem& problem) {
-  const Eigen::ArrayXd lower = problem.constraint_lower(), upper = problem.constraint_upper();
-  return problem.num_variables() + problem.num_constraints() +
-         static_cast<int>((lower != upper).count());
-}
-
 void expect_same_optimum(const PlanProblem& problem, double min_time_barrier = 0.1) {
   IpoptSettings ours;
   ours.barrier_init = min_time_barrier;
@@ -57,8 +39,6 @@ void expect_same_optimum(const PlanProblem& problem, double min_time_barrier = 0
   const IpoptOutcome reference = solve_with_ipopt(problem, ipopt_defaults());
   ASSERT_TRUE(fast.converged) << fast.status;
   ASSERT_TRUE(reference.converged) << reference.status;
-  expect_factorised_by(fast, kkt_dimension(problem) <= ours.dense_kkt_limit);
-  expect_factorised_by(reference, false);
   const double a = problem.objective_value(fast.x), b = problem.objective_value(reference.x);
   EXPECT_NEAR(a, b, 1e-7 * (1 + std::abs(b)));
 }
@@ -71,7 +51,7 @@ TEST(IpoptSettings, MinTimeStartUpReachesTheDefaultsOptimum) {
   expect_same_optimum(PlanProblem(BsplineBasis::clamped(3, 12, 1.0), spec), 1e-2);
 }
 
-// The start-up min-time problem of the two tests below (102 KKT unknowns).
+// The start-up min-time problem of the test below.
 PlanProblem startup_min_time() {
   PlanProblemSpec spec = startup(PlanObjectiveType::kMinTime);
   spec.start_extra = 3.0;
@@ -83,8 +63,6 @@ void expect_same_solve(const PlanProblem& problem, const IpoptSettings& first,
                        const IpoptSettings& second) {
   const IpoptOutcome a = solve_with_ipopt(problem, first), b = solve_with_ipopt(problem, second);
   ASSERT_TRUE(a.converged) << a.status;
-  expect_factorised_by(a, first.dense_kkt_limit >= kkt_dimension(problem));
-  expect_factorised_by(b, second.dense_kkt_limit >= kkt_dimension(problem));
   EXPECT_EQ(a.iterations, b.iterations);
   ASSERT_EQ(a.x.size(), b.x.size());
   for (Eigen::Index i = 0; i < a.x.size(); ++i) EXPECT_EQ(a.x[i], b.x[i]) << "x[" << i << "]";
@@ -92,26 +70,13 @@ void expect_same_solve(const PlanProblem& problem, const IpoptSettings& first,
 
 // MUMPS's workspace decides how much memory it reserves, not a number it
 // computes: with Ipopt's default workspace the start-up takes the same
-// iterations to the same bits (both factorised by MUMPS).
+// iterations to the same bits.
 TEST(IpoptSettings, MumpsWorkspaceChangesNoNumber) {
   IpoptSettings ours;
-  ours.barrier_init = 1e-2, ours.dense_kkt_limit = 0;
+  ours.barrier_init = 1e-2;
   IpoptSettings wide = ours;
   wide.mumps_mem_percent = 1000;
   expect_same_solve(startup_min_time(), ours, wide);
-}
-
-// A system larger than the dense limit goes to MUMPS, which is then
-// initialised late with the controls Ipopt set before: the solve must be the
-// one MUMPS makes when it holds the system from the start, to the bit.
-TEST(IpoptSettings, SystemsAboveTheDenseLimitGoToMumpsUnchanged) {
-  const PlanProblem problem = startup_min_time();
-  IpoptSettings mumps;
-  mumps.barrier_init = 1e-2, mumps.dense_kkt_limit = 0;
-  IpoptSettings handed_over = mumps;
-  handed_over.dense_kkt_limit = 10;
-  ASSERT_GT(kkt_dimension(problem), handed_over.dense_kkt_limit);
-  expect_same_solve(problem, mumps, handed_over);
 }
 
 TEST(IpoptSettings, MarginAndHarvestTransitionsReachTheDefaultsOptimum) {

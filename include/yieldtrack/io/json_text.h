@@ -2,16 +2,13 @@
 // indentation, key order, string escapes and number layout ("0.25", "12.0",
 // "1.5e-07", "2e+20"; NaN and infinities as null), appended straight to one
 // string. The digits of a double are the shortest that read back to it
-// (Dragonbox, from fmt's headers; the same digits as std::to_chars):
-// nlohmann's Grisu2 is shortest for all but about one double in 2000, where
-// it writes one digit more; both read back to the same double, so the values
-// of a document are the same bit for bit, and its text is dump()'s wherever
-// the two digit strings agree. A double takes 30 ns this way, 50 ns through
-// std::to_chars, 55 ns by nlohmann's conversion (a verify-tracking result
-// holds 14,000). nlohmann's serializer
-// writes through an output adapter, one virtual call per token or character; this writer appends
-// whole pieces. Written to a file, the text never exists whole: a 334 KB result built as one string
-// touches twice its size in fresh pages as the string grows.
+// (std::to_chars): nlohmann's Grisu2 is shortest for all but about one
+// double in 2000, where it writes one digit more; both read back to the same
+// double, so the values of a document are the same bit for bit, and its text
+// is dump()'s wherever the two digit strings agree. nlohmann's serializer
+// writes through an output adapter, one virtual call per token or character;
+// this writer appends whole pieces. Written to a file, the text never exists
+// whole.
 //
 // Thread safety: pure functions of their arguments.
 #pragma once
