@@ -120,7 +120,7 @@ int run(const AnalyzeModelArguments& options) {
 
 }  // namespace
 
-void add_analyze_model_command(CLI::App& app, Action& action, bool with_options) {
+void add_analyze_model_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<AnalyzeModelArguments>();
   auto* command = app.add_subcommand(
       "analyze-model",
@@ -131,7 +131,6 @@ void add_analyze_model_command(CLI::App& app, Action& action, bool with_options)
       "--make-compatible --output analysis.json\n"
       "Exit codes: 0 ok (B3 may fail: see the report), 2 bad input or a failed A1/A2/B1/A3, "
       "1 numerical failure.");
-  if (!with_options) return;  // listed by name only (cli/commands.h)
   command->add_option("model", options->model, "model JSON file (see README.md)")
       ->required()
       ->check(CLI::ExistingFile);

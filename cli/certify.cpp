@@ -108,7 +108,7 @@ int run(const CertifyArguments& o) {
 
 }  // namespace
 
-void add_certify_command(CLI::App& app, Action& action, bool with_options) {
+void add_certify_command(CLI::App& app, Action& action) {
   auto o = std::make_shared<CertifyArguments>();
   auto* command = app.add_subcommand(
       "certify",
@@ -119,7 +119,6 @@ void add_certify_command(CLI::App& app, Action& action, bool with_options) {
       "Example:\n  yieldtrack certify examples/paper/certify_transition.json --output cert.json\n"
       "Exit codes: 0 done (also when the certificate is not valid: see 'reasons'), 2 bad "
       "input, 1 numerical failure.");
-  if (!with_options) return;  // listed by name only (cli/commands.h)
   command->add_option("scenario", o->scenario, "scenario JSON file (as for verify-tracking)")
       ->required()
       ->check(CLI::ExistingFile);

@@ -66,7 +66,7 @@ int run(const PipelineArguments& args) {
 
 }  // namespace
 
-void add_pipeline_command(CLI::App& app, Action& action, bool with_options) {
+void add_pipeline_command(CLI::App& app, Action& action) {
   auto args = std::make_shared<PipelineArguments>();
   auto* command = app.add_subcommand(
       "pipeline",
@@ -75,7 +75,6 @@ void add_pipeline_command(CLI::App& app, Action& action, bool with_options) {
       "result.json, certificate.json, summary.md, summary.json and SVG figures.\n\n"
       "Example:\n  yieldtrack pipeline examples/pipeline/paper_startup.json --out-dir "
       "out/startup\n");
-  if (!with_options) return;  // listed by name only (cli/commands.h)
   command->add_option("PIPELINE", args->pipeline_file, "pipeline JSON file")
       ->required()
       ->check(CLI::ExistingFile);

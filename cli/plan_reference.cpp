@@ -42,7 +42,7 @@ int run(const PlanReferenceArguments& options) {
 
 }  // namespace
 
-void add_plan_reference_command(CLI::App& app, Action& action, bool with_options) {
+void add_plan_reference_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<PlanReferenceArguments>();
   auto* command = app.add_subcommand(
       "plan-reference",
@@ -53,7 +53,6 @@ void add_plan_reference_command(CLI::App& app, Action& action, bool with_options
       "--output startup.json\n"
       "Exit codes: 0 planned and written, 2 bad or infeasible request (the message names\n"
       "the nearest feasible one, e.g. \"needs duration >= X\"), 1 Ipopt failure.");
-  if (!with_options) return;  // listed by name only (cli/commands.h)
   command->add_option("plan", options->plan, "plan JSON file (see README.md)")
       ->required()
       ->check(CLI::ExistingFile);

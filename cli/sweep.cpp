@@ -75,7 +75,7 @@ int run(const SweepArguments& args) {
 
 }  // namespace
 
-void add_sweep_command(CLI::App& app, Action& action, bool with_options) {
+void add_sweep_command(CLI::App& app, Action& action) {
   auto args = std::make_shared<SweepArguments>();
   auto* command = app.add_subcommand(
       "sweep",
@@ -84,7 +84,6 @@ void add_sweep_command(CLI::App& app, Action& action, bool with_options) {
       "(--resume continues an interrupted sweep). Writes cases.csv, summary.json,\n"
       "summary.md and SVG figures. Built with MPI, mpirun shares the cases among ranks.\n\n"
       "Example:\n  yieldtrack sweep examples/sweep/gains.json --out-dir out/gains --threads 2\n");
-  if (!with_options) return;  // listed by name only (cli/commands.h)
   command->add_option("SWEEP", args->sweep_file, "sweep JSON file")->required();
   command->add_option("--out-dir", args->out_dir, "output folder (created if missing)")->required();
   command->add_option("--threads", args->threads, "worker threads per process (default 1)");

@@ -144,7 +144,7 @@ int run(const TuneArguments& o) {
 
 }  // namespace
 
-void add_tune_command(CLI::App& app, Action& action, bool with_options) {
+void add_tune_command(CLI::App& app, Action& action) {
   auto o = std::make_shared<TuneArguments>();
   auto* command = app.add_subcommand(
       "tune",
@@ -156,7 +156,6 @@ void add_tune_command(CLI::App& app, Action& action, bool with_options) {
       "Example:\n  yieldtrack tune examples/paper/certify_transition.json --objective simulated "
       "--max-evaluations 10 --output tuned.json\n"
       "Exit codes: 0 done, 2 bad input, 1 numerical failure.");
-  if (!with_options) return;  // listed by name only (cli/commands.h)
   command->add_option("scenario", o->scenario, "scenario JSON file (as for verify-tracking)")
       ->required()
       ->check(CLI::ExistingFile);

@@ -130,14 +130,13 @@ int run(const VerifyTrackingArguments& o) {
 
 }  // namespace
 
-void add_verify_tracking_command(CLI::App& app, Action& action, bool with_options) {
+void add_verify_tracking_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<VerifyTrackingArguments>();
   auto* command = app.add_subcommand(
       "verify-tracking",
       "Simulate the paper's controller on a scenario and report tracking metrics.\n\n"
       "Example:\n  yieldtrack verify-tracking examples/paper/transition.json "
       "--output transition_result.json --csv transition.csv --compare --plots figures\n");
-  if (!with_options) return;  // listed by name only (cli/commands.h)
   command->add_option("scenario", options->scenario, "scenario JSON file")
       ->required()
       ->check(CLI::ExistingFile);
