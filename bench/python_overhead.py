@@ -10,9 +10,13 @@
    model (the callables are sampled) and the closed loop on it.
 3. Four simulations on four Python threads against the same run one after another.
 
-    scripts/python bench/python_overhead.py [repeats]
+    scripts/python bench/python_overhead.py [repeats] [--json]
+
+With --json it prints one JSON object of the figures (ms) instead of the text
+(scripts/bench reads it).
 """
 
+import json
 import pathlib
 import statistics
 import sys
@@ -24,7 +28,16 @@ import numpy as np
 import yieldtrack as yt
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-REPEATS = int(sys.argv[1]) if len(sys.argv) > 1 else 7
+ARGS = [a for a in sys.argv[1:] if a != "--json"]
+AS_JSON = "--json" in sys.argv[1:]
+REPEATS = int(ARGS[0]) if ARGS else 7
+FIGURES = {}
+
+
+def report(text, **figures):
+    FIGURES.update(figures)
+    if not AS_JSON:
+        print(text)
 
 
 def best(f):
@@ -44,10 +57,13 @@ for _ in range(REPEATS):
     calls.append(time.perf_counter() - start)
     inner.append(result.compute_seconds)
 overhead = [c - i for c, i in zip(calls, inner)]
-print(f"simulate(transition): Python call {min(calls) * 1e3:.1f} ms (median "
-      f"{statistics.median(calls) * 1e3:.1f}), C++ computation {min(inner) * 1e3:.1f} ms, "
-      f"overhead {statistics.median(overhead) * 1e3:.2f} ms = "
-      f"{100 * statistics.median(overhead) / statistics.median(inner):.1f} %")
+report(f"simulate(transition): Python call {min(calls) * 1e3:.1f} ms (median "
+       f"{statistics.median(calls) * 1e3:.1f}), C++ computation {min(inner) * 1e3:.1f} ms, "
+       f"overhead {statistics.median(overhead) * 1e3:.2f} ms = "
+       f"{100 * statistics.median(overhead) / statistics.median(inner):.1f} %",
+       simulate_call_ms=statistics.median(calls) * 1e3,
+       simulate_compute_ms=statistics.median(inner) * 1e3,
+       simulate_overhead_ms=statistics.median(overhead) * 1e3)
 
 formulas = {"age_max": 2.0, "mortality": "0.1 + 0.2 * a^2", "birth_kernel": "2 * a * (2 - a)",
             "output_weight": "1 + 0.5 * sin(a)", "dilution_bounds": [0.3, 1.8]}
@@ -60,7 +76,9 @@ for name, model in (("formulas", formulas), ("numpy callables", callables)):
            "simulation": {"horizon": 20, "output_step": 0.01}}
     s = yt.Scenario.from_dict(run)
     loop, _, _ = best(lambda: yt.simulate(s))
-    print(f"{name:>16}: Model.from_dict {build * 1e3:.2f} ms, simulate {loop * 1e3:.1f} ms")
+    key = name.replace(" ", "_")
+    report(f"{name:>16}: Model.from_dict {build * 1e3:.2f} ms, simulate {loop * 1e3:.1f} ms",
+           **{f"model_from_dict_{key}_ms": build * 1e3, f"simulate_{key}_ms": loop * 1e3})
 
 # 3. Threads: four simulations of the transition on four Python threads against the same
 # four one after another (the computations release the GIL and run in parallel; the
@@ -76,5 +94,8 @@ def four_on_threads():
 
 serial, _, _ = best(lambda: [yt.simulate(scenario) for _ in range(4)])
 parallel, _, _ = best(four_on_threads)
-print(f"4 x simulate(transition): one after another {serial * 1e3:.0f} ms, on 4 threads "
-      f"{parallel * 1e3:.0f} ms (speed-up {serial / parallel:.2f})")
+report(f"4 x simulate(transition): one after another {serial * 1e3:.0f} ms, on 4 threads "
+       f"{parallel * 1e3:.0f} ms (speed-up {serial / parallel:.2f})",
+       four_simulate_serial_ms=serial * 1e3, four_simulate_threads_ms=parallel * 1e3)
+if AS_JSON:
+    print(json.dumps(FIGURES))
