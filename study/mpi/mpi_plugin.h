@@ -4,7 +4,7 @@
 // study library does not link it; the plugin is opened with dlopen the first
 // time a process started by an MPI launcher asks for its MPI context
 // (study/mpi/mpi_session.cpp), and a plain `yieldtrack sweep`, every other
-// command and the Python module never load Open MPI.
+// command and a Python session that no launcher started never load Open MPI.
 //
 // Only plain C crosses the boundary: a table of C functions taking ints and
 // the bytes of a message, no C++ types and no exceptions (MPI's C functions
