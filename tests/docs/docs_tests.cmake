@@ -1,5 +1,5 @@
 # The manual's tests (tests/docs/snippets.py): every fence of README.md,
-# CONTRIBUTING.md, docs/*.md and examples/*/README.md is tagged; every ```sh block runs with the
+# CONTRIBUTING.md, CHANGELOG.md, docs/*.md and examples/*/README.md is tagged; every ```sh block runs with the
 # built yieldtrack first on PATH; every ```cpp block and the umbrella header's
 # example compile (docs_snippets, built by the test docs_compile) and the
 # blocks with a main() run; quoted output matches; the umbrella header and
@@ -8,7 +8,8 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(docs_script ${PROJECT_SOURCE_DIR}/tests/docs/snippets.py)
 file(GLOB docs_pages CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md
      ${PROJECT_SOURCE_DIR}/examples/*/README.md)
-list(PREPEND docs_pages ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/CONTRIBUTING.md)
+list(PREPEND docs_pages ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/CONTRIBUTING.md
+     ${PROJECT_SOURCE_DIR}/CHANGELOG.md)
 set(docs_umbrella ${PROJECT_SOURCE_DIR}/include/yieldtrack/yieldtrack.h)
 set(docs_generated ${CMAKE_CURRENT_BINARY_DIR}/docs_snippets.cpp)
 add_custom_command(OUTPUT ${docs_generated}
