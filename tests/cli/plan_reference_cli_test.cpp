@@ -48,9 +48,9 @@ fs::path write_plan(const std::string& name, const std::string& text) {
 }
 
 // Ipopt reads ipopt.opt from the working folder; an unknown option there makes
-// its initialisation fail inside the Ipopt module, and the failure reaches the
-// command as an error (exit code 1, nothing written).
-TEST(PlanReferenceCli, AnIpoptFailureInsideItsModuleIsAnError) {
+// its initialisation fail, and the failure reaches the command as an error
+// (exit code 1, nothing written).
+TEST(PlanReferenceCli, AnIpoptInitialisationFailureIsAnError) {
   const fs::path dir =
       fs::temp_directory_path() / ("yieldtrack_plan_cli_options_" + std::to_string(::getpid()));
   fs::create_directories(dir);
