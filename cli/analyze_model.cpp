@@ -5,6 +5,7 @@
 // projection Pi(x0); prints a summary and writes a JSON report.
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -26,7 +27,7 @@ namespace {
 
 struct AnalyzeModelArguments {
   std::string model;
-  std::string profile;
+  std::optional<std::string> profile;  // given, maybe empty (refused)
   bool make_compatible = false;
   std::string box;
   std::string output;
@@ -66,8 +67,11 @@ ModelAnalysis analyze(const AgeModel& model, const AnalyzeModelArguments& option
   ModelAnalysisOptions o;
   o.source = options.model;
   o.spectrum = parse_box(options.box);
-  if (!options.profile.empty()) {
-    o.initial_profile = AgeFunction::formula(options.profile, model.constants, "--initial-profile");
+  if (options.profile) {
+    if (options.profile->find_first_not_of(" \t") == std::string::npos)
+      throw InputError("--initial-profile", "\"" + *options.profile + "\"",
+                       "is empty; give a formula in a, e.g. --initial-profile \"exp(-a)\"");
+    o.initial_profile = AgeFunction::formula(*options.profile, model.constants, "--initial-profile");
   }
   o.make_compatible = options.make_compatible;
   try {
@@ -100,7 +104,8 @@ void print_report(const ModelAnalysis& r, const AgeModel& model,
   std::cout << "  " << r.b3.message << "\n";
   if (r.a3) {
     std::cout << "  initial profile x0 = " << r.initial_profile->description() << "\n  "
-              << r.a3->message << "\n  Pi(x0) = " << significant(r.projection)
+              << r.a3->message << "\n  y(0) = <p, x0> = " << significant(r.a3->output)
+              << "\n  Pi(x0) = " << significant(r.projection)
               << "  (under D = D*, y(t) -> Pi(x0) because <p, x*> = 1)\n";
   }
 }
@@ -110,11 +115,12 @@ int run(const AnalyzeModelArguments& options) {
   const AgeModel model = io::load_model_file(options.model);
   const ModelAnalysis r = analyze(model, options);
   print_report(r, model, options);
+  // A failed A3 is an input error: reported above, nothing is written.
+  if (r.a3 && !r.a3->ok) throw InputError("--initial-profile", *options.profile, r.a3->message);
   if (!options.output.empty()) {
     io::write_json_atomically(options.output, io::analysis_to_json(r, model, options.model));
     std::cout << "  wrote " << options.output << "\n";
   }
-  if (r.a3 && !r.a3->ok) throw InputError("--initial-profile", options.profile, r.a3->message);
   return 0;
 }
 
@@ -142,8 +148,10 @@ void add_analyze_model_command(CLI::App& app, Action& action, bool with_options)
                     "replace x0 by make_compatible(x0): a positive profile with x0(0) = <k, x0> "
                     "and the same <p, x0>");
   command->add_option("--spectrum-box", options->box,
-                      "box for the spectrum, RE_MIN,RE_MAX,IM_MAX (default -10,1,40), e.g. "
-                      "--spectrum-box=-5,1,20");
+                      "box for the spectrum, RE_MIN,RE_MAX,IM_MAX; default from the ages where "
+                      "k~ lives, with l = A or the age below which all but 1e-9 of k~ lies "
+                      "(when less than A/2): max(-20/l, -500/A), 2/l, 80/l (the paper's A = 2: "
+                      "-10,1,40); the report prints the box used. E.g. --spectrum-box=-5,1,20");
   command->add_option("--output", options->output,
                       "JSON report to write (atomically), e.g. --output analysis.json");
   command->callback([&action, options] { action = [options] { return run(*options); }; });

@@ -18,6 +18,7 @@
 
 #include "cli/commands.h"
 #include <yieldtrack/io/json_util.h>
+#include <yieldtrack/io/temporary_files.h>
 #include <yieldtrack/model/errors.h>
 
 namespace {
@@ -101,12 +102,16 @@ int main(int argc, char** argv) {
     int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  io::remove_temporaries_on_interrupt();  // no half-written outputs left on Ctrl-C
   try {
     return action ? action() : 2;
   } catch (const InputError& e) {
     std::cerr << "yieldtrack: error: " << e.what() << "\n";
     return 2;
-  } catch (const std::exception& e) {
+  } catch (const NumericalError& e) {  // a limit was hit: the message says which
+    std::cerr << "yieldtrack: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {  // our bug
     std::cerr << "yieldtrack: internal error: " << e.what() << "\n";
     return 1;
   }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include <yieldtrack/io/input_files.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/study/sweep.h>
 
@@ -34,6 +35,8 @@ bool same_or_inside(const fs::path& file, const fs::path& dir) {
 
 // The output folder must not hold the inputs (its files are replaced).
 void check_out_dir(const SweepArguments& args, const study::SweepSpec& spec) {
+  io::prepare_output_folder("--out-dir", args.out_dir);  // a file there is refused, not a crash
+  io::check_outputs({}, io::outputs_in("--out-dir", args.out_dir, {"cases.csv", "summary.json"}));
   if (same_or_inside(args.sweep_file, args.out_dir))
     throw InputError("--out-dir", args.out_dir,
                      "holds the sweep file " + args.sweep_file + "; choose a folder of its own");

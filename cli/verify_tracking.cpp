@@ -104,6 +104,7 @@ int run(const VerifyTrackingArguments& o) {
   ScenarioCertificateOptions certify;
   certify.known_asymptotic_rate = result.asymptotic_rate;  // its spectrum is searched once
   certify.known_plant_equilibrium = precomputed->simulated;
+  certify.known_assumptions = precomputed->assumptions;
   const Certificate certificate =
       certify_scenario(scenario, certify, &result.validity).certificate;  // Theorem 1
   // The series go from their vectors straight into the file (no Json copy).

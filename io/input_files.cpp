@@ -1,5 +1,8 @@
 // The files a run reads and the output-is-an-input check (io/input_files.h).
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -68,14 +71,35 @@ void check_output_place(const OutputFile& out) {
     throw InputError(out.option, out.path.string(),
                      "the output folder " + parent.string() + " does not exist");
   }
+  const fs::path folder = parent.empty() ? fs::path(".") : parent;
+  if (::access(folder.c_str(), W_OK | X_OK) != 0) {
+    throw InputError(out.option, out.path.string(),
+                     "the output folder " + folder.string() +
+                         " is not writable: " + std::error_code(errno, std::generic_category()).message());
+  }
+}
+
+// Two outputs with the same path: the second write would replace the first.
+bool same_output(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  const fs::path x = fs::weakly_canonical(fs::absolute(a), ec);
+  const fs::path y = fs::weakly_canonical(fs::absolute(b), ec);
+  return x == y || same_file(a, b);
 }
 
 }  // namespace
 
 void check_outputs(const std::vector<fs::path>& inputs, const std::vector<OutputFile>& outputs) {
-  for (const OutputFile& out : outputs) {
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    const OutputFile& out = outputs[i];
     if (out.path.empty()) continue;
     check_output_place(out);
+    for (std::size_t j = 0; j < i; ++j) {
+      if (!outputs[j].path.empty() && same_output(outputs[j].path, out.path))
+        throw InputError(out.option, out.path.string(),
+                         "is also the path of " + outputs[j].option +
+                             "; one file would replace the other: give each output its own path");
+    }
     for (const fs::path& in : inputs) {
       if (same_file(in, out.path)) {
         throw InputError(out.option, out.path.string(),

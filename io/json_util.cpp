@@ -1,5 +1,3 @@
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -10,6 +8,7 @@
 
 #include <yieldtrack/io/json_text.h>
 #include <yieldtrack/io/json_util.h>
+#include <yieldtrack/io/temporary_files.h>
 
 namespace yieldtrack::io {
 namespace {
@@ -115,11 +114,72 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return d[a.size()][b.size()];
 }
 
+// Refuses a key given twice in one object (JSON keeps the last value without a
+// word): a parser callback that sees every key, with the JSON path so far.
+class DuplicateKeys {
+ public:
+  explicit DuplicateKeys(const std::string& what) : what_(what) {}
+  bool operator()(int, Json::parse_event_t event, Json& parsed) {
+    switch (event) {
+      case Json::parse_event_t::object_start:
+        levels_.push_back({false, 0, {}, {}});
+        break;
+      case Json::parse_event_t::array_start:
+        levels_.push_back({true, 0, {}, {}});
+        break;
+      case Json::parse_event_t::key: {
+        Level& level = levels_.back();
+        level.key = parsed.get<std::string>();
+        if (std::find(level.seen.begin(), level.seen.end(), level.key) != level.seen.end())
+          throw InputError(path(), "\"" + level.key + "\"",
+                           "duplicate key in " + what_ +
+                               ": this object gives it twice (JSON would keep the last value "
+                               "silently); keep one");
+        level.seen.push_back(level.key);
+        break;
+      }
+      case Json::parse_event_t::object_end:
+      case Json::parse_event_t::array_end:
+        levels_.pop_back();
+        next_element();
+        break;
+      case Json::parse_event_t::value:
+        next_element();
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Level {
+    bool array = false;
+    std::size_t index = 0;
+    std::string key;
+    std::vector<std::string> seen;
+  };
+  void next_element() {
+    if (!levels_.empty() && levels_.back().array) ++levels_.back().index;
+  }
+  std::string path() const {
+    std::string out;
+    for (const Level& level : levels_) {
+      if (level.array) {
+        out += "[" + std::to_string(level.index) + "]";
+      } else if (!level.key.empty()) {
+        out += (out.empty() ? "" : ".") + level.key;
+      }
+    }
+    return out;
+  }
+  const std::string& what_;
+  std::vector<Level> levels_;
+};
+
 }  // namespace
 
 Json parse_json_text(const std::string& text, const std::string& what) {
   try {
-    return Json::parse(text);
+    return Json::parse(text, DuplicateKeys(what));
   } catch (const Json::parse_error& e) {
     // nlohmann reports the byte index just past the offending character.
     auto [line, column] = line_and_column(text, e.byte > 0 ? e.byte - 1 : 0);
@@ -163,13 +223,18 @@ Json read_json_file(const std::filesystem::path& path) {
 void write_stream_atomically(const std::filesystem::path& path,
                              const std::function<void(std::ostream&)>& write) {
   namespace fs = std::filesystem;
-  fs::path target = path;
+  const fs::path& target = path;
   if (target.has_parent_path() && !fs::exists(target.parent_path())) {
     throw InputError(path.string(), "", "the output folder does not exist");
   }
-  fs::path temporary = target;
-  temporary += ".tmp" + std::to_string(::getpid());
-  {
+  remove_stale_temporaries(target);  // left by a process that was killed
+  const fs::path temporary = temporary_path(target);
+  const RegisteredTemporary registered(temporary);  // unlinked on SIGINT/SIGTERM
+  const auto discard = [&] {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+  };
+  try {
     // Not zero-filled: only the pages the stream writes into are touched (a
     // document written in one block bypasses the buffer).
     constexpr std::size_t kBufferSize = 1 << 16;
@@ -180,16 +245,15 @@ void write_stream_atomically(const std::filesystem::path& path,
     if (!out) throw InputError(path.string(), "", "cannot write the output file");
     write(out);
     out.flush();
-    if (!out) {
-      out.close();
-      fs::remove(temporary);
-      throw InputError(path.string(), "", "writing the output file failed");
-    }
+    if (!out) throw InputError(path.string(), "", "writing the output file failed");
+  } catch (...) {
+    discard();
+    throw;
   }
   std::error_code ec;
   fs::rename(temporary, target, ec);
   if (ec) {
-    fs::remove(temporary);
+    discard();
     throw InputError(path.string(), "", "cannot move the output into place: " + ec.message());
   }
 }

@@ -54,12 +54,19 @@ PlanSpec parse_plan_entry(const Json& plan, const fs::path& base_dir) {
   return load_plan_file(file);
 }
 
-// "initial_profile" and its alias "project_initial_profile".
+// "initial_profile" and its alias "project_initial_profile". Without one, x0
+// is the equilibrium profile at the start of a transition, from x* (it
+// satisfies (BC) and A3); a periodic plan or "from": "initial" needs the key.
 void parse_profile(ObjectReader& r, PipelineSpec& spec) {
   if (const Json* x0 = r.optional("initial_profile")) {
     spec.initial_profile = parse_initial_profile(*x0, spec.simulated_model(), "initial_profile");
+  } else if (spec.plan.request.kind == PlanKind::kTransition && !spec.plan.from_initial) {
+    spec.initial_profile.equilibrium_output = spec.plan.request.from;
   } else {
-    spec.initial_profile.function = AgeFunction::constant(1.0);
+    throw InputError("initial_profile", "",
+                     "is required for a periodic plan or \"from\": \"initial\" (the default, "
+                     "the equilibrium profile from x* at the start of a transition, needs a "
+                     "numeric \"from\")");
   }
   if (const Json* project = r.optional("project_initial_profile")) {
     const Json* x0 = r.optional("initial_profile");

@@ -292,22 +292,29 @@ AssumptionCheck check_a1(const AgeModel& model) {
 }
 
 AssumptionCheck check_a2(const AgeModel& model) {
+  return check_a2(model.dilution_min, model.dilution_max);
+}
+
+AssumptionCheck check_a2(double dilution_min, double dilution_max) {
   AssumptionCheck check;
-  const std::string bounds = "[D_min, D_max] = [" + significant(model.dilution_min) + ", " +
-                             significant(model.dilution_max) + "]";
-  check.ok = model.dilution_min >= 0 && model.dilution_min < model.dilution_max;
+  const std::string bounds = "[D_min, D_max] = [" + significant(dilution_min) + ", " +
+                             significant(dilution_max) + "]";
+  check.ok = dilution_min >= 0 && dilution_min < dilution_max && std::isfinite(dilution_max);
   check.message = check.ok ? "A2 holds: " + bounds + " with 0 <= D_min < D_max"
                            : "A2 fails: " + bounds + " (needs 0 <= D_min < D_max)";
   return check;
 }
 
 AssumptionCheck check_b1(const AgeModel& model, double equilibrium_dilution) {
+  return check_b1(model.dilution_min, model.dilution_max, equilibrium_dilution);
+}
+
+AssumptionCheck check_b1(double dilution_min, double dilution_max, double equilibrium_dilution) {
   AssumptionCheck check;
-  check.ok = model.dilution_min < equilibrium_dilution && equilibrium_dilution < model.dilution_max;
+  check.ok = dilution_min < equilibrium_dilution && equilibrium_dilution < dilution_max;
   const std::string where = "D* = " + significant(equilibrium_dilution) +
                             (check.ok ? " is" : " is not") + " inside (D_min, D_max) = (" +
-                            significant(model.dilution_min) + ", " +
-                            significant(model.dilution_max) + ")";
+                            significant(dilution_min) + ", " + significant(dilution_max) + ")";
   check.message = check.ok ? "B1 holds: " + where
                            : "B1 fails: " + where +
                                  "; widen dilution_bounds or change the model (the equilibrium "

@@ -6,6 +6,7 @@
 #include <yieldtrack/model/equilibrium.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/quadrature.h>
+#include <yieldtrack/model/standing_assumptions.h>
 #include <yieldtrack/planner/planner.h>
 
 namespace yieldtrack {
@@ -60,9 +61,8 @@ Resolved resolve(const PlanRequest& r, double d_star, double d_min, double d_max
   Resolved s;
   s.transition = r.kind == PlanKind::kTransition;
   check_shape(r, s.transition);
-  if (!(d_min < d_max))
-    throw InputError("model.dilution_bounds", interval_text(d_min, d_max),
-                     "must satisfy D_min < D_max (A2)");
+  if (const AssumptionCheck a2 = check_a2(d_min, d_max); !a2.ok)
+    throw InputError("model.dilution_bounds", interval_text(d_min, d_max), a2.message);
   if (s.transition) {
     if (!(r.from > 0) || !std::isfinite(r.from))
       throw InputError("from", format_number(r.from), "must be positive");
@@ -96,6 +96,11 @@ Resolved resolve(const PlanRequest& r, double d_star, double d_min, double d_max
     if (!(s.d_lo <= s.d_hi) || !std::isfinite(s.d_lo) || !std::isfinite(s.d_hi))
       throw InputError("equilibrium_interval", interval_text(s.d_lo, s.d_hi),
                        "empty or inverted interval: need D*_lo <= D*_hi");
+    if (!(s.d_lo <= d_star && d_star <= s.d_hi))
+      throw InputError("equilibrium_interval", interval_text(s.d_lo, s.d_hi),
+                       "excludes the model's own D* = " + format_number(d_star) +
+                           ": the robust interval is the range D* may take, so it must "
+                           "contain the nominal D*");
   }
   s.slope_lo0 = s.d_hi - d_max, s.slope_hi0 = s.d_lo - d_min;
   s.slope_lo = s.slope_lo0 + s.margin, s.slope_hi = s.slope_hi0 - s.margin;
@@ -121,6 +126,17 @@ IpoptSettings settings_from(const PlanOptions& o) {
   s.derivative_test = o.derivative_test;
   s.output_file = o.output_file;
   return s;
+}
+
+// Which limit a failed solve hit and what to change.
+std::string solver_failure_hint(const std::string& status, const IpoptSettings& settings) {
+  if (status == "Maximum_Iterations_Exceeded")
+    return ": the iteration limit max_iterations = " + std::to_string(settings.max_iterations) +
+           " was hit; raise it (plan-reference --max-iterations, Python max_iterations) or "
+           "loosen tolerance";
+  if (status == "Maximum_CpuTime_Exceeded" || status == "Maximum_WallTime_Exceeded")
+    return ": the time limit was hit; loosen tolerance or use fewer knots";
+  return "; try another tolerance, fewer knots or a smaller margin";
 }
 
 // A smooth monotone start from ln(from) to ln(to) at the Greville abscissae.
@@ -280,7 +296,7 @@ PlannedReference plan_reference(const PlanRequest& r, double d_star, double d_mi
     summary.verdict = PlanSummary::Verdict::kSolverFailure;
     summary.message = "Ipopt did not solve the " + summary.objective_name +
                       " plan: " + outcome.status + " after " + std::to_string(outcome.iterations) +
-                      " iterations";
+                      " iterations" + solver_failure_hint(outcome.status, settings);
     return planned;
   }
   const Eigen::VectorXd p = outcome.x.head(basis.num_parameters());
@@ -309,8 +325,15 @@ PlannedReference plan_reference(const PlanRequest& r, double d_star, double d_mi
 
 PlannedReference plan_reference(const PlanRequest& request, const AgeModel& model,
                                 const PlanOptions& options) {
-  return plan_reference(request, equilibrium_dilution(model), model.dilution_min,
-                        model.dilution_max, options);
+  const Equilibrium equilibrium = Equilibrium::compute(model);
+  AssumptionSubject subject;  // A1, A2 and B1: what D* and the validity box rest on
+  subject.equilibrium = &equilibrium;
+  subject.dilution_min = model.dilution_min;
+  subject.dilution_max = model.dilution_max;
+  subject.b3 = false;
+  require_standing_assumptions(check_standing_assumptions(subject));
+  return plan_reference(request, equilibrium.dilution(), model.dilution_min, model.dilution_max,
+                        options);
 }
 
 std::string PlanSummary::one_line() const {

@@ -17,8 +17,10 @@
 #include <yieldtrack/report/plot.h>
 #include <yieldtrack/report/tracking_figures.h>
 #include <yieldtrack/report/verification_figures.h>
+#include <yieldtrack/tracker/certificate_scenario.h>
 #include <yieldtrack/tracker/characteristics_plant.h>
 #include <yieldtrack/tracker/galerkin_plant.h>
+#include <yieldtrack/tracker/scenario_assumptions.h>
 
 namespace yieldtrack::report {
 namespace {
@@ -127,21 +129,6 @@ PlanOutcome plan_outcome(const PipelineSpec& spec, const PipelineResult& result)
   return p;
 }
 
-CertificateOutcome certificate_outcome(const Certificate& c) {
-  CertificateOutcome out;
-  out.valid = c.valid;
-  out.rate = c.rate;
-  out.rate_supremum = c.rate_supremum;
-  out.decay_rate = c.state_decay_rate;
-  out.binding = c.binding;
-  out.observer = c.terms.observer;
-  out.internal = c.terms.internal;
-  out.reference = c.terms.reference;
-  out.log10_overshoot = c.log10_overshoot;
-  out.reasons = c.reasons;
-  return out;
-}
-
 double time_mean(const std::vector<double>& t, const std::vector<double>& v) {
   double integral = 0.0;
   for (std::size_t k = 1; k < t.size(); ++k)
@@ -156,7 +143,7 @@ ProductionFigures production_figures(const ProductionReport& r) {
 ProductionOutcome production_outcome(const Scenario& scenario, const PipelineResult& result,
                                      std::size_t i) {
   ProductionOutcome out;
-  out.plant = result.runs[i].plant;
+  out.plant = result.verifications[i].run.plant;
   out.planned = production_figures(planned_production(*result.plan.reference, result.plan.dilution,
                                                       scenario.simulation.production,
                                                       scenario.simulation.horizon));
@@ -178,7 +165,7 @@ PlantOutcome plant_outcome(const ClosedLoopResult& run, const TrackingMetrics& m
 
 void write_figures(const PipelineSpec& spec, PipelineResult& result, const fs::path& out_dir) {
   std::vector<TrackingRun> runs;
-  for (const ClosedLoopResult& run : result.runs) runs.push_back(tracking_run(run));
+  for (const VerificationResult& v : result.verifications) runs.push_back(tracking_run(v.run));
   TrackingFigureOptions options;
   if (result.certificate.valid) options.bound = decay_bound(result.certificate);
   options.limits = {spec.plan.model.dilution_min, spec.plan.model.dilution_max};
@@ -192,10 +179,10 @@ void write_figures(const PipelineSpec& spec, PipelineResult& result, const fs::p
   result.summary.figures.push_back({"Planned reference and its dilution", "reference.svg"});
   if (result.galerkin_residual) {
     const auto found =
-        std::find_if(result.runs.begin(), result.runs.end(),
-                     [](const ClosedLoopResult& r) { return r.plant == "galerkin"; });
+        std::find_if(result.verifications.begin(), result.verifications.end(),
+                     [](const VerificationResult& v) { return v.run.plant == "galerkin"; });
     ResidualRun residual;
-    residual.t = found->t;
+    residual.t = found->run.t;
     residual.residual = *result.galerkin_residual;
     residual.units = spec.plan.model.units;
     write_svg(residual_figure(residual), out_dir / "residual.svg");
@@ -204,25 +191,47 @@ void write_figures(const PipelineSpec& spec, PipelineResult& result, const fs::p
   for (const FigureLink& f : result.summary.figures) result.files.push_back(f.file);
 }
 
+// The run the pipeline reports first and certifies: the exact plant's, else the first.
+std::size_t main_plant(const std::vector<VerificationResult>& verifications) {
+  for (std::size_t i = 0; i < verifications.size(); ++i)
+    if (verifications[i].run.plant == "characteristics") return i;
+  return 0;
+}
+
+// A1, A2, B1 and A3 of the pipeline (the plan's model with its bounds, the
+// simulated model, x0 on it), before anything is planned or written.
+void require_pipeline_assumptions(const PipelineSpec& spec, const Equilibrium& planning) {
+  const Scenario scenario = pipeline_scenario(spec, nullptr, "characteristics");
+  const Equilibrium plant =
+      spec.plant_model ? Equilibrium::compute(*spec.plant_model) : planning;
+  ScenarioAssumptionOptions options;
+  options.reference = false;  // B2: the planned reference is checked once planned
+  options.b3 = false;         // B3: the certificate's part
+  const StandingAssumptions checks = scenario_assumptions(scenario, plant, options);
+  AssumptionFields fields = scenario_fields(scenario);
+  fields.bounds = "plan.model.dilution_bounds";
+  if (!spec.plant_model) fields.model = "plan.model";
+  require_standing_assumptions(checks, fields);
+}
+
 // result.json: the exact plant's run (verify-tracking's format, with the
 // certificate) or the first plant's; result_<plant>.json for the others.
 void write_results(const std::vector<Scenario>& scenarios, PipelineResult& result,
                    const Json& certificate, const fs::path& out_dir) {
-  std::size_t main = 0;
-  for (std::size_t i = 0; i < result.runs.size(); ++i) {
-    if (result.runs[i].plant == "characteristics") main = i;
-  }
-  for (std::size_t i = 0; i < result.runs.size(); ++i) {
+  const std::size_t main = main_plant(result.verifications);
+  for (std::size_t i = 0; i < result.verifications.size(); ++i) {
     Json json = io::verification_to_json(result.verifications[i], scenarios[i]);
     io::add_certificate(json, certificate);
-    const std::string file = i == main ? "result.json" : "result_" + result.runs[i].plant + ".json";
+    const std::string& plant = result.verifications[i].run.plant;
+    const std::string file = i == main ? "result.json" : "result_" + plant + ".json";
     io::write_json_atomically(out_dir / file, json);
     result.files.push_back(file);
   }
 }
 
 void write_csv_files(const PipelineSpec& spec, PipelineResult& result, const fs::path& out_dir) {
-  for (const ClosedLoopResult& run : result.runs) {
+  for (const VerificationResult& v : result.verifications) {
+    const ClosedLoopResult& run = v.run;
     const std::string file = "tracking_" + run.plant + ".csv";
     io::write_file_atomically(out_dir / file, csv_table({{"t", &run.t},
                                                          {"y", &run.y},
@@ -278,15 +287,14 @@ PipelineResult run_pipeline(const PipelineSpec& spec, const PipelineOptions& opt
   Progress progress(options);
   PipelineResult result;
 
-  progress.step("equilibrium of the model");
+  progress.step("equilibrium of the model and the standing assumptions");
   const Equilibrium equilibrium = Equilibrium::compute(spec.plan.model);
+  require_pipeline_assumptions(spec, equilibrium);
   const double d_star = equilibrium.dilution();
   progress.step("planning (" + objective_name(spec.plan.request.objective) + ") with Ipopt");
   result.plan = io::plan_from_spec(plan_spec_from_initial(spec, equilibrium, result),
                                    spec.plan_options, "plan");
   result.plan.summary.require_usable();  // a failed plan is never passed on
-  io::write_reference_file(options.out_dir / "reference.json", result.plan);
-  result.files.push_back("reference.json");
   progress.step("planned: " + result.plan.summary.one_line());
   result.validity = check_validity(*result.plan.reference, d_star, spec.plan.model.dilution_min,
                                    spec.plan.model.dilution_max);
@@ -298,14 +306,20 @@ PipelineResult run_pipeline(const PipelineSpec& spec, const PipelineOptions& opt
     scenarios.back().simulation.production = plan_production(spec, result);
     result.verifications.push_back(verify_tracking(scenarios.back()));
     const VerificationResult& v = result.verifications.back();
-    result.runs.push_back(v.run);
-    result.metrics.push_back(v.metrics);
     for (const std::string& w : v.warnings) result.plant_warnings.push_back(w);
     if (v.galerkin) result.galerkin_residual = v.galerkin->residual;
   }
   progress.step("certificate (Theorem 1)");
+  const std::size_t main = main_plant(result.verifications);
+  ScenarioCertificateOptions certify;
+  certify.certificate = spec.certificate;
+  certify.known_asymptotic_rate = result.verifications[main].asymptotic_rate;
   result.certificate =
-      compute_certificate(equilibrium, result.validity, spec.controller.gains, spec.certificate);
+      certify_scenario(scenarios[main], certify, &result.verifications[main].validity).certificate;
+
+  // Everything is computed: the outputs are written now (nothing on failure).
+  io::write_reference_file(options.out_dir / "reference.json", result.plan);
+  result.files.push_back("reference.json");
   const Json certificate_json = io::certificate_to_json(result.certificate);
   io::write_json_atomically(options.out_dir / "certificate.json", certificate_json);
   result.files.push_back("certificate.json");
@@ -314,14 +328,13 @@ PipelineResult run_pipeline(const PipelineSpec& spec, const PipelineOptions& opt
   result.summary.source = spec.source;
   result.summary.units = spec.plan.model.units;
   result.summary.plan = plan_outcome(spec, result);
-  result.summary.certificate = certificate_outcome(result.certificate);
-  for (std::size_t i = 0; i < result.runs.size(); ++i) {
-    PlantOutcome p = plant_outcome(result.runs[i], result.metrics[i]);
-    p.warnings = result.verifications[i].warnings;
-    if (result.runs[i].plant == "galerkin") {
-      if (result.galerkin_residual)
-        p.mean_residual = time_mean(result.runs[i].t, *result.galerkin_residual);
-    }
+  result.summary.certificate = result.certificate;
+  for (std::size_t i = 0; i < result.verifications.size(); ++i) {
+    const VerificationResult& v = result.verifications[i];
+    PlantOutcome p = plant_outcome(v.run, v.metrics);
+    p.warnings = v.warnings;
+    if (v.run.plant == "galerkin" && result.galerkin_residual)
+      p.mean_residual = time_mean(v.run.t, *result.galerkin_residual);
     result.summary.plants.push_back(p);
     result.summary.production.push_back(production_outcome(scenarios[i], result, i));
   }

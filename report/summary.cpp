@@ -47,7 +47,7 @@ std::string binding_words(const std::string& binding) {
   return binding.empty() ? "unknown" : binding;
 }
 
-std::string certificate_sentence(const CertificateOutcome& c) {
+std::string certificate_sentence(const Certificate& c) {
   std::ostringstream out;
   if (!c.valid) {
     out << "No certificate: ";
@@ -56,9 +56,9 @@ std::string certificate_sentence(const CertificateOutcome& c) {
     return out.str();
   }
   out << "Certified rate L(y_ref) = " << num(c.rate) << " (supremum " << num(c.rate_supremum)
-      << "; the state bound decays like e^{-" << num(c.decay_rate) << " t}), limited by "
-      << binding_words(c.binding) << ": beta1 = " << num(c.observer)
-      << ", sigma_max = " << num(c.internal) << ", mu1 = " << num(c.reference)
+      << "; the state bound decays like e^{-" << num(c.state_decay_rate) << " t}), limited by "
+      << binding_words(c.binding) << ": beta1 = " << num(c.terms.observer)
+      << ", sigma_max = " << num(c.terms.internal) << ", mu1 = " << num(c.terms.reference)
       << "; overshoot kappa(z0) = 10^" << std::lround(c.log10_overshoot) << ".";
   return out.str();
 }
@@ -96,14 +96,17 @@ nlohmann::json plan_json(const PlanOutcome& p) {
           {"message", p.message}};
 }
 
-nlohmann::json certificate_json(const CertificateOutcome& c) {
+nlohmann::json certificate_json(const Certificate& c) {
   return {
       {"valid", c.valid},
       {"rate", c.rate},
       {"rate_supremum", c.rate_supremum},
-      {"state_decay_rate", c.decay_rate},
+      {"state_decay_rate", c.state_decay_rate},
       {"binding", c.binding},
-      {"terms", {{"observer", c.observer}, {"internal", c.internal}, {"reference", c.reference}}},
+      {"terms",
+       {{"observer", c.terms.observer},
+        {"internal", c.terms.internal},
+        {"reference", c.terms.reference}}},
       {"log10_overshoot", c.log10_overshoot},
       {"reasons", c.reasons}};
 }
@@ -126,6 +129,8 @@ std::string summary_markdown(const SummaryInput& input) {
   std::ostringstream out;
   out << "# " << input.title << "\n\n";
   if (!input.source.empty()) out << "Input: `" << input.source << "`.\n\n";
+  if (const std::string units = units_line(input.units); !units.empty())
+    out << "Model " << units << ".\n\n";
   out << "## What was planned\n\n";
   if (input.plan) {
     out << plan_sentence(*input.plan) << " " << class_sentence(*input.plan) << "\n\n";

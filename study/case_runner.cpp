@@ -1,6 +1,7 @@
 // Running one case of a sweep (scenario or pipeline) into a CaseResult.
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include <yieldtrack/io/pipeline_json.h>
 #include <yieldtrack/io/scenario_json.h>
@@ -36,9 +37,11 @@ void add_tracking_metrics(const VerificationResult& r, Json& metrics) {
 // The certificate of a verified case: the run's validity report and sharp
 // rate are reused, not computed again.
 void add_certificate_metrics(const Scenario& scenario, const VerificationResult& verified,
-                             Json& metrics) {
+                             const PrecomputedPlant& plant, Json& metrics) {
   ScenarioCertificateOptions options;
   options.known_asymptotic_rate = verified.asymptotic_rate;
+  options.known_plant_equilibrium = plant.simulated;
+  options.known_assumptions = plant.assumptions;
   const ScenarioCertificate c = certify_scenario(scenario, options, &verified.validity);
   metrics["certificate.valid"] = c.certificate.valid;
   metrics["certificate.rate"] = number_or_null(c.certificate.rate);
@@ -72,8 +75,13 @@ std::string validity_key(Json json) {
 }
 
 // `reference_key` non-empty: the validity report is shared by the cases with that key.
-VerificationResult verify_into(const Scenario& scenario, const std::string& key, PlantCache& plants,
-                               CaseResult& result, const std::string& reference_key = "") {
+struct VerifiedCase {
+  VerificationResult result;
+  std::shared_ptr<const PrecomputedPlant> plant;
+};
+
+VerifiedCase verify_into(const Scenario& scenario, const std::string& key, PlantCache& plants,
+                         CaseResult& result, const std::string& reference_key = "") {
   VerificationOptions options;
   options.precomputed = plants.get(key, [&] { return precompute_plant(scenario); });
   if (!reference_key.empty()) {
@@ -84,14 +92,15 @@ VerificationResult verify_into(const Scenario& scenario, const std::string& key,
   VerificationResult r = verify_tracking(scenario, options);
   add_tracking_metrics(r, result.metrics);
   result.message = joined(r.warnings);
-  return r;
+  return {std::move(r), options.precomputed};
 }
 
 void run_scenario(const SweepSpec& spec, const Json& json, PlantCache& plants, CaseResult& result) {
   const Scenario scenario = io::parse_scenario(json, spec.base_dir);
-  const VerificationResult verified = verify_into(scenario, plant_key(json, scenario.plant.plant),
-                                                  plants, result, validity_key(json));
-  if (spec.certify) add_certificate_metrics(scenario, verified, result.metrics);
+  const VerifiedCase verified = verify_into(scenario, plant_key(json, scenario.plant.plant), plants,
+                                            result, validity_key(json));
+  if (spec.certify)
+    add_certificate_metrics(scenario, verified.result, *verified.plant, result.metrics);
 }
 
 void run_pipeline_case(const SweepSpec& spec, const Json& json, PlantCache& plants,
@@ -109,8 +118,9 @@ void run_pipeline_case(const SweepSpec& spec, const Json& json, PlantCache& plan
                                 ? "characteristics"
                                 : names.front();
   const Scenario scenario = report::pipeline_scenario(pipeline, planned.reference, plant);
-  const VerificationResult verified = verify_into(scenario, plant_key(json, plant), plants, result);
-  if (spec.certify) add_certificate_metrics(scenario, verified, result.metrics);
+  const VerifiedCase verified = verify_into(scenario, plant_key(json, plant), plants, result);
+  if (spec.certify)
+    add_certificate_metrics(scenario, verified.result, *verified.plant, result.metrics);
 }
 
 }  // namespace

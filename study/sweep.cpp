@@ -6,6 +6,8 @@
 #include <yieldtrack/study/design.h>
 #include <yieldtrack/study/distribution.h>
 #include <yieldtrack/study/journal.h>
+#include <yieldtrack/io/input_files.h>
+#include <yieldtrack/io/temporary_files.h>
 #include <yieldtrack/study/sweep.h>
 #include <yieldtrack/study/sweep_outputs.h>
 
@@ -131,7 +133,9 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepOptions& options) {
     return summary;
   }
   RemoteRanks remote;  // released even when this rank fails (no rank waits forever)
-  fs::create_directories(options.out_dir);
+  io::prepare_output_folder("out_dir", options.out_dir);
+  for (const char* name : {"cases.csv", "summary.json", "summary.md"})  // left by a killed run
+    io::remove_stale_temporaries(options.out_dir / name);
   Journal journal(options.out_dir / "journal.sqlite", sweep_identity(spec), options.resume);
   std::map<long, CaseResult> results = journal.finished();
   summary.cases = spec.case_count();

@@ -6,6 +6,7 @@
 #include <nlopt.hpp>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 
 #include <yieldtrack/model/assumptions.h>
 #include <yieldtrack/model/errors.h>
@@ -243,6 +244,8 @@ class ReducedSelection {
 void check_assumptions(Certificate& c, const CertificateModel& model,
                        const CertificateReference& reference, const ObserverOptimum& observer) {
   if (!model.a1) c.reasons.push_back(model.a1_message);
+  if (!model.a2) c.reasons.push_back(model.a2_message);
+  if (!model.a3) c.reasons.push_back(model.a3_message);
   if (!model.b1) {
     c.reasons.push_back("B1 fails: D* = " + format_number(model.equilibrium_dilution) +
                         " is not inside (D_min, D_max) = (" + format_number(model.dilution_min) +
@@ -371,17 +374,32 @@ double best_b3_lambda(const Equilibrium& equilibrium, double sigma) {
 }
 
 CertificateModel certificate_model(const Equilibrium& equilibrium) {
-  CertificateModel m;
   const AgeModel& model = equilibrium.model();
+  AssumptionSubject subject;
+  subject.equilibrium = &equilibrium;
+  subject.dilution_min = model.dilution_min;
+  subject.dilution_max = model.dilution_max;
+  return certificate_model(equilibrium, check_standing_assumptions(subject));
+}
+
+CertificateModel certificate_model(const Equilibrium& equilibrium,
+                                   const StandingAssumptions& assumptions) {
+  if (!assumptions.b3) throw std::invalid_argument("certificate_model: B3 was not checked");
+  CertificateModel m;
   m.equilibrium_dilution = equilibrium.dilution();
-  m.dilution_min = model.dilution_min;
-  m.dilution_max = model.dilution_max;
-  m.age_max = model.age_max;
-  const AssumptionCheck a1 = check_a1(model);
-  m.a1 = a1.ok && a1.proven;
-  m.a1_message = a1.message;
-  m.b1 = check_b1(model, equilibrium.dilution()).ok;
-  B3Check b3 = check_b3(equilibrium);
+  m.dilution_min = assumptions.dilution_min;
+  m.dilution_max = assumptions.dilution_max;
+  m.age_max = equilibrium.model().age_max;
+  m.a1 = assumptions.a1.ok && assumptions.a1.proven;
+  m.a1_message = assumptions.a1.message;
+  m.a2 = assumptions.a2.ok;
+  m.a2_message = assumptions.a2.message;
+  m.b1 = assumptions.b1.ok;
+  if (assumptions.a3) {
+    m.a3 = assumptions.a3->ok && assumptions.a3->proven;
+    m.a3_message = assumptions.a3->message;
+  }
+  const B3Check& b3 = *assumptions.b3;
   m.b3 = b3.ok;
   m.b3_message = b3.message;
   m.b3_value = b3.value;

@@ -9,29 +9,20 @@
 #include <yieldtrack/model/spectrum.h>
 #include <yieldtrack/tracker/certificate_coverage.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
+#include <yieldtrack/tracker/scenario_assumptions.h>
 #include <yieldtrack/tracker/verification.h>
 
 namespace yieldtrack {
 
 CertificateModel scenario_certificate_model(const Scenario& scenario, const Equilibrium& plant) {
-  CertificateModel m = certificate_model(plant);
-  m.dilution_min = scenario.model.dilution_min;
-  m.dilution_max = scenario.model.dilution_max;
-  m.b1 = m.equilibrium_dilution > m.dilution_min && m.equilibrium_dilution < m.dilution_max;
-  return m;
+  ScenarioAssumptionOptions options;
+  options.reference = false;  // B2 is the reference's part (certificate_reference)
+  const StandingAssumptions checks = scenario_assumptions(scenario, plant, options);
+  require_standing_assumptions(checks, scenario_fields(scenario));
+  return certificate_model(plant, checks);
 }
 
 namespace {
-
-// The reference check for the plant's D*, reused when `known` is for the same limits.
-ValidityReport plant_validity(const Scenario& scenario, const CertificateModel& model,
-                              const ValidityReport* known) {
-  const double lower = model.equilibrium_dilution - model.dilution_max;
-  const double upper = model.equilibrium_dilution - model.dilution_min;
-  if (known && known->limit_lower == lower && known->limit_upper == upper) return *known;
-  return check_validity(*scenario.reference, model.equilibrium_dilution, model.dilution_min,
-                        model.dilution_max, scenario.validity);
-}
 
 // max |e| over the times of `run` in [from, to].
 double max_log_error(const ClosedLoopResult& run, double from, double to) {
@@ -54,9 +45,17 @@ ScenarioCertificate certify_scenario(const Scenario& scenario,
           ? options.known_plant_equilibrium
           : std::make_shared<const Equilibrium>(Equilibrium::compute(scenario.simulated_model()));
   const Equilibrium& plant = *plant_equilibrium;
-  CertificateModel model = scenario_certificate_model(scenario, plant);
-  out.validity = plant_validity(scenario, model, known_validity);
-  out.certificate = compute_certificate(model, certificate_reference(out.validity),
+  const AgeFunction x0 = resolve_initial_profile(scenario.initial_profile, plant);
+  ScenarioAssumptionOptions checked;
+  checked.initial_profile = &x0;
+  checked.known_validity = known_validity;
+  checked.known = options.known_assumptions.get();
+  const StandingAssumptions checks = scenario_assumptions(scenario, plant, checked);
+  // A reference outside Y makes the certificate NOT VALID (its reasons), not an input error.
+  require_standing_assumptions(checks, scenario_fields(scenario), true);
+  out.validity = *checks.b2;
+  out.certificate = compute_certificate(certificate_model(plant, checks),
+                                        certificate_reference(out.validity),
                                         scenario.controller.gains, options.certificate);
   out.certificate.asymptotic_rate =
       options.known_asymptotic_rate
@@ -79,9 +78,6 @@ ScenarioCertificate certify_scenario(const Scenario& scenario,
     return out;
   }
   validate_closed_loop(scenario.simulation);
-  AgeFunction x0 = resolve_initial_profile(scenario.initial_profile, plant);
-  A3Check a3 = check_a3(plant, x0);
-  if (!a3.ok) throw InputError("initial_profile", "", a3.message);
   CharacteristicsPlant exact(plant, x0, scenario.simulation.horizon,
                              scenario.plant.characteristics);
   ControllerOptions controller = scenario.controller;

@@ -63,8 +63,16 @@ void check_finite(const Sample& s, double t) {
   }
 }
 
+// A schedule that is not a number at some t is bad input (a formula such as
+// sqrt(t - 5) before t = 5), not a failed computation.
 double open_loop_command(const ControllerOptions& c, const DilutionBounds& bounds, double t) {
-  return std::clamp((*c.open_loop->dilution)(t), bounds.min, bounds.max);
+  const double scheduled = (*c.open_loop->dilution)(t);
+  if (!std::isfinite(scheduled))
+    throw InputError("controller.dilution", c.open_loop->dilution->description(),
+                     "is " + format_number(scheduled) + " at t = " + format_number(t) +
+                         "; the open-loop schedule must be a finite number for every t in [0, "
+                         "horizon]");
+  return std::clamp(scheduled, bounds.min, bounds.max);
 }
 
 // theta~ on the accepted steps so far (the dense output of each step).
@@ -309,7 +317,12 @@ ClosedLoopResult factored_loop(const FactoredPlant& plant, const YieldReference&
     if (s.error_norm > 1.0) {
       ++r.rejected_steps;
       h = step * std::clamp(factor, 0.1, 0.9);
-      if (h < 1e-14 * (1 + t)) throw NumericalError("closed loop: step size underflow");
+      if (h < 1e-14 * (1 + t))
+        throw NumericalError("closed loop: step size underflow at t = " + format_number(t) +
+                             " (step " + format_number(h) + "): the tolerance " +
+                             format_number(options.tolerance) +
+                             " cannot be met there in double precision; raise "
+                             "simulation.tolerance or shorten simulation.output_step");
       continue;
     }
     double t_new = lands ? target : t + step;
@@ -380,8 +393,11 @@ void validate_closed_loop(const ClosedLoopOptions& o) {
     throw InputError("simulation.output_step", format_number(o.output_step),
                      "must not exceed the horizon " + format_number(o.horizon));
   }
-  if (!(o.tolerance > 0) || o.tolerance >= 1e-2) {
-    throw InputError("simulation.tolerance", format_number(o.tolerance), "must be in (0, 0.01)");
+  // Below about 100 ulps (1e-14) DOPRI5's error estimate is rounding: no step can meet it.
+  if (!(o.tolerance >= kMinimumLoopTolerance) || o.tolerance >= 1e-2) {
+    throw InputError("simulation.tolerance", format_number(o.tolerance),
+                     "must be in [1e-14, 0.01) (a smaller tolerance cannot be met in double "
+                     "precision)");
   }
   if (!(o.actuator.slew == ActuatorOptions{}.slew)) validate_actuator(o.actuator);
 }

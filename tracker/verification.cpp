@@ -4,6 +4,7 @@
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/spectrum.h>
 #include <yieldtrack/tracker/galerkin_bias.h>
+#include <yieldtrack/tracker/scenario_assumptions.h>
 #include <yieldtrack/tracker/verification.h>
 
 namespace yieldtrack {
@@ -13,25 +14,26 @@ DilutionBounds controller_bounds(const AgeModel& model) {
   return {model.dilution_min, model.dilution_max};
 }
 
-void check_initial_profile(VerificationResult& result, const Equilibrium& plant,
-                           const AgeFunction& x0) {
-  result.a3 = check_a3(plant, x0);
-  if (!result.a3.ok) throw InputError("initial_profile", "", result.a3.message);
+// The standing assumptions (B2 for the planning model's D*): an InputError for
+// one the input breaks, a warning for one not proven.
+void check_assumptions(VerificationResult& result, const Scenario& s, const PrecomputedPlant& p,
+                       const ValidityReport* known) {
+  ScenarioAssumptionOptions options;
+  options.initial_profile = &p.initial_profile;
+  options.reference_dilution = p.planning->dilution();
+  options.known_validity = known;
+  options.b3 = false;  // the certificate's part
+  options.known = p.assumptions.get();
+  const StandingAssumptions checks = scenario_assumptions(s, *p.simulated, options);
+  require_standing_assumptions(checks, scenario_fields(s), s.allow_invalid_reference);
+  result.a3 = *checks.a3;
+  result.validity = *checks.b2;
+  if (!checks.a1.proven) result.warnings.push_back(checks.a1.message);
   if (!result.a3.proven) result.warnings.push_back(result.a3.message);
-}
-
-void check_reference(VerificationResult& result, const Scenario& s, double planning_dilution,
-                     const ValidityReport* known) {
-  result.validity = known ? *known : scenario_validity(s, planning_dilution);
   if (result.validity.in_class) return;
   if (!result.validity.proven) {  // no violation on the window; the certificate says NOT VALID
     result.warnings.push_back("validity not proven: " + result.validity.reason);
     return;
-  }
-  if (!s.allow_invalid_reference) {
-    throw InputError("reference", s.reference->type(),
-                     "B2 fails, the reference is not in the class Y: " + result.validity.message +
-                         " (set \"allow_invalid_reference\": true to run it anyway)");
   }
   result.warnings.push_back("reference not in the class Y (run anyway, allow_invalid_reference): " +
                             result.validity.message);
@@ -146,6 +148,13 @@ PrecomputedPlant precompute_equilibria(const Scenario& s) {
                     ? std::make_shared<const Equilibrium>(Equilibrium::compute(*s.plant_model))
                     : p.planning;
   p.initial_profile = resolve_initial_profile(s.initial_profile, *p.simulated);
+  ScenarioAssumptionOptions checks;
+  checks.initial_profile = &p.initial_profile;
+  checks.reference = false;
+  checks.b3 = false;
+  p.assumptions = std::make_shared<const StandingAssumptions>(
+      scenario_assumptions(s, *p.simulated, checks));
+  require_standing_assumptions(*p.assumptions, scenario_fields(s));  // before any plant is built
   // A Galerkin plant needs every root of the box; the others only |Re s1|.
   p.spectrum = std::make_shared<const Spectrum>(
       s.plant.plant == "galerkin" ? compute_spectrum(*p.simulated) : rightmost_roots(*p.simulated));
@@ -179,8 +188,7 @@ VerificationResult verify_tracking(const Scenario& s, const VerificationOptions&
                       : std::make_shared<const Spectrum>(rightmost_roots(plant_eq));
   result.planning_dilution = planning.dilution();
   result.plant_dilution = plant_eq.dilution();
-  check_initial_profile(result, plant_eq, x0);
-  check_reference(result, s, planning.dilution(), options.validity.get());
+  check_assumptions(result, s, shared, options.validity.get());
   if (s.plant_model) {
     result.warnings.push_back("the simulated plant model differs from the planning model: D* = " +
                               format_number(result.plant_dilution) + " (plant) vs " +

@@ -262,7 +262,8 @@ py::tuple pipeline(const PipelineDocument& doc, const py::object& out_dir, bool 
   py::capsule keep = owner(r);
   py::dict extra;
   py::dict runs;
-  for (const ClosedLoopResult& run : r->runs) runs[py::str(run.plant)] = run_series(run, keep);
+  for (const VerificationResult& v : r->verifications)
+    runs[py::str(v.run.plant)] = run_series(v.run, keep);
   extra["runs"] = runs;
   extra["files"] = py::cast(r->files);
   extra["reference"] =

@@ -25,8 +25,8 @@ struct OutputFile {
 };
 
 // Throws InputError(option, path, rule) when an output is one of `inputs`,
-// is a folder, or lies in a folder that does not exist. Run it before
-// anything is computed or written.
+// is the path of another output, is a folder, or lies in a folder that does
+// not exist or is not writable. Run it before anything is computed or written.
 void check_outputs(const std::vector<std::filesystem::path>& inputs,
                    const std::vector<OutputFile>& outputs);
 

@@ -46,7 +46,9 @@ B3Minimum minimise_b3(const Equilibrium& equilibrium, double sigma);
 
 AssumptionCheck check_a1(const AgeModel& model);
 AssumptionCheck check_a2(const AgeModel& model);
+AssumptionCheck check_a2(double dilution_min, double dilution_max);
 AssumptionCheck check_b1(const AgeModel& model, double equilibrium_dilution);
+AssumptionCheck check_b1(double dilution_min, double dilution_max, double equilibrium_dilution);
 B3Check check_b3(const Equilibrium& equilibrium);
 
 }  // namespace yieldtrack

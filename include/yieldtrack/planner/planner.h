@@ -108,7 +108,10 @@ PlannedReference plan_reference(const PlanRequest& request, double dilution_nomi
                                 double dilution_min, double dilution_max,
                                 const PlanOptions& options = {});
 
-// The same for a model: D* from (LotkaSharpe), [D_min, D_max] its dilution bounds.
+// The same for a model: D* from (LotkaSharpe), [D_min, D_max] its dilution
+// bounds; A1, A2 and B1 are required first (model/standing_assumptions.h:
+// InputError naming model or model.dilution_bounds). A robust
+// equilibrium_interval must contain the model's D* (InputError otherwise).
 PlannedReference plan_reference(const PlanRequest& request, const AgeModel& model,
                                 const PlanOptions& options = {});
 

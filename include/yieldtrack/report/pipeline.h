@@ -3,7 +3,8 @@
 //   2. check it against the validity class Y (ValidYref) by dense sampling;
 //   3. simulate the closed loop (D_FF)-(D_CL) on the Galerkin model (section 6,
 //      lambda_dot) and on the exact plant (characteristics / delay model, IDE_psi);
-//   4. certify it: L(y_ref) of Theorem 1 (def_L(yref)) and which term binds;
+//   4. certify it: L(y_ref) of Theorem 1 (def_L(yref)) and which term binds,
+//      through certify_scenario on the exact plant's scenario (the first plant's without it);
 //   5. write figures (report/tracking_figures.h) and summary.md / summary.json.
 // The JSON outputs (reference.json, result.json, certificate.json) are written
 // by the caller through the io/ writers; run_pipeline returns the typed
@@ -44,9 +45,7 @@ struct PipelineResult {
   PlannedReference plan;
   ValidityReport validity;
   std::string initial_profile_note;               // A3 outcome (projected or not)
-  std::vector<VerificationResult> verifications;  // one per plant, in spec order
-  std::vector<ClosedLoopResult> runs;             // their closed loops
-  std::vector<TrackingMetrics> metrics;
+  std::vector<VerificationResult> verifications;  // one per plant, in spec order (run, metrics)
   std::vector<std::string> plant_warnings;               // e.g. the Galerkin spurious eigenvalue
   std::optional<std::vector<double>> galerkin_residual;  // r(t) on the Galerkin run's grid
   Certificate certificate;
@@ -54,6 +53,8 @@ struct PipelineResult {
   std::vector<std::string> files;  // written by run_pipeline (figures, summary)
 };
 
+// The standing assumptions A1, A2, B1 and A3 are checked before anything is
+// planned, and nothing is written until everything is computed.
 // Throws InputError for bad specs (a plan the request makes infeasible names
 // the nearest feasible one), NumericalError when Ipopt or a plant fails; a
 // failed plan is never passed on as if it were good.

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include <yieldtrack/model/units.h>
+#include <yieldtrack/tracker/certificate.h>
 
 namespace yieldtrack::report {
 
@@ -36,17 +37,6 @@ struct PlanOutcome {
   int iterations = 0;
   double seconds = 0.0;
   std::string message;
-};
-
-struct CertificateOutcome {
-  bool valid = false;
-  double rate = 0.0;                                       // L(y_ref)
-  double rate_supremum = 0.0;                              // min(beta1, sigma_max, mu1)
-  double decay_rate = 0.0;                                 // L/4, the state bound (thm:Linf)
-  std::string binding;                                     // "observer" | "internal" | "reference"
-  double observer = 0.0, internal = 0.0, reference = 0.0;  // beta1, sigma_max, mu1
-  double log10_overshoot = 0.0;
-  std::vector<std::string> reasons;  // why not valid
 };
 
 struct PlantOutcome {
@@ -82,7 +72,7 @@ struct SummaryInput {
   std::string title = "yieldtrack pipeline";
   std::string source;  // the pipeline file
   std::optional<PlanOutcome> plan;
-  std::optional<CertificateOutcome> certificate;
+  std::optional<Certificate> certificate;  // of Theorem 1 (tracker/certificate.h)
   std::vector<PlantOutcome> plants;
   std::vector<ProductionOutcome> production;  // planned vs achieved, per plant
   std::vector<FigureLink> figures;

@@ -36,6 +36,7 @@
 #include <vector>
 
 #include <yieldtrack/model/equilibrium.h>
+#include <yieldtrack/model/standing_assumptions.h>
 #include <yieldtrack/model/validity.h>
 #include <yieldtrack/tracker/asymptotic_rate.h>
 #include <yieldtrack/tracker/controller.h>
@@ -64,7 +65,13 @@ struct CertificateModel {
   double age_max = 0;  // A
   bool a1 = false;     // check_a1(): k, p, mu >= 0 proven (a sampled A1 is not enough)
   std::string a1_message;
+  bool a2 = false;  // 0 <= D_min < D_max
+  std::string a2_message;
   bool b1 = false;  // D* in (D_min, D_max)
+  // A3 (x0 > 0 and (BC)) proven for the initial profile the claim is about;
+  // true when no profile is involved.
+  bool a3 = true;
+  std::string a3_message;
   bool b3 = false;  // check_b3().ok
   std::string b3_message;
   double b3_value = 0;   // unweighted B3 integral at its best lambda
@@ -73,6 +80,9 @@ struct CertificateModel {
   const Equilibrium* equilibrium = nullptr;  // for lambda(sigma); may be null
 };
 CertificateModel certificate_model(const Equilibrium& equilibrium);
+// From checks already made (their b3 required; A3 taken when checked).
+CertificateModel certificate_model(const Equilibrium& equilibrium,
+                                   const StandingAssumptions& assumptions);
 
 // The reference data: sup and inf of y_ref'/y_ref (B2), and whether its
 // membership in Y is proven for all t or only checked on a window
@@ -96,7 +106,7 @@ struct CertificateTradeoff {
 
 struct Certificate {
   bool valid = false;
-  std::vector<std::string> reasons;  // why not valid (A1, B1, B2, B3, ineq_p12, parameters)
+  std::vector<std::string> reasons;  // why not valid (A1, A2, A3, B1, B2, B3, ineq_p12, parameters)
   std::vector<std::string> notes;    // other remarks (e.g. an unattainable overshoot cap)
   double rate = 0;                   // L(y_ref) with the parameters used (def_L(yref))
   double rate_supremum = 0;          // min(beta1, sigma_max, mu1)

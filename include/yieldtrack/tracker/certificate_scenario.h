@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include <yieldtrack/model/standing_assumptions.h>
 #include <yieldtrack/tracker/certificate.h>
 #include <yieldtrack/tracker/lyapunov_check.h>
 #include <yieldtrack/tracker/scenario.h>
@@ -37,6 +38,9 @@ struct ScenarioCertificateOptions {
   // The equilibrium of scenario.simulated_model() when already computed
   // (PrecomputedPlant::simulated); null: computed.
   std::shared_ptr<const Equilibrium> known_plant_equilibrium;
+  // A1, A2, B1 and A3 already checked for that plant, the bounds and x0
+  // (PrecomputedPlant::assumptions); null: checked.
+  std::shared_ptr<const StandingAssumptions> known_assumptions;
 };
 
 struct ScenarioCertificate {

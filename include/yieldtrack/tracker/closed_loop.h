@@ -67,8 +67,9 @@ struct ClosedLoopResult {
   std::optional<double> revenue, demand_misfit;  // with a price / a demand
 };
 
-// InputError for horizon <= 0, output_step <= 0 or > horizon, tolerance <= 0,
-// and for bad measurement or actuator settings.
+// InputError for horizon <= 0, output_step <= 0 or > horizon, a tolerance
+// outside [kMinimumLoopTolerance, 0.01), and for bad measurement or actuator settings.
+inline constexpr double kMinimumLoopTolerance = 1e-14;
 void validate_closed_loop(const ClosedLoopOptions& options);
 
 ClosedLoopResult simulate_closed_loop(const FactoredPlant& plant, const YieldReference& reference,

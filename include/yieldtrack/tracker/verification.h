@@ -1,6 +1,8 @@
 // verify_tracking: the whole check of one scenario.
-//   1. A3 for the initial profile on the simulated model (InputError with the
-//      projection hint when it fails);
+//   1. the standing assumptions (tracker/scenario_assumptions.h): A1 of the
+//      simulated model, A2 of the bounds, B1 of the plant's D*, A3 for the
+//      initial profile on the simulated model (InputError naming the field
+//      when one fails; the projection hint for A3);
 //   2. the validity class Y (B2) for the planning model's D* and bounds
 //      (InputError unless allow_invalid_reference, then a warning);
 //   3. the plant (characteristics, galerkin or upwind) and the closed loop;
@@ -22,6 +24,7 @@
 
 #include <yieldtrack/model/initial_profile.h>
 #include <yieldtrack/model/spectrum.h>
+#include <yieldtrack/model/standing_assumptions.h>
 #include <yieldtrack/tracker/asymptotic_rate.h>
 #include <yieldtrack/tracker/scenario.h>
 
@@ -38,6 +41,9 @@ struct PrecomputedPlant {
   // Of `simulated`: its rightmost roots (rightmost_roots), which give the sharp
   // rate's |Re s1|; a Galerkin plant searches the whole box for its modes.
   std::shared_ptr<const Spectrum> spectrum;
+  // A1, A2, B1 of `simulated` with the planning model's bounds and A3 of x0
+  // (tracker/scenario_assumptions.h), required to hold by precompute_plant.
+  std::shared_ptr<const StandingAssumptions> assumptions;
 };
 
 // The shared part of a scenario (whose plant is characteristics or galerkin
