@@ -5,6 +5,7 @@
 // its supremum, which term binds, the analysis parameters, the rate/overshoot
 // trade-off; optionally V checked along a run on the exact plant.
 // Exit 0 also when the certificate is not valid (the reasons are reported).
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -30,43 +31,14 @@ struct CertifyArguments {
   bool check_simulation = false, series = false, allow_large_run = false;
 };
 
-void require_positive_option(const std::optional<double>& value, const char* option) {
-  if (value && !(*value > 0 && std::isfinite(*value))) {
-    throw InputError(option, format_number(*value), "must be a positive number");
-  }
-}
-
-// A fixed analysis parameter outside the range the proof admits is a bad
-// option (exit 2), not a certificate with a meaningless rate.
-void reject_bad_parameters(const CertifyArguments& o, const Certificate& c) {
-  const std::pair<const std::optional<double>*, const char*> fixed[] = {
-      {&o.sigma, "sigma"}, {&o.M, "M"}, {&o.alpha1, "alpha1"}};
-  for (const auto& [value, name] : fixed) {
-    if (!*value) continue;
-    const std::string prefix = std::string(name) + " = ";
-    for (const std::string& reason : c.reasons) {
-      if (reason.rfind(prefix, 0) != 0) continue;
-      const std::string rule = reason.substr(reason.find(' ', prefix.size()) + 1);
-      throw InputError(std::string("--") + name, format_number(**value), rule);
-    }
-  }
+// The library's rules (validate(CertificateOptions)), named as the options typed.
+InputError as_option(const InputError& e) {
+  std::string option = "--" + e.field();
+  if (e.field() != "M") std::replace(option.begin(), option.end(), '_', '-');
+  return InputError(option, e.value(), e.rule());
 }
 
 CertificateOptions certificate_options(const CertifyArguments& o) {
-  if (!(o.target_fraction > 0 && o.target_fraction < 1)) {
-    throw InputError("--target-fraction", format_number(o.target_fraction), "must be in (0, 1)");
-  }
-  if (!(o.overshoot_deviation > 0)) {
-    throw InputError("--overshoot-deviation", format_number(o.overshoot_deviation),
-                     "must be positive");
-  }
-  if (!(o.alpha2 > 0)) throw InputError("--alpha2", format_number(o.alpha2), "must be positive");
-  if (o.overshoot_cap && !std::isfinite(*o.overshoot_cap)) {
-    throw InputError("--overshoot-cap", format_number(*o.overshoot_cap), "must be finite");
-  }
-  require_positive_option(o.sigma, "--sigma");
-  require_positive_option(o.M, "--M");
-  require_positive_option(o.alpha1, "--alpha1");
   CertificateOptions c;
   c.target_fraction = o.target_fraction;
   c.overshoot_deviation = o.overshoot_deviation;
@@ -75,7 +47,19 @@ CertificateOptions certificate_options(const CertifyArguments& o) {
   c.sigma = o.sigma;
   c.M = o.M;
   c.alpha1 = o.alpha1;
+  try {
+    validate(c);
+  } catch (const InputError& e) {
+    throw as_option(e);
+  }
   return c;
+}
+
+// A fixed analysis parameter outside the range the proof admits is a bad
+// option (exit 2), not a certificate with a meaningless rate.
+void reject_bad_parameters(const Certificate& c) {
+  for (const RejectedParameter& p : c.rejected_parameters)
+    throw InputError("--" + p.name, format_number(p.value), p.rule);
 }
 
 int run(const CertifyArguments& o) {
@@ -90,7 +74,7 @@ int run(const CertifyArguments& o) {
     io::enforce_limits(io::estimate_scenario(exact), {}, o.allow_large_run);
   }
   ScenarioCertificate result = certify_scenario(scenario, options);
-  reject_bad_parameters(o, result.certificate);
+  reject_bad_parameters(result.certificate);
 
   std::cout << "yieldtrack certify " << o.scenario << "\n"
             << units_note(scenario.model.units) << certificate_report(result.certificate);

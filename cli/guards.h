@@ -24,8 +24,8 @@ inline void check_outputs_of(const std::string& input, const std::vector<io::Out
 
 inline void add_allow_large_run(CLI::App* command, bool& flag) {
   command->add_flag("--allow-large-run", flag,
-                    "run even when the estimated memory (1 GB) or work (1e10 operations) "
-                    "limit is exceeded");
+                    "run even when the estimated memory (1 GB), output (1 GB of files) or "
+                    "work (1e10 operations) limit is exceeded");
 }
 
 // The "units: ..." line under a report's title, when the model names units.

@@ -41,7 +41,9 @@ int run(const PipelineArguments& args) {
                      io::outputs_in("--out-dir", args.out_dir, pipeline_outputs()));
   }
   const io::PipelineSpec spec = io::load_pipeline_file(args.pipeline_file);
-  io::enforce_limits(io::estimate_pipeline(spec), {}, args.allow_large_run);
+  io::ResourceEstimate estimate = io::estimate_pipeline(spec);
+  io::add(estimate, io::estimate_pipeline_outputs(spec, args.csv));
+  io::enforce_limits(estimate, {}, args.allow_large_run);
   io::prepare_output_folder("--out-dir", args.out_dir);
   report::PipelineOptions options;
   options.out_dir = args.out_dir;

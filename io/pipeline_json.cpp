@@ -23,11 +23,12 @@ CertificateOptions parse_certificate(const Json& json, const std::string& path) 
   ObjectReader r(json, path);
   CertificateOptions c;
   c.target_fraction = r.optional_number("target_fraction", c.target_fraction);
-  if (!(c.target_fraction > 0.0 && c.target_fraction < 1.0)) {
-    throw InputError(r.child_path("target_fraction"), format_number(c.target_fraction),
-                     "must be in (0, 1)");
-  }
   r.finish();
+  try {
+    validate(c);  // the library's rules
+  } catch (const InputError& e) {
+    throw e.within(path);
+  }
   return c;
 }
 
@@ -47,8 +48,8 @@ std::vector<std::string> parse_plants(const Json& json, const std::string& path)
   return plants;
 }
 
-PlanSpec parse_plan_entry(const Json& plan, const fs::path& base_dir) {
-  if (!plan.is_string()) return parse_plan(plan, base_dir, "plan");
+PlanSpec parse_plan_entry(const Json& plan, const fs::path& base_dir, bool check_request) {
+  if (!plan.is_string()) return parse_plan(plan, base_dir, "plan", check_request);
   const fs::path file = base_dir / as_string(plan, "plan");
   if (!fs::exists(file)) throw InputError("plan", brief(plan), "plan file not found");
   return load_plan_file(file);
@@ -108,11 +109,12 @@ void parse_plants_and_simulation(ObjectReader& r, PipelineSpec& spec) {
 
 }  // namespace
 
-PipelineSpec parse_pipeline(const Json& json, const fs::path& base_dir, const std::string& source) {
+PipelineSpec parse_pipeline(const Json& json, const fs::path& base_dir, const std::string& source,
+                            bool check_request) {
   ObjectReader r(json, "");
   PipelineSpec spec;
   spec.source = source;
-  spec.plan = parse_plan_entry(r.required("plan"), base_dir);
+  spec.plan = parse_plan_entry(r.required("plan"), base_dir, check_request);
   if (const Json* p = r.optional("plant_model")) {
     spec.plant_model = load_model(*p, base_dir, "plant_model");
   }

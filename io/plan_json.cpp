@@ -79,7 +79,8 @@ void parse_bounds(const Json& json, const std::string& path, PlanRequest& reques
 }  // namespace
 
 PlanSpec parse_plan(const Json& json, const std::filesystem::path& base_dir,
-                    const std::string& path) {
+                    const std::string& path,
+                    bool check_request) {
   ObjectReader r(json, path);
   PlanSpec spec;
   spec.model = load_model(r.required("model"), base_dir, r.child_path("model"));
@@ -115,16 +116,20 @@ PlanSpec parse_plan(const Json& json, const std::filesystem::path& base_dir,
   if (const Json* b = r.optional("bounds")) parse_bounds(*b, r.child_path("bounds"), q);
   if (r.has("slew")) q.slew = r.required_number("slew");
   r.finish();
-  // The planner's rules (interval orders, knot counts, admissible slopes for
-  // the model's D*, ...), reported with full paths.
-  if (spec.from_initial) return spec;  // checked when the pipeline has set `from`
+  if (check_request) check_plan_request(spec, path);
+  return spec;
+}
+
+// The planner's rules (interval orders, knot counts, admissible slopes for
+// the model's D*, ...), reported with full paths.
+void check_plan_request(const PlanSpec& spec, const std::string& path) {
+  if (spec.from_initial) return;  // checked when the pipeline has set `from`
   try {
-    steady_state_objective(q, equilibrium_dilution(spec.model), spec.model.dilution_min,
+    steady_state_objective(spec.request, equilibrium_dilution(spec.model), spec.model.dilution_min,
                            spec.model.dilution_max);
   } catch (const InputError& e) {
     throw path.empty() ? e : e.within(path);
   }
-  return spec;
 }
 
 PlanSpec load_plan_file(const std::filesystem::path& file) {

@@ -14,7 +14,20 @@ std::string field(const std::string& name, double value) {
 
 // One part of a run: its cost and the inputs behind it.
 ResourceEstimate part(double memory_bytes, double work, std::vector<std::string> fields) {
-  return {memory_bytes, work, {{std::move(fields), memory_bytes, work}}};
+  return {memory_bytes, work, 0, {{std::move(fields), memory_bytes, work, 0}}};
+}
+
+constexpr double kJsonBytesPerNumber = 28, kCsvBytesPerNumber = 25, kFigureBytes = 5e5;
+
+// `series` series of the run's samples in JSON, `columns` in CSV (held in memory too).
+ResourceEstimate written(const ClosedLoopOptions& run, int series, int columns, int figures) {
+  const double samples = run.horizon / run.output_step + 1;
+  const double json = kJsonBytesPerNumber * series * samples;
+  const double csv = kCsvBytesPerNumber * columns * samples;
+  const double bytes = json + csv + kFigureBytes * figures;
+  std::vector<std::string> fields{field("simulation.horizon", run.horizon),
+                                  field("simulation.output_step", run.output_step)};
+  return {csv, 0, bytes, {{std::move(fields), csv, 0, bytes}}};
 }
 
 ResourceEstimate closed_loop(const ClosedLoopOptions& run, const ControllerOptions& controller) {
@@ -76,6 +89,7 @@ std::string bytes_text(double bytes) {
 void add(ResourceEstimate& total, const ResourceEstimate& more) {
   total.memory_bytes += more.memory_bytes;
   total.work += more.work;
+  total.output_bytes += more.output_bytes;
   total.drivers.insert(total.drivers.end(), more.drivers.begin(), more.drivers.end());
 }
 
@@ -115,10 +129,28 @@ ResourceEstimate estimate_pipeline(const PipelineSpec& spec) {
   return e;
 }
 
+ResourceEstimate estimate_verification_outputs(const Scenario& s, bool csv, int figures) {
+  const bool galerkin = s.plant.plant == "galerkin";
+  return written(s.simulation, 7 + (galerkin ? 2 : 0), csv ? 7 + (galerkin ? 1 : 0) : 0, figures);
+}
+
+ResourceEstimate estimate_pipeline_outputs(const PipelineSpec& spec, bool csv) {
+  ResourceEstimate e;
+  for (const std::string& name : spec.plants) {
+    const bool galerkin = name == "galerkin";
+    add(e, written(spec.simulation, 7 + (galerkin ? 2 : 0), csv ? 8 : 0, 0));
+  }
+  add(e, written(spec.simulation, 0, 0, 3));  // tracking, reference and residual figures
+  return e;
+}
+
 std::string describe(const ResourceEstimate& e) {
   char work[32];
   std::snprintf(work, sizeof work, "%.2g", e.work);
-  return "about " + bytes_text(e.memory_bytes) + " of memory and " + work + " operations";
+  const std::string output =
+      e.output_bytes > 0 ? ", " + bytes_text(e.output_bytes) + " of output" : "";
+  return "about " + bytes_text(e.memory_bytes) + " of memory" + output + " and " + work +
+         " operations";
 }
 
 void enforce_limits(const ResourceEstimate& e, const ResourceLimits& limits, bool allowed,
@@ -126,10 +158,12 @@ void enforce_limits(const ResourceEstimate& e, const ResourceLimits& limits, boo
   if (allowed) return;
   const bool memory = !(e.memory_bytes <= limits.memory_bytes);
   const bool work = !(e.work <= limits.work);
-  if (!memory && !work) return;
+  const bool output = !(e.output_bytes <= limits.output_bytes);
+  if (!memory && !work && !output) return;
   std::vector<std::string> named;
   for (const ResourceDriver& d : e.drivers) {
-    if (!(d.memory_bytes <= 0.1 * limits.memory_bytes) || !(d.work <= 0.1 * limits.work)) {
+    if (!(d.memory_bytes <= 0.1 * limits.memory_bytes) || !(d.work <= 0.1 * limits.work) ||
+        !(d.output_bytes <= 0.1 * limits.output_bytes)) {
       for (const std::string& f : d.fields) {
         if (std::find(named.begin(), named.end(), f) == named.end()) named.push_back(f);
       }
@@ -139,8 +173,9 @@ void enforce_limits(const ResourceEstimate& e, const ResourceLimits& limits, boo
   for (const std::string& f : named) fields += (fields.empty() ? "" : ", ") + f;
   throw InputError(fields, "",
                    "the run would need " + describe(e) + ", beyond the limit of " +
-                       bytes_text(limits.memory_bytes) + " and " + format_number(limits.work) +
-                       " operations; reduce these inputs, or pass " + allow_option +
+                       bytes_text(limits.memory_bytes) + " of memory, " +
+                       bytes_text(limits.output_bytes) + " of output and " +
+                       format_number(limits.work) + " operations; reduce these inputs, or pass " + allow_option +
                        " to run it anyway");
 }
 

@@ -1,5 +1,8 @@
 // The sweep JSON reader (include/yieldtrack/study/sweep_spec.h).
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 
 #include <yieldtrack/io/pipeline_json.h>
 #include <yieldtrack/io/scenario_json.h>
@@ -166,6 +169,65 @@ void check_value_types(const SweepSpec& spec, const Parameter& p, const std::str
   check_substitution(spec, p, sample, field);
 }
 
+// Every string of `json`, and of the JSON files its strings name (relative
+// to `dir`), followed once each: where a formula can use a constant.
+void collect_strings(const Json& json, const fs::path& dir, std::vector<std::string>& out,
+                     std::vector<fs::path>& seen) {
+  if (json.is_structured()) {
+    for (const Json& item : json) collect_strings(item, dir, out, seen);
+    return;
+  }
+  if (!json.is_string()) return;
+  const std::string& text = json.get_ref<const std::string&>();
+  out.push_back(text);
+  std::error_code ec;
+  const fs::path file = dir / text;
+  if (text.size() > 4096 || !text.ends_with(".json") || !fs::is_regular_file(file, ec)) return;
+  if (std::find(seen.begin(), seen.end(), fs::weakly_canonical(file, ec)) != seen.end()) return;
+  seen.push_back(fs::weakly_canonical(file, ec));
+  collect_strings(io::read_json_file(file), file.parent_path(), out, seen);
+}
+
+// Whether `name` appears as an identifier (not part of a longer one) in `text`.
+bool names_identifier(const std::string& text, const std::string& name) {
+  const auto part = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (std::size_t at = text.find(name); at != std::string::npos; at = text.find(name, at + 1)) {
+    const bool starts = at == 0 || !part(text[at - 1]);
+    const bool ends = at + name.size() == text.size() || !part(text[at + name.size()]);
+    if (starts && ends) return true;
+  }
+  return false;
+}
+
+// A varied model constant must be able to change the case: one that the
+// model's calibrate block solves for is overwritten, and one that no formula
+// of the case names (model, plant model, initial profile, reference,
+// schedule) is never read.
+void check_varies_something(const SweepSpec& spec, const Parameter& p, const std::string& field) {
+  const std::vector<PathStep> steps = parse_json_path(p.path, field + ".path");
+  if (steps.size() < 2 || !std::holds_alternative<std::string>(steps.back())) return;
+  const auto* constants = std::get_if<std::string>(&steps[steps.size() - 2]);
+  if (!constants || *constants != "constants") return;
+  const std::string& name = std::get<std::string>(steps.back());
+  const Json* model = find_at(spec.base, {steps.begin(), steps.end() - 2});
+  if (model && model->is_object() && model->contains("calibrate") &&
+      (*model)["calibrate"].is_object() && (*model)["calibrate"].value("constant", "") == name)
+    throw InputError(field + ".path", p.path,
+                     "is the constant the model's calibrate block solves for (so that D* = " +
+                         quoted((*model)["calibrate"].value("equilibrium_dilution", Json())) +
+                         "): every case would overwrite the varied value; vary the calibrated "
+                         "D* (calibrate.equilibrium_dilution) or remove the calibrate block");
+  std::vector<std::string> strings;
+  std::vector<fs::path> seen;
+  collect_strings(spec.base, spec.base_dir, strings, seen);
+  if (std::none_of(strings.begin(), strings.end(),
+                   [&](const std::string& text) { return names_identifier(text, name); }))
+    throw InputError(field + ".path", p.path,
+                     "no formula of the case uses the constant " + name +
+                         " (model, plant model, initial profile, reference, schedule): varying "
+                         "it changes nothing; check the name");
+}
+
 // The base alone must be readable; its errors name "base.<field>".
 void check_base(const SweepSpec& spec) {
   try {
@@ -245,8 +307,10 @@ SweepSpec parse_sweep_spec(const Json& json, const fs::path& base_dir, long case
   r.finish();
   check_case_count(spec, case_limit);
   check_base(spec);
-  for (std::size_t i = 0; i < spec.vary.size(); ++i)
+  for (std::size_t i = 0; i < spec.vary.size(); ++i) {
     check_value_types(spec, spec.vary[i], "vary[" + std::to_string(i) + "]");
+    check_varies_something(spec, spec.vary[i], "vary[" + std::to_string(i) + "]");
+  }
   return spec;
 }
 

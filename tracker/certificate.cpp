@@ -280,22 +280,32 @@ std::string binding_term(const Certificate& c) {
 }
 
 // Checks user-fixed parameters against the lower bounds of the proof.
-void check_parameters(Certificate& c, const Triple& y, double sigma_max) {
+// A chosen parameter outside the proof's range is a reason; a fixed one is
+// also a rejected parameter (bad input for the front ends).
+void reject(Certificate& c, const std::optional<double>& fixed, const char* name, double value,
+            const std::string& rule) {
+  c.reasons.push_back(std::string(name) + " = " + format_number(value) + " " + rule);
+  if (fixed) c.rejected_parameters.push_back({name, value, rule});
+}
+
+void check_parameters(Certificate& c, const Triple& y, double sigma_max,
+                      const CertificateOptions& options) {
   if (!(y[0] > 0 && y[0] < sigma_max)) {
-    c.reasons.push_back("sigma = " + format_number(y[0]) + " must be in (0, sigma_max) = (0, " +
-                        format_number(sigma_max) + ") to satisfy the weighted B3 inequality");
+    reject(c, options.sigma, "sigma", y[0],
+           "must be in (0, sigma_max) = (0, " + format_number(sigma_max) +
+               ") to satisfy the weighted B3 inequality");
     return;
   }
   double m_min = std::exp(2 * y[0] * c.age_max) * c.beta2 / y[0];
   if (!(y[1] > m_min)) {
-    c.reasons.push_back("M = " + format_number(y[1]) +
-                        " must exceed e^{2 sigma A} beta2 / sigma = " + format_number(m_min));
+    reject(c, options.M, "M", y[1], "must exceed e^{2 sigma A} beta2 / sigma = " + format_number(m_min));
     return;
   }
   double a_min = feedback_constant(c, y[0], y[1]) / beta_of(c, y[0], y[1]);
   if (!(y[2] > a_min)) {
-    c.reasons.push_back("alpha1 = " + format_number(y[2]) + " must exceed " + format_number(a_min) +
-                        " (8 (D_max - D_min)/beta [1/(gamma sqrt K1) + sqrt2 e^{sigma A}/sqrt M])");
+    reject(c, options.alpha1, "alpha1", y[2],
+           "must exceed " + format_number(a_min) +
+               " (8 (D_max - D_min)/beta [1/(gamma sqrt K1) + sqrt2 e^{sigma A}/sqrt M])");
   }
 }
 
@@ -373,6 +383,25 @@ double best_b3_lambda(const Equilibrium& equilibrium, double sigma) {
   return minimise_b3(equilibrium, sigma).lambda;
 }
 
+void validate(const CertificateOptions& o) {
+  const auto positive = [](const char* field, double value) {
+    if (!(value > 0) || !std::isfinite(value))
+      throw InputError(field, format_number(value), "must be a positive finite number");
+  };
+  if (!(o.target_fraction > 0 && o.target_fraction < 1))
+    throw InputError("target_fraction", format_number(o.target_fraction), "must be in (0, 1)");
+  if (o.log10_overshoot_cap && !std::isfinite(*o.log10_overshoot_cap))
+    throw InputError("overshoot_cap", format_number(*o.log10_overshoot_cap), "must be finite");
+  positive("overshoot_deviation", o.overshoot_deviation);
+  positive("alpha2", o.alpha2);
+  for (const auto& [field, value] : {std::pair{"sigma", o.sigma}, std::pair{"M", o.M},
+                                     std::pair{"alpha1", o.alpha1}})
+    if (value) positive(field, *value);
+  for (const auto& [field, value] : {std::pair{"p1", o.p1}, std::pair{"p2", o.p2}})
+    if (value && !std::isfinite(*value))
+      throw InputError(field, format_number(*value), "must be finite");
+}
+
 CertificateModel certificate_model(const Equilibrium& equilibrium) {
   const AgeModel& model = equilibrium.model();
   AssumptionSubject subject;
@@ -417,6 +446,7 @@ CertificateReference certificate_reference(const ValidityReport& validity) {
 Certificate compute_certificate(const CertificateModel& model,
                                 const CertificateReference& reference, const ControllerGains& gains,
                                 const CertificateOptions& options) {
+  validate(options);
   Certificate c;
   c.gains = gains;
   c.equilibrium_dilution = model.equilibrium_dilution;
@@ -462,10 +492,9 @@ Certificate compute_certificate(const CertificateModel& model,
 
   check_assumptions(c, model, reference, observer);
   if (!c.reasons.empty()) return c;  // the parameters cannot be chosen
-  if (!(options.alpha2 > 0)) c.reasons.push_back("alpha2 must be positive");
 
   Triple y = choose_parameters(c, model, options);
-  check_parameters(c, y, model.sigma_max);
+  check_parameters(c, y, model.sigma_max, options);
   c.parameters.sigma = y[0];
   c.parameters.M = y[1];
   c.parameters.alpha1 = y[2];

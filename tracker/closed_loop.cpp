@@ -69,7 +69,8 @@ double open_loop_command(const ControllerOptions& c, const DilutionBounds& bound
   const double scheduled = (*c.open_loop->dilution)(t);
   if (!std::isfinite(scheduled))
     throw InputError("controller.dilution", c.open_loop->dilution->description(),
-                     "is " + format_number(scheduled) + " at t = " + format_number(t) +
+                     std::string(std::isnan(scheduled) ? "is not a number (NaN)" : "is infinite") +
+                         " at t = " + format_number(t) +
                          "; the open-loop schedule must be a finite number for every t in [0, "
                          "horizon]");
   return std::clamp(scheduled, bounds.min, bounds.max);

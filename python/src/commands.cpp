@@ -126,31 +126,20 @@ double positive(double value, const char* field) {
   return value;
 }
 
-std::optional<double> finite(const std::optional<double>& value, const char* field) {
-  if (value && !std::isfinite(*value)) {
-    throw InputError(field, format_number(*value), "must be finite");
-  }
-  return value;
-}
-
 CertificateOptions certificate_options(const py::dict& kw) {
   CertificateOptions c;
   auto get = [&](const char* key) -> std::optional<double> {
     if (!kw.contains(key) || kw[key].is_none()) return std::nullopt;
     return finite_number(kw[key], key);
   };
-  if (auto f = get("target_fraction")) {
-    if (!(*f > 0 && *f < 1))
-      throw InputError("target_fraction", format_number(*f), "must be in (0, 1)");
-    c.target_fraction = *f;
-  }
-  if (auto z = get("overshoot_deviation"))
-    c.overshoot_deviation = positive(*z, "overshoot_deviation");
-  if (auto a = get("alpha2")) c.alpha2 = positive(*a, "alpha2");
-  c.log10_overshoot_cap = finite(get("overshoot_cap"), "overshoot_cap");
-  c.sigma = finite(get("sigma"), "sigma");
-  c.M = finite(get("M"), "M");
-  c.alpha1 = finite(get("alpha1"), "alpha1");
+  c.target_fraction = get("target_fraction").value_or(c.target_fraction);
+  c.overshoot_deviation = get("overshoot_deviation").value_or(c.overshoot_deviation);
+  c.alpha2 = get("alpha2").value_or(c.alpha2);
+  c.log10_overshoot_cap = get("overshoot_cap");
+  c.sigma = get("sigma");
+  c.M = get("M");
+  c.alpha1 = get("alpha1");
+  validate(c);  // the library's rules, the fields named as the keywords
   return c;
 }
 
@@ -168,7 +157,10 @@ py::tuple certify(const ScenarioDocument& doc, bool check_simulation, bool serie
   options.certificate = certificate_options(kw);
   options.check_simulation = check_simulation;
   const io::Json json = compute([&] {
-    return io::certify_output_json(certify_scenario(doc.value, options), doc.source, series);
+    const ScenarioCertificate result = certify_scenario(doc.value, options);
+    for (const RejectedParameter& p : result.certificate.rejected_parameters)
+      throw InputError(p.name, format_number(p.value), p.rule);  // as the CLI: bad input
+    return io::certify_output_json(result, doc.source, series);
   });
   return py::make_tuple(from_json(json), py::dict());
 }

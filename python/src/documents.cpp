@@ -134,11 +134,12 @@ void parse(const io::Json& json, ModelDocument& d) {
 void parse(const io::Json& json, ScenarioDocument& d) {
   d.value = io::parse_scenario(json, d.base_dir);
 }
+// A plan's rules that need the model's D* wait for the callables (check()).
 void parse(const io::Json& json, PlanDocument& d) {
-  d.value = io::parse_plan(json, d.base_dir, "");
+  d.value = io::parse_plan(json, d.base_dir, "", false);
 }
 void parse(const io::Json& json, PipelineDocument& d) {
-  d.value = io::parse_pipeline(json, d.base_dir, d.source);
+  d.value = io::parse_pipeline(json, d.base_dir, d.source, false);
 }
 // The case limit is checked by sweep() (allow_many_cases), not when the document is read.
 void parse(const io::Json& json, SweepDocument& d) {
@@ -187,6 +188,13 @@ void placeholders(ScenarioDocument&, JsonInput& input) {
     reference_placeholders(input.json["reference"], "reference", input.callables);
 }
 
+// What is checked once the callables are in place: a plan's request against
+// its model's D* (computed from the callables, not from placeholders).
+template <class D>
+void check(D&) {}
+void check(PlanDocument& d) { io::check_plan_request(d.value, ""); }
+void check(PipelineDocument& d) { io::check_plan_request(d.value.plan, "plan"); }
+
 // A sweep's cases are built from JSON on worker threads: no slot for a callable.
 std::vector<Slot> slots(SweepDocument&) { return {}; }
 
@@ -227,6 +235,7 @@ std::shared_ptr<D> make_document(const py::object& dict, std::filesystem::path b
   placeholders(*doc, input);
   parse(input.json, *doc);
   substitute(input, slots(*doc), reference_slot(*doc), callable_rule(*doc));
+  check(*doc);
   return doc;
 }
 
@@ -239,10 +248,12 @@ void bind_document(py::module_& m, const char* name, const char* doc) {
       .def_static(
           "from_dict",
           [](const py::object& d, const py::object& base_dir) {
-            return make_document<D>(d,
-                                    base_dir.is_none() ? std::filesystem::current_path()
-                                                       : std::filesystem::path(fspath(base_dir)),
-                                    "<dict>");
+            return make_document<D>(
+                d,
+                std::filesystem::absolute(base_dir.is_none()
+                                              ? std::filesystem::current_path()
+                                              : std::filesystem::path(fspath(base_dir))),
+                "<dict>");
           },
           py::arg("document"), py::arg("base_dir") = py::none(),
           "From the JSON format as a dict; relative file names inside are resolved\n"
@@ -250,8 +261,10 @@ void bind_document(py::module_& m, const char* name, const char* doc) {
       .def_static(
           "load",
           [](const py::object& path) {
+            // A bare file name lies in the current folder: its folder is ".", made absolute.
             const std::filesystem::path file = fspath(path);
-            return make_document<D>(read_file(path), file.parent_path(), file.string());
+            return make_document<D>(read_file(path), std::filesystem::absolute(file).parent_path(),
+                                    file.string());
           },
           py::arg("path"), "From a JSON file (the format of the command-line program).")
       .def_readonly("source", &D::source, "the file it was read from, or '<dict>'")

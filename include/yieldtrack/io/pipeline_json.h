@@ -53,8 +53,9 @@ struct PipelineSpec {
 };
 
 // `base_dir` resolves relative paths; `source` is recorded in the spec.
+// `check_request`: as for parse_plan (io/plan_json.h), for the plan inside.
 PipelineSpec parse_pipeline(const Json& json, const std::filesystem::path& base_dir,
-                            const std::string& source);
+                            const std::string& source, bool check_request = true);
 PipelineSpec load_pipeline_file(const std::filesystem::path& file);
 
 }  // namespace yieldtrack::io

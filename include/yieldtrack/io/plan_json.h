@@ -43,8 +43,14 @@ struct PlanSpec {
 };
 
 // `path` is the JSON path of the plan object ("" for a plan file, "plan" in a pipeline).
+// `check_request` false: the request's rules that need the model's D* are left
+// to check_plan_request (a front end that puts functions into the model after
+// reading, such as Python callables, calls it then).
 PlanSpec parse_plan(const Json& json, const std::filesystem::path& base_dir,
-                    const std::string& path = "");
+                    const std::string& path = "", bool check_request = true);
+// The planner's rules for the request on the spec's model (interval orders,
+// knot counts, admissible slopes for the model's D*), with `path` in front.
+void check_plan_request(const PlanSpec& spec, const std::string& path = "");
 PlanSpec load_plan_file(const std::filesystem::path& file);
 
 // Plans the spec's request on its model (D* from the model) and reports

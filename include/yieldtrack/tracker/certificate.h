@@ -58,6 +58,17 @@ struct CertificateOptions {
   ObserverOptimisationOptions observer;
 };
 
+// Throws InputError(field, value, rule) for options no certificate can use,
+// the field named as its key ("target_fraction", "overshoot_cap",
+// "overshoot_deviation", "sigma", "M", "alpha1", "alpha2", "p1", "p2"):
+// target_fraction in (0, 1), overshoot_cap finite, overshoot_deviation,
+// alpha2 and the fixed sigma, M, alpha1 positive and finite, p1 and p2
+// finite. Every front end (the CLI, Python, the pipeline reader) calls it.
+// Whether a fixed sigma, M or alpha1 lies in the range the proof admits
+// depends on the model: compute_certificate reports it in
+// Certificate::rejected_parameters.
+void validate(const CertificateOptions& options);
+
 // The model data the certificate needs, computed once per model (B1, B3).
 struct CertificateModel {
   double equilibrium_dilution = 0;  // D*
@@ -104,8 +115,16 @@ struct CertificateTradeoff {
   double sigma = 0, M = 0, alpha1 = 0;
 };
 
+// A user-fixed analysis parameter outside the range the proof admits.
+struct RejectedParameter {
+  std::string name;  // "sigma", "M" or "alpha1" (CertificateOptions' field)
+  double value = 0;
+  std::string rule;  // the range, with the numbers
+};
+
 struct Certificate {
   bool valid = false;
+  std::vector<RejectedParameter> rejected_parameters;  // also among the reasons
   std::vector<std::string> reasons;  // why not valid (A1, A2, A3, B1, B2, B3, ineq_p12, parameters)
   std::vector<std::string> notes;    // other remarks (e.g. an unattainable overshoot cap)
   double rate = 0;                   // L(y_ref) with the parameters used (def_L(yref))
