@@ -332,7 +332,9 @@ PipelineResult run_pipeline(const PipelineSpec& spec, const PipelineOptions& opt
   for (std::size_t i = 0; i < result.verifications.size(); ++i) {
     const VerificationResult& v = result.verifications[i];
     PlantOutcome p = plant_outcome(v.run, v.metrics);
-    p.warnings = v.warnings;
+    for (const std::string& w : v.warnings)  // the summary names the plant once
+      p.warnings.push_back(w.starts_with(v.run.plant + ": ") ? w.substr(v.run.plant.size() + 2)
+                                                               : w);
     if (v.run.plant == "galerkin" && result.galerkin_residual)
       p.mean_residual = time_mean(v.run.t, *result.galerkin_residual);
     result.summary.plants.push_back(p);
