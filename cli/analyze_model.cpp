@@ -71,7 +71,8 @@ ModelAnalysis analyze(const AgeModel& model, const AnalyzeModelArguments& option
     if (options.profile->find_first_not_of(" \t") == std::string::npos)
       throw InputError("--initial-profile", "\"" + *options.profile + "\"",
                        "is empty; give a formula in a, e.g. --initial-profile \"exp(-a)\"");
-    o.initial_profile = AgeFunction::formula(*options.profile, model.constants, "--initial-profile");
+    o.initial_profile =
+        AgeFunction::formula(*options.profile, model.constants, "--initial-profile");
   }
   o.make_compatible = options.make_compatible;
   try {

@@ -94,8 +94,8 @@ int run(const VerifyTrackingArguments& o) {
     other.plant.plant = scenario.plant.plant == "galerkin" ? "characteristics" : "galerkin";
     io::add(estimate, io::estimate_scenario(other));
   }
-  io::add(estimate, io::estimate_verification_outputs(scenario, !o.csv.empty(),
-                                                      o.plots.empty() ? 0 : 3));
+  io::add(estimate,
+          io::estimate_verification_outputs(scenario, !o.csv.empty(), o.plots.empty() ? 0 : 3));
   io::enforce_limits(estimate, {}, o.allow_large_run);
   const RunProgress progress("verify-tracking", estimate);
   progress.step("closed loop on the " + scenario.plant.plant + " plant");

@@ -74,8 +74,8 @@ void check_output_place(const OutputFile& out) {
   const fs::path folder = parent.empty() ? fs::path(".") : parent;
   if (::access(folder.c_str(), W_OK | X_OK) != 0) {
     throw InputError(out.option, out.path.string(),
-                     "the output folder " + folder.string() +
-                         " is not writable: " + std::error_code(errno, std::generic_category()).message());
+                     "the output folder " + folder.string() + " is not writable: " +
+                         std::error_code(errno, std::generic_category()).message());
   }
 }
 

@@ -79,8 +79,7 @@ void parse_bounds(const Json& json, const std::string& path, PlanRequest& reques
 }  // namespace
 
 PlanSpec parse_plan(const Json& json, const std::filesystem::path& base_dir,
-                    const std::string& path,
-                    bool check_request) {
+                    const std::string& path, bool check_request) {
   ObjectReader r(json, path);
   PlanSpec spec;
   spec.model = load_model(r.required("model"), base_dir, r.child_path("model"));

@@ -175,8 +175,8 @@ void enforce_limits(const ResourceEstimate& e, const ResourceLimits& limits, boo
                    "the run would need " + describe(e) + ", beyond the limit of " +
                        bytes_text(limits.memory_bytes) + " of memory, " +
                        bytes_text(limits.output_bytes) + " of output and " +
-                       format_number(limits.work) + " operations; reduce these inputs, or pass " + allow_option +
-                       " to run it anyway");
+                       format_number(limits.work) + " operations; reduce these inputs, or pass " +
+                       allow_option + " to run it anyway");
 }
 
 }  // namespace yieldtrack::io

@@ -70,7 +70,8 @@ RegisteredTemporary::RegisteredTemporary(const fs::path& temporary) {
 }
 
 RegisteredTemporary::~RegisteredTemporary() {
-  if (slot_ >= 0) registry()[static_cast<std::size_t>(slot_)].state.store(kFree, std::memory_order_release);
+  if (slot_ >= 0)
+    registry()[static_cast<std::size_t>(slot_)].state.store(kFree, std::memory_order_release);
 }
 
 void remove_temporaries_on_interrupt() {

@@ -297,8 +297,8 @@ AssumptionCheck check_a2(const AgeModel& model) {
 
 AssumptionCheck check_a2(double dilution_min, double dilution_max) {
   AssumptionCheck check;
-  const std::string bounds = "[D_min, D_max] = [" + significant(dilution_min) + ", " +
-                             significant(dilution_max) + "]";
+  const std::string bounds =
+      "[D_min, D_max] = [" + significant(dilution_min) + ", " + significant(dilution_max) + "]";
   check.ok = dilution_min >= 0 && dilution_min < dilution_max && std::isfinite(dilution_max);
   check.message = check.ok ? "A2 holds: " + bounds + " with 0 <= D_min < D_max"
                            : "A2 fails: " + bounds + " (needs 0 <= D_min < D_max)";

@@ -50,8 +50,8 @@ StandingAssumptions check_standing_assumptions(const AssumptionSubject& s) {
   }
   if (s.initial_profile) c.a3 = check_a3(equilibrium, *s.initial_profile);
   if (s.reference)
-    c.b2 = reference_check(s, s.reference_dilution != 0 ? s.reference_dilution
-                                                         : equilibrium.dilution());
+    c.b2 = reference_check(
+        s, s.reference_dilution != 0 ? s.reference_dilution : equilibrium.dilution());
   if (s.b3) c.b3 = check_b3(equilibrium);
   return c;
 }

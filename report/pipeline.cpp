@@ -202,8 +202,7 @@ std::size_t main_plant(const std::vector<VerificationResult>& verifications) {
 // simulated model, x0 on it), before anything is planned or written.
 void require_pipeline_assumptions(const PipelineSpec& spec, const Equilibrium& planning) {
   const Scenario scenario = pipeline_scenario(spec, nullptr, "characteristics");
-  const Equilibrium plant =
-      spec.plant_model ? Equilibrium::compute(*spec.plant_model) : planning;
+  const Equilibrium plant = spec.plant_model ? Equilibrium::compute(*spec.plant_model) : planning;
   ScenarioAssumptionOptions options;
   options.reference = false;  // B2: the planned reference is checked once planned
   options.b3 = false;         // B3: the certificate's part
@@ -334,7 +333,7 @@ PipelineResult run_pipeline(const PipelineSpec& spec, const PipelineOptions& opt
     PlantOutcome p = plant_outcome(v.run, v.metrics);
     for (const std::string& w : v.warnings)  // the summary names the plant once
       p.warnings.push_back(w.starts_with(v.run.plant + ": ") ? w.substr(v.run.plant.size() + 2)
-                                                               : w);
+                                                             : w);
     if (v.run.plant == "galerkin" && result.galerkin_residual)
       p.mean_residual = time_mean(v.run.t, *result.galerkin_residual);
     result.summary.plants.push_back(p);

@@ -97,18 +97,17 @@ nlohmann::json plan_json(const PlanOutcome& p) {
 }
 
 nlohmann::json certificate_json(const Certificate& c) {
-  return {
-      {"valid", c.valid},
-      {"rate", c.rate},
-      {"rate_supremum", c.rate_supremum},
-      {"state_decay_rate", c.state_decay_rate},
-      {"binding", c.binding},
-      {"terms",
-       {{"observer", c.terms.observer},
-        {"internal", c.terms.internal},
-        {"reference", c.terms.reference}}},
-      {"log10_overshoot", c.log10_overshoot},
-      {"reasons", c.reasons}};
+  return {{"valid", c.valid},
+          {"rate", c.rate},
+          {"rate_supremum", c.rate_supremum},
+          {"state_decay_rate", c.state_decay_rate},
+          {"binding", c.binding},
+          {"terms",
+           {{"observer", c.terms.observer},
+            {"internal", c.terms.internal},
+            {"reference", c.terms.reference}}},
+          {"log10_overshoot", c.log10_overshoot},
+          {"reasons", c.reasons}};
 }
 
 nlohmann::json plant_json(const PlantOutcome& p) {

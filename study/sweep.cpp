@@ -2,12 +2,12 @@
 #include <chrono>
 #include <thread>
 
+#include <yieldtrack/io/input_files.h>
+#include <yieldtrack/io/temporary_files.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/study/design.h>
 #include <yieldtrack/study/distribution.h>
 #include <yieldtrack/study/journal.h>
-#include <yieldtrack/io/input_files.h>
-#include <yieldtrack/io/temporary_files.h>
 #include <yieldtrack/study/sweep.h>
 #include <yieldtrack/study/sweep_outputs.h>
 

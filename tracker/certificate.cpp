@@ -298,7 +298,8 @@ void check_parameters(Certificate& c, const Triple& y, double sigma_max,
   }
   double m_min = std::exp(2 * y[0] * c.age_max) * c.beta2 / y[0];
   if (!(y[1] > m_min)) {
-    reject(c, options.M, "M", y[1], "must exceed e^{2 sigma A} beta2 / sigma = " + format_number(m_min));
+    reject(c, options.M, "M", y[1],
+           "must exceed e^{2 sigma A} beta2 / sigma = " + format_number(m_min));
     return;
   }
   double a_min = feedback_constant(c, y[0], y[1]) / beta_of(c, y[0], y[1]);
@@ -394,8 +395,8 @@ void validate(const CertificateOptions& o) {
     throw InputError("overshoot_cap", format_number(*o.log10_overshoot_cap), "must be finite");
   positive("overshoot_deviation", o.overshoot_deviation);
   positive("alpha2", o.alpha2);
-  for (const auto& [field, value] : {std::pair{"sigma", o.sigma}, std::pair{"M", o.M},
-                                     std::pair{"alpha1", o.alpha1}})
+  for (const auto& [field, value] :
+       {std::pair{"sigma", o.sigma}, std::pair{"M", o.M}, std::pair{"alpha1", o.alpha1}})
     if (value) positive(field, *value);
   for (const auto& [field, value] : {std::pair{"p1", o.p1}, std::pair{"p2", o.p2}})
     if (value && !std::isfinite(*value))

@@ -11,7 +11,8 @@ StandingAssumptions scenario_assumptions(const Scenario& scenario, const Equilib
                                          const ScenarioAssumptionOptions& options) {
   std::optional<AgeFunction> resolved;
   const AgeFunction* x0 = options.initial_profile;
-  if (!x0 && !options.known) x0 = &resolved.emplace(resolve_initial_profile(scenario.initial_profile, plant));
+  if (!x0 && !options.known)
+    x0 = &resolved.emplace(resolve_initial_profile(scenario.initial_profile, plant));
   AssumptionSubject subject;
   subject.equilibrium = &plant;
   subject.dilution_min = scenario.model.dilution_min;

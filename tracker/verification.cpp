@@ -152,8 +152,8 @@ PrecomputedPlant precompute_equilibria(const Scenario& s) {
   checks.initial_profile = &p.initial_profile;
   checks.reference = false;
   checks.b3 = false;
-  p.assumptions = std::make_shared<const StandingAssumptions>(
-      scenario_assumptions(s, *p.simulated, checks));
+  p.assumptions =
+      std::make_shared<const StandingAssumptions>(scenario_assumptions(s, *p.simulated, checks));
   require_standing_assumptions(*p.assumptions, scenario_fields(s));  // before any plant is built
   // A Galerkin plant needs every root of the box; the others only |Re s1|.
   p.spectrum = std::make_shared<const Spectrum>(

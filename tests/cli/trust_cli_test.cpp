@@ -59,8 +59,7 @@ TEST(TrustCli, ANegativeDilutionMinIsRefusedByEveryCommand) {
   const std::string commands[] = {
       "analyze-model " + model.string(),
       "verify-tracking " + scenario.string() + " --output " + (dir / "r.json").string(),
-      "certify " + scenario.string(),
-      "tune " + scenario.string(),
+      "certify " + scenario.string(), "tune " + scenario.string(),
       "plan-reference " + (dir / "examples/planner/startup_margin.json").string() + " --output " +
           (dir / "ref.json").string()};
   for (const std::string& command : commands) {
@@ -78,8 +77,8 @@ TEST(TrustCli, CertifyRefusesTheInitialProfilesVerifyTrackingRefuses) {
     s["initial_profile"] = profile;
     const fs::path file = dir / "examples/paper/profile.json";
     write(file, s);
-    const auto verify = run_cli(dir, "verify-tracking " + file.string() + " --output " +
-                                         (dir / "r.json").string());
+    const auto verify =
+        run_cli(dir, "verify-tracking " + file.string() + " --output " + (dir / "r.json").string());
     const auto certify = run_cli(dir, "certify " + file.string());
     EXPECT_EQ(verify.code, 2) << profile << "\n" << verify.out;
     EXPECT_EQ(certify.code, 2) << profile << "\n" << certify.out;
@@ -90,10 +89,9 @@ TEST(TrustCli, CertifyRefusesTheInitialProfilesVerifyTrackingRefuses) {
 
 TEST(TrustCli, PlanAtItsIterationLimitSaysWhichLimitAndWhatToChange) {
   const fs::path dir = fresh("iterations");
-  const auto r = run_cli(dir, "plan-reference " +
-                                  (dir / "examples/planner/startup_margin.json").string() +
-                                  " --output " + (dir / "ref.json").string() +
-                                  " --max-iterations 2");
+  const auto r =
+      run_cli(dir, "plan-reference " + (dir / "examples/planner/startup_margin.json").string() +
+                       " --output " + (dir / "ref.json").string() + " --max-iterations 2");
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_NE(r.out.find("max_iterations = 2"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("--max-iterations"), std::string::npos) << r.out;
@@ -117,9 +115,9 @@ TEST(TrustCli, StaleTemporariesOfAnOutputAreRemovedLiveOnesKept) {
   const fs::path live = dir / ("r.json.tmp" + std::to_string(::getpid()));
   const fs::path other = dir / "other.json.tmp4194305";  // not this output's temporary
   for (const fs::path& f : {dead, live, other}) std::ofstream(f) << "half";
-  const auto r = run_cli(dir, "verify-tracking " +
-                                  (dir / "examples/paper/transition.json").string() +
-                                  " --output " + out.string());
+  const auto r =
+      run_cli(dir, "verify-tracking " + (dir / "examples/paper/transition.json").string() +
+                       " --output " + out.string());
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_FALSE(fs::exists(dead));
   EXPECT_TRUE(fs::exists(live));
@@ -163,9 +161,9 @@ TEST(TrustCli, OutputEstimateIsWithinAFactorTwoOfTheFilesWritten) {
   for (const char* plant : {"characteristics", "galerkin"}) {
     const fs::path scenario = dir / "examples/paper/transition.json";
     const std::string prefix = (dir / plant).string();
-    const auto r = run_cli(dir, "verify-tracking " + scenario.string() + " --plant " + plant +
-                                    " --output " + prefix + ".json --csv " + prefix +
-                                    ".csv --plots " + prefix + "_plots");
+    const auto r =
+        run_cli(dir, "verify-tracking " + scenario.string() + " --plant " + plant + " --output " +
+                         prefix + ".json --csv " + prefix + ".csv --plots " + prefix + "_plots");
     ASSERT_EQ(r.code, 0) << r.out;
     double written = fs::file_size(prefix + ".json") + fs::file_size(prefix + ".csv");
     int figures = 0;
@@ -185,7 +183,7 @@ TEST(TrustCli, OutputEstimateIsWithinAFactorTwoOfTheFilesWritten) {
 TEST(TrustCli, ARunWritingMoreThanTheOutputLimitIsRefusedFirst) {
   const fs::path dir = fresh("output_limit");
   json s = read(dir / "examples/paper/transition.json");
-  s["simulation"]["horizon"] = 1e5;  // 1e7 samples: about 2 GB of JSON
+  s["simulation"]["horizon"] = 6e4;  // 6e6 samples: 1.2 GB of JSON, 0.6 GB of memory
   const fs::path file = dir / "examples/paper/huge.json";
   write(file, s);
   const auto r =

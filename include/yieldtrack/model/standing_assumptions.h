@@ -35,7 +35,7 @@ struct AssumptionSubject {
   double dilution_min = 0, dilution_max = 0;
   const AgeFunction* initial_profile = nullptr;  // x0, resolved: A3 when given
   const YieldReference* reference = nullptr;     // y_ref: B2 when given
-  double reference_dilution = 0;  // the D* B2 is checked for (0: the equilibrium's)
+  double reference_dilution = 0;                 // the D* B2 is checked for (0: the equilibrium's)
   ValidityOptions validity;
   const ValidityReport* known_validity = nullptr;  // B2 already checked for the same D*, bounds
   bool b3 = true;                                  // B3 and sigma_max (claims on the closed loop)
@@ -57,11 +57,11 @@ StandingAssumptions check_standing_assumptions(const AssumptionSubject& subject)
 
 // The input fields the assumptions are about (JSON paths or options).
 struct AssumptionFields {
-  std::string model = "model";                     // A1
-  std::string bounds = "model.dilution_bounds";    // A2, B1
-  std::string initial_profile = "initial_profile"; // A3
-  std::string reference = "reference";             // B2
-  std::string reference_value;                     // what names the reference (its type)
+  std::string model = "model";                      // A1
+  std::string bounds = "model.dilution_bounds";     // A2, B1
+  std::string initial_profile = "initial_profile";  // A3
+  std::string reference = "reference";              // B2
+  std::string reference_value;                      // what names the reference (its type)
 };
 
 // Throws InputError(field, value, the check's message) for the first

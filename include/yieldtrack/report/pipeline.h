@@ -46,7 +46,7 @@ struct PipelineResult {
   ValidityReport validity;
   std::string initial_profile_note;               // A3 outcome (projected or not)
   std::vector<VerificationResult> verifications;  // one per plant, in spec order (run, metrics)
-  std::vector<std::string> plant_warnings;               // e.g. the Galerkin spurious eigenvalue
+  std::vector<std::string> plant_warnings;        // e.g. the Galerkin spurious eigenvalue
   std::optional<std::vector<double>> galerkin_residual;  // r(t) on the Galerkin run's grid
   Certificate certificate;
   SummaryInput summary;            // what summary.md/json were written from
