@@ -33,15 +33,20 @@ inline CommandRun run_sweep_command(const std::string& arguments, const std::str
 }
 
 // A Monte Carlo sweep over k0 and gamma of the small scenario: every case
-// builds its own plant (k0 differs), so cases cost alike and take long
-// enough to be interrupted.
+// builds its own plant (k0 differs: the plant model is the paper's without
+// its calibrate block, which would overwrite k0), so cases cost alike and
+// take long enough to be interrupted. x0 is the plant's equilibrium profile
+// (compatible with (BC) for every k0).
 inline std::filesystem::path write_model_sweep(const std::filesystem::path& dir, int cases) {
   io::Json json = io::Json::parse(R"({"design": "monte_carlo", "seed": 3, "vary": [
       {"path": "plant_model.constants.k0", "uniform": [1.9, 2.1]},
       {"path": "controller.gamma", "values": [1, 2, 4]}]})");
   json["samples"] = cases;
   json["base"] = small_scenario();
-  json["base"]["plant_model"] = json["base"]["model"];
+  io::Json plant = io::read_json_file(json["base"]["model"].get<std::string>());
+  plant.erase("calibrate");
+  json["base"]["plant_model"] = plant;
+  json["base"]["initial_profile"] = io::Json::parse(R"({"equilibrium": 1})");
   const std::filesystem::path file = dir / "sweep.json";
   write_text(file, json.dump(2));
   return file;
