@@ -211,6 +211,9 @@ yieldtrack_library(yieldtrack_report report plot.cpp plot_module.cpp)
 target_link_libraries(yieldtrack_report PUBLIC yieldtrack_io)
 add_dependencies(yieldtrack_report yieldtrack_plplot)
 yieldtrack_precompile(yieldtrack_report <nlohmann/json.hpp>)
+# Workflows (the pipeline: plan, verify, certify, report), above report/, below study/.
+yieldtrack_library(yieldtrack_workflow workflow)
+target_link_libraries(yieldtrack_workflow PUBLIC yieldtrack_report)
 
 # Design studies (yieldtrack sweep): SQLite journal; MPI (study/mpi/) whenever
 # an MPI is found (Open MPI: libopenmpi-dev), otherwise a one-process stand-in
@@ -227,7 +230,7 @@ endif()
 # sweep opens its journal (study/sqlite_module.h): the other commands start
 # without it.
 yieldtrack_library(yieldtrack_study study sqlite_module.cpp)
-target_link_libraries(yieldtrack_study PUBLIC yieldtrack_report PRIVATE Boost::headers)
+target_link_libraries(yieldtrack_study PUBLIC yieldtrack_workflow PRIVATE Boost::headers)
 target_include_directories(yieldtrack_study PRIVATE ${SQLite3_INCLUDE_DIRS})
 yieldtrack_module(yieldtrack_sqlite study/sqlite_module.cpp)
 target_link_libraries(yieldtrack_sqlite PRIVATE SQLite::SQLite3)
@@ -252,7 +255,7 @@ yieldtrack_precompile(yieldtrack_study <nlohmann/json.hpp>)
 add_library(yieldtrack INTERFACE)
 add_library(yieldtrack::yieldtrack ALIAS yieldtrack)
 target_link_libraries(yieldtrack INTERFACE yieldtrack_model yieldtrack_tracker yieldtrack_planner
-                      yieldtrack_io yieldtrack_report yieldtrack_study)
+                      yieldtrack_io yieldtrack_report yieldtrack_workflow yieldtrack_study)
 
 # The Python module (python/): ON when pybind11 and a Python 3 with numpy are found.
 # The interpreter is the first python3 on PATH that imports numpy (or -DPython3_EXECUTABLE).
@@ -387,7 +390,7 @@ target_include_directories(yieldtrack INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set(yieldtrack_package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/yieldtrack)
 install(TARGETS yieldtrack_model yieldtrack_tracker yieldtrack_planner yieldtrack_io
-                yieldtrack_report yieldtrack_study yieldtrack
+                yieldtrack_report yieldtrack_workflow yieldtrack_study yieldtrack
         EXPORT yieldtrackTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -14,6 +14,7 @@
 
 #include "cli/commands.h"
 #include "cli/guards.h"
+#include "cli/option_names.h"
 #include <yieldtrack/io/certificate_json.h>
 #include <yieldtrack/io/command_json.h>
 #include <yieldtrack/io/json_util.h>
@@ -31,13 +32,6 @@ struct CertifyArguments {
   bool check_simulation = false, series = false, allow_large_run = false;
 };
 
-// The library's rules (validate(CertificateOptions)), named as the options typed.
-InputError as_option(const InputError& e) {
-  std::string option = "--" + e.field();
-  if (e.field() != "M") std::replace(option.begin(), option.end(), '_', '-');
-  return InputError(option, e.value(), e.rule());
-}
-
 CertificateOptions certificate_options(const CertifyArguments& o) {
   CertificateOptions c;
   c.target_fraction = o.target_fraction;
@@ -47,11 +41,7 @@ CertificateOptions certificate_options(const CertifyArguments& o) {
   c.sigma = o.sigma;
   c.M = o.M;
   c.alpha1 = o.alpha1;
-  try {
-    validate(c);
-  } catch (const InputError& e) {
-    throw as_option(e);
-  }
+  validate_as_options([&] { validate(c); });  // the library's rules, named as options
   return c;
 }
 

@@ -8,7 +8,7 @@
 #include "cli/guards.h"
 #include <yieldtrack/io/pipeline_json.h>
 #include <yieldtrack/io/scenario_blocks.h>
-#include <yieldtrack/report/pipeline.h>
+#include <yieldtrack/workflow/pipeline.h>
 
 namespace yieldtrack::cli {
 namespace {
@@ -45,13 +45,13 @@ int run(const PipelineArguments& args) {
   io::add(estimate, io::estimate_pipeline_outputs(spec, args.csv));
   io::enforce_limits(estimate, {}, args.allow_large_run);
   io::prepare_output_folder("--out-dir", args.out_dir);
-  report::PipelineOptions options;
+  workflow::PipelineOptions options;
   options.out_dir = args.out_dir;
   options.csv = args.csv;
   if (!args.quiet) {
     options.progress = [](const std::string& line) { std::cerr << "pipeline: " << line << "\n"; };
   }
-  const report::PipelineResult result = report::run_pipeline(spec, options);
+  const workflow::PipelineResult result = workflow::run_pipeline(spec, options);
   std::cout << units_note(spec.plan.model.units, "") << result.plan.summary.one_line() << "\n";
   std::cout << certificate_summary(result.certificate) << "\n";
   for (const report::PlantOutcome& p : result.summary.plants) {

@@ -9,6 +9,7 @@
 
 #include "cli/commands.h"
 #include "cli/guards.h"
+#include "cli/option_names.h"
 #include <yieldtrack/io/plan_json.h>
 #include <yieldtrack/io/reference_json.h>
 
@@ -24,7 +25,20 @@ struct PlanReferenceArguments {
   bool allow_large_run = false;
 };
 
+// The library's rules of Ipopt's options, named as the options typed.
+void validate_solver_options(const PlanOptions& solver) {
+  validate_as_options([&] {
+    try {
+      validate(solver);
+    } catch (const InputError& e) {
+      if (e.field() != "print_level") throw;
+      throw InputError("ipopt_print_level", e.value(), e.rule());
+    }
+  });
+}
+
 int run(const PlanReferenceArguments& options) {
+  validate_solver_options(options.solver);
   check_outputs_of(options.plan, {{"--output", options.output}});
   const io::PlanSpec spec = io::load_plan_file(options.plan);
   const io::ResourceEstimate estimate = io::estimate_plan(spec, options.samples);
@@ -65,16 +79,12 @@ void add_plan_reference_command(CLI::App& app, Action& action, bool with_options
       ->add_option("--samples", options->samples,
                    "number of samples of t, y, ydot, dilution in the output (default 201)")
       ->check(CLI::Range(2, 1000000));
-  command
-      ->add_option("--max-iterations", options->solver.max_iterations,
-                   "Ipopt max_iter (default 500)")
-      ->check(CLI::Range(1, 100000));
-  command->add_option("--tolerance", options->solver.tolerance, "Ipopt tol (default 1e-9)")
-      ->check(CLI::PositiveNumber);
-  command
-      ->add_option("--ipopt-print-level", options->solver.print_level,
-                   "Ipopt print_level 0..12 (default 0: silent)")
-      ->check(CLI::Range(0, 12));
+  command->add_option("--max-iterations", options->solver.max_iterations,
+                      "Ipopt max_iter, 1..100000 (default 500)");
+  command->add_option("--tolerance", options->solver.tolerance,
+                      "Ipopt tol, in [1e-14, 1) (default 1e-9)");
+  command->add_option("--ipopt-print-level", options->solver.print_level,
+                      "Ipopt print_level 0..12 (default 0: silent)");
   add_allow_large_run(command, options->allow_large_run);
   command->callback([&action, options] { action = [options] { return run(*options); }; });
 }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/option_names.h"
 #include <yieldtrack/io/input_files.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/study/sweep.h>
@@ -27,22 +28,14 @@ struct SweepArguments {
   bool no_figures = false;
 };
 
-bool same_or_inside(const fs::path& file, const fs::path& dir) {
-  std::error_code ec;
-  const fs::path f = fs::weakly_canonical(file, ec), d = fs::weakly_canonical(dir, ec);
-  return f.parent_path() == d || f == d;
-}
-
-// The output folder must not hold the inputs (its files are replaced).
-void check_out_dir(const SweepArguments& args, const study::SweepSpec& spec) {
-  io::prepare_output_folder("--out-dir", args.out_dir);  // a file there is refused, not a crash
+// The output folder must not hold the inputs (its files are replaced): the
+// library's rules (study::validate), then no output over an input file.
+void check_options(const SweepArguments& args, const study::SweepSpec& spec,
+                   const study::SweepOptions& options) {
+  validate_as_options(
+      [&] { study::validate(options, spec, fs::absolute(args.sweep_file).parent_path()); });
+  io::prepare_output_folder("--out-dir", args.out_dir);
   io::check_outputs({}, io::outputs_in("--out-dir", args.out_dir, {"cases.csv", "summary.json"}));
-  if (same_or_inside(args.sweep_file, args.out_dir))
-    throw InputError("--out-dir", args.out_dir,
-                     "holds the sweep file " + args.sweep_file + "; choose a folder of its own");
-  if (same_or_inside(spec.base_dir / "base", args.out_dir))
-    throw InputError("--out-dir", args.out_dir,
-                     "is the base scenario's folder; choose a folder of its own");
 }
 
 void print_progress(const study::SweepProgress& p) {
@@ -52,18 +45,16 @@ void print_progress(const study::SweepProgress& p) {
 }
 
 int run(const SweepArguments& args) {
-  if (args.threads < 1 || args.threads > 1024)
-    throw InputError("--threads", std::to_string(args.threads), "must be in [1, 1024]");
-  const study::SweepSpec spec = study::load_sweep_file(
-      args.sweep_file,
-      args.allow_many_cases ? std::numeric_limits<long>::max() : study::kDefaultCaseLimit);
-  check_out_dir(args, spec);
   study::SweepOptions options;
   options.out_dir = args.out_dir;
   options.threads = args.threads;
   options.resume = args.resume;
   options.figures = !args.no_figures;
   if (!args.quiet) options.progress = print_progress;
+  const study::SweepSpec spec = study::load_sweep_file(
+      args.sweep_file,
+      args.allow_many_cases ? std::numeric_limits<long>::max() : study::kDefaultCaseLimit);
+  check_options(args, spec, options);
   const study::SweepSummary summary = study::run_sweep(spec, options);
   if (!summary.writer) return 0;
   std::cout << "sweep: " << summary.cases << " cases (" << summary.run << " run, "

@@ -17,6 +17,7 @@
 
 #include "cli/commands.h"
 #include "cli/guards.h"
+#include "cli/option_names.h"
 #include <yieldtrack/io/certificate_json.h>
 #include <yieldtrack/io/command_json.h>
 #include <yieldtrack/io/json_util.h>
@@ -89,33 +90,16 @@ int run_pole_placement(const TuneArguments& o) {
 int run(const TuneArguments& o) {
   if (o.rate) return run_pole_placement(o);
   TuningOptions options;
-  if (o.objective == "guaranteed") {
-    options.objective = TuningOptions::Objective::kGuaranteed;
-  } else if (o.objective == "simulated") {
-    options.objective = TuningOptions::Objective::kSimulated;
-  } else {
-    throw InputError("--objective", o.objective, "must be 'guaranteed' or 'simulated'");
-  }
-  bool simulated = options.objective == TuningOptions::Objective::kSimulated;
+  validate_as_options([&] { options = tuning_options(o.objective); }, "tuning.");
+  const bool simulated = options.objective == TuningOptions::Objective::kSimulated;
   options.use_supremum = o.supremum;
   options.gamma = parse_range(o.gamma_range, "--gamma-range", options.gamma);
   options.l1 = parse_range(o.l1_range, "--l1-range", options.l1);
   options.l2 = parse_range(o.l2_range, "--l2-range", options.l2);
-  if (o.max_evaluations && *o.max_evaluations < 1) {
-    throw InputError("--max-evaluations", std::to_string(*o.max_evaluations),
-                     "must be a whole number >= 1");
-  }
-  options.max_evaluations = o.max_evaluations.value_or(simulated ? 60 : 200);
-  options.progress_every = simulated ? 5 : 20;
+  options.max_evaluations = o.max_evaluations.value_or(options.max_evaluations);
   if (!o.quiet) options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
-  try {
-    validate_tuning(options);
-  } catch (const InputError& e) {  // name the option the user typed: tuning.l1_range -> --l1-range
-    std::string option = e.field();
-    if (option.rfind("tuning.", 0) == 0) option = "--" + option.substr(7);
-    std::replace(option.begin(), option.end(), '_', '-');
-    throw InputError(option, e.value(), e.rule());
-  }
+  // the library's rules, named as the options typed: tuning.l1_range -> --l1-range
+  validate_as_options([&] { validate_tuning(options); }, "tuning.");
   check_outputs_of(o.scenario, {{"--output", o.output}});
   Scenario scenario = io::load_scenario_file(o.scenario);
   if (simulated) {  // every evaluation runs the closed loop on the exact plant

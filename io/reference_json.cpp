@@ -92,10 +92,14 @@ ReferencePtr load_reference_file(const std::filesystem::path& file) {
   }
 }
 
+void check_reference_samples(int samples) {
+  if (samples < 2) throw InputError("samples", std::to_string(samples), "must be >= 2");
+}
+
 Json reference_to_json(const PlannedReference& planned, int samples) {
   planned.summary.require_usable();
   if (!planned.reference) throw NumericalError("reference_to_json: no reference in the plan");
-  if (samples < 2) throw InputError("samples", std::to_string(samples), "must be >= 2");
+  check_reference_samples(samples);
   const BsplineLogReference& ref = *planned.reference;
   const BsplineBasis& basis = ref.basis();
   const double T = basis.domain_end();

@@ -51,6 +51,9 @@ ReferencePtr parse_formula_reference(ObjectReader& r) {
 
 ReferencePtr parse_reference(const Json& json, const std::filesystem::path& base_dir,
                              const std::string& path) {
+  // A planned reference inline: the JSON plan-reference writes, read as from a file.
+  if (json.is_object() && json.value("type", Json()) == "bspline_log")
+    return parse_bspline_reference(json, path);
   ObjectReader r(json, path);
   std::string type = r.required_string("type");
   ReferencePtr ref;
@@ -77,7 +80,8 @@ ReferencePtr parse_reference(const Json& json, const std::filesystem::path& base
     } else {
       throw InputError(r.child_path("type"), type,
                        "unknown reference type; use constant, ramp, paper_periodic, "
-                       "polynomial_transition, formula, file or table");
+                       "polynomial_transition, formula, file, table or bspline_log (a "
+                       "planned reference inline)");
     }
     return 0;
   });

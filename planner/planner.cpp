@@ -245,6 +245,7 @@ std::optional<double> steady_state_objective(const PlanRequest& r, double d_star
 
 PlannedReference plan_reference(const PlanRequest& r, double d_star, double d_min, double d_max,
                                 const PlanOptions& options) {
+  validate(options);
   const Resolved s = resolve(r, d_star, d_min, d_max);
   const IpoptSettings settings = settings_from(options);
   PlannedReference planned;

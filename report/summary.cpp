@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include <yieldtrack/io/json_util.h>
 #include <yieldtrack/report/summary.h>
 
 namespace yieldtrack::report {
@@ -186,6 +187,11 @@ nlohmann::json summary_json(const SummaryInput& input) {
           {"figures", figures},
           {"files", input.files},
           {"notes", input.notes}};
+}
+
+void write_summary(const SummaryInput& input, const std::filesystem::path& out_dir) {
+  io::write_file_atomically(out_dir / "summary.md", summary_markdown(input));
+  io::write_json_atomically(out_dir / "summary.json", summary_json(input));
 }
 
 }  // namespace yieldtrack::report

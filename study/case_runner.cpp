@@ -6,10 +6,10 @@
 #include <yieldtrack/io/pipeline_json.h>
 #include <yieldtrack/io/scenario_json.h>
 #include <yieldtrack/model/errors.h>
-#include <yieldtrack/report/pipeline.h>
 #include <yieldtrack/study/case_runner.h>
 #include <yieldtrack/study/json_path.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
+#include <yieldtrack/workflow/pipeline.h>
 
 namespace yieldtrack::study {
 
@@ -117,7 +117,7 @@ void run_pipeline_case(const SweepSpec& spec, const Json& json, PlantCache& plan
   const std::string plant = std::find(names.begin(), names.end(), "characteristics") != names.end()
                                 ? "characteristics"
                                 : names.front();
-  const Scenario scenario = report::pipeline_scenario(pipeline, planned.reference, plant);
+  const Scenario scenario = workflow::pipeline_scenario(pipeline, planned.reference, plant);
   const VerifiedCase verified = verify_into(scenario, plant_key(json, plant), plants, result);
   if (spec.certify)
     add_certificate_metrics(scenario, verified.result, *verified.plant, result.metrics);

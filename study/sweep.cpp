@@ -96,11 +96,6 @@ std::vector<long> pending_cases(long total, const std::map<long, CaseResult>& fi
   return pending;
 }
 
-void check_threads(int threads) {
-  if (threads < 1 || threads > 1024)
-    throw InputError("--threads", std::to_string(threads), "must be in [1, 1024]");
-}
-
 }  // namespace
 
 std::string sweep_identity(const SweepSpec& spec) {
@@ -117,7 +112,7 @@ std::string sweep_identity(const SweepSpec& spec) {
 }
 
 SweepSummary run_sweep(const SweepSpec& spec, const SweepOptions& options) {
-  check_threads(options.threads);
+  validate(options, spec);
   const auto start = Clock::now();
   const MpiContext mpi = mpi_context();
   const std::vector<std::vector<long>> strata = latin_strata(spec);

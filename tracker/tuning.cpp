@@ -87,7 +87,21 @@ void check_range(const GainRange& r, const std::string& field) {
 
 }  // namespace
 
+TuningOptions tuning_options(const std::string& objective) {
+  TuningOptions o;
+  if (objective == "simulated") {
+    o.objective = TuningOptions::Objective::kSimulated;
+    o.max_evaluations = 60, o.progress_every = 5;
+  } else if (objective == "guaranteed") {
+    o.max_evaluations = 200, o.progress_every = 20;
+  } else {
+    throw InputError("tuning.objective", objective, "must be 'guaranteed' or 'simulated'");
+  }
+  return o;
+}
+
 void validate_tuning(const TuningOptions& options) {
+  validate(options.certificate);
   check_range(options.gamma, "tuning.gamma_range");
   check_range(options.l1, "tuning.l1_range");
   check_range(options.l2, "tuning.l2_range");

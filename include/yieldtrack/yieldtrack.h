@@ -62,7 +62,6 @@
 #include <yieldtrack/planner/plan_problem.h>
 #include <yieldtrack/planner/planner.h>
 #include <yieldtrack/report/csv.h>
-#include <yieldtrack/report/pipeline.h>
 #include <yieldtrack/report/plot.h>
 #include <yieldtrack/report/summary.h>
 #include <yieldtrack/report/tracking_figures.h>
@@ -99,3 +98,4 @@
 #include <yieldtrack/tracker/tuning.h>
 #include <yieldtrack/tracker/upwind_plant.h>
 #include <yieldtrack/tracker/verification.h>
+#include <yieldtrack/workflow/pipeline.h>

@@ -7,13 +7,15 @@
 
 #include "compute.h"
 #include "documents.h"
+#include "errors.h"
 #include <yieldtrack/io/analysis_json.h>
 #include <yieldtrack/io/command_json.h>
 #include <yieldtrack/io/reference_json.h>
+#include <yieldtrack/io/scenario_blocks.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/model_analysis.h>
-#include <yieldtrack/report/pipeline.h>
 #include <yieldtrack/report/summary.h>
+#include <yieldtrack/workflow/pipeline.h>
 
 namespace yieldtrack::python {
 namespace {
@@ -91,12 +93,7 @@ py::tuple simulate(const ScenarioDocument& doc, const std::optional<std::string>
                    bool compare) {
   auto s = std::make_shared<Simulation>();
   s->scenario = doc.value;
-  if (plant) {
-    if (*plant != "characteristics" && *plant != "galerkin" && *plant != "upwind") {
-      throw InputError("plant", *plant, "must be characteristics, galerkin or upwind");
-    }
-    s->scenario.plant.plant = *plant;
-  }
+  if (plant) s->scenario.plant.plant = io::require_plant_name(*plant, "plant");
   double started = 0, finished = 0;  // inside the computation, without the GIL
   const io::Json json = compute([&] {
     started = steady_seconds();
@@ -117,13 +114,6 @@ py::tuple simulate(const ScenarioDocument& doc, const std::optional<std::string>
     series["residual_relative"] = view(s->result.galerkin->residual_relative, keep);
   }
   return py::make_tuple(from_json(json), series);
-}
-
-double positive(double value, const char* field) {
-  if (!(value > 0) || !std::isfinite(value)) {
-    throw InputError(field, format_number(value), "must be a positive finite number");
-  }
-  return value;
 }
 
 CertificateOptions certificate_options(const py::dict& kw) {
@@ -189,25 +179,14 @@ py::tuple tune(const ScenarioDocument& doc, const std::string& objective, const 
                const py::object& l1, const py::object& l2, std::optional<int> max_evaluations,
                bool supremum, const py::object& progress) {
   TuningOptions o;
-  if (objective == "guaranteed") {
-    o.objective = TuningOptions::Objective::kGuaranteed;
-  } else if (objective == "simulated") {
-    o.objective = TuningOptions::Objective::kSimulated;
-  } else {
-    throw InputError("objective", objective, "must be 'guaranteed' or 'simulated'");
-  }
-  const bool simulated = o.objective == TuningOptions::Objective::kSimulated;
+  validate_as_keywords([&] { o = tuning_options(objective); }, "tuning.");
   o.use_supremum = supremum;
   o.gamma = gain_range(gamma, "gamma_range", o.gamma);
   o.l1 = gain_range(l1, "l1_range", o.l1);
   o.l2 = gain_range(l2, "l2_range", o.l2);
-  if (max_evaluations && *max_evaluations <= 0) {
-    throw InputError("max_evaluations", std::to_string(*max_evaluations), "must be positive");
-  }
-  o.max_evaluations = max_evaluations ? *max_evaluations : (simulated ? 60 : 200);
-  o.progress_every = simulated ? 5 : 20;
+  o.max_evaluations = max_evaluations.value_or(o.max_evaluations);
   o.progress = progress_callback(progress);
-  validate_tuning(o);
+  validate_as_keywords([&] { validate_tuning(o); }, "tuning.");  // the library's rules
   const io::Json json =
       compute([&] { return io::tuning_output_json(tune_scenario(doc.value, o), doc.source); });
   return py::make_tuple(from_json(json), py::dict());
@@ -218,13 +197,11 @@ struct Planned {
 };
 
 py::tuple plan(const PlanDocument& doc, int samples, int max_iterations, double tolerance) {
-  if (samples < 2) throw InputError("samples", std::to_string(samples), "must be >= 2");
-  if (max_iterations < 1) {
-    throw InputError("max_iterations", std::to_string(max_iterations), "must be >= 1");
-  }
   PlanOptions options;
   options.max_iterations = max_iterations;
-  options.tolerance = positive(tolerance, "tolerance");
+  options.tolerance = tolerance;
+  validate(options);  // the library's rules, the fields named as the keywords
+  io::check_reference_samples(samples);
   auto p = std::make_shared<Planned>();
   const io::Json json = compute([&] {
     p->planned = io::plan_from_spec(doc.value, options);
@@ -240,15 +217,15 @@ py::tuple plan(const PlanDocument& doc, int samples, int max_iterations, double 
 
 py::tuple pipeline(const PipelineDocument& doc, const py::object& out_dir, bool csv,
                    const py::object& progress) {
-  report::PipelineOptions options;
+  workflow::PipelineOptions options;
   options.out_dir = py::str(py::module_::import("os").attr("fspath")(out_dir)).cast<std::string>();
   options.csv = csv;
   options.progress = progress_callback(progress);
-  auto r = std::make_shared<report::PipelineResult>();
+  auto r = std::make_shared<workflow::PipelineResult>();
   const io::Json json = compute([&] {
     std::error_code ec;
     std::filesystem::create_directories(options.out_dir, ec);
-    *r = report::run_pipeline(doc.value, options);
+    *r = workflow::run_pipeline(doc.value, options);
     return report::summary_json(r->summary);
   });
   py::capsule keep = owner(r);

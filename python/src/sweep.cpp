@@ -39,28 +39,14 @@ std::shared_ptr<py::object> callback(const py::object& f, const char* field) {
   return std::make_shared<py::object>(f);
 }
 
-// The outputs replace files in out_dir: it must be neither the sweep's folder
-// (its file's, or base_dir of a dict) nor the base scenario's.
-void check_out_dir(const SweepDocument& doc, const fs::path& out_dir) {
-  std::error_code ec;
-  const fs::path out = fs::weakly_canonical(fs::absolute(out_dir), ec);
-  for (const fs::path& input : {doc.base_dir, doc.value.base_dir}) {
-    if (out == fs::weakly_canonical(fs::absolute(input), ec))
-      throw InputError("out_dir", out_dir.string(),
-                       "is the folder of the sweep's inputs; choose a folder of its own");
-  }
-}
-
 study::SweepOptions sweep_options(const SweepDocument& doc, const py::object& out_dir, int threads,
                                   bool resume, bool figures) {
-  if (threads < 1 || threads > 1024)
-    throw InputError("threads", std::to_string(threads), "must be in [1, 1024]");
   study::SweepOptions o;
   o.out_dir = py::str(py::module_::import("os").attr("fspath")(out_dir)).cast<std::string>();
-  check_out_dir(doc, o.out_dir);
   o.threads = threads;
   o.resume = resume;
   o.figures = figures;
+  study::validate(o, doc.value, doc.base_dir);  // the library's rules, named as the keywords
   return o;
 }
 

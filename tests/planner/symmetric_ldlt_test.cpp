@@ -68,8 +68,7 @@ TEST(SymmetricLdlt, KktMatrixHasOneNegativeEigenvaluePerConstraint) {
 }
 
 TEST(SymmetricLdlt, TwoByTwoPivotOfAZeroDiagonal) {
-  Eigen::MatrixXd a(2, 2);
-  a << 0, 3, 3, 0;  // eigenvalues +3 and -3
+  const Eigen::MatrixXd a{{0, 3}, {3, 0}};  // eigenvalues +3 and -3
   SymmetricLdlt ldlt;
   ASSERT_TRUE(ldlt.factorise(a));
   EXPECT_EQ(ldlt.negative_eigenvalues(), 1);

@@ -115,5 +115,31 @@ TEST(CertificateTuning, BadRangesAreInputErrors) {
   EXPECT_THROW(validate_tuning(options), InputError);
 }
 
+std::string tuning_field(const TuningOptions& options) {
+  try {
+    validate_tuning(options);
+  } catch (const InputError& e) {
+    return e.field();
+  }
+  return "";
+}
+
+TEST(CertificateTuning, EachOptionRuleNamesItsField) {
+  EXPECT_EQ(tuning_field(tuning_options("guaranteed")), "");
+  TuningOptions o = tuning_options("simulated");
+  EXPECT_EQ(o.objective, TuningOptions::Objective::kSimulated);
+  o.max_evaluations = 0;
+  EXPECT_EQ(tuning_field(o), "tuning.max_evaluations");
+  o = tuning_options("guaranteed");
+  o.certificate.target_fraction = 1.5;  // the certificate's own rules are checked too
+  EXPECT_EQ(tuning_field(o), "target_fraction");
+  try {
+    tuning_options("fastest");
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "tuning.objective");
+  }
+}
+
 }  // namespace
 }  // namespace yieldtrack

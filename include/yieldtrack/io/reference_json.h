@@ -35,6 +35,8 @@ std::shared_ptr<const BsplineLogReference> parse_bspline_log_reference(const Jso
 //   evaluates ln y_ref for every t. Clamped: end knots repeated k + 1 times;
 //   evaluate on [0, T] and hold the end value after T.
 Json reference_to_json(const PlannedReference& planned, int samples = 201);
+// InputError("samples") unless samples >= 2 (reference_to_json's rule, to check first).
+void check_reference_samples(int samples);
 // Writes it atomically.
 void write_reference_file(const std::filesystem::path& file, const PlannedReference& planned,
                           int samples = 201);

@@ -65,6 +65,13 @@ struct PlanOptions {
   std::string output_file;               // Ipopt output_file (e.g. for the derivative test)
 };
 
+// InputError naming the field ("tolerance", "max_iterations", "print_level",
+// "derivative_test") for options Ipopt cannot run with: tolerance finite and in
+// [1e-14, 1) (below, Ipopt's steps underflow), max_iterations in [1, 100000],
+// print_level in [0, 12], derivative_test one of the three names. plan_reference
+// calls it; front ends call it first to name their options.
+void validate(const PlanOptions& options);
+
 struct PlanSummary {
   enum class Verdict { kUsable, kInfeasibleRequest, kSolverFailure };
   bool ok = false;

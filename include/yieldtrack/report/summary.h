@@ -11,6 +11,7 @@
 // Thread safety: pure functions of their arguments; safe to call from any thread.
 #pragma once
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -87,5 +88,7 @@ std::string production_markdown(const std::vector<ProductionOutcome>& production
                                 const ModelUnits& units = {});
 nlohmann::json production_summary_json(const std::vector<ProductionOutcome>& production);
 nlohmann::json summary_json(const SummaryInput& input);
+// Writes summary.md and summary.json for `input` into `out_dir` (atomically).
+void write_summary(const SummaryInput& input, const std::filesystem::path& out_dir);
 
 }  // namespace yieldtrack::report

@@ -67,7 +67,14 @@ struct TuningResult {
   ControllerOptions tuned_controller;
 };
 
-// InputError (fields "tuning.gamma_range", ...) for empty or non-positive ranges.
+// The options of an objective named "guaranteed" or "simulated" (InputError
+// "tuning.objective" otherwise), with its defaults: 200 evaluations and a progress
+// line every 20 (guaranteed), 60 and 5 (simulated: each evaluation is a simulation).
+TuningOptions tuning_options(const std::string& objective);
+
+// InputError (fields "tuning.gamma_range", "tuning.l1_range", "tuning.l2_range",
+// "tuning.max_evaluations", and validate(CertificateOptions)'s) for empty or
+// non-positive ranges, fewer than one evaluation or bad certificate options.
 // Initial gains outside the box are clamped into it for the search start.
 void validate_tuning(const TuningOptions& options);
 

@@ -13,17 +13,20 @@
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/spectrum.h>
 #include <yieldtrack/report/csv.h>
-#include <yieldtrack/report/pipeline.h>
 #include <yieldtrack/report/plot.h>
+#include <yieldtrack/report/summary.h>
 #include <yieldtrack/report/tracking_figures.h>
 #include <yieldtrack/report/verification_figures.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
 #include <yieldtrack/tracker/characteristics_plant.h>
 #include <yieldtrack/tracker/galerkin_plant.h>
 #include <yieldtrack/tracker/scenario_assumptions.h>
+#include <yieldtrack/workflow/pipeline.h>
 
-namespace yieldtrack::report {
+namespace yieldtrack::workflow {
 namespace {
+
+using namespace report;  // figures, CSV and the summary
 
 namespace fs = std::filesystem;
 using io::Json;
@@ -257,11 +260,6 @@ void write_csv_files(const PipelineSpec& spec, PipelineResult& result, const fs:
 
 }  // namespace
 
-void write_summary(const SummaryInput& input, const fs::path& out_dir) {
-  io::write_file_atomically(out_dir / "summary.md", summary_markdown(input));
-  io::write_json_atomically(out_dir / "summary.json", summary_json(input));
-}
-
 Scenario pipeline_scenario(const PipelineSpec& spec, ReferencePtr reference,
                            const std::string& plant) {
   Scenario scenario;
@@ -353,4 +351,4 @@ PipelineResult run_pipeline(const PipelineSpec& spec, const PipelineOptions& opt
   return result;
 }
 
-}  // namespace yieldtrack::report
+}  // namespace yieldtrack::workflow

@@ -5,7 +5,10 @@
 //      lambda_dot) and on the exact plant (characteristics / delay model, IDE_psi);
 //   4. certify it: L(y_ref) of Theorem 1 (def_L(yref)) and which term binds,
 //      through certify_scenario on the exact plant's scenario (the first plant's without it);
-//   5. write figures (report/tracking_figures.h) and summary.md / summary.json.
+//   5. write figures (report/tracking_figures.h) and summary.md / summary.json
+//      (report/summary.h).
+// A workflow: it calls the planner, the tracker, io and report, and is called by
+// the commands and by the sweep (study/), which runs a pipeline per case.
 // The JSON outputs (reference.json, result.json, certificate.json) are written
 // by the caller through the io/ writers; run_pipeline returns the typed
 // results and writes the SVG figures and the summary into options.out_dir.
@@ -30,7 +33,9 @@
 #include <yieldtrack/tracker/metrics.h>
 #include <yieldtrack/tracker/verification.h>
 
-namespace yieldtrack::report {
+namespace yieldtrack::workflow {
+
+using report::SummaryInput;
 
 using PipelineSpec = io::PipelineSpec;  // io/pipeline_json.h
 
@@ -65,7 +70,4 @@ PipelineResult run_pipeline(const PipelineSpec& spec, const PipelineOptions& opt
 Scenario pipeline_scenario(const PipelineSpec& spec, ReferencePtr reference,
                            const std::string& plant);
 
-// Writes summary.md and summary.json for `input` into `out_dir`.
-void write_summary(const SummaryInput& input, const std::filesystem::path& out_dir);
-
-}  // namespace yieldtrack::report
+}  // namespace yieldtrack::workflow
