@@ -51,6 +51,7 @@ int run(const SweepArguments& args) {
   options.resume = args.resume;
   options.figures = !args.no_figures;
   if (!args.quiet) options.progress = print_progress;
+  validate_as_options([&] { study::validate(options); });  // the options before the files
   const study::SweepSpec spec = study::load_sweep_file(
       args.sweep_file,
       args.allow_many_cases ? std::numeric_limits<long>::max() : study::kDefaultCaseLimit);

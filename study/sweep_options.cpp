@@ -17,13 +17,17 @@ bool same_folder(const fs::path& a, const fs::path& b) {
 
 }  // namespace
 
-void validate(const SweepOptions& options, const SweepSpec& spec, const fs::path& inputs_dir) {
+void validate(const SweepOptions& options) {
   if (options.threads < 1 || options.threads > 1024)
     throw InputError("threads", std::to_string(options.threads), "must be in [1, 1024]");
-  const fs::path& out = options.out_dir;
   std::error_code ec;
-  if (fs::exists(out, ec) && !fs::is_directory(out, ec))
-    throw InputError("out_dir", out.string(), "is a file, not a folder");
+  if (fs::exists(options.out_dir, ec) && !fs::is_directory(options.out_dir, ec))
+    throw InputError("out_dir", options.out_dir.string(), "is a file, not a folder");
+}
+
+void validate(const SweepOptions& options, const SweepSpec& spec, const fs::path& inputs_dir) {
+  validate(options);
+  const fs::path& out = options.out_dir;
   if (!inputs_dir.empty() && same_folder(out, inputs_dir))
     throw InputError("out_dir", out.string(),
                      "is the folder of the sweep's inputs; choose a folder of its own");

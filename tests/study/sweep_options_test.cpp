@@ -11,6 +11,8 @@
 namespace yieldtrack::study {
 namespace {
 
+namespace fs = std::filesystem;
+
 SweepSpec gamma_sweep(const fs::path& base_dir) {
   io::Json json = io::Json::parse(R"({"vary": [{"path": "controller.gamma", "values": [1, 2]}]})");
   json["base"] = testing::small_scenario();

@@ -56,10 +56,12 @@ struct SweepSummary {
 };
 
 // InputError naming the field ("threads", "out_dir") for options no sweep can
-// run with: threads in [1, 1024]; out_dir neither a file nor the folder of the
-// sweep's inputs (`inputs_dir`, where the sweep file or dict lives, or
-// spec.base_dir, the base's folder: the outputs would replace its files).
-// run_sweep calls it; front ends call it first to name their options.
+// run with: threads in [1, 1024], out_dir not a file.
+void validate(const SweepOptions& options);
+// validate(options), and out_dir not the folder of the sweep's inputs
+// (`inputs_dir`, where the sweep file or dict lives, or spec.base_dir, the
+// base's folder: the outputs would replace its files). run_sweep calls it;
+// front ends call it first to name their options.
 void validate(const SweepOptions& options, const SweepSpec& spec,
               const std::filesystem::path& inputs_dir = {});
 
