@@ -141,6 +141,11 @@ yieldtrack_library(yieldtrack_report report)
 target_link_libraries(yieldtrack_report PUBLIC yieldtrack_io PRIVATE PkgConfig::PLPLOT)
 yieldtrack_reuse_precompiled(yieldtrack_report yieldtrack_pch_json)
 
+# Workflows (the pipeline: plan, verify, certify, report), above report/, below study/.
+yieldtrack_library(yieldtrack_workflow workflow)
+target_link_libraries(yieldtrack_workflow PUBLIC yieldtrack_report)
+yieldtrack_reuse_precompiled(yieldtrack_workflow yieldtrack_pch_json)
+
 # Design studies (yieldtrack sweep): the SQLite journal, and MPI (study/mpi/)
 # whenever an MPI is found (Open MPI: libopenmpi-dev), otherwise a
 # one-process stand-in that refuses to run under mpirun. -DYIELDTRACK_MPI=OFF
@@ -154,7 +159,7 @@ if(YIELDTRACK_MPI)
   find_package(MPI COMPONENTS CXX)
 endif()
 yieldtrack_library(yieldtrack_study study)
-target_link_libraries(yieldtrack_study PUBLIC yieldtrack_report
+target_link_libraries(yieldtrack_study PUBLIC yieldtrack_workflow
                       PRIVATE SQLite::SQLite3 ${yieldtrack_boost})
 target_sources(yieldtrack_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/study/mpi/launcher.cpp)
 set(yieldtrack_plugin_dir ${CMAKE_INSTALL_LIBDIR}/yieldtrack)
@@ -186,7 +191,7 @@ yieldtrack_reuse_precompiled(yieldtrack_study yieldtrack_pch_json)
 add_library(yieldtrack INTERFACE)
 add_library(yieldtrack::yieldtrack ALIAS yieldtrack)
 target_link_libraries(yieldtrack INTERFACE yieldtrack_model yieldtrack_tracker yieldtrack_planner
-                      yieldtrack_io yieldtrack_report yieldtrack_study)
+                      yieldtrack_io yieldtrack_report yieldtrack_workflow yieldtrack_study)
 
 # The Python module (python/): ON when pybind11 and a Python 3 with numpy are found.
 # The interpreter is the first python3 on PATH that imports numpy (or -DPython3_EXECUTABLE).
@@ -333,7 +338,7 @@ target_include_directories(yieldtrack INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set(yieldtrack_package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/yieldtrack)
 install(TARGETS yieldtrack_model yieldtrack_tracker yieldtrack_planner yieldtrack_io
-                yieldtrack_report yieldtrack_study yieldtrack
+                yieldtrack_report yieldtrack_workflow yieldtrack_study yieldtrack
         EXPORT yieldtrackTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -94,6 +94,8 @@ int run(const VerifyTrackingArguments& o) {
     other.plant.plant = scenario.plant.plant == "galerkin" ? "characteristics" : "galerkin";
     io::add(estimate, io::estimate_scenario(other));
   }
+  io::add(estimate,
+          io::estimate_verification_outputs(scenario, !o.csv.empty(), o.plots.empty() ? 0 : 3));
   io::enforce_limits(estimate, {}, o.allow_large_run);
   const RunProgress progress("verify-tracking", estimate);
   progress.step("closed loop on the " + scenario.plant.plant + " plant");
@@ -104,6 +106,7 @@ int run(const VerifyTrackingArguments& o) {
   ScenarioCertificateOptions certify;
   certify.known_asymptotic_rate = result.asymptotic_rate;  // its spectrum is searched once
   certify.known_plant_equilibrium = precomputed->simulated;
+  certify.known_assumptions = precomputed->assumptions;
   const Certificate certificate =
       certify_scenario(scenario, certify, &result.validity).certificate;  // Theorem 1
   // The series go from their vectors straight into the file (no Json copy).

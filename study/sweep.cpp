@@ -2,6 +2,8 @@
 #include <chrono>
 #include <thread>
 
+#include <yieldtrack/io/input_files.h>
+#include <yieldtrack/io/temporary_files.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/study/design.h>
 #include <yieldtrack/study/distribution.h>
@@ -94,11 +96,6 @@ std::vector<long> pending_cases(long total, const std::map<long, CaseResult>& fi
   return pending;
 }
 
-void check_threads(int threads) {
-  if (threads < 1 || threads > 1024)
-    throw InputError("--threads", std::to_string(threads), "must be in [1, 1024]");
-}
-
 }  // namespace
 
 std::string sweep_identity(const SweepSpec& spec) {
@@ -115,7 +112,7 @@ std::string sweep_identity(const SweepSpec& spec) {
 }
 
 SweepSummary run_sweep(const SweepSpec& spec, const SweepOptions& options) {
-  check_threads(options.threads);
+  validate(options, spec);
   const auto start = Clock::now();
   const MpiContext mpi = mpi_context();
   const std::vector<std::vector<long>> strata = latin_strata(spec);
@@ -131,7 +128,9 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepOptions& options) {
     return summary;
   }
   RemoteRanks remote;  // released even when this rank fails (no rank waits forever)
-  fs::create_directories(options.out_dir);
+  io::prepare_output_folder("out_dir", options.out_dir);
+  for (const char* name : {"cases.csv", "summary.json", "summary.md"})  // left by a killed run
+    io::remove_stale_temporaries(options.out_dir / name);
   Journal journal(options.out_dir / "journal.sqlite", sweep_identity(spec), options.resume);
   std::map<long, CaseResult> results = journal.finished();
   summary.cases = spec.case_count();

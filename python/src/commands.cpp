@@ -7,13 +7,15 @@
 
 #include "compute.h"
 #include "documents.h"
+#include "errors.h"
 #include <yieldtrack/io/analysis_json.h>
 #include <yieldtrack/io/command_json.h>
 #include <yieldtrack/io/reference_json.h>
+#include <yieldtrack/io/scenario_blocks.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/model_analysis.h>
-#include <yieldtrack/report/pipeline.h>
 #include <yieldtrack/report/summary.h>
+#include <yieldtrack/workflow/pipeline.h>
 
 namespace yieldtrack::python {
 namespace {
@@ -91,12 +93,7 @@ py::tuple simulate(const ScenarioDocument& doc, const std::optional<std::string>
                    bool compare) {
   auto s = std::make_shared<Simulation>();
   s->scenario = doc.value;
-  if (plant) {
-    if (*plant != "characteristics" && *plant != "galerkin" && *plant != "upwind") {
-      throw InputError("plant", *plant, "must be characteristics, galerkin or upwind");
-    }
-    s->scenario.plant.plant = *plant;
-  }
+  if (plant) s->scenario.plant.plant = io::require_plant_name(*plant, "plant");
   double started = 0, finished = 0;  // inside the computation, without the GIL
   const io::Json json = compute([&] {
     started = steady_seconds();
@@ -119,38 +116,20 @@ py::tuple simulate(const ScenarioDocument& doc, const std::optional<std::string>
   return py::make_tuple(from_json(json), series);
 }
 
-double positive(double value, const char* field) {
-  if (!(value > 0) || !std::isfinite(value)) {
-    throw InputError(field, format_number(value), "must be a positive finite number");
-  }
-  return value;
-}
-
-std::optional<double> finite(const std::optional<double>& value, const char* field) {
-  if (value && !std::isfinite(*value)) {
-    throw InputError(field, format_number(*value), "must be finite");
-  }
-  return value;
-}
-
 CertificateOptions certificate_options(const py::dict& kw) {
   CertificateOptions c;
   auto get = [&](const char* key) -> std::optional<double> {
     if (!kw.contains(key) || kw[key].is_none()) return std::nullopt;
     return finite_number(kw[key], key);
   };
-  if (auto f = get("target_fraction")) {
-    if (!(*f > 0 && *f < 1))
-      throw InputError("target_fraction", format_number(*f), "must be in (0, 1)");
-    c.target_fraction = *f;
-  }
-  if (auto z = get("overshoot_deviation"))
-    c.overshoot_deviation = positive(*z, "overshoot_deviation");
-  if (auto a = get("alpha2")) c.alpha2 = positive(*a, "alpha2");
-  c.log10_overshoot_cap = finite(get("overshoot_cap"), "overshoot_cap");
-  c.sigma = finite(get("sigma"), "sigma");
-  c.M = finite(get("M"), "M");
-  c.alpha1 = finite(get("alpha1"), "alpha1");
+  c.target_fraction = get("target_fraction").value_or(c.target_fraction);
+  c.overshoot_deviation = get("overshoot_deviation").value_or(c.overshoot_deviation);
+  c.alpha2 = get("alpha2").value_or(c.alpha2);
+  c.log10_overshoot_cap = get("overshoot_cap");
+  c.sigma = get("sigma");
+  c.M = get("M");
+  c.alpha1 = get("alpha1");
+  validate(c);  // the library's rules, the fields named as the keywords
   return c;
 }
 
@@ -168,7 +147,10 @@ py::tuple certify(const ScenarioDocument& doc, bool check_simulation, bool serie
   options.certificate = certificate_options(kw);
   options.check_simulation = check_simulation;
   const io::Json json = compute([&] {
-    return io::certify_output_json(certify_scenario(doc.value, options), doc.source, series);
+    const ScenarioCertificate result = certify_scenario(doc.value, options);
+    for (const RejectedParameter& p : result.certificate.rejected_parameters)
+      throw InputError(p.name, format_number(p.value), p.rule);  // as the CLI: bad input
+    return io::certify_output_json(result, doc.source, series);
   });
   return py::make_tuple(from_json(json), py::dict());
 }
@@ -197,25 +179,14 @@ py::tuple tune(const ScenarioDocument& doc, const std::string& objective, const 
                const py::object& l1, const py::object& l2, std::optional<int> max_evaluations,
                bool supremum, const py::object& progress) {
   TuningOptions o;
-  if (objective == "guaranteed") {
-    o.objective = TuningOptions::Objective::kGuaranteed;
-  } else if (objective == "simulated") {
-    o.objective = TuningOptions::Objective::kSimulated;
-  } else {
-    throw InputError("objective", objective, "must be 'guaranteed' or 'simulated'");
-  }
-  const bool simulated = o.objective == TuningOptions::Objective::kSimulated;
+  validate_as_keywords([&] { o = tuning_options(objective); }, "tuning.");
   o.use_supremum = supremum;
   o.gamma = gain_range(gamma, "gamma_range", o.gamma);
   o.l1 = gain_range(l1, "l1_range", o.l1);
   o.l2 = gain_range(l2, "l2_range", o.l2);
-  if (max_evaluations && *max_evaluations <= 0) {
-    throw InputError("max_evaluations", std::to_string(*max_evaluations), "must be positive");
-  }
-  o.max_evaluations = max_evaluations ? *max_evaluations : (simulated ? 60 : 200);
-  o.progress_every = simulated ? 5 : 20;
+  o.max_evaluations = max_evaluations.value_or(o.max_evaluations);
   o.progress = progress_callback(progress);
-  validate_tuning(o);
+  validate_as_keywords([&] { validate_tuning(o); }, "tuning.");  // the library's rules
   const io::Json json =
       compute([&] { return io::tuning_output_json(tune_scenario(doc.value, o), doc.source); });
   return py::make_tuple(from_json(json), py::dict());
@@ -226,13 +197,11 @@ struct Planned {
 };
 
 py::tuple plan(const PlanDocument& doc, int samples, int max_iterations, double tolerance) {
-  if (samples < 2) throw InputError("samples", std::to_string(samples), "must be >= 2");
-  if (max_iterations < 1) {
-    throw InputError("max_iterations", std::to_string(max_iterations), "must be >= 1");
-  }
   PlanOptions options;
   options.max_iterations = max_iterations;
-  options.tolerance = positive(tolerance, "tolerance");
+  options.tolerance = tolerance;
+  validate(options);  // the library's rules, the fields named as the keywords
+  io::check_reference_samples(samples);
   auto p = std::make_shared<Planned>();
   const io::Json json = compute([&] {
     p->planned = io::plan_from_spec(doc.value, options);
@@ -248,21 +217,22 @@ py::tuple plan(const PlanDocument& doc, int samples, int max_iterations, double 
 
 py::tuple pipeline(const PipelineDocument& doc, const py::object& out_dir, bool csv,
                    const py::object& progress) {
-  report::PipelineOptions options;
+  workflow::PipelineOptions options;
   options.out_dir = py::str(py::module_::import("os").attr("fspath")(out_dir)).cast<std::string>();
   options.csv = csv;
   options.progress = progress_callback(progress);
-  auto r = std::make_shared<report::PipelineResult>();
+  auto r = std::make_shared<workflow::PipelineResult>();
   const io::Json json = compute([&] {
     std::error_code ec;
     std::filesystem::create_directories(options.out_dir, ec);
-    *r = report::run_pipeline(doc.value, options);
+    *r = workflow::run_pipeline(doc.value, options);
     return report::summary_json(r->summary);
   });
   py::capsule keep = owner(r);
   py::dict extra;
   py::dict runs;
-  for (const ClosedLoopResult& run : r->runs) runs[py::str(run.plant)] = run_series(run, keep);
+  for (const VerificationResult& v : r->verifications)
+    runs[py::str(v.run.plant)] = run_series(v.run, keep);
   extra["runs"] = runs;
   extra["files"] = py::cast(r->files);
   extra["reference"] =
