@@ -97,6 +97,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
+pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 
 include(GNUInstallDirs)
 
@@ -119,8 +120,11 @@ function(yieldtrack_library name folder)
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
+# The formula language (expression trees, interval arithmetic), below model.
+yieldtrack_library(yieldtrack_expr expr)
+target_link_libraries(yieldtrack_expr PRIVATE PkgConfig::MPFR)
 yieldtrack_library(yieldtrack_model model)
-target_link_libraries(yieldtrack_model PUBLIC Eigen3::Eigen ${CMAKE_DL_LIBS}
+target_link_libraries(yieldtrack_model PUBLIC yieldtrack_expr Eigen3::Eigen ${CMAKE_DL_LIBS}
                       PRIVATE muparser::muparser Boost::headers)
 
 # Ipopt (with MUMPS, BLAS, LAPACK) and PLplot live in modules opened at first
@@ -302,6 +306,7 @@ if(YIELDTRACK_BUILD_TESTS)
   include(GoogleTest)
   # One test program per source folder: tests/<folder>/*.cpp -> test_<folder>.
   # Each links only its own folder's library (cli tests run the program).
+  set(test_library_expr yieldtrack_expr)
   set(test_library_model yieldtrack_model)
   set(test_library_tracker yieldtrack_tracker)
   set(test_library_planner yieldtrack_planner)
@@ -311,7 +316,7 @@ if(YIELDTRACK_BUILD_TESTS)
   set(test_library_study yieldtrack_study)
   set(test_library_concurrency yieldtrack_report)  # thread-safety tests, also under TSan
   set(test_filter_cli "-SweepMpi.*")  # registered below, with their own properties
-  foreach(folder model tracker planner io report study cli concurrency)
+  foreach(folder expr model tracker planner io report study cli concurrency)
     file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${folder}/*.cpp)
     if(test_sources)
       add_executable(test_${folder} ${test_sources})
@@ -386,7 +391,7 @@ target_include_directories(yieldtrack INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set(yieldtrack_package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/yieldtrack)
-install(TARGETS yieldtrack_model yieldtrack_tracker yieldtrack_planner yieldtrack_io
+install(TARGETS yieldtrack_expr yieldtrack_model yieldtrack_tracker yieldtrack_planner yieldtrack_io
                 yieldtrack_report yieldtrack_study yieldtrack
         EXPORT yieldtrackTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -1,15 +1,16 @@
 // Interval arithmetic with outward rounding (the contract is in interval.h): +, -, *, / and sqrt
-// round each bound by the sign of the exact rounding error, the C library functions are
-// evaluated at the ends of monotone pieces and widened by kLibmUlps ulps, and an operation that
+// round each bound by the sign of the exact rounding error, the elementary functions are
+// evaluated by MPFR, rounded down and up, at the ends of monotone pieces, and an operation that
 // may be undefined somewhere on its arguments gives entire().
+#include <mpfr.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <numbers>
 #include <optional>
 
-#include <yieldtrack/model/interval.h>
+#include <yieldtrack/expr/interval.h>
 
 namespace yieldtrack {
 
@@ -17,18 +18,13 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kPi = std::numbers::pi;  // below pi by less than one ulp
-// pi and pi / 2 rounded up: one ulp above the nearest doubles, which are below.
-constexpr double kPiUp = kPi + 0x1p-51;
-constexpr double kHalfPiUp = kPiUp / 2;
 // Below this magnitude the error of a product, quotient or square root could be a nonzero number
 // that underflows to 0 (above it, the error is a multiple of 2^-1074, so its sign survives); such
 // operands are scaled by kScale first, exactly.
 constexpr double kTiny = 0x1p-969;
 constexpr double kScale = 0x1p128;
-// Relative margin on a reduced argument (x - phase) / period: its rounding error is below 4e-16
-// times (1 + |reduced|), from the rounded phase and period, the subtraction and the division.
-constexpr double kReductionMargin = 1e-14;
+// Bits of the bounds of x / pi that decide whether x holds an extremum or a pole of sin, cos, tan.
+constexpr mpfr_prec_t kReductionBits = 1200;
 // A point integer exponent up to this magnitude takes the integer power (every sign of x).
 constexpr double kMaxIntegerExponent = 0x1p31;
 
@@ -116,156 +112,105 @@ Interval corners(const Interval& x, const Interval& y, Interval (*at)(double, do
   return result;
 }
 
-double widen(double v, double direction) {
-  for (int i = 0; i < kLibmUlps; ++i) v = std::nextafter(v, direction);
-  return v;
+
+// f(x) rounded toward -inf (MPFR_RNDD) or +inf (MPFR_RNDU), as a double: MPFR rounds the exact
+// value once into 53 bits in that direction (its exponent range is wider than a double's), and
+// the conversion to a double rounds in the same direction (exact unless subnormal).
+using MpfrUnary = int (*)(mpfr_ptr, mpfr_srcptr, mpfr_rnd_t);
+
+double directed(MpfrUnary f, double x, mpfr_rnd_t direction) {
+  MPFR_DECL_INIT(argument, 53);
+  MPFR_DECL_INIT(result, 53);
+  mpfr_set_d(argument, x, MPFR_RNDN);  // exact
+  f(result, argument, direction);
+  return mpfr_get_d(result, direction);
 }
 
-// A C library function, its range (the result is clamped to it) and one argument where its
-// value is known exactly (so that, e.g., log([1, 2]) >= 0 stays provable).
-struct LibmFunction {
-  double (*f)(double);
-  double range_lo = -kInf;
-  double range_hi = kInf;
-  double exact_at = kNaN;
-  double exact_value = kNaN;
-};
+double down(MpfrUnary f, double x) { return directed(f, x, MPFR_RNDD); }
+double up(MpfrUnary f, double x) { return directed(f, x, MPFR_RNDU); }
 
-double value_down(const LibmFunction& fn, double x) {
-  return x == fn.exact_at ? fn.exact_value : widen(fn.f(x), -kInf);
-}
-
-double value_up(const LibmFunction& fn, double x) {
-  return x == fn.exact_at ? fn.exact_value : widen(fn.f(x), kInf);
-}
-
-Interval enclose(const LibmFunction& fn, double lo, double hi, bool defined) {
-  return make(std::max(lo, fn.range_lo), std::min(hi, fn.range_hi), defined);  // keep NaN
-}
-
-Interval increasing(const LibmFunction& fn, const Interval& x) {
-  return enclose(fn, value_down(fn, x.lo), value_up(fn, x.hi), x.defined);
-}
-
-Interval decreasing(const LibmFunction& fn, const Interval& x) {
-  return enclose(fn, value_down(fn, x.hi), value_up(fn, x.lo), x.defined);
-}
-
-constexpr LibmFunction kExp{
-    .f = [](double v) { return std::exp(v); }, .range_lo = 0, .exact_at = 0, .exact_value = 1};
-constexpr LibmFunction kLog{
-    .f = [](double v) { return std::log(v); }, .exact_at = 1, .exact_value = 0};
-constexpr LibmFunction kLog2{
-    .f = [](double v) { return std::log2(v); }, .exact_at = 1, .exact_value = 0};
-constexpr LibmFunction kLog10{
-    .f = [](double v) { return std::log10(v); }, .exact_at = 1, .exact_value = 0};
-constexpr LibmFunction kSin{.f = [](double v) { return std::sin(v); },
-                            .range_lo = -1,
-                            .range_hi = 1,
-                            .exact_at = 0,
-                            .exact_value = 0};
-constexpr LibmFunction kCos{.f = [](double v) { return std::cos(v); },
-                            .range_lo = -1,
-                            .range_hi = 1,
-                            .exact_at = 0,
-                            .exact_value = 1};
-constexpr LibmFunction kTan{
-    .f = [](double v) { return std::tan(v); }, .exact_at = 0, .exact_value = 0};
-constexpr LibmFunction kAsin{.f = [](double v) { return std::asin(v); },
-                             .range_lo = -kHalfPiUp,
-                             .range_hi = kHalfPiUp,
-                             .exact_at = 0,
-                             .exact_value = 0};
-constexpr LibmFunction kAcos{.f = [](double v) { return std::acos(v); },
-                             .range_lo = 0,
-                             .range_hi = kPiUp,
-                             .exact_at = 1,
-                             .exact_value = 0};
-constexpr LibmFunction kAtan{.f = [](double v) { return std::atan(v); },
-                             .range_lo = -kHalfPiUp,
-                             .range_hi = kHalfPiUp,
-                             .exact_at = 0,
-                             .exact_value = 0};
-constexpr LibmFunction kSinh{
-    .f = [](double v) { return std::sinh(v); }, .exact_at = 0, .exact_value = 0};
-constexpr LibmFunction kCosh{
-    .f = [](double v) { return std::cosh(v); }, .range_lo = 1, .exact_at = 0, .exact_value = 1};
-constexpr LibmFunction kTanh{.f = [](double v) { return std::tanh(v); },
-                             .range_lo = -1,
-                             .range_hi = 1,
-                             .exact_at = 0,
-                             .exact_value = 0};
-constexpr LibmFunction kAsinh{
-    .f = [](double v) { return std::asinh(v); }, .exact_at = 0, .exact_value = 0};
-constexpr LibmFunction kAcosh{
-    .f = [](double v) { return std::acosh(v); }, .range_lo = 0, .exact_at = 1, .exact_value = 0};
-constexpr LibmFunction kAtanh{
-    .f = [](double v) { return std::atanh(v); }, .exact_at = 0, .exact_value = 0};
-
-// Whether x may contain phase + k period for an integer k; true when unsure (also for
-// infinite ends and for |x| so large that the reduction is meaningless).
-bool may_contain(const Interval& x, double phase, double period) {
-  const double a = (x.lo - phase) / period, b = (x.hi - phase) / period;
-  const double margin = kReductionMargin * (1 + std::max(std::abs(a), std::abs(b)));
-  return std::ceil(a - margin) <= b + margin;
-}
-
-// sin or cos: 1 at max_phase + 2 k pi, -1 at min_phase + 2 k pi, monotone in between.
-Interval periodic(const LibmFunction& fn, const Interval& x, double max_phase, double min_phase) {
+Interval increasing(MpfrUnary f, const Interval& x) {
   if (has_nan(x)) return Interval::entire();
-  const double lo = may_contain(x, min_phase, 2 * kPi)
-                        ? -1
-                        : std::min(value_down(fn, x.lo), value_down(fn, x.hi));
-  const double hi =
-      may_contain(x, max_phase, 2 * kPi) ? 1 : std::max(value_up(fn, x.lo), value_up(fn, x.hi));
-  return enclose(fn, lo, hi, x.defined);
+  return make(down(f, x.lo), up(f, x.hi), x.defined);
 }
 
-// a^n for n >= 1 when every product of the binary powering is exact (then so is a^n).
-std::optional<double> exact_power(double a, std::int64_t n) {
-  double result = 1, square = a;
-  for (;;) {
-    if (n % 2 != 0) {
-      const Rounded r = product(result, square);
-      if (r.error != 0) return std::nullopt;
-      result = r.value;
-    }
-    n /= 2;
-    if (n == 0) return result;
-    const Rounded s = product(square, square);
-    if (s.error != 0) return std::nullopt;
-    square = s.value;
-  }
+Interval decreasing(MpfrUnary f, const Interval& x) {
+  if (has_nan(x)) return Interval::entire();
+  return make(down(f, x.hi), up(f, x.lo), x.defined);
 }
 
-// a^n for n >= 1, where a^n has the sign of a (for even n the caller passes a = |x| >= 0).
-Interval point_power(double a, std::int64_t n) {
-  if (const std::optional<double> p = exact_power(a, n)) return {*p, *p};
-  const double p = std::pow(a, static_cast<double>(n));
-  const double lo = widen(p, -kInf), hi = widen(p, kInf);
-  return a >= 0 ? Interval{std::max(lo, 0.0), hi} : Interval{lo, std::min(hi, 0.0)};
+// pi rounded up.
+double pi_up() {
+  MPFR_DECL_INIT(pi, 53);
+  mpfr_const_pi(pi, MPFR_RNDU);
+  return mpfr_get_d(pi, MPFR_RNDU);
 }
 
-Interval integer_power(const Interval& x, std::int64_t n) {
+// Whether x may contain pi (phase + period k) for an integer k (phase and period in units of
+// pi: 0.5 and 2 are the maxima of sin). Decided on bounds of x / pi computed in kReductionBits
+// bits, each rounding towards the side that widens the test, so it is true whenever x contains
+// such a point (and for infinite ends); |x| < 2^1024 keeps more than 150 fraction bits of x / pi.
+bool may_contain(const Interval& x, double phase, double period) {
+  if (!std::isfinite(x.lo) || !std::isfinite(x.hi)) return true;
+  MPFR_DECL_INIT(pi_down, kReductionBits);
+  MPFR_DECL_INIT(pi_up, kReductionBits);
+  mpfr_const_pi(pi_down, MPFR_RNDD);
+  mpfr_const_pi(pi_up, MPFR_RNDU);
+  MPFR_DECL_INIT(first, kReductionBits);  // <= (lo / pi - phase) / period
+  MPFR_DECL_INIT(last, kReductionBits);   // >= (hi / pi - phase) / period
+  mpfr_set_d(first, x.lo, MPFR_RNDN);
+  mpfr_div(first, first, x.lo >= 0 ? pi_up : pi_down, MPFR_RNDD);
+  mpfr_sub_d(first, first, phase, MPFR_RNDD);
+  mpfr_div_d(first, first, period, MPFR_RNDD);
+  mpfr_set_d(last, x.hi, MPFR_RNDN);
+  mpfr_div(last, last, x.hi >= 0 ? pi_down : pi_up, MPFR_RNDU);
+  mpfr_sub_d(last, last, phase, MPFR_RNDU);
+  mpfr_div_d(last, last, period, MPFR_RNDU);
+  mpfr_ceil(first, first);  // the least integer k that may qualify (exact in these bits)
+  return mpfr_lessequal_p(first, last) != 0;
+}
+
+// sin or cos: 1 at pi (max_phase + 2 k), -1 at pi (min_phase + 2 k), monotone in between.
+Interval periodic(MpfrUnary f, const Interval& x, double max_phase, double min_phase) {
+  if (has_nan(x)) return Interval::entire();
+  const double lo =
+      may_contain(x, min_phase, 2) ? -1 : std::min(down(f, x.lo), down(f, x.hi));
+  const double hi = may_contain(x, max_phase, 2) ? 1 : std::max(up(f, x.lo), up(f, x.hi));
+  return make(lo, hi, x.defined);
+}
+
+// a^n, n an integer, rounded down and up by MPFR (exact when a^n is a double).
+Interval point_power(double a, long n) {
+  MPFR_DECL_INIT(base, 53);
+  MPFR_DECL_INIT(result, 53);
+  mpfr_set_d(base, a, MPFR_RNDN);
+  mpfr_pow_si(result, base, n, MPFR_RNDD);
+  const double lo = mpfr_get_d(result, MPFR_RNDD);
+  mpfr_pow_si(result, base, n, MPFR_RNDU);
+  return {lo, mpfr_get_d(result, MPFR_RNDU)};
+}
+
+Interval integer_power(const Interval& x, long n) {
   if (n == 0) return {1, 1, x.defined};
   if (n < 0) return Interval::point(1) / integer_power(x, -n);
   const Interval base = n % 2 == 0 ? abs(x) : x;  // x^n increases on it
   return make(point_power(base.lo, n).lo, point_power(base.hi, n).hi, x.defined);
 }
 
-// a^b with a > 0, or a = 0 and b > 0: exact for 0^b, 1^b, a^0 and a^1, else widened.
-Interval real_power_at(double a, double b) {
-  if (b == 1) return {a, a};
-  const double p = std::pow(a, b);
-  if (a == 0 || a == 1 || b == 0) return {p, p};
-  return {std::max(widen(p, -kInf), 0.0), widen(p, kInf)};
-}
+// A function of two doubles rounded down and up by MPFR.
+using MpfrBinary = int (*)(mpfr_ptr, mpfr_srcptr, mpfr_srcptr, mpfr_rnd_t);
 
-// atan2 at a point off its cut (y = 0, x <= 0): exactly 0 on the positive x axis, else widened.
-Interval atan2_at(double y, double x) {
-  if (y == 0 && x > 0) return {0, 0};
-  const double t = std::atan2(y, x);
-  return {widen(t, -kInf), widen(t, kInf)};
+template <MpfrBinary f>
+Interval binary_at(double a, double b) {
+  MPFR_DECL_INIT(first, 53);
+  MPFR_DECL_INIT(second, 53);
+  MPFR_DECL_INIT(result, 53);
+  mpfr_set_d(first, a, MPFR_RNDN);
+  mpfr_set_d(second, b, MPFR_RNDN);
+  f(result, first, second, MPFR_RNDD);
+  const double lo = mpfr_get_d(result, MPFR_RNDD);
+  f(result, first, second, MPFR_RNDU);
+  return {lo, mpfr_get_d(result, MPFR_RNDU)};
 }
 
 double sgn(double v) { return std::isnan(v) ? v : (v > 0) - (v < 0); }
@@ -317,11 +262,11 @@ Interval operator-(const Interval& x) { return {-x.hi, -x.lo, x.defined}; }
 
 Interval pow(const Interval& x, const Interval& y) {
   if (y.is_point() && std::trunc(y.lo) == y.lo && std::abs(y.lo) <= kMaxIntegerExponent) {
-    const Interval p = integer_power(x, static_cast<std::int64_t>(y.lo));
+    const Interval p = integer_power(x, static_cast<long>(y.lo));
     return {p.lo, p.hi, p.defined && y.defined};
   }
   if (!(x.lo > 0 || (x.lo >= 0 && y.lo > 0))) return Interval::entire();
-  return corners(x, y, real_power_at);  // x^y is monotone in x and in y there
+  return corners(x, y, binary_at<mpfr_pow>);  // x^y is monotone in x and in y there
 }
 
 Interval sqrt(const Interval& x) {
@@ -329,31 +274,31 @@ Interval sqrt(const Interval& x) {
   return make(round_down(root(x.lo)), round_up(root(x.hi)), x.defined);
 }
 
-Interval exp(const Interval& x) { return increasing(kExp, x); }
+Interval exp(const Interval& x) { return increasing(mpfr_exp, x); }
 
-Interval log(const Interval& x) { return x.lo > 0 ? increasing(kLog, x) : Interval::entire(); }
+Interval log(const Interval& x) { return x.lo > 0 ? increasing(mpfr_log, x) : Interval::entire(); }
 
-Interval log2(const Interval& x) { return x.lo > 0 ? increasing(kLog2, x) : Interval::entire(); }
+Interval log2(const Interval& x) { return x.lo > 0 ? increasing(mpfr_log2, x) : Interval::entire(); }
 
-Interval log10(const Interval& x) { return x.lo > 0 ? increasing(kLog10, x) : Interval::entire(); }
+Interval log10(const Interval& x) { return x.lo > 0 ? increasing(mpfr_log10, x) : Interval::entire(); }
 
-Interval sin(const Interval& x) { return periodic(kSin, x, kPi / 2, -kPi / 2); }
+Interval sin(const Interval& x) { return periodic(mpfr_sin, x, 0.5, 1.5); }
 
-Interval cos(const Interval& x) { return periodic(kCos, x, 0, kPi); }
+Interval cos(const Interval& x) { return periodic(mpfr_cos, x, 0, 1); }
 
 Interval tan(const Interval& x) {
-  return may_contain(x, kPi / 2, kPi) ? Interval::entire() : increasing(kTan, x);
+  return may_contain(x, 0.5, 1) ? Interval::entire() : increasing(mpfr_tan, x);
 }
 
 Interval asin(const Interval& x) {
-  return x.lo >= -1 && x.hi <= 1 ? increasing(kAsin, x) : Interval::entire();
+  return x.lo >= -1 && x.hi <= 1 ? increasing(mpfr_asin, x) : Interval::entire();
 }
 
 Interval acos(const Interval& x) {
-  return x.lo >= -1 && x.hi <= 1 ? decreasing(kAcos, x) : Interval::entire();
+  return x.lo >= -1 && x.hi <= 1 ? decreasing(mpfr_acos, x) : Interval::entire();
 }
 
-Interval atan(const Interval& x) { return increasing(kAtan, x); }
+Interval atan(const Interval& x) { return increasing(mpfr_atan, x); }
 
 Interval atan2(const Interval& y, const Interval& x) {
   // Off the cut, atan2 is monotone in x for fixed y (y != 0) or in y for fixed x (x > 0), and
@@ -362,22 +307,22 @@ Interval atan2(const Interval& y, const Interval& x) {
   if (has_nan(x) || has_nan(y)) return Interval::entire();
   const bool off_cut = x.lo > 0 || y.lo > 0 || y.hi < 0;
   const Interval r =
-      off_cut ? corners(y, x, atan2_at) : Interval{-kInf, kInf, x.defined && y.defined};
-  return make(std::max(r.lo, -kPiUp), std::min(r.hi, kPiUp), r.defined);
+      off_cut ? corners(y, x, binary_at<mpfr_atan2>) : Interval{-pi_up(), pi_up(), x.defined && y.defined};
+  return r;
 }
 
-Interval sinh(const Interval& x) { return increasing(kSinh, x); }
+Interval sinh(const Interval& x) { return increasing(mpfr_sinh, x); }
 
-Interval cosh(const Interval& x) { return increasing(kCosh, abs(x)); }  // even
+Interval cosh(const Interval& x) { return increasing(mpfr_cosh, abs(x)); }  // even
 
-Interval tanh(const Interval& x) { return increasing(kTanh, x); }
+Interval tanh(const Interval& x) { return increasing(mpfr_tanh, x); }
 
-Interval asinh(const Interval& x) { return increasing(kAsinh, x); }
+Interval asinh(const Interval& x) { return increasing(mpfr_asinh, x); }
 
-Interval acosh(const Interval& x) { return x.lo >= 1 ? increasing(kAcosh, x) : Interval::entire(); }
+Interval acosh(const Interval& x) { return x.lo >= 1 ? increasing(mpfr_acosh, x) : Interval::entire(); }
 
 Interval atanh(const Interval& x) {
-  return x.lo > -1 && x.hi < 1 ? increasing(kAtanh, x) : Interval::entire();
+  return x.lo > -1 && x.hi < 1 ? increasing(mpfr_atanh, x) : Interval::entire();
 }
 
 Interval abs(const Interval& x) {

@@ -1,16 +1,19 @@
 // Interval arithmetic: for each operation op and intervals X, Y the result
 // contains op(x, y) for every x in X and y in Y (an enclosure), so a bound
-// found with it is proven, not sampled. Used to prove the signs in A1
-// (k, p, mu >= 0) and A3 (x0 > 0) for formulas (model/function_bounds.h).
+// found with it is proven, not sampled. Formulas are enclosed with it
+// (<yieldtrack/expr/expression.h>): the signs in A1 (k, p, mu >= 0) and A3
+// (x0 > 0), breakpoints, derivatives on cells.
 //
 // Rounding: +, -, *, / and sqrt are rounded outward exactly (the sign of the
 // rounding error comes from an error-free transformation: TwoSum, or a fused
 // multiply-add for the product, quotient and root), so an exact result such as
-// 0 * [1, 2] = [0, 0] stays exact. The other functions call the C library at
-// the ends of monotone pieces and widen the result by kLibmUlps units in the
-// last place on each side: glibc documents at most 1-3 ulps of error for
-// these functions on x86-64, so the widened interval still contains the true
-// value.
+// 0 * [1, 2] = [0, 0] stays exact. The elementary functions (exp, log, log2,
+// log10, sin ... atanh, x^y, atan2) are evaluated by MPFR at the ends of
+// their monotone pieces, rounded down for the lower end and up for the upper
+// (MPFR rounds correctly in every direction: a point argument gives an
+// interval at most one ulp wide, exact when the value is a double). The
+// extrema of sin and cos and the poles of tan are located on x / pi computed
+// in 1200 bits with directed rounding, so every one inside x is found.
 //
 // An operation that may be undefined somewhere on its arguments (log of an
 // interval reaching 0 or below, a division by an interval containing 0, a
@@ -34,9 +37,6 @@ struct Interval {
   bool bounded() const;
 };
 
-// Units in the last place added on each side of a C library result.
-inline constexpr int kLibmUlps = 4;
-
 Interval hull(const Interval& x, const Interval& y);
 
 Interval operator+(const Interval& x, const Interval& y);
@@ -50,7 +50,7 @@ Interval operator-(const Interval& x);
 Interval pow(const Interval& x, const Interval& y);
 Interval sqrt(const Interval& x);
 Interval exp(const Interval& x);
-Interval log(const Interval& x);  // natural logarithm (muparser's log and ln)
+Interval log(const Interval& x);  // natural logarithm (the formulas' log and ln)
 Interval log2(const Interval& x);
 Interval log10(const Interval& x);
 Interval sin(const Interval& x);
@@ -68,13 +68,13 @@ Interval acosh(const Interval& x);
 Interval atanh(const Interval& x);
 Interval abs(const Interval& x);
 Interval sign(const Interval& x);  // -1, 0 or 1
-Interval rint(const Interval& x);  // floor(x + 0.5), as muparser's rint
+Interval rint(const Interval& x);  // floor(x + 0.5), the formulas' rint
 Interval min(const Interval& x, const Interval& y);
 Interval max(const Interval& x, const Interval& y);
 
 // Comparisons and logic give 0 or 1: [1, 1] when true for all arguments,
-// [0, 0] when false for all, [0, 1] when it depends (muparser's <, <=, ...,
-// &&, ||; a nonzero value is true).
+// [0, 0] when false for all, [0, 1] when it depends (the formulas' <, <=,
+// ..., &&, ||; a nonzero value is true).
 enum class Comparison { less, less_equal, greater, greater_equal, equal, not_equal };
 Interval compare(const Interval& x, const Interval& y, Comparison c);
 Interval logical_and(const Interval& x, const Interval& y);

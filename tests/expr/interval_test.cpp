@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-#include <yieldtrack/model/interval.h>
+#include <yieldtrack/expr/interval.h>
 
 namespace yieldtrack {
 namespace {
