@@ -322,8 +322,10 @@ if(YIELDTRACK_BUILD_TESTS)
       add_executable(test_${folder} ${test_sources})
       target_link_libraries(test_${folder} PRIVATE ${test_library_${folder}} GTest::gtest_main)
       target_include_directories(test_${folder} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-      yieldtrack_precompile(test_${folder} <gtest/gtest.h> <nlohmann/json.hpp>)
-      if(NOT folder STREQUAL "concurrency")
+      if(NOT folder STREQUAL "expr")  # no Eigen or JSON below model
+        yieldtrack_precompile(test_${folder} <gtest/gtest.h> <nlohmann/json.hpp>)
+      endif()
+      if(NOT folder STREQUAL "concurrency" AND NOT folder STREQUAL "expr")
         add_dependencies(test_${folder} yieldtrack_cli)
       endif()
       target_compile_definitions(test_${folder} PRIVATE
@@ -440,6 +442,10 @@ endif()
 if(YIELDTRACK_BUILD_TESTS AND TARGET test_study)
   target_link_libraries(test_study PRIVATE SQLite::SQLite3)
   target_link_libraries(test_cli PRIVATE SQLite::SQLite3)
+endif()
+# Test-only: the formula language is compared with muparser, the parser it replaces.
+if(YIELDTRACK_BUILD_TESTS AND TARGET test_expr)
+  target_link_libraries(test_expr PRIVATE muparser::muparser)
 endif()
 # Test-only: the report tests decode the PNG that rsvg-convert renders, with zlib.
 find_package(ZLIB)

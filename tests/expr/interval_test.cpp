@@ -166,7 +166,7 @@ double step(double v, int ulps) {
   return v;
 }
 
-constexpr int kWidened = 2 * kLibmUlps;  // width of a widened C library value, in ulps
+constexpr int kWidened = 1;  // MPFR rounds down and up: a point argument gives at most 1 ulp
 
 struct UnaryCase {
   const char* name;
@@ -613,7 +613,11 @@ TEST(Interval, TanIsUndefinedAcrossAPole) {
   EXPECT_FALSE(tan(Interval{1.5, 1.6}).defined);
   EXPECT_FALSE(tan(Interval{-1.6, -1.5}).defined);
   EXPECT_FALSE(tan(Interval{4.7, 4.8}).defined);
-  EXPECT_FALSE(tan(Interval{1, kHalfPi}).defined);
+  // The double nearest pi/2 is below it: [1, that double] holds no pole, and tan there is
+  // about 1.633e16 (decided in 1200 bits, not by a margin).
+  EXPECT_TRUE(tan(Interval{1, kHalfPi}).defined);
+  EXPECT_GT(tan(Interval{1, kHalfPi}).hi, 1.6e16);
+  EXPECT_FALSE(tan(Interval{1, std::nextafter(kHalfPi, 2.0)}).defined);
   const Interval t = tan(Interval{0, 1});
   EXPECT_TRUE(t.defined);
   EXPECT_TRUE(t.contains(std::tan(0.5)));
