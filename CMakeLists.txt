@@ -359,6 +359,8 @@ if(YIELDTRACK_BUILD_BENCH)
       YIELDTRACK_HAVE_MPI=$<BOOL:${YIELDTRACK_HAVE_MPI}> YIELDTRACK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
     add_dependencies(${bench_name} yieldtrack_cli)
   endforeach()
+  # bench_formula compares the formula tape with muparser, the parser it replaces.
+  target_link_libraries(bench_formula PRIVATE muparser::muparser)
   # The process floor of bench_process: a main that returns at once, linked
   # with the CLI's other objects so that it loads the same shared libraries and
   # relocates the same code as yieldtrack (scripts/bench compares the lists).

@@ -76,10 +76,14 @@ int rule(DerivativeBuilder& d, int i, int da, int db, int dc) {
   const ExpressionNode n = d.at(i);
   const int a = n.arg[0], b = n.arg[1];
   switch (n.op) {
-    case Operation::kNegate: return d.negate(da);
-    case Operation::kAdd: return d.plus(da, db);
-    case Operation::kSubtract: return d.minus(da, db);
-    case Operation::kMultiply: return d.plus(d.times(da, b), d.times(a, db));
+    case Operation::kNegate:
+      return d.negate(da);
+    case Operation::kAdd:
+      return d.plus(da, db);
+    case Operation::kSubtract:
+      return d.minus(da, db);
+    case Operation::kMultiply:
+      return d.plus(d.times(da, b), d.times(a, db));
     case Operation::kDivide:  // (u' - (u / v) v') / v
       return d.over(d.minus(da, d.times(i, db)), b);
     case Operation::kPower: {
@@ -99,10 +103,10 @@ int rule(DerivativeBuilder& d, int i, int da, int db, int dc) {
     case Operation::kMin:  // v < u ? v' : u'
     case Operation::kMax:  // u < v ? v' : u'
       if (da == kZero && db == kZero) return kZero;
-      return d.node(Operation::kIf,
-                    n.op == Operation::kMin ? d.node(Operation::kLess, b, a)
-                                            : d.node(Operation::kLess, a, b),
-                    db == kZero ? d.number(0) : db, da == kZero ? d.number(0) : da);
+      return d.node(
+          Operation::kIf,
+          n.op == Operation::kMin ? d.node(Operation::kLess, b, a) : d.node(Operation::kLess, a, b),
+          db == kZero ? d.number(0) : db, da == kZero ? d.number(0) : da);
     case Operation::kAtan2: {  // (x y' - y x') / (x^2 + y^2), atan2(y, x)
       if (da == kZero && db == kZero) return kZero;
       const int numerator = d.minus(d.times(b, da), d.times(a, db));
@@ -114,34 +118,46 @@ int rule(DerivativeBuilder& d, int i, int da, int db, int dc) {
   if (da == kZero) return kZero;  // the functions of one argument
   const auto one = [&] { return d.number(1); };
   switch (n.op) {
-    case Operation::kSin: return d.times(d.node(Operation::kCos, a), da);
-    case Operation::kCos: return d.negate(d.times(d.node(Operation::kSin, a), da));
-    case Operation::kTan: return d.times(d.node(Operation::kAdd, one(), d.square(i)), da);
+    case Operation::kSin:
+      return d.times(d.node(Operation::kCos, a), da);
+    case Operation::kCos:
+      return d.negate(d.times(d.node(Operation::kSin, a), da));
+    case Operation::kTan:
+      return d.times(d.node(Operation::kAdd, one(), d.square(i)), da);
     case Operation::kAsin:
       return d.over(da, d.node(Operation::kSqrt, d.node(Operation::kSubtract, one(), d.square(a))));
     case Operation::kAcos:
       return d.negate(
           d.over(da, d.node(Operation::kSqrt, d.node(Operation::kSubtract, one(), d.square(a)))));
-    case Operation::kAtan: return d.over(da, d.node(Operation::kAdd, one(), d.square(a)));
-    case Operation::kSinh: return d.times(d.node(Operation::kCosh, a), da);
-    case Operation::kCosh: return d.times(d.node(Operation::kSinh, a), da);
-    case Operation::kTanh: return d.times(d.node(Operation::kSubtract, one(), d.square(i)), da);
+    case Operation::kAtan:
+      return d.over(da, d.node(Operation::kAdd, one(), d.square(a)));
+    case Operation::kSinh:
+      return d.times(d.node(Operation::kCosh, a), da);
+    case Operation::kCosh:
+      return d.times(d.node(Operation::kSinh, a), da);
+    case Operation::kTanh:
+      return d.times(d.node(Operation::kSubtract, one(), d.square(i)), da);
     case Operation::kAsinh:
       return d.over(da, d.node(Operation::kSqrt, d.node(Operation::kAdd, d.square(a), one())));
     case Operation::kAcosh:  // 1 / sqrt((u - 1)(u + 1))
       return d.over(da, d.node(Operation::kSqrt,
                                d.node(Operation::kMultiply, d.node(Operation::kSubtract, a, one()),
                                       d.node(Operation::kAdd, a, one()))));
-    case Operation::kAtanh: return d.over(da, d.node(Operation::kSubtract, one(), d.square(a)));
-    case Operation::kExp: return d.times(i, da);
-    case Operation::kLog: return d.over(da, a);
+    case Operation::kAtanh:
+      return d.over(da, d.node(Operation::kSubtract, one(), d.square(a)));
+    case Operation::kExp:
+      return d.times(i, da);
+    case Operation::kLog:
+      return d.over(da, a);
     case Operation::kLog2:
     case Operation::kLog10: {
       const int base = d.number(n.op == Operation::kLog2 ? 2 : 10);
       return d.over(da, d.node(Operation::kMultiply, a, d.node(Operation::kLog, base)));
     }
-    case Operation::kSqrt: return d.over(da, d.node(Operation::kMultiply, d.number(2), i));
-    case Operation::kAbs: return d.times(d.node(Operation::kSign, a), da);
+    case Operation::kSqrt:
+      return d.over(da, d.node(Operation::kMultiply, d.number(2), i));
+    case Operation::kAbs:
+      return d.times(d.node(Operation::kSign, a), da);
     default:
       return kZero;  // sign, rint, comparisons, && and ||: piecewise constant
   }

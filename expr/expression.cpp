@@ -1,12 +1,11 @@
 // Expression: construction, the double evaluation and the structure queries
 // (<yieldtrack/expr/expression.h>).
-#include <yieldtrack/expr/expression.h>
-
 #include <algorithm>
 #include <array>
 #include <stdexcept>
 
 #include "expr/expression_data.h"
+#include <yieldtrack/expr/expression.h>
 
 namespace yieldtrack {
 
@@ -62,9 +61,9 @@ void check_nodes(const std::vector<ExpressionNode>& nodes, int root, std::size_t
         throw std::invalid_argument("Expression: node " + std::to_string(i) + " (" +
                                     operation_name(n.op) + ") has a wrong argument");
     }
-    if (n.op == Operation::kConstant && (n.constant < 0 || n.constant >= static_cast<int>(constants)))
-      throw std::invalid_argument("Expression: node " + std::to_string(i) +
-                                  " names no constant");
+    if (n.op == Operation::kConstant &&
+        (n.constant < 0 || n.constant >= static_cast<int>(constants)))
+      throw std::invalid_argument("Expression: node " + std::to_string(i) + " names no constant");
   }
 }
 
@@ -88,8 +87,8 @@ const char* operation_name(Operation op) { return kOperations[static_cast<std::s
 int operation_arity(Operation op) { return kOperations[static_cast<std::size_t>(op)].arity; }
 
 Expression::Expression(std::vector<ExpressionNode> nodes, int root, std::string variable,
-                       std::vector<std::string> constant_names,
-                       std::vector<double> constant_values, std::string text) {
+                       std::vector<std::string> constant_names, std::vector<double> constant_values,
+                       std::string text) {
   if (constant_names.size() != constant_values.size())
     throw std::invalid_argument("Expression: as many constant values as names are needed");
   check_nodes(nodes, root, constant_names.size());
@@ -135,9 +134,7 @@ std::vector<int> Expression::nonsmooth_nodes() const {
 
 const std::string& Expression::text() const { return data_->text; }
 const std::string& Expression::variable() const { return data_->variable; }
-const std::vector<std::string>& Expression::constant_names() const {
-  return data_->constant_names;
-}
+const std::vector<std::string>& Expression::constant_names() const { return data_->constant_names; }
 const std::vector<double>& Expression::constant_values() const { return data_->constant_values; }
 std::span<const ExpressionNode> Expression::nodes() const { return data_->nodes; }
 int Expression::root() const { return data_->root; }

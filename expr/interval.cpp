@@ -112,7 +112,6 @@ Interval corners(const Interval& x, const Interval& y, Interval (*at)(double, do
   return result;
 }
 
-
 // f(x) rounded toward -inf (MPFR_RNDD) or +inf (MPFR_RNDU), as a double: MPFR rounds the exact
 // value once into 53 bits in that direction (its exponent range is wider than a double's), and
 // the conversion to a double rounds in the same direction (exact unless subnormal).
@@ -173,8 +172,7 @@ bool may_contain(const Interval& x, double phase, double period) {
 // sin or cos: 1 at pi (max_phase + 2 k), -1 at pi (min_phase + 2 k), monotone in between.
 Interval periodic(MpfrUnary f, const Interval& x, double max_phase, double min_phase) {
   if (has_nan(x)) return Interval::entire();
-  const double lo =
-      may_contain(x, min_phase, 2) ? -1 : std::min(down(f, x.lo), down(f, x.hi));
+  const double lo = may_contain(x, min_phase, 2) ? -1 : std::min(down(f, x.lo), down(f, x.hi));
   const double hi = may_contain(x, max_phase, 2) ? 1 : std::max(up(f, x.lo), up(f, x.hi));
   return make(lo, hi, x.defined);
 }
@@ -278,9 +276,13 @@ Interval exp(const Interval& x) { return increasing(mpfr_exp, x); }
 
 Interval log(const Interval& x) { return x.lo > 0 ? increasing(mpfr_log, x) : Interval::entire(); }
 
-Interval log2(const Interval& x) { return x.lo > 0 ? increasing(mpfr_log2, x) : Interval::entire(); }
+Interval log2(const Interval& x) {
+  return x.lo > 0 ? increasing(mpfr_log2, x) : Interval::entire();
+}
 
-Interval log10(const Interval& x) { return x.lo > 0 ? increasing(mpfr_log10, x) : Interval::entire(); }
+Interval log10(const Interval& x) {
+  return x.lo > 0 ? increasing(mpfr_log10, x) : Interval::entire();
+}
 
 Interval sin(const Interval& x) { return periodic(mpfr_sin, x, 0.5, 1.5); }
 
@@ -306,8 +308,8 @@ Interval atan2(const Interval& y, const Interval& x) {
   // On the cut, [-pi, pi].
   if (has_nan(x) || has_nan(y)) return Interval::entire();
   const bool off_cut = x.lo > 0 || y.lo > 0 || y.hi < 0;
-  const Interval r =
-      off_cut ? corners(y, x, binary_at<mpfr_atan2>) : Interval{-pi_up(), pi_up(), x.defined && y.defined};
+  const Interval r = off_cut ? corners(y, x, binary_at<mpfr_atan2>)
+                             : Interval{-pi_up(), pi_up(), x.defined && y.defined};
   return r;
 }
 
@@ -319,7 +321,9 @@ Interval tanh(const Interval& x) { return increasing(mpfr_tanh, x); }
 
 Interval asinh(const Interval& x) { return increasing(mpfr_asinh, x); }
 
-Interval acosh(const Interval& x) { return x.lo >= 1 ? increasing(mpfr_acosh, x) : Interval::entire(); }
+Interval acosh(const Interval& x) {
+  return x.lo >= 1 ? increasing(mpfr_acosh, x) : Interval::entire();
+}
 
 Interval atanh(const Interval& x) {
   return x.lo > -1 && x.hi < 1 ? increasing(mpfr_atanh, x) : Interval::entire();

@@ -23,45 +23,84 @@ Interval condition(const Interval& c, const Interval& then_value, const Interval
 
 Interval apply(Operation op, const Interval& a, const Interval& b, const Interval& c) {
   switch (op) {
-    case Operation::kNegate: return -a;
-    case Operation::kAdd: return a + b;
-    case Operation::kSubtract: return a - b;
-    case Operation::kMultiply: return a * b;
-    case Operation::kDivide: return a / b;
-    case Operation::kPower: return pow(a, b);
-    case Operation::kLess: return compare(a, b, Comparison::less);
-    case Operation::kLessEqual: return compare(a, b, Comparison::less_equal);
-    case Operation::kGreater: return compare(a, b, Comparison::greater);
-    case Operation::kGreaterEqual: return compare(a, b, Comparison::greater_equal);
-    case Operation::kEqual: return compare(a, b, Comparison::equal);
-    case Operation::kNotEqual: return compare(a, b, Comparison::not_equal);
-    case Operation::kAnd: return logical_and(a, b);
-    case Operation::kOr: return logical_or(a, b);
-    case Operation::kIf: return condition(a, b, c);
-    case Operation::kSin: return sin(a);
-    case Operation::kCos: return cos(a);
-    case Operation::kTan: return tan(a);
-    case Operation::kAsin: return asin(a);
-    case Operation::kAcos: return acos(a);
-    case Operation::kAtan: return atan(a);
-    case Operation::kSinh: return sinh(a);
-    case Operation::kCosh: return cosh(a);
-    case Operation::kTanh: return tanh(a);
-    case Operation::kAsinh: return asinh(a);
-    case Operation::kAcosh: return acosh(a);
-    case Operation::kAtanh: return atanh(a);
-    case Operation::kExp: return exp(a);
-    case Operation::kLog: return log(a);
-    case Operation::kLog2: return log2(a);
-    case Operation::kLog10: return log10(a);
-    case Operation::kSqrt: return sqrt(a);
-    case Operation::kAbs: return abs(a);
-    case Operation::kSign: return sign(a);
-    case Operation::kRint: return rint(a);
-    case Operation::kMin: return min(a, b);
-    case Operation::kMax: return max(a, b);
-    case Operation::kAtan2: return atan2(a, b);
-    default: return Interval::entire();
+    case Operation::kNegate:
+      return -a;
+    case Operation::kAdd:
+      return a + b;
+    case Operation::kSubtract:
+      return a - b;
+    case Operation::kMultiply:
+      return a * b;
+    case Operation::kDivide:
+      return a / b;
+    case Operation::kPower:
+      return pow(a, b);
+    case Operation::kLess:
+      return compare(a, b, Comparison::less);
+    case Operation::kLessEqual:
+      return compare(a, b, Comparison::less_equal);
+    case Operation::kGreater:
+      return compare(a, b, Comparison::greater);
+    case Operation::kGreaterEqual:
+      return compare(a, b, Comparison::greater_equal);
+    case Operation::kEqual:
+      return compare(a, b, Comparison::equal);
+    case Operation::kNotEqual:
+      return compare(a, b, Comparison::not_equal);
+    case Operation::kAnd:
+      return logical_and(a, b);
+    case Operation::kOr:
+      return logical_or(a, b);
+    case Operation::kIf:
+      return condition(a, b, c);
+    case Operation::kSin:
+      return sin(a);
+    case Operation::kCos:
+      return cos(a);
+    case Operation::kTan:
+      return tan(a);
+    case Operation::kAsin:
+      return asin(a);
+    case Operation::kAcos:
+      return acos(a);
+    case Operation::kAtan:
+      return atan(a);
+    case Operation::kSinh:
+      return sinh(a);
+    case Operation::kCosh:
+      return cosh(a);
+    case Operation::kTanh:
+      return tanh(a);
+    case Operation::kAsinh:
+      return asinh(a);
+    case Operation::kAcosh:
+      return acosh(a);
+    case Operation::kAtanh:
+      return atanh(a);
+    case Operation::kExp:
+      return exp(a);
+    case Operation::kLog:
+      return log(a);
+    case Operation::kLog2:
+      return log2(a);
+    case Operation::kLog10:
+      return log10(a);
+    case Operation::kSqrt:
+      return sqrt(a);
+    case Operation::kAbs:
+      return abs(a);
+    case Operation::kSign:
+      return sign(a);
+    case Operation::kRint:
+      return rint(a);
+    case Operation::kMin:
+      return min(a, b);
+    case Operation::kMax:
+      return max(a, b);
+    case Operation::kAtan2:
+      return atan2(a, b);
+    default:
+      return Interval::entire();
   }
 }
 
@@ -91,8 +130,8 @@ void enclose_into(const Expression& e, const std::vector<int>& order, const Inte
         v[i] = n.enclosure;
         break;
       case Operation::kConstant:
-        v[i] = box.empty() ? Interval::point(e.constant_values()[n.constant])
-                           : constants[n.constant];
+        v[i] =
+            box.empty() ? Interval::point(e.constant_values()[n.constant]) : constants[n.constant];
         break;
       case Operation::kVariable:
         v[i] = x;

@@ -1,13 +1,13 @@
 // The formula parser: recursive descent over the grammar in
 // <yieldtrack/expr/parser.h>, building the nodes bottom-up (arguments first).
-#include <yieldtrack/expr/parser.h>
-
 #include <mpfr.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
 #include <numbers>
+
+#include <yieldtrack/expr/parser.h>
 
 namespace yieldtrack {
 
@@ -23,19 +23,32 @@ struct FunctionName {
 constexpr Operation kSum = Operation::kAdd;
 
 const FunctionName kFunctions[] = {
-    {"sin", Operation::kSin, 1},     {"cos", Operation::kCos, 1},
-    {"tan", Operation::kTan, 1},     {"asin", Operation::kAsin, 1},
-    {"acos", Operation::kAcos, 1},   {"atan", Operation::kAtan, 1},
-    {"sinh", Operation::kSinh, 1},   {"cosh", Operation::kCosh, 1},
-    {"tanh", Operation::kTanh, 1},   {"asinh", Operation::kAsinh, 1},
-    {"acosh", Operation::kAcosh, 1}, {"atanh", Operation::kAtanh, 1},
-    {"exp", Operation::kExp, 1},     {"log", Operation::kLog, 1},
-    {"ln", Operation::kLog, 1},      {"log2", Operation::kLog2, 1},
-    {"log10", Operation::kLog10, 1}, {"sqrt", Operation::kSqrt, 1},
-    {"abs", Operation::kAbs, 1},     {"sign", Operation::kSign, 1},
-    {"rint", Operation::kRint, 1},   {"atan2", Operation::kAtan2, 2},
-    {"min", Operation::kMin, -1},    {"max", Operation::kMax, -1},
-    {"sum", kSum, -1},               {"avg", Operation::kDivide, -1},
+    {"sin", Operation::kSin, 1},
+    {"cos", Operation::kCos, 1},
+    {"tan", Operation::kTan, 1},
+    {"asin", Operation::kAsin, 1},
+    {"acos", Operation::kAcos, 1},
+    {"atan", Operation::kAtan, 1},
+    {"sinh", Operation::kSinh, 1},
+    {"cosh", Operation::kCosh, 1},
+    {"tanh", Operation::kTanh, 1},
+    {"asinh", Operation::kAsinh, 1},
+    {"acosh", Operation::kAcosh, 1},
+    {"atanh", Operation::kAtanh, 1},
+    {"exp", Operation::kExp, 1},
+    {"log", Operation::kLog, 1},
+    {"ln", Operation::kLog, 1},
+    {"log2", Operation::kLog2, 1},
+    {"log10", Operation::kLog10, 1},
+    {"sqrt", Operation::kSqrt, 1},
+    {"abs", Operation::kAbs, 1},
+    {"sign", Operation::kSign, 1},
+    {"rint", Operation::kRint, 1},
+    {"atan2", Operation::kAtan2, 2},
+    {"min", Operation::kMin, -1},
+    {"max", Operation::kMax, -1},
+    {"sum", kSum, -1},
+    {"avg", Operation::kDivide, -1},
 };
 
 const FunctionName* find_function(const std::string& name) {
@@ -103,13 +116,20 @@ class Parser {
     int left = sum();
     for (;;) {
       Operation op;
-      if (accept("<=")) op = Operation::kLessEqual;
-      else if (accept(">=")) op = Operation::kGreaterEqual;
-      else if (accept("==")) op = Operation::kEqual;
-      else if (accept("!=")) op = Operation::kNotEqual;
-      else if (accept("<")) op = Operation::kLess;
-      else if (accept(">")) op = Operation::kGreater;
-      else return left;
+      if (accept("<="))
+        op = Operation::kLessEqual;
+      else if (accept(">="))
+        op = Operation::kGreaterEqual;
+      else if (accept("=="))
+        op = Operation::kEqual;
+      else if (accept("!="))
+        op = Operation::kNotEqual;
+      else if (accept("<"))
+        op = Operation::kLess;
+      else if (accept(">"))
+        op = Operation::kGreater;
+      else
+        return left;
       left = node(op, left, sum());
     }
   }
@@ -117,18 +137,24 @@ class Parser {
   int sum() {
     int left = product();
     for (;;) {
-      if (accept("+")) left = node(Operation::kAdd, left, product());
-      else if (accept("-")) left = node(Operation::kSubtract, left, product());
-      else return left;
+      if (accept("+"))
+        left = node(Operation::kAdd, left, product());
+      else if (accept("-"))
+        left = node(Operation::kSubtract, left, product());
+      else
+        return left;
     }
   }
 
   int product() {
     int left = signed_power();
     for (;;) {
-      if (accept("*")) left = node(Operation::kMultiply, left, signed_power());
-      else if (accept("/")) left = node(Operation::kDivide, left, signed_power());
-      else return left;
+      if (accept("*"))
+        left = node(Operation::kMultiply, left, signed_power());
+      else if (accept("/"))
+        left = node(Operation::kDivide, left, signed_power());
+      else
+        return left;
     }
   }
 
@@ -187,8 +213,8 @@ class Parser {
 
   int name() {
     const std::size_t start = position_;
-    while (!at_end() && (std::isalnum(static_cast<unsigned char>(text_[position_])) ||
-                         text_[position_] == '_'))
+    while (!at_end() &&
+           (std::isalnum(static_cast<unsigned char>(text_[position_])) || text_[position_] == '_'))
       ++position_;
     const std::string word = text_.substr(start, position_ - start);
     skip_space();
@@ -197,7 +223,8 @@ class Parser {
       if (!call) fail("expected '(' after the function " + word);
       return function(*f, start);
     }
-    if (call) fail_at(start, "'" + word + "' is not a function (functions: " + function_list() + ")");
+    if (call)
+      fail_at(start, "'" + word + "' is not a function (functions: " + function_list() + ")");
     return leaf(word);
   }
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -12,8 +13,7 @@ namespace yieldtrack {
 
 namespace {
 
-constexpr std::size_t kBlock = 64;             // points per pass of an array evaluation
-constexpr std::uint32_t kStackRegisters = 48;  // registers kept on the stack (48 x 64 doubles)
+constexpr std::size_t kBlock = 64;  // points per pass of an array evaluation
 
 bool is_leaf(Operation op) {
   return op == Operation::kNumber || op == Operation::kConstant || op == Operation::kVariable;
@@ -52,7 +52,6 @@ Tape::Tape(std::span<const ExpressionNode> nodes, std::span<const int> order,
   // per instruction.
   std::vector<std::uint32_t> reg(nodes.size(), UINT32_MAX);
   leaves_.push_back(0.0);  // register 0: the variable
-  variable_ = 0;
   const auto leaf = [&](int i) {
     if (reg[i] != UINT32_MAX) return;
     if (nodes[i].op == Operation::kVariable) {
@@ -62,24 +61,67 @@ Tape::Tape(std::span<const ExpressionNode> nodes, std::span<const int> order,
     reg[i] = static_cast<std::uint32_t>(leaves_.size());
     leaves_.push_back(folded[i]);
   };
+  // + - * / with one constant operand, and x^2, take the constant into the instruction.
+  const auto immediate = [&](const ExpressionNode& n) {
+    switch (n.op) {
+      case Operation::kAdd:
+      case Operation::kSubtract:
+      case Operation::kMultiply:
+      case Operation::kDivide:
+        return varying[n.arg[0]] != varying[n.arg[1]];
+      case Operation::kPower:
+        return varying[n.arg[0]] && !varying[n.arg[1]] && folded[n.arg[1]] == 2;
+      default:
+        return false;
+    }
+  };
   for (const int i : order) {
     if (!varying[i] || is_leaf(nodes[i].op)) continue;
-    for (int k = 0; k < 3 && nodes[i].arg[k] >= 0; ++k)
-      if (!varying[nodes[i].arg[k]] || nodes[nodes[i].arg[k]].op == Operation::kVariable)
-        leaf(nodes[i].arg[k]);
+    for (int k = 0; k < 3 && nodes[i].arg[k] >= 0; ++k) {
+      const int a = nodes[i].arg[k];
+      if (nodes[a].op == Operation::kVariable || (!varying[a] && !immediate(nodes[i]))) leaf(a);
+    }
   }
   if (!varying[root] || nodes[root].op == Operation::kVariable) leaf(root);
+  const auto immediate_kind = [](Operation op, bool constant_left) {
+    switch (op) {
+      case Operation::kAdd:
+        return Kind::kAddImmediate;
+      case Operation::kSubtract:
+        return constant_left ? Kind::kImmediateSubtract : Kind::kSubtractImmediate;
+      case Operation::kMultiply:
+        return Kind::kMultiplyImmediate;
+      case Operation::kDivide:
+        return constant_left ? Kind::kImmediateDivide : Kind::kDivideImmediate;
+      default:
+        return Kind::kSquare;
+    }
+  };
   std::uint32_t next = static_cast<std::uint32_t>(leaves_.size());
   for (const int i : order) {
     const ExpressionNode& n = nodes[i];
     if (!varying[i] || is_leaf(n.op)) continue;
-    Step s{n.op, next, 0, 0, 0};
-    s.a = reg[n.arg[0]];
-    s.b = n.arg[1] >= 0 ? reg[n.arg[1]] : s.a;
-    s.c = n.arg[2] >= 0 ? reg[n.arg[2]] : s.a;
-    // x^2 as x * x (the same double), so that the inner loop stays a product.
-    if (n.op == Operation::kPower && !varying[n.arg[1]] && folded[n.arg[1]] == 2)
-      s = Step{Operation::kMultiply, next, s.a, s.a, s.a};
+    Step s{static_cast<std::uint8_t>(n.op), next, 0, 0, 0, 0.0};
+    if (immediate(n)) {
+      const bool left = !varying[n.arg[0]];  // the constant is the left operand
+      s.a = s.b = s.c = reg[n.arg[left ? 1 : 0]];
+      s.immediate = folded[n.arg[left ? 0 : 1]];
+      s.kind = static_cast<std::uint8_t>(immediate_kind(n.op, left));
+    } else {
+      s.a = reg[n.arg[0]];
+      s.b = n.arg[1] >= 0 ? reg[n.arg[1]] : s.a;
+      s.c = n.arg[2] >= 0 ? reg[n.arg[2]] : s.a;
+    }
+    // The same instruction on the same registers (2*pi*a twice) is computed once.
+    const auto same = std::find_if(steps_.begin(), steps_.end(), [&](const Step& t) {
+      return t.kind == s.kind && t.a == s.a && t.b == s.b && t.c == s.c &&
+             std::memcmp(&t.immediate, &s.immediate, sizeof(double)) == 0;
+    });
+    if (same != steps_.end()) {
+      reg[i] = same->out;
+      continue;
+    }
+    s.out = next;
     reg[i] = next++;
     steps_.push_back(s);
   }
@@ -87,19 +129,9 @@ Tape::Tape(std::span<const ExpressionNode> nodes, std::span<const int> order,
   registers_ = next;
 }
 
-double Tape::operator()(double x) const {
-  const auto run = [&](double* r) {
-    std::copy(leaves_.begin(), leaves_.end(), r);
-    r[variable_] = x;
-    for (const Step& s : steps_) r[s.out] = scalar::apply(s.op, r[s.a], r[s.b], r[s.c]);
-    return r[result_];
-  };
-  if (registers_ <= kStackRegisters * 8) {
-    std::array<double, kStackRegisters * 8> r;
-    return run(r.data());
-  }
+double Tape::run_on_heap(double x) const {
   std::vector<double> r(registers_);
-  return run(r.data());
+  return run(x, r.data());
 }
 
 // One block of at most kBlock points: r[register * kBlock + lane].
@@ -113,27 +145,50 @@ void Tape::run_block(Scratch& r, std::span<const double> x, std::span<double> va
     const double* a = &r[s.a * kBlock];
     const double* b = &r[s.b * kBlock];
     const double* c = &r[s.c * kBlock];
-    switch (s.op) {
-      case Operation::kAdd:
+    const double k = s.immediate;
+    switch (s.kind) {
+      case static_cast<std::uint8_t>(Kind::kAddImmediate):
+        for (std::size_t i = 0; i < n; ++i) out[i] = a[i] + k;
+        break;
+      case static_cast<std::uint8_t>(Kind::kSubtractImmediate):
+        for (std::size_t i = 0; i < n; ++i) out[i] = a[i] - k;
+        break;
+      case static_cast<std::uint8_t>(Kind::kImmediateSubtract):
+        for (std::size_t i = 0; i < n; ++i) out[i] = k - a[i];
+        break;
+      case static_cast<std::uint8_t>(Kind::kMultiplyImmediate):
+        for (std::size_t i = 0; i < n; ++i) out[i] = a[i] * k;
+        break;
+      case static_cast<std::uint8_t>(Kind::kDivideImmediate):
+        for (std::size_t i = 0; i < n; ++i) out[i] = a[i] / k;
+        break;
+      case static_cast<std::uint8_t>(Kind::kImmediateDivide):
+        for (std::size_t i = 0; i < n; ++i) out[i] = k / a[i];
+        break;
+      case static_cast<std::uint8_t>(Kind::kSquare):
+        for (std::size_t i = 0; i < n; ++i) out[i] = a[i] * a[i];
+        break;
+      case static_cast<std::uint8_t>(Operation::kAdd):
         for (std::size_t i = 0; i < n; ++i) out[i] = a[i] + b[i];
         break;
-      case Operation::kSubtract:
+      case static_cast<std::uint8_t>(Operation::kSubtract):
         for (std::size_t i = 0; i < n; ++i) out[i] = a[i] - b[i];
         break;
-      case Operation::kMultiply:
+      case static_cast<std::uint8_t>(Operation::kMultiply):
         for (std::size_t i = 0; i < n; ++i) out[i] = a[i] * b[i];
         break;
-      case Operation::kDivide:
+      case static_cast<std::uint8_t>(Operation::kDivide):
         for (std::size_t i = 0; i < n; ++i) out[i] = a[i] / b[i];
         break;
-      case Operation::kNegate:
+      case static_cast<std::uint8_t>(Operation::kNegate):
         for (std::size_t i = 0; i < n; ++i) out[i] = -a[i];
         break;
-      case Operation::kExp:
+      case static_cast<std::uint8_t>(Operation::kExp):
         for (std::size_t i = 0; i < n; ++i) out[i] = std::exp(a[i]);
         break;
       default:
-        for (std::size_t i = 0; i < n; ++i) out[i] = scalar::apply(s.op, a[i], b[i], c[i]);
+        for (std::size_t i = 0; i < n; ++i)
+          out[i] = scalar::apply(static_cast<Operation>(s.kind), a[i], b[i], c[i]);
     }
   }
   std::copy_n(&r[result_ * kBlock], n, values.begin());
@@ -150,8 +205,8 @@ void Tape::evaluate(std::span<const double> x, std::span<double> values) const {
       run_block(r, x.subspan(first, n), values.subspan(first, n));
     }
   };
-  if (registers_ <= kStackRegisters) {
-    std::array<double, kStackRegisters * kBlock> r;
+  if (registers_ <= Tape::kStackRegisters) {
+    std::array<double, Tape::kStackRegisters * kBlock> r;
     blocks(r);
   } else {
     std::vector<double> r(static_cast<std::size_t>(registers_) * kBlock);

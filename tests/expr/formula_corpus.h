@@ -23,7 +23,8 @@ inline std::vector<std::string> repository_formulas(const std::string& root) {
     std::vector<int> groups;  // the groups that hold formulas
   };
   static const Pattern patterns[] = {
-      {std::regex(R"rx("(mortality|birth_kernel|output_weight|initial_profile|formula|y|derivative|weight|demand|x0)"\s*:\s*"([^"\\]*)")rx"),
+      {std::regex(
+           R"rx("(mortality|birth_kernel|output_weight|initial_profile|formula|y|derivative|weight|demand|x0)"\s*:\s*"([^"\\]*)")rx"),
        {2}},
       {std::regex(R"rx(formula\(\s*"([^"\\]*)")rx"), {1}},
       {std::regex(R"rx(make_formula_reference\(\s*"([^"\\]*)",\s*"([^"\\]*)")rx"), {1, 2}},
@@ -33,7 +34,8 @@ inline std::vector<std::string> repository_formulas(const std::string& root) {
   for (const char* folder : {"examples", "docs", "python", "tests", "README.md"}) {
     const std::filesystem::path base = std::filesystem::path(root) / folder;
     std::vector<std::filesystem::path> files;
-    if (std::filesystem::is_regular_file(base)) files.push_back(base);
+    if (std::filesystem::is_regular_file(base))
+      files.push_back(base);
     else if (std::filesystem::is_directory(base))
       for (const auto& entry : std::filesystem::recursive_directory_iterator(base))
         if (entry.is_regular_file()) files.push_back(entry.path());
@@ -77,9 +79,9 @@ class RandomFormulas {
       case 5:
         return next(depth - 1) + spaced("?") + next(depth - 1) + spaced(":") + next(depth - 1);
       case 6: {
-        static const char* unary[] = {"sin", "cos", "exp", "log", "ln", "sqrt", "abs", "sign",
-                                      "rint", "tanh", "atan", "log2", "log10", "sinh", "cosh",
-                                      "tan", "asin", "acos"};
+        static const char* unary[] = {"sin",   "cos",  "exp",  "log",  "ln",   "sqrt",
+                                      "abs",   "sign", "rint", "tanh", "atan", "log2",
+                                      "log10", "sinh", "cosh", "tan",  "asin", "acos"};
         return std::string(unary[below(18)]) + "(" + next(depth - 1) + ")";
       }
       case 7: {
@@ -97,7 +99,8 @@ class RandomFormulas {
   int below(int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng_); }
   std::string spaced(const std::string& op) { return below(2) ? op : " " + op + " "; }
   std::string binary() {
-    static const char* ops[] = {"+", "-", "*", "/", "^", "<", "<=", ">", ">=", "==", "!=", "&&", "||"};
+    static const char* ops[] = {
+        "+", "-", "*", "/", "^", "<", "<=", ">", ">=", "==", "!=", "&&", "||"};
     const int k = below(20);
     return ops[k < 13 ? k : k % 5];  // + - * / ^ more often
   }

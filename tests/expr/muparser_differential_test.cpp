@@ -1,8 +1,8 @@
 // The formula language against muparser 2.3.3, the parser it replaces, with
 // yieldtrack's set-up of muparser (pi and the constants defined, unary signs
 // as infix operators; for the random formulas its optimizer off, which folds
-// 0.5 || 0 to 0 by casting to int where the evaluation gives 1): every formula of the repository and 3000 seeded random
-// formulas are accepted or rejected alike and have the same values at four
+// 0.5 || 0 to 0 by casting to int where the evaluation gives 1): every formula of the repository
+// and 3000 seeded random formulas are accepted or rejected alike and have the same values at four
 // points (repository formulas to 1 ulp, random ones to 1e-9 relative: they
 // differ only where muparser's constant folding or x^3 = x*x*x rounds
 // differently; a different precedence changes values by far more). With
@@ -148,7 +148,8 @@ TEST(MuparserDifferential, RepositoryFormulasHaveMuparsersValues) {
   std::FILE* record = record_file();
   for (const std::string& f : formulas) compare(f, true, tally, record);
   if (record) std::fclose(record);
-  EXPECT_EQ(tally.failed, 0) << tally.failed << " of " << tally.values << ", first: " << tally.first;
+  EXPECT_EQ(tally.failed, 0) << tally.failed << " of " << tally.values
+                             << ", first: " << tally.first;
   EXPECT_GE(tally.cases, 60);
 }
 
@@ -158,7 +159,8 @@ TEST(MuparserDifferential, RandomFormulasHaveMuparsersPrecedence) {
   std::FILE* record = record_file();
   for (int i = 0; i < 3000; ++i) compare(random.next(), false, tally, record);
   if (record) std::fclose(record);
-  EXPECT_EQ(tally.failed, 0) << tally.failed << " of " << tally.values << ", first: " << tally.first;
+  EXPECT_EQ(tally.failed, 0) << tally.failed << " of " << tally.values
+                             << ", first: " << tally.first;
   EXPECT_GE(tally.accepted, 4000);
 }
 

@@ -52,11 +52,47 @@
 namespace yieldtrack {
 
 enum class Operation : std::uint8_t {
-  kNumber, kConstant, kVariable,
-  kNegate, kAdd, kSubtract, kMultiply, kDivide, kPower,
-  kLess, kLessEqual, kGreater, kGreaterEqual, kEqual, kNotEqual, kAnd, kOr, kIf,
-  kSin, kCos, kTan, kAsin, kAcos, kAtan, kSinh, kCosh, kTanh, kAsinh, kAcosh, kAtanh,
-  kExp, kLog, kLog2, kLog10, kSqrt, kAbs, kSign, kRint, kMin, kMax, kAtan2,
+  kNumber,
+  kConstant,
+  kVariable,
+  kNegate,
+  kAdd,
+  kSubtract,
+  kMultiply,
+  kDivide,
+  kPower,
+  kLess,
+  kLessEqual,
+  kGreater,
+  kGreaterEqual,
+  kEqual,
+  kNotEqual,
+  kAnd,
+  kOr,
+  kIf,
+  kSin,
+  kCos,
+  kTan,
+  kAsin,
+  kAcos,
+  kAtan,
+  kSinh,
+  kCosh,
+  kTanh,
+  kAsinh,
+  kAcosh,
+  kAtanh,
+  kExp,
+  kLog,
+  kLog2,
+  kLog10,
+  kSqrt,
+  kAbs,
+  kSign,
+  kRint,
+  kMin,
+  kMax,
+  kAtan2,
   kCount
 };
 
@@ -76,14 +112,15 @@ struct ExpressionNode {
 using ConstantIntervals = std::map<std::string, Interval>;
 
 struct Breakpoint {
-  double at = 0;         // the middle of [lo, hi]
+  double at = 0;          // the middle of [lo, hi]
   double lo = 0, hi = 0;  // the switch lies in [lo, hi] (width <= tolerance)
-  bool jump = false;     // proven discontinuous there; false: a kink (no jump found)
+  bool jump = false;      // proven discontinuous there; false: a kink (no jump found)
 };
 
 struct BreakpointOptions {
-  double tolerance = 1e-12;  // the width of the cell a breakpoint is located in, relative to max(1, |x|)
-  int budget = 200000;       // interval evaluations at most
+  double tolerance =
+      1e-12;            // the width of the cell a breakpoint is located in, relative to max(1, |x|)
+  int budget = 200000;  // interval evaluations at most
 };
 
 struct BreakpointSearch {
