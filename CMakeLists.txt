@@ -88,7 +88,6 @@ if(YIELDTRACK_TSAN)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(muparser REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -125,7 +124,7 @@ yieldtrack_library(yieldtrack_expr expr)
 target_link_libraries(yieldtrack_expr PRIVATE PkgConfig::MPFR)
 yieldtrack_library(yieldtrack_model model)
 target_link_libraries(yieldtrack_model PUBLIC yieldtrack_expr Eigen3::Eigen ${CMAKE_DL_LIBS}
-                      PRIVATE muparser::muparser Boost::headers)
+                      PRIVATE Boost::headers)
 
 # Ipopt (with MUMPS, BLAS, LAPACK) and PLplot live in modules opened at first
 # use (include/yieldtrack/model/module_loader.h): a command that neither plans
@@ -359,8 +358,6 @@ if(YIELDTRACK_BUILD_BENCH)
       YIELDTRACK_HAVE_MPI=$<BOOL:${YIELDTRACK_HAVE_MPI}> YIELDTRACK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
     add_dependencies(${bench_name} yieldtrack_cli)
   endforeach()
-  # bench_formula compares the formula tape with muparser, the parser it replaces.
-  target_link_libraries(bench_formula PRIVATE muparser::muparser)
   # The process floor of bench_process: a main that returns at once, linked
   # with the CLI's other objects so that it loads the same shared libraries and
   # relocates the same code as yieldtrack (scripts/bench compares the lists).
@@ -385,7 +382,7 @@ endif()
 # package, so that a consumer writes
 #   find_package(yieldtrack REQUIRED)
 #   target_link_libraries(app PRIVATE yieldtrack::yieldtrack)
-# The libraries are static by default; their private dependencies (muparser,
+# The libraries are static by default; their private dependencies (MPFR,
 # NLopt, Boost headers) are found again by yieldtrackConfig.cmake because a
 # static library's consumer links them. Ipopt, PLplot and MPI are linked only
 # into the modules lib/yieldtrack/libyieldtrack_{ipopt,plplot,mpi}.so, opened at
@@ -415,10 +412,10 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/yieldtrackConfig.cmake.in [=[
 include(CMakeFindDependencyMacro)
 find_dependency(Eigen3 3.4 NO_MODULE)
 find_dependency(nlohmann_json 3.10)
-find_dependency(muparser)
 find_dependency(NLopt)
 find_dependency(Boost 1.74)
 find_dependency(PkgConfig)
+pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 include(${CMAKE_CURRENT_LIST_DIR}/yieldtrackTargets.cmake)
 check_required_components(yieldtrack)
 ]=])
@@ -445,9 +442,9 @@ if(YIELDTRACK_BUILD_TESTS AND TARGET test_study)
   target_link_libraries(test_study PRIVATE SQLite::SQLite3)
   target_link_libraries(test_cli PRIVATE SQLite::SQLite3)
 endif()
-# Test-only: the formula language is compared with muparser, the parser it replaces.
+# Test-only: the formula tests compute reference values with MPFR.
 if(YIELDTRACK_BUILD_TESTS AND TARGET test_expr)
-  target_link_libraries(test_expr PRIVATE muparser::muparser)
+  target_link_libraries(test_expr PRIVATE PkgConfig::MPFR)
 endif()
 # Test-only: the report tests decode the PNG that rsvg-convert renders, with zlib.
 find_package(ZLIB)

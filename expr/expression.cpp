@@ -104,6 +104,15 @@ Expression::Expression(std::vector<ExpressionNode> nodes, int root, std::string 
   data_ = std::move(data);
 }
 
+Expression Expression::with_constants(const std::map<std::string, double>& values) const {
+  std::vector<double> constants = data_->constant_values;
+  for (std::size_t i = 0; i < constants.size(); ++i)
+    if (const auto it = values.find(data_->constant_names[i]); it != values.end())
+      constants[i] = it->second;
+  return Expression(data_->nodes, data_->root, data_->variable, data_->constant_names,
+                    std::move(constants), data_->text);
+}
+
 double Expression::operator()(double x) const { return data_->tape(x); }
 
 void Expression::evaluate(std::span<const double> x, std::span<double> values) const {

@@ -1,69 +1,22 @@
-// AgeFunction: muparser formulas, piecewise linear tables and callables.
-#include <muParser.h>
-
+// AgeFunction: formulas (one compiled expression tree each), piecewise
+// linear tables and callables.
 #include <algorithm>
-#include <charconv>
 #include <cmath>
-#include <deque>
-#include <numbers>
 #include <optional>
 #include <stdexcept>
 
-#include "model/formula_enclosure.h"
-#include "model/formula_parser.h"
+#include <yieldtrack/expr/parser.h>
 #include <yieldtrack/model/age_function.h>
 #include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/number_text.h>
 
 namespace yieldtrack {
 
-namespace {
-
-// The names muparser met that are not constants, in its one pass over the
-// text: the variable gets its slot (so the formula uses it), every other name
-// a dummy slot so that parsing can continue and each undefined name is
-// reported at once.
-struct NamesMet {
-  const std::string& variable;
-  double* variable_slot;
-  bool uses_variable = false;
-  std::vector<std::string> undefined;
-  std::deque<double> slots;
-};
-
-double* slot_for_name(const char* name, void* user_data) {
-  auto* met = static_cast<NamesMet*>(user_data);
-  if (name == met->variable) {
-    met->uses_variable = true;
-    return met->variable_slot;
-  }
-  met->undefined.emplace_back(name);
-  met->slots.push_back(0.0);
-  return &met->slots.back();
-}
-
-std::string parser_message(const mu::Parser::exception_type& error) {
-  std::string message = error.GetMsg();
-  if (message.find("position") == std::string::npos && error.GetPos() >= 0)
-    message += " (at position " + std::to_string(error.GetPos()) + ")";
-  return message;
-}
-
-std::string known_names(const Constants& constants, const std::string& variable) {
-  std::string known = variable + ", pi";
-  for (const auto& [name, value] : constants) known += ", " + name;
-  return known;
-}
-
-}  // namespace
-
 struct AgeFunction::Impl {
   enum class Kind { kFormula, kTable, kConstant, kCallable } kind = Kind::kConstant;
-  // Formula: its source only. Each thread evaluates it with a parser of its
-  // own (model/formula_parser.h), so nothing mutable is shared. Impl objects
-  // are always made by make_shared (the parser cache relies on it).
-  FormulaSource source;
-  std::vector<double> x, y;  // table
-  double value = 0.0;        // constant (also a formula that does not use the variable)
+  std::optional<Expression> tree;  // formula
+  std::vector<double> x, y;        // table
+  double value = 0.0;              // constant
   std::function<double(double)> function;
   Enclosure enclosure;  // callable, optional
   std::vector<double> breakpoints;
@@ -76,24 +29,10 @@ bool blank(const std::string& text) {
   return text.find_first_not_of(" \t\n\r") == std::string::npos;
 }
 
-std::string trimmed(const std::string& text) {
-  const auto first = text.find_first_not_of(" \t\n\r");
-  const auto last = text.find_last_not_of(" \t\n\r");
-  return text.substr(first, last - first + 1);
-}
-
-// The value of a formula that is a plain number or a constant's name, found
-// without building a parser (a closed loop builds dozens of such functions).
-std::optional<double> literal_value(const std::string& expression, const Constants& constants) {
-  const std::string text = trimmed(expression);
-  if (text == "pi") return std::numbers::pi;
-  if (auto it = constants.find(text); it != constants.end()) return it->second;
-  if (text.find_first_not_of("0123456789.eE-") != std::string::npos) return std::nullopt;
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
-    return std::nullopt;
-  return value;
+std::string known_names(const Constants& constants, const std::string& variable) {
+  std::string known = variable + ", pi";
+  for (const auto& [name, value] : constants) known += ", " + name;
+  return known;
 }
 
 void check_constant_names(const Constants& constants, const std::string& variable,
@@ -103,34 +42,20 @@ void check_constant_names(const Constants& constants, const std::string& variabl
       throw InputError(field, name, "a constant may not be named like the variable " + variable);
 }
 
-// Parses the formula once, reporting syntax errors (with their position), all
-// undefined names at once and evaluation errors as InputError; tells whether it
-// uses the variable. The variable is left undefined until muparser meets it
-// (its name factory then defines it), so the one parse that compiles the
-// formula also answers that (muparser's GetUsedVar would parse it again).
-std::unique_ptr<FormulaParser> validated_parser(const FormulaSource& source,
-                                                const std::string& field, bool& uses_variable) {
-  const std::string quoted = "\"" + source.expression + "\"";
-  std::unique_ptr<FormulaParser> compiled = build_parser(source);
-  NamesMet met{source.variable, &compiled->variable, false, {}, {}};
+// The formula's tree; syntax errors (column, what was expected) and all undefined names at
+// once as InputError.
+Expression parsed(const std::string& expression, const Constants& constants,
+                  const std::string& field, const std::string& variable) {
+  const std::string quoted = "\"" + expression + "\"";
   try {
-    compiled->parser.RemoveVar(source.variable);
-    compiled->parser.SetVarFactory(slot_for_name, &met);
-    compiled->eval(0.0);  // parses it all
-  } catch (const mu::Parser::exception_type& error) {
-    throw InputError(field, quoted, "the formula does not parse: " + parser_message(error));
-  }
-  if (!met.undefined.empty()) {
-    std::string list;
-    for (const auto& name : met.undefined) list += (list.empty() ? "'" : ", '") + name + "'";
+    return parse_expression(expression, variable, constants);
+  } catch (const ParseError& error) {
+    throw InputError(field, quoted, error.what());
+  } catch (const UndefinedNamesError& error) {
     throw InputError(field, quoted,
-                     "undefined name(s) " + list + "; known names are " +
-                         known_names(source.constants, source.variable) +
-                         " (define constants in \"constants\")");
+                     std::string(error.what()) + "; known names are " +
+                         known_names(constants, variable) + " (define constants in \"constants\")");
   }
-  compiled->parser.SetVarFactory(nullptr, nullptr);
-  uses_variable = met.uses_variable;
-  return compiled;
 }
 
 }  // namespace
@@ -144,25 +69,15 @@ AgeFunction AgeFunction::formula(const std::string& expression, const Constants&
   if (blank(expression))
     throw InputError(field, "\"" + expression + "\"", "a formula in " + variable + " is required");
   check_constant_names(constants, variable, field);
+  return AgeFunction::expression(parsed(expression, constants, field, variable));
+}
+
+AgeFunction AgeFunction::expression(Expression tree) {
   auto impl = std::make_shared<Impl>();
-  impl->description = expression;
-  if (const std::optional<double> value = literal_value(expression, constants)) {
-    impl->kind = Impl::Kind::kConstant;
-    impl->value = *value;
-    return AgeFunction(std::shared_ptr<const Impl>(std::move(impl)));
-  }
-  impl->source = {expression, constants, variable};
-  bool uses_variable = false;
-  std::unique_ptr<FormulaParser> compiled = validated_parser(impl->source, field, uses_variable);
-  if (!uses_variable) {  // a constant expression
-    impl->kind = Impl::Kind::kConstant;
-    impl->value = compiled->parser.Eval();
-    return AgeFunction(std::shared_ptr<const Impl>(std::move(impl)));
-  }
   impl->kind = Impl::Kind::kFormula;
-  std::shared_ptr<const Impl> shared(std::move(impl));
-  adopt_thread_parser(shared, std::move(compiled));
-  return AgeFunction(std::move(shared));
+  impl->description = tree.text();
+  impl->tree = std::move(tree);
+  return AgeFunction(std::shared_ptr<const Impl>(std::move(impl)));
 }
 
 AgeFunction AgeFunction::table(std::vector<double> abscissae, std::vector<double> values,
@@ -219,7 +134,7 @@ double AgeFunction::operator()(double x) const {
   const Impl& f = *impl_;
   switch (f.kind) {
     case Impl::Kind::kFormula:
-      return thread_parser(impl_, f.source).eval(x);
+      return (*f.tree)(x);
     case Impl::Kind::kTable: {
       if (x <= f.x.front()) return f.y.front();
       if (x >= f.x.back()) return f.y.back();
@@ -243,11 +158,9 @@ void AgeFunction::evaluate(std::span<const double> x, std::span<double> values) 
                                 " values");
   const Impl& f = *impl_;
   switch (f.kind) {
-    case Impl::Kind::kFormula: {
-      FormulaParser& parser = thread_parser(impl_, f.source);
-      for (std::size_t i = 0; i < x.size(); ++i) values[i] = parser.eval(x[i]);
+    case Impl::Kind::kFormula:
+      f.tree->evaluate(x, values);
       return;
-    }
     case Impl::Kind::kConstant:
       std::fill(values.begin(), values.end(), f.value);
       return;
@@ -288,7 +201,7 @@ std::optional<Interval> AgeFunction::enclose(double from, double to) const {
   const Impl& f = *impl_;
   switch (f.kind) {
     case Impl::Kind::kFormula:
-      return enclose_formula(thread_parser(impl_, f.source), {from, to, true});
+      return f.tree->enclose({from, to});
     case Impl::Kind::kTable:
       return table_enclosure(f.x, f.y, from, to);
     case Impl::Kind::kConstant:
@@ -300,6 +213,33 @@ std::optional<Interval> AgeFunction::enclose(double from, double to) const {
 }
 
 const std::vector<double>& AgeFunction::breakpoints() const { return impl_->breakpoints; }
+
+std::vector<double> AgeFunction::breakpoints(double lo, double hi) const {
+  std::vector<double> points;
+  for (const double b : impl_->breakpoints)
+    if (b > lo && b < hi) points.push_back(b);
+  if (impl_->tree)
+    for (const Breakpoint& b : impl_->tree->breakpoints(lo, hi).points) points.push_back(b.at);
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  return points;
+}
+
+std::vector<Breakpoint> AgeFunction::jumps(double lo, double hi) const {
+  std::vector<Breakpoint> found;
+  if (impl_->tree)
+    for (const Breakpoint& b : impl_->tree->breakpoints(lo, hi).points)
+      if (b.jump) found.push_back(b);
+  return found;
+}
+
+std::optional<AgeFunction> AgeFunction::derivative() const {
+  if (impl_->tree) return expression(impl_->tree->derivative(impl_->tree->variable()));
+  if (impl_->kind == Impl::Kind::kConstant) return constant(0.0);
+  return std::nullopt;
+}
+
+const Expression* AgeFunction::tree() const { return impl_->tree ? &*impl_->tree : nullptr; }
 
 bool AgeFunction::is_table() const { return impl_->kind == Impl::Kind::kTable; }
 

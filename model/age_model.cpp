@@ -3,8 +3,9 @@
 //   R(c) = int_0^A k_c(a) exp(-D_target a - int_0^a mu_c) da - 1 = 0   (LotkaSharpe)
 // R is bracketed by geometric steps from the written value and solved with
 // TOMS 748. D* = D_target exactly when R = 0, because the integral is
-// strictly decreasing in D. During the search each formula is parsed once,
-// with c as a second variable, so a residual costs evaluations, not parses.
+// strictly decreasing in D. During the search each formula is parsed once;
+// a value of c recompiles only its tape (Expression::with_constants).
+#include <algorithm>
 #include <boost/math/tools/roots.hpp>
 #include <cmath>
 #include <cstdint>
@@ -13,10 +14,11 @@
 #include <utility>
 #include <vector>
 
-#include "model/formula_parser.h"
+#include <yieldtrack/expr/parser.h>
 #include <yieldtrack/model/age_model.h>
 #include <yieldtrack/model/equilibrium.h>
 #include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/number_text.h>
 
 namespace yieldtrack {
 
@@ -78,36 +80,27 @@ void check_table_ages(const FunctionSpec& spec, double age_max) {
 namespace {
 
 // The model as a function of the calibrated constant c: each formula is
-// compiled once with c read from value_ (tables do not depend on c). The
-// model returned by at() evaluates through this object and must not outlive
-// it; one thread only (calibrate's).
+// parsed once (tables do not depend on c), and at(c) recompiles the tapes
+// with that value.
 class CalibrationFamily {
  public:
-  CalibrationFamily(const ModelSpec& spec, const std::string& constant) : spec_(spec) {
-    Constants others = spec.constants;
-    others.erase(constant);
-    for (const FunctionSpec* f : {&spec.mortality, &spec.birth_kernel, &spec.output_weight}) {
-      if (!f->table_a.empty() || !f->table_value.empty()) {
-        functions_.push_back(make_function(*f, spec.constants));
-        continue;
-      }
-      parsers_.push_back(build_parser({f->formula, others, "a"}));
-      FormulaParser* parser = parsers_.back().get();
-      parser->parser.DefineVar(constant, &value_);
-      functions_.push_back(
-          AgeFunction::callable([parser](double a) { return parser->eval(a); }, f->formula));
-    }
+  CalibrationFamily(const ModelSpec& spec, const std::string& constant)
+      : spec_(spec), constant_(constant) {
+    for (const FunctionSpec* f : {&spec.mortality, &spec.birth_kernel, &spec.output_weight})
+      functions_.push_back(make_function(*f, spec.constants));
   }
 
-  AgeModel at(double value) {
-    value_ = value;
-    return assemble(spec_, functions_[0], functions_[1], functions_[2]);
+  AgeModel at(double value) const {
+    std::vector<AgeFunction> f;
+    for (const AgeFunction& g : functions_)
+      f.push_back(g.tree() ? AgeFunction::expression(g.tree()->with_constants({{constant_, value}}))
+                           : g);
+    return assemble(spec_, f[0], f[1], f[2]);
   }
 
  private:
   const ModelSpec& spec_;
-  double value_ = 0.0;
-  std::vector<std::unique_ptr<FormulaParser>> parsers_;
+  std::string constant_;
   std::vector<AgeFunction> functions_;  // mu, k, p
 };
 
@@ -180,6 +173,24 @@ void require_finite_functions(const ModelSpec& spec, const AgeModel& model) {
   require_finite_on_ages(model.output_weight, model.age_max, spec.output_weight.field);
 }
 
+// A1: mu, k and p continuous on [0, A]; a proven jump of a formula is an input error.
+void require_continuous_functions(const ModelSpec& spec, const AgeModel& model) {
+  const std::pair<const AgeFunction*, const FunctionSpec*> functions[] = {
+      {&model.mortality, &spec.mortality},
+      {&model.birth_kernel, &spec.birth_kernel},
+      {&model.output_weight, &spec.output_weight}};
+  const char* symbols[] = {"mu", "k", "p"};
+  for (int i = 0; i < 3; ++i) {
+    const std::vector<Breakpoint> jumps = functions[i].first->jumps(0.0, model.age_max);
+    if (jumps.empty()) continue;
+    std::string ages;
+    for (const Breakpoint& b : jumps) ages += (ages.empty() ? "" : ", ") + significant(b.at, 10);
+    throw InputError(functions[i].second->field, "\"" + functions[i].first->description() + "\"",
+                     "jumps at a = " + ages + "; A1 needs " + symbols[i] +
+                         " continuous on [0, A] = [0, " + format_number(model.age_max) + "]");
+  }
+}
+
 // f finite on [0, A], proven by enclosures on at most 16 cells (bounds within
 // +-1e300, so that no computed value overflows either); false when that does
 // not prove it (a callable, a pole, a loose enclosure).
@@ -204,8 +215,7 @@ void require_finite_on_ages(const AgeFunction& f, double age_max, const std::str
   constexpr int kSamples = 1024;
   std::vector<double> ages;
   for (int i = 0; i <= kSamples; ++i) ages.push_back(age_max * i / kSamples);
-  for (double a : f.breakpoints())
-    if (a >= 0 && a <= age_max) ages.push_back(a);
+  for (double a : f.breakpoints(0.0, age_max)) ages.push_back(a);
   const std::vector<double> values = f.evaluate(ages);
   for (std::size_t i = 0; i < ages.size(); ++i)
     if (!std::isfinite(values[i])) throw not_finite_on_ages(field, values[i], ages[i], age_max);
@@ -232,9 +242,13 @@ AgeFunction make_function(const FunctionSpec& spec, const Constants& constants,
 }
 
 std::vector<double> breakpoints(const AgeModel& model) {
-  std::vector<double> points = model.mortality.breakpoints();
-  for (const auto* f : {&model.birth_kernel, &model.output_weight})
-    points.insert(points.end(), f->breakpoints().begin(), f->breakpoints().end());
+  std::vector<double> points;
+  for (const auto* f : {&model.mortality, &model.birth_kernel, &model.output_weight}) {
+    const std::vector<double> own = f->breakpoints(0.0, model.age_max);
+    points.insert(points.end(), own.begin(), own.end());
+  }
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
   return points;
 }
 
@@ -242,6 +256,7 @@ AgeModel build_model(const ModelSpec& spec) {
   check_buildable(spec);
   AgeModel written = resolve(spec, spec.constants);
   require_finite_functions(spec, written);
+  require_continuous_functions(spec, written);
   AgeModel model = written;
   if (spec.calibrate) {
     model = resolve(spec, calibrate(spec, *spec.calibrate));

@@ -15,33 +15,19 @@ constexpr int kCheckPoints = 400;  // derivative and tail checks: kCheckPoints +
 constexpr double kDerivativeTolerance = 1e-6;  // relative to |y'| + |y| / window
 constexpr double kTailTolerance = 1e-9;        // relative to max |y|
 
-// Five-point central difference (error O(h^4)).
-double central(const AgeFunction& y, double t, double h) {
-  return (y(t - 2 * h) - 8 * y(t - h) + 8 * y(t + h) - y(t + 2 * h)) / (12 * h);
-}
-
-// Five-point one-sided difference towards sign(h) (error O(h^4)).
-double one_sided(const AgeFunction& y, double t, double h) {
-  return (-25 * y(t) + 48 * y(t + h) - 36 * y(t + 2 * h) + 16 * y(t + 3 * h) - 3 * y(t + 4 * h)) /
-         (12 * h);
-}
-
 // Length of the interval the formulas are checked on.
 double window_of(const ReferenceTail& tail, double horizon) {
   if (tail.kind == ReferenceTail::Kind::kUnbounded) return std::max(tail.time, horizon);
   return tail.time;
 }
 
-// The step of the numerical derivative for a window of length w.
-double step_for(double window) { return 1e-4 * std::max(window, 1e-6); }
-
-void check_derivative(const AgeFunction& y, const AgeFunction& dy, double window,
-                      const std::string& field, const std::string& text) {
-  const double h = step_for(window);
+// The given derivative against the tree's (`exact`), at the check points.
+void check_derivative(const AgeFunction& y, const AgeFunction& exact, const AgeFunction& dy,
+                      double window, const std::string& field, const std::string& text) {
   double worst = 0, worst_t = 0, worst_given = 0, worst_numeric = 0;
   for (int i = 0; i <= kCheckPoints; ++i) {
     const double t = window * i / kCheckPoints;
-    const double numeric = numerical_derivative(y, t, h, t < 2 * h ? 1 : 0);
+    const double numeric = exact(t);
     const double given = dy(t);
     const double scale = std::abs(numeric) + std::abs(y(t)) / std::max(window, 1e-300);
     const double excess = std::abs(given - numeric) / scale;
@@ -102,12 +88,6 @@ void check_tail(const AgeFunction& y, const ReferenceTail& tail, const std::stri
 
 }  // namespace
 
-double numerical_derivative(const AgeFunction& y, double t, double h, int direction) {
-  if (direction == 0) return (16 * central(y, t, h / 2) - central(y, t, h)) / 15;
-  const double s = direction > 0 ? h : -h;
-  return (32 * one_sided(y, t, s / 2) - one_sided(y, t, s)) / 31;
-}
-
 FormulaReference::FormulaReference(AgeFunction value, AgeFunction derivative, ReferenceTail tail,
                                    std::vector<double> breakpoints)
     : value_(std::move(value)),
@@ -132,15 +112,15 @@ double FormulaReference::derivative(double t) const {
 std::string FormulaReference::smoothness_defect() const {
   const double T = tail_.time;
   if (tail_.kind == ReferenceTail::Kind::kUnbounded || !(T > 0)) return {};
-  const double h = step_for(T);
-  const double before = numerical_derivative(value_, T, h, -1) / value_(T);
+  // y'/y from the left at T (the derivative tree at the double below T).
+  const double before = derivative_(std::nextafter(T, 0.0)) / value_(T);
   const double scale = 1.0 / T;
   if (tail_.kind == ReferenceTail::Kind::kConstantAfter) {
     if (std::abs(before) <= kDerivativeTolerance * (std::abs(before) + scale)) return {};
     return "y_ref'/y_ref = " + significant(before) + " just before t = " + significant(T) +
            " jumps to 0 where the constant tail begins";
   }
-  const double after = numerical_derivative(value_, 0.0, h, 1) / value_(0.0);
+  const double after = derivative_(std::nextafter(0.0, 1.0)) / value_(0.0);
   if (std::abs(before - after) <= kDerivativeTolerance * (std::abs(before) + scale)) return {};
   return "y_ref'/y_ref = " + significant(before) +
          " at the end of the period t = " + significant(T) + " but " + significant(after) +
@@ -153,15 +133,11 @@ ReferencePtr make_formula_reference(const std::string& value, const std::string&
   AgeFunction y = AgeFunction::formula(value, constants, field + ".y", "t");
   check_tail(y, tail, field);
   const double window = window_of(tail, horizon);
-  if (derivative.empty()) {
-    const double h = step_for(window);
-    AgeFunction dy = AgeFunction::callable(
-        [y, h](double t) { return numerical_derivative(y, t, h, t < 2 * h ? 1 : 0); },
-        "d/dt (" + value + ")");
-    return std::make_shared<FormulaReference>(std::move(y), std::move(dy), tail);
-  }
+  AgeFunction exact = *y.derivative();  // the derivative tree of y
+  if (derivative.empty())
+    return std::make_shared<FormulaReference>(std::move(y), std::move(exact), tail);
   AgeFunction dy = AgeFunction::formula(derivative, constants, field + ".derivative", "t");
-  check_derivative(y, dy, window, field + ".derivative", derivative);
+  check_derivative(y, exact, dy, window, field + ".derivative", derivative);
   return std::make_shared<FormulaReference>(std::move(y), std::move(dy), tail);
 }
 

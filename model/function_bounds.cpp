@@ -83,7 +83,7 @@ class BranchAndBound {
 
 // The sampled check of a function without enclosure.
 MinimumBound sampled_minimum(const AgeFunction& f, double from, double to, int samples) {
-  std::vector<double> points = f.breakpoints();
+  std::vector<double> points = f.breakpoints(from, to);
   for (int i = 0; i < samples; ++i)
     points.push_back(from + (to - from) * i / std::max(1, samples - 1));
   std::erase_if(points, [&](double a) { return a < from || a > to; });
@@ -106,8 +106,7 @@ MinimumBound bound_minimum(const AgeFunction& f, double from, double to,
                                 ") and samples >= 1 (got " + std::to_string(options.samples) + ")");
   BranchAndBound search(f, options);
   std::vector<double> edges{from};
-  for (double b : f.breakpoints())
-    if (b > from && b < to) edges.push_back(b);
+  for (double b : f.breakpoints(from, to)) edges.push_back(b);
   edges.push_back(to);
   std::sort(edges.begin(), edges.end());
   bool enclosed = true;

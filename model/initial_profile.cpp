@@ -73,7 +73,7 @@ struct ProfileMinimum {
 // InputError where x0 is not finite on that grid (which includes a = 0 and A).
 ProfileMinimum minimum_of(const AgeFunction& x0, double age_max) {
   const int n = 2000;
-  std::vector<double> grid = x0.breakpoints();
+  std::vector<double> grid = x0.breakpoints(0.0, age_max);
   for (int i = 0; i <= n; ++i) grid.push_back(age_max * i / n);
   std::erase_if(grid, [&](double a) { return a < 0 || a > age_max; });
   std::sort(grid.begin(), grid.end());
@@ -125,7 +125,7 @@ ProfileMinimum positivity(const AgeFunction& x0, double age_max, bool& proven) {
 
 A3Check check_a3(const Equilibrium& equilibrium, const AgeFunction& x0, double tolerance) {
   const AgeModel& model = equilibrium.model();
-  const QuadratureRule rule = profile_rule(equilibrium, x0.breakpoints());
+  const QuadratureRule rule = profile_rule(equilibrium, x0.breakpoints(0.0, model.age_max));
   A3Check check;
   const ProfileMinimum m = positivity(x0, model.age_max, check.proven);
   check.minimum = m.value;
@@ -180,7 +180,7 @@ AgeFunction make_compatible(const Equilibrium& equilibrium, const AgeFunction& x
   double width = model.age_max / 4, kx0_bump = 0;
   QuadratureRule rule;
   for (int halving = 0; halving < 40; ++halving, width /= 2) {
-    std::vector<double> breakpoints = x0.breakpoints();
+    std::vector<double> breakpoints = x0.breakpoints(0.0, model.age_max);
     breakpoints.push_back(width);
     rule = profile_rule(equilibrium, breakpoints);
     kx0_bump = inner(rule, x0, [&](double a) { return k(a) * bump(a, width); });
@@ -197,7 +197,7 @@ AgeFunction make_compatible(const Equilibrium& equilibrium, const AgeFunction& x
   const double px0 = inner(rule, x0, p);
   const double px0_bump = inner(rule, x0, [&](double a) { return p(a) * bump(a, width); });
   const double scale = px0 / (px0 + beta * px0_bump);
-  std::vector<double> breakpoints = x0.breakpoints();
+  std::vector<double> breakpoints = x0.breakpoints(0.0, model.age_max);
   breakpoints.push_back(width);
   char description[160];
   std::snprintf(description, sizeof description,

@@ -143,7 +143,7 @@ void CharacteristicsPlant::find_segments(const AgeFunction& x0) {
   // t = j A - e. Such times on the grid end a segment (stencils stay inside).
   std::vector<int> candidates;
   for (int j = 0; j * m_ <= nodes_; ++j) candidates.push_back(j * m_);
-  for (double e : x0.breakpoints()) {
+  for (double e : x0.breakpoints(0.0, age_max_)) {
     double r = (age_max_ - e) / dt_;
     int k = static_cast<int>(std::lround(r));
     if (e <= 0 || e >= age_max_ || std::abs(r - k) > 1e-9) continue;

@@ -221,7 +221,7 @@ class Breakpoints {
   Breakpoints(const ControllerOptions& c, const ClosedLoopOptions& o) : period_(c.sample_period) {
     if (o.measurement.delay > 0) fixed_.push_back(o.measurement.delay);
     if (c.is_open_loop()) {
-      for (double b : c.open_loop->dilution->breakpoints()) fixed_.push_back(b);
+      for (double b : c.open_loop->dilution->breakpoints(0.0, o.horizon)) fixed_.push_back(b);
     }
     fixed_.push_back(o.horizon);
     std::sort(fixed_.begin(), fixed_.end());

@@ -575,9 +575,8 @@ GalerkinPlant::GalerkinPlant(const Equilibrium& equilibrium, const Spectrum& spe
   const std::vector<Complex> used(all.begin(), all.begin() + options.pairs);
 
   const AgeModel& model = equilibrium.model();
-  std::vector<double> breakpoints = x0.breakpoints();
-  for (const AgeFunction* f : {&model.mortality, &model.birth_kernel, &model.output_weight})
-    breakpoints.insert(breakpoints.end(), f->breakpoints().begin(), f->breakpoints().end());
+  std::vector<double> breakpoints = x0.breakpoints(0.0, model.age_max);
+  for (const double b : yieldtrack::breakpoints(model)) breakpoints.push_back(b);
   const PanelRule panels(0.0, model.age_max, options.quadrature_panels, options.quadrature_points,
                          breakpoints);
   const ModelNodes nodes = sample_model(equilibrium, panels);

@@ -46,7 +46,7 @@
 #include <yieldtrack/model/formula_reference.h>
 #include <yieldtrack/model/function_bounds.h>
 #include <yieldtrack/model/initial_profile.h>
-#include <yieldtrack/model/interval.h>
+#include <yieldtrack/expr/interval.h>
 #include <yieldtrack/model/model_analysis.h>
 #include <yieldtrack/model/module_loader.h>
 #include <yieldtrack/model/number_text.h>

@@ -146,6 +146,10 @@ class Expression {
   std::vector<Interval> enclose_nodes(const Interval& x,
                                       const ConstantIntervals& constants = {}) const;
 
+  // The same tree with other values of some constants (a new tape; the
+  // nodes are shared). Names the formula does not have are ignored.
+  Expression with_constants(const std::map<std::string, double>& values) const;
+
   // df/d(name) for the variable or a constant (an unknown name gives 0).
   Expression derivative(const std::string& name) const;
 

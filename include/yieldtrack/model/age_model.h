@@ -61,8 +61,10 @@ struct AgeModel {
 // Builds the functions (InputError on bad formulas/tables) and performs the
 // calibration if asked (InputError if the target D* cannot be reached).
 // Checks only what is needed to build (A > 0, finite numbers, mu, k and p
-// finite on [0, A] by require_finite_on_ages); assumptions A1, A2, B1, B3 are
-// reported by check_assumptions().
+// finite on [0, A] by require_finite_on_ages, and continuous: a formula
+// proven to jump in (0, A) is InputError(field, formula, "jumps at a = 1.43;
+// A1 needs k continuous ...")); the signs of A1, A2, B1, B3 are reported by
+// check_assumptions().
 AgeModel build_model(const ModelSpec& spec);
 
 // Nothing when f is proven finite on [0, A] by its enclosures (at most 16
@@ -79,7 +81,9 @@ InputError not_finite_on_ages(const std::string& field, double value, double a, 
 // not see where f lives (a tiny part of a huge age axis), or nothing.
 std::optional<double> unresolved_positive_age(const AgeFunction& f, double age_max);
 
-// All table nodes of mu, k and p: the panel boundaries of every age quadrature.
+// The breakpoints of mu, k and p in (0, A) (table nodes, the kinks of
+// formulas: AgeFunction::breakpoints(0, A)), ascending: the panel boundaries
+// of every age quadrature.
 std::vector<double> breakpoints(const AgeModel& model);
 
 // A formula or table function from its spec (variable "a" for ages, "t" for times).

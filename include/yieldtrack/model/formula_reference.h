@@ -1,12 +1,11 @@
 // A reference given as formulas in t: y(t) and, optionally, y'(t).
 //
-// Nothing ties two formulas together, so make_formula_reference() checks them:
-//   derivative  compared at 401 points of the checked window with a numerical
-//               derivative of y (central differences of steps h and h/2,
-//               Richardson-extrapolated, error O(h^6); one-sided at t = 0);
+// y' is the derivative tree of y's formula (<yieldtrack/expr/expression.h>:
+// symbolic, exact but for rounding; one-sided where y is not smooth), so
+// make_formula_reference() needs no derivative and checks a given one:
+//   derivative  compared at 401 points of the checked window with the tree's;
 //               a difference above 1e-6 (|y'| + |y| / window) is an InputError
-//               naming where and by how much. Omitted: y' is that numerical
-//               derivative.
+//               naming where and by how much.
 //   tail        a declared tail is checked against y, not taken on trust:
 //               constant_after T  y(t) = y(T) on [T, 3T + 1] (1e-9 relative),
 //               periodic P        y(t + P) = y(t) on [0, P] (1e-9 relative),
@@ -48,17 +47,12 @@ class FormulaReference : public YieldReference {
   std::vector<double> breakpoints_;
 };
 
-// Formulas in t (muparser syntax, `pi` and the constants defined); an empty
-// `derivative` is computed from `value`. `field` is the JSON path used in
+// Formulas in t (the formula language, `pi` and the constants defined); an
+// empty `derivative` is the derivative tree of `value`. `field` is the JSON path used in
 // error messages (field.y, field.derivative, field.tail_time). The window of
 // the derivative check is [0, T], one period, or [0, max(tail.time, horizon)].
 ReferencePtr make_formula_reference(const std::string& value, const std::string& derivative,
                                     const Constants& constants, ReferenceTail tail,
                                     const std::string& field = "reference", double horizon = 100.0);
-
-// y'(t) from samples of y: central differences of steps h and h/2 with one
-// Richardson step (error O(h^6)); forward (direction > 0) or backward
-// (direction < 0) one-sided differences of order 4 extrapolated to order 5.
-double numerical_derivative(const AgeFunction& y, double t, double h, int direction = 0);
 
 }  // namespace yieldtrack
