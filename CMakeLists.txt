@@ -68,14 +68,15 @@ endif()
 if(YIELDTRACK_WERROR)
   add_compile_options(-Werror)
 endif()
-# GCC 12 at -O3 reports -Warray-bounds, -Wstringop-overflow and -Wrestrict on
+# GCC 12 at -O3 reports -Warray-bounds, -Wstringop-overflow, -Wstringop-overread and -Wrestrict on
 # std::string copies that cannot overflow (false positives of that compiler;
 # which files they hit changes with inlining, PCH and unity batches). The
 # checks stay on in the -O1 sanitizer builds and with every other compiler.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
    AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   add_compile_options($<$<CONFIG:Release>:-Wno-array-bounds>
-                      $<$<CONFIG:Release>:-Wno-stringop-overflow> $<$<CONFIG:Release>:-Wno-restrict>)
+                      $<$<CONFIG:Release>:-Wno-stringop-overflow> $<$<CONFIG:Release>:-Wno-restrict>
+                      $<$<CONFIG:Release>:-Wno-stringop-overread>)
 endif()
 if(YIELDTRACK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer

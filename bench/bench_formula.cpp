@@ -1,9 +1,8 @@
-// Double evaluation of the example formulas: the expression tape
-// (<yieldtrack/expr/expression.h>) against muparser 2.3.3 set up as
-// yieldtrack used it (one parser per formula, the variable read through a
-// pointer, Eval() per point), at one point and over 1000 points.
+// The formula language on the example formulas: the double tape at one point
+// and over 1000 points, the interval enclosure of a cell and the derivative's
+// value (docs/performance.md has the side-by-side figures against the parser
+// it replaced, measured before that parser was removed).
 #include <benchmark/benchmark.h>
-#include <muParser.h>
 
 #include <map>
 #include <string>
@@ -23,42 +22,12 @@ const char* const kFormulas[] = {
     "2+0.6*sin(2*pi*a/12)+0.2*cos(2*pi*a/4)",
 };
 
-double minus(double v) { return -v; }
-double plus(double v) { return v; }
-
-struct Muparser {
-  mu::Parser parser;
-  double a = 0;
-  explicit Muparser(const char* text) {
-    parser.DefineInfixOprt("-", minus);
-    parser.DefineInfixOprt("+", plus);
-    parser.DefineVar("a", &a);
-    parser.DefineConst("pi", 3.141592653589793);
-    for (const auto& [name, value] : kConstants) parser.DefineConst(name, value);
-    parser.SetExpr(text);
-    parser.Eval();
-  }
-};
-
-std::vector<double> ages(std::size_t n) {
-  std::vector<double> x(n);
-  for (std::size_t i = 0; i < n; ++i) x[i] = 2.0 * static_cast<double>(i) / static_cast<double>(n);
-  return x;
-}
-
-void BM_MuparserPoint(benchmark::State& state) {
-  Muparser m(kFormulas[state.range(0)]);
-  double x = 0.37;
-  for (auto _ : state) {
-    m.a = x;
-    benchmark::DoNotOptimize(m.parser.Eval());
-    x += 1e-9;
-  }
+yieldtrack::Expression formula(const benchmark::State& state) {
+  return yieldtrack::parse_expression(kFormulas[state.range(0)], "a", kConstants);
 }
 
 void BM_TapePoint(benchmark::State& state) {
-  const yieldtrack::Expression e =
-      yieldtrack::parse_expression(kFormulas[state.range(0)], "a", kConstants);
+  const yieldtrack::Expression e = formula(state);
   double x = 0.37;
   for (auto _ : state) {
     benchmark::DoNotOptimize(e(x));
@@ -66,25 +35,10 @@ void BM_TapePoint(benchmark::State& state) {
   }
 }
 
-void BM_MuparserArray(benchmark::State& state) {
-  Muparser m(kFormulas[state.range(0)]);
-  const std::vector<double> x = ages(1000);
-  std::vector<double> y(x.size());
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      m.a = x[i];
-      y[i] = m.parser.Eval();
-    }
-    benchmark::DoNotOptimize(y.data());
-  }
-  state.SetItemsProcessed(state.iterations() * 1000);
-}
-
 void BM_TapeArray(benchmark::State& state) {
-  const yieldtrack::Expression e =
-      yieldtrack::parse_expression(kFormulas[state.range(0)], "a", kConstants);
-  const std::vector<double> x = ages(1000);
-  std::vector<double> y(x.size());
+  const yieldtrack::Expression e = formula(state);
+  std::vector<double> x(1000), y(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = 2.0 * static_cast<double>(i) / 1000;
   for (auto _ : state) {
     e.evaluate(x, y);
     benchmark::DoNotOptimize(y.data());
@@ -92,10 +46,33 @@ void BM_TapeArray(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 1000);
 }
 
+void BM_Enclosure(benchmark::State& state) {
+  const yieldtrack::Expression e = formula(state);
+  double lo = 0.37;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(e.enclose({lo, lo + 0.01}));
+    lo += 1e-9;
+  }
+}
+
+void BM_DerivativePoint(benchmark::State& state) {
+  const yieldtrack::Expression d = formula(state).derivative("a");
+  double x = 0.37;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(d(x));
+    x += 1e-9;
+  }
+}
+
+void BM_Parse(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(formula(state));
+}
+
 }  // namespace
 
-BENCHMARK(BM_MuparserPoint)->DenseRange(0, 4);
 BENCHMARK(BM_TapePoint)->DenseRange(0, 4);
-BENCHMARK(BM_MuparserArray)->DenseRange(0, 4);
 BENCHMARK(BM_TapeArray)->DenseRange(0, 4);
+BENCHMARK(BM_Enclosure)->DenseRange(0, 4);
+BENCHMARK(BM_DerivativePoint)->DenseRange(0, 4);
+BENCHMARK(BM_Parse)->DenseRange(0, 4);
 BENCHMARK_MAIN();

@@ -19,6 +19,9 @@
 // locks.
 #pragma once
 
+#include <yieldtrack/expr/expression.h>
+#include <yieldtrack/expr/interval.h>
+#include <yieldtrack/expr/parser.h>
 #include <yieldtrack/io/analysis_json.h>
 #include <yieldtrack/io/certificate_json.h>
 #include <yieldtrack/io/command_json.h>
@@ -46,7 +49,6 @@
 #include <yieldtrack/model/formula_reference.h>
 #include <yieldtrack/model/function_bounds.h>
 #include <yieldtrack/model/initial_profile.h>
-#include <yieldtrack/expr/interval.h>
 #include <yieldtrack/model/model_analysis.h>
 #include <yieldtrack/model/module_loader.h>
 #include <yieldtrack/model/number_text.h>

@@ -140,7 +140,7 @@ TEST(VerifyTrackingCli, LoadsNeitherIpoptNorPlplotNorSqliteNorNlopt) {
   ASSERT_EQ(WEXITSTATUS(std::system(command.c_str())), 0);
   std::ifstream in(trace);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("file=libmuparser.so"), std::string::npos) << "no loader trace";
+  EXPECT_NE(text.find("file=libmpfr.so"), std::string::npos) << "no loader trace";
   for (const char* library :
        {"libipopt", "libdmumps", "libplplot", "libsqlite3", "libnlopt", "libyieldtrack_"})
     EXPECT_EQ(text.find(library), std::string::npos) << library << " loaded:\n" << text;

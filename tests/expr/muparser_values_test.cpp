@@ -115,7 +115,8 @@ Tally run(bool repository) {
       outcome = std::string("rejected (") + e.what() + ")";
       ++t.rejected;
     }
-    if (!ok && t.failed++ == 0) t.first = "\"" + c.formula + "\" at " + std::to_string(c.x) + ": " + outcome;
+    if (!ok && t.failed++ == 0)
+      t.first = "\"" + c.formula + "\" at " + std::to_string(c.x) + ": " + outcome;
   }
   return t;
 }

@@ -1,4 +1,4 @@
-// Formulas (muparser), tables and their errors.
+// Formulas (the formula language), tables and their errors.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,21 +22,41 @@ TEST(AgeFunction, FormulaWithConstantsAndPi) {
   EXPECT_DOUBLE_EQ(g(1.5), 3.0);
 }
 
-TEST(AgeFunction, SyntaxErrorNamesFieldFormulaAndPosition) {
+TEST(AgeFunction, SyntaxErrorNamesFieldFormulaColumnAndWhatWasExpected) {
   try {
     AgeFunction::formula("k0*a*(2-a", {{"k0", 1.0}}, "model.birth_kernel");
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "model.birth_kernel");
-    EXPECT_NE(e.value().find("k0*a*(2-a"), std::string::npos);
-    EXPECT_NE(e.rule().find("position"), std::string::npos) << e.rule();
+    EXPECT_EQ(e.value(), "\"k0*a*(2-a\"");
+    EXPECT_EQ(e.rule(), "col 10: expected ')'");
   }
   try {
     AgeFunction::formula("a**2", {}, "mortality");
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("position"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()),
+              "mortality = \"a**2\": col 3: expected a number, a name or '(', found '*2'");
   }
+}
+
+TEST(AgeFunction, FormulasHaveTheirTreesDerivativesBreakpointsAndJumps) {
+  const AgeFunction f = AgeFunction::formula("k0*a*abs(a - 1.37)", {{"k0", 2.0}}, "k");
+  ASSERT_NE(f.tree(), nullptr);
+  EXPECT_NEAR((*f.derivative())(1.0), 2 * (1.37 - 2 * 1.0),
+              1e-15);  // k0 (1.37 - 2a) left of the kink
+  const std::vector<double> b = f.breakpoints(0, 2);
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_NEAR(b[0], 1.37, 1e-12);
+  EXPECT_TRUE(f.breakpoints().empty());  // no domain, no formula breakpoints
+  EXPECT_TRUE(f.jumps(0, 2).empty());
+  const AgeFunction step = AgeFunction::formula("a < 1.43", {}, "k");
+  ASSERT_EQ(step.jumps(0, 2).size(), 1u);
+  EXPECT_NEAR(step.jumps(0, 2)[0].at, 1.43, 1e-12);
+  EXPECT_TRUE(step.jumps(0, 1).empty());
+  const AgeFunction table = AgeFunction::table({0, 1, 2}, {1, 2, 1}, "k");
+  EXPECT_FALSE(table.derivative());
+  EXPECT_EQ(table.breakpoints(0.5, 2), (std::vector<double>{1}));
 }
 
 TEST(AgeFunction, UndefinedNamesAreListed) {

@@ -1,7 +1,6 @@
 // Enclosures of formulas and tables, and bound_minimum(): proven lower bounds
-// checked against muparser's own values, closed-form minima and dense scans.
+// checked against the formulas' values, closed-form minima and dense scans.
 #include <gtest/gtest.h>
-#include <muParser.h>
 
 #include <cmath>
 #include <limits>
@@ -25,8 +24,8 @@ AgeFunction formula(const std::string& text, const Constants& constants = {}) {
   return AgeFunction::formula(text, constants, "test");
 }
 
-// Formulas that use every operator, function and bytecode shape yieldtrack's
-// parser can produce (var*c + c, powers 2..4, if-then-else, multi-argument).
+// Formulas that use every operator and function of the formula language
+// (powers 2..4, if-then-else, functions of many arguments).
 const std::vector<std::string> kFormulas = {
     "3*a + 1",
     "a^2 - 2*a",
@@ -49,9 +48,11 @@ const std::vector<std::string> kFormulas = {
     "a == 1",
 };
 
-// Every value muparser computes at a point of a subinterval lies inside the
-// enclosure of that subinterval (muparser is the independent evaluator).
-TEST(FormulaEnclosure, ContainsMuparsersValuesOnRandomIntervals) {
+// Every value computed at a point of a subinterval lies inside the enclosure of
+// that subinterval, but for the roundings of the double evaluation (the C
+// library's functions, a few ulps each: 1e-13 relative allowed). A broken
+// enclosure misses by far more.
+TEST(FormulaEnclosure, ContainsTheValuesOnRandomIntervals) {
   std::mt19937_64 random(20261221);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (const std::string& text : kFormulas) {
@@ -67,30 +68,13 @@ TEST(FormulaEnclosure, ContainsMuparsersValuesOnRandomIntervals) {
       ++enclosed;
       for (double s : {0.0, 1.0, unit(random), unit(random), unit(random)}) {
         const double x = from + s * (to - from), v = f(x);
-        EXPECT_TRUE(e->lo <= v && v <= e->hi) << text << " at a = " << x << ": " << v
-                                              << " outside [" << e->lo << ", " << e->hi << "]";
+        const double margin = 1e-13 * (1 + std::abs(v));
+        EXPECT_TRUE(e->lo - margin <= v && v <= e->hi + margin)
+            << text << " at a = " << x << ": " << v << " outside [" << e->lo << ", " << e->hi
+            << "]";
       }
     }
     EXPECT_GT(enclosed, 100) << text;
-  }
-}
-
-// yieldtrack defines muparser's functions itself: the values must be those of
-// muparser's built-ins, to the last bit.
-TEST(FormulaEnclosure, FunctionsGiveMuparsersBuiltInValues) {
-  for (const std::string& text : kFormulas) {
-    mu::Parser builtin;
-    double a = 0;
-    builtin.DefineVar("a", &a);
-    builtin.DefineConst("k0", 2.0);
-    builtin.SetExpr(text);
-    const AgeFunction f = formula(text, {{"k0", 2.0}});
-    for (double x : {0.3, 0.7, 1.0, 1.9, 2.6}) {
-      a = x;
-      const double expected = builtin.Eval(), got = f(x);
-      EXPECT_TRUE(got == expected || (std::isnan(got) && std::isnan(expected)))
-          << text << " at " << x << ": " << got << " vs " << expected;
-    }
   }
 }
 

@@ -1,0 +1,115 @@
+// A birth kernel with a kink off every panel boundary, k = k0 a (2 - a)
+// (0.2 + |a - 1.37|), and one with a jump, k0 a (a < 1.43): the kink is a
+// panel boundary of every quadrature, so D*, the calibrated k0 and the B3
+// integral agree to 1e-10 with adaptive Gauss-Kronrod quadrature split at the
+// kink (written here, independent of the model's rules); the jump is refused
+// (A1 asks for k continuous).
+#include <gtest/gtest.h>
+
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <boost/math/tools/roots.hpp>
+#include <cmath>
+#include <vector>
+
+#include "tests/model/input_error.h"
+#include "tests/model/paper_model.h"
+#include <yieldtrack/model/assumptions.h>
+#include <yieldtrack/model/equilibrium.h>
+
+namespace yieldtrack {
+namespace {
+
+constexpr double kKink = 1.37, kMu = 0.1;
+
+double kernel(double k0, double a) { return k0 * a * (2 - a) * (0.2 + std::abs(a - kKink)); }
+
+// The integral of f over [lo, hi] split at the kink (and at `more`), each piece adaptively.
+template <class F>
+double integral(F f, double lo, double hi, std::vector<double> more = {}) {
+  more.push_back(kKink);
+  std::vector<double> cuts{lo};
+  for (double c : more)
+    if (c > lo && c < hi) cuts.push_back(c);
+  cuts.push_back(hi);
+  std::sort(cuts.begin(), cuts.end());
+  double sum = 0;
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i)
+    sum += boost::math::quadrature::gauss_kronrod<double, 31>::integrate(f, cuts[i], cuts[i + 1],
+                                                                         15, 1e-15);
+  return sum;
+}
+
+double lotka_sharpe(double k0, double d) {
+  return integral([&](double a) { return kernel(k0, a) * std::exp(-(d + kMu) * a); }, 0, 2);
+}
+
+ModelSpec kink_spec(bool calibrate) {
+  ModelSpec spec = testing::paper_spec(calibrate);
+  spec.birth_kernel = testing::formula_spec("k0*a*(2-a)*(0.2 + abs(a - 1.37))", "birth_kernel");
+  return spec;
+}
+
+TEST(KinkKernel, EquilibriumDilutionAgreesWithAQuadratureSplitAtTheKink) {
+  const AgeModel model = build_model(kink_spec(false));  // k0 = 2
+  const auto residual = [](double d) { return lotka_sharpe(2.0, d) - 1; };
+  std::uintmax_t iterations = 100;
+  const auto [lo, hi] = boost::math::tools::toms748_solve(
+      residual, 0.0, 5.0, boost::math::tools::eps_tolerance<double>(50), iterations);
+  const double expected = 0.5 * (lo + hi);
+  EXPECT_NEAR(Equilibrium::compute(model).dilution(), expected, 1e-10);
+  // The kink is a panel boundary: the breakpoints of the model hold it to 1e-12.
+  const std::vector<double> b = breakpoints(model);
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_NEAR(b[0], kKink, 1e-12);
+}
+
+TEST(KinkKernel, CalibratedConstantAgreesWithAQuadratureSplitAtTheKink) {
+  const AgeModel model = build_model(kink_spec(true));  // D* = 1
+  // k0 = 1 / int a (2 - a) (0.2 + |a - 1.37|) e^{-(1 + mu) a} da
+  const double expected = 1 / lotka_sharpe(1.0, 1.0);
+  EXPECT_NEAR(model.constants.at("k0"), expected, 1e-10 * expected);
+}
+
+TEST(KinkKernel, B3IntegralAgreesWithAQuadratureSplitAtTheKinkAndTheSignChanges) {
+  const Equilibrium eq = Equilibrium::compute(build_model(kink_spec(true)));
+  const double d = eq.dilution(), k0 = eq.model().constants.at("k0");
+  const auto kt = [&](double a) { return kernel(k0, a) * std::exp(-(d + kMu) * a); };
+  const double mean = integral([&](double s) { return s * kt(s); }, 0, 2);
+  const auto tail = [&](double a) { return integral(kt, a, 2); };
+  for (const double lambda : {0.8, 1.0, 1.3}) {
+    const auto h = [&](double a) { return kt(a) - lambda * tail(a) / mean; };
+    // The sign changes of h, bracketed on a fine grid and solved.
+    std::vector<double> roots;
+    const int n = 400;
+    for (int i = 0; i < n; ++i) {
+      const double a = 2.0 * i / n, b = 2.0 * (i + 1) / n;
+      if ((h(a) < 0) != (h(b) < 0)) {
+        std::uintmax_t it = 100;
+        const auto [r0, r1] = boost::math::tools::toms748_solve(
+            h, a, b, boost::math::tools::eps_tolerance<double>(50), it);
+        roots.push_back(0.5 * (r0 + r1));
+      }
+    }
+    for (const double sigma : {0.0, 0.4}) {
+      const double expected =
+          integral([&](double a) { return std::exp(sigma * a) * std::abs(h(a)); }, 0, 2, roots);
+      EXPECT_NEAR(b3_integral(eq, lambda, sigma), expected, 1e-10)
+          << "lambda " << lambda << " sigma " << sigma;
+    }
+  }
+}
+
+TEST(JumpKernel, IsRefusedNamingTheFieldAndTheAge) {
+  ModelSpec spec = testing::paper_spec(true);
+  spec.birth_kernel = testing::formula_spec("k0*a*(a < 1.43)", "birth_kernel");
+  const InputError e = testing::input_error([&] { build_model(spec); });
+  EXPECT_EQ(e.field(), "birth_kernel");
+  EXPECT_EQ(e.value(), "\"k0*a*(a < 1.43)\"");
+  EXPECT_EQ(e.rule(), "jumps at a = 1.43; A1 needs k continuous on [0, A] = [0, 2]");
+  // A kink is not a jump: the same kernel made continuous is accepted.
+  spec.birth_kernel = testing::formula_spec("k0*a*min(a, 1.43)", "birth_kernel");
+  EXPECT_NO_THROW(build_model(spec));
+}
+
+}  // namespace
+}  // namespace yieldtrack
