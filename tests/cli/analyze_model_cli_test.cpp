@@ -90,7 +90,7 @@ TEST(AnalyzeModelCli, BadInputExitsWithTwoAndAClearMessage) {
   const Case cases[] = {
       {"malformed.json", "{\"age_max\": 2,\n \"mortality\" 0.1}", "line 2"},
       {"unknown.json", paper_with("birth_kernal", "\"a\""), "birth_kernal"},
-      {"syntax.json", paper_with("birth_kernel", "\"k0*a*(2-a\""), "position"},
+      {"syntax.json", paper_with("birth_kernel", "\"k0*a*(2-a\""), "col 10: expected ')'"},
       {"undefined.json", paper_with("birth_kernel", "\"k1*a\""), "'k1'"},
       {"negative.json", paper_with("birth_kernel", "\"k0*a*(2-a) - 0.3\""), "A1 fails"},
       {"b1.json", paper_with("dilution_bounds", "[1.2, 2.0]"), "B1 fails"},

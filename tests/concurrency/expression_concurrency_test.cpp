@@ -2,6 +2,7 @@
 // its enclosures (MPFR-rounded), its derivative trees and its breakpoints
 // are those of a serial run, bit for bit.
 #include <gtest/gtest.h>
+#include <mpfr.h>
 
 #include <cmath>
 #include <functional>
@@ -14,6 +15,10 @@ namespace yieldtrack {
 namespace {
 
 constexpr int kExpressionThreads = 8;
+
+// MPFR keeps its caches (pi, the exponent range) per thread only when built with
+// thread-local storage, as Debian's is; the enclosures rely on it.
+TEST(ExpressionConcurrency, MpfrIsBuiltThreadSafe) { EXPECT_TRUE(mpfr_buildopt_tls_p()); }
 
 TEST(ExpressionConcurrency, ValuesEnclosuresDerivativesAndBreakpointsAreTheSerialOnes) {
   const Expression f =

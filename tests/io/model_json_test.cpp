@@ -82,7 +82,7 @@ TEST(ModelJson, BadValuesNameTheirPath) {
   json = paper_json();
   json["birth_kernel"] = "k0*a*(2-a";
   expect_input_error([&] { build_model(parse_model_spec(json, "model")); }, "model.birth_kernel",
-                     "position");
+                     "col 10: expected ')'");
   json = paper_json();
   json["birth_kernel"] = "k1*a*(2-a)";
   expect_input_error([&] { build_model(parse_model_spec(json, "model")); }, "model.birth_kernel",

@@ -20,7 +20,9 @@
 // pole of tan inside) returns the whole line `entire()` with `defined` false:
 // nothing is proven there, and a caller subdivides or gives up.
 //
-// Thread safety: values and pure functions; safe from any thread.
+// Thread safety: values and pure functions; safe from any thread (MPFR keeps
+// its caches per thread: Debian builds it with thread-local storage, which
+// tests/concurrency checks).
 #pragma once
 
 namespace yieldtrack {
