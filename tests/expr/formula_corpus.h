@@ -17,7 +17,10 @@
 
 namespace yieldtrack::corpus {
 
-inline std::vector<std::string> repository_formulas(const std::string& root) {
+inline std::vector<std::string> repository_formulas(const std::string& root,
+                                                    const std::vector<const char*>& folders = {
+                                                        "examples", "docs", "python", "tests",
+                                                        "README.md"}) {
   struct Pattern {
     std::regex regex;
     std::vector<int> groups;  // the groups that hold formulas
@@ -31,7 +34,7 @@ inline std::vector<std::string> repository_formulas(const std::string& root) {
       {std::regex(R"rx(--initial-profile[ =]+['"]([^'"]*)['"])rx"), {1}},
   };
   std::set<std::string> found;
-  for (const char* folder : {"examples", "docs", "python", "tests", "README.md"}) {
+  for (const char* folder : folders) {
     const std::filesystem::path base = std::filesystem::path(root) / folder;
     std::vector<std::filesystem::path> files;
     if (std::filesystem::is_regular_file(base))

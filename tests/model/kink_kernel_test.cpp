@@ -70,12 +70,31 @@ TEST(KinkKernel, CalibratedConstantAgreesWithAQuadratureSplitAtTheKink) {
   EXPECT_NEAR(model.constants.at("k0"), expected, 1e-10 * expected);
 }
 
+// int P(a) e^{-r a} da = -e^{-r a} sum_j P^(j)(a) / r^(j+1) for a cubic P (coefficients c[0..3]).
+double antiderivative(const double (&c)[4], double r, double a) {
+  double p[4] = {c[0], c[1], c[2], c[3]}, sum = 0, rj = r;
+  for (int j = 0; j < 4; ++j, rj *= r) {
+    sum += (p[0] + a * (p[1] + a * (p[2] + a * p[3]))) / rj;
+    for (int k = 0; k < 3; ++k) p[k] = (k + 1) * p[k + 1];  // P' in place
+    p[3] = 0;
+  }
+  return -std::exp(-r * a) * sum;
+}
+
 TEST(KinkKernel, B3IntegralAgreesWithAQuadratureSplitAtTheKinkAndTheSignChanges) {
   const Equilibrium eq = Equilibrium::compute(build_model(kink_spec(true)));
-  const double d = eq.dilution(), k0 = eq.model().constants.at("k0");
-  const auto kt = [&](double a) { return kernel(k0, a) * std::exp(-(d + kMu) * a); };
+  const double d = eq.dilution(), k0 = eq.model().constants.at("k0"), r = d + kMu;
+  const auto kt = [&](double a) { return kernel(k0, a) * std::exp(-r * a); };
+  // k0 a (2 - a) (1.57 - a) left of the kink, k0 a (2 - a) (a - 1.17) right of it.
+  const double left[4] = {0, 3.14 * k0, -3.57 * k0, k0};
+  const double right[4] = {0, -2.34 * k0, 3.17 * k0, -k0};
+  const auto tail = [&](double a) {  // int_a^2 k~, in closed form
+    if (a >= kKink) return antiderivative(right, r, 2) - antiderivative(right, r, a);
+    return antiderivative(left, r, kKink) - antiderivative(left, r, a) +
+           antiderivative(right, r, 2) - antiderivative(right, r, kKink);
+  };
   const double mean = integral([&](double s) { return s * kt(s); }, 0, 2);
-  const auto tail = [&](double a) { return integral(kt, a, 2); };
+  ASSERT_NEAR(tail(0), integral(kt, 0, 2), 1e-13);  // the closed form is right
   for (const double lambda : {0.8, 1.0, 1.3}) {
     const auto h = [&](double a) { return kt(a) - lambda * tail(a) / mean; };
     // The sign changes of h, bracketed on a fine grid and solved.
