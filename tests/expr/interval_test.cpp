@@ -6,30 +6,28 @@
 // each line in turn to the sources (the text left of " => " replaced by the
 // text right of it, exactly once), rebuilds test_expr, runs it and restores
 // the file; it reports a mutation that no test notices.
+// clang-format off
 // mutation expr/interval.cpp: directed(f, x, MPFR_RNDU); } => directed(f, x, MPFR_RNDN); }
 // mutation expr/interval.cpp: directed(f, x, MPFR_RNDD); } => directed(f, x, MPFR_RNDN); }
-// mutation expr/interval.cpp: return r.error <= 0 ? r.value : std::nextafter(r.value, kInf); =>
-// return r.value; mutation expr/interval.cpp: mpfr_ceil(first, first); => mpfr_floor(first, first);
+// mutation expr/interval.cpp: return r.error <= 0 ? r.value : std::nextafter(r.value, kInf); => return r.value;
+// mutation expr/interval.cpp: mpfr_ceil(first, first); => mpfr_floor(first, first);
 // mutation expr/interval.cpp: return mpfr_lessequal_p(first, last) != 0; => return false;
-// mutation expr/interval.cpp: x.hi >= 0 ? pi_down : pi_up, MPFR_RNDU); => x.hi >= 0 ? pi_up :
-// pi_down, MPFR_RNDU); mutation expr/interval.cpp: may_contain(x, min_phase, 2) ? -1 =>
-// may_contain(x, max_phase, 2) ? -1 mutation expr/interval.cpp: may_contain(x, 0.5, 1) ?
-// Interval::entire() => may_contain(x, 0.5, 2) ? Interval::entire() mutation expr/interval.cpp:
-// increasing(mpfr_cosh, abs(x)) => increasing(mpfr_cosh, x) mutation expr/interval.cpp: const
-// Interval base = n % 2 == 0 ? abs(x) : x; => const Interval base = x; mutation expr/interval.cpp:
-// x.lo > -1 && x.hi < 1 ? increasing(mpfr_atanh, x) => x.lo >= -1 && x.hi <= 1 ?
-// increasing(mpfr_atanh, x) mutation expr/interval.cpp: return {p, std::fma(a, b, -p)}; => return
-// {p, 0}; mutation expr/interval_evaluation.cpp: v[i] = n.enclosure; => v[i] =
-// Interval::point(n.value); mutation expr/interval_evaluation.cpp: const Interval h =
-// hull(then_value, else_value); => const Interval h = then_value; mutation expr/parser.cpp:
-// mpfr_strtofr(value, text.c_str(), nullptr, 10, MPFR_RNDU); => mpfr_strtofr(value, text.c_str(),
-// nullptr, 10, MPFR_RNDN); mutation expr/parser.cpp: mpfr_const_pi(pi, MPFR_RNDU); =>
-// mpfr_const_pi(pi, MPFR_RNDN); mutation expr/derivative.cpp: return
-// d.negate(d.times(d.node(Operation::kSin, a), da)); => return d.times(d.node(Operation::kSin, a),
-// da); mutation expr/derivative.cpp: return d.times(d.node(Operation::kSign, a), da); => return da;
+// mutation expr/interval.cpp: x.hi >= 0 ? pi_down : pi_up, MPFR_RNDU); => x.hi >= 0 ? pi_up : pi_down, MPFR_RNDU);
+// mutation expr/interval.cpp: may_contain(x, min_phase, 2) ? -1 => may_contain(x, max_phase, 2) ? -1
+// mutation expr/interval.cpp: may_contain(x, 0.5, 1) ? Interval::entire() => may_contain(x, 0.5, 2) ? Interval::entire()
+// mutation expr/interval.cpp: increasing(mpfr_cosh, abs(x)) => increasing(mpfr_cosh, x)
+// mutation expr/interval.cpp: const Interval base = n % 2 == 0 ? abs(x) : x; => const Interval base = x;
+// mutation expr/interval.cpp: x.lo > -1 && x.hi < 1 ? increasing(mpfr_atanh, x) => x.lo >= -1 && x.hi <= 1 ? increasing(mpfr_atanh, x)
+// mutation expr/interval.cpp: return {p, std::fma(a, b, -p)}; => return {p, 0};
+// mutation expr/interval_evaluation.cpp: v[i] = n.enclosure; => v[i] = Interval::point(n.value);
+// mutation expr/interval_evaluation.cpp: const Interval h = hull(then_value, else_value); => const Interval h = then_value;
+// mutation expr/parser.cpp: mpfr_strtofr(value, text.c_str(), nullptr, 10, MPFR_RNDU); => mpfr_strtofr(value, text.c_str(), nullptr, 10, MPFR_RNDN);
+// mutation expr/parser.cpp: mpfr_const_pi(pi, MPFR_RNDU); => mpfr_const_pi(pi, MPFR_RNDN);
+// mutation expr/derivative.cpp: return d.negate(d.times(d.node(Operation::kSin, a), da)); => return d.times(d.node(Operation::kSin, a), da);
+// mutation expr/derivative.cpp: return d.times(d.node(Operation::kSign, a), da); => return da;
 // mutation expr/breakpoints.cpp: return a.hi < b.lo || b.hi < a.lo; => return true;
-// mutation expr/breakpoints.cpp: b.jump = gap.lo > change.hi || -gap.hi > change.hi; => b.jump =
-// gap.lo > 0 || -gap.hi > 0;
+// mutation expr/breakpoints.cpp: b.jump = gap.lo > change.hi || -gap.hi > change.hi; => b.jump = gap.lo > 0 || -gap.hi > 0;
+// clang-format on
 #include <gtest/gtest.h>
 
 #include <algorithm>
