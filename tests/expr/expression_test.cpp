@@ -164,6 +164,13 @@ TEST(ExpressionIntervals, NumbersAsWrittenAndPiAreEnclosedNotRounded) {
   EXPECT_TRUE(static_cast<long double>(tenth.lo) <= reference::decimal("0.1") &&
               reference::decimal("0.1") <= static_cast<long double>(tenth.hi));
   EXPECT_TRUE(parse("0.1 + 0.2 - 0.3").enclose(Interval::point(0)).contains(0.0));
+  // 0.3 and 0.7 lie above their nearest doubles, 0.1 below: each enclosure holds the decimal.
+  for (const char* text : {"0.3", "0.7", "0.1", "1.37", "2.00038"}) {
+    const Interval e = parse(text).enclose(Interval::point(0));
+    const long double exact = reference::decimal(text);
+    EXPECT_TRUE(static_cast<long double>(e.lo) <= exact && exact <= static_cast<long double>(e.hi))
+        << text;
+  }
   EXPECT_NE(parse("0.1 + 0.2 - 0.3")(0), 0.0);
   EXPECT_TRUE(parse("1.5").enclose(Interval::point(0)).is_point());  // exact decimals stay exact
   const Interval pi = parse("pi").enclose(Interval::point(0));

@@ -12,8 +12,8 @@
 // mutation expr/interval.cpp: return r.error <= 0 ? r.value : std::nextafter(r.value, kInf); => return r.value;
 // mutation expr/interval.cpp: mpfr_ceil(first, first); => mpfr_floor(first, first);
 // mutation expr/interval.cpp: return mpfr_lessequal_p(first, last) != 0; => return false;
-// mutation expr/interval.cpp: x.hi >= 0 ? pi_down : pi_up, MPFR_RNDU); => x.hi >= 0 ? pi_up : pi_down, MPFR_RNDU);
-// mutation expr/interval.cpp: may_contain(x, min_phase, 2) ? -1 => may_contain(x, max_phase, 2) ? -1
+// mutation expr/interval.cpp: mpfr_sub_d(first, first, phase, MPFR_RNDD); => mpfr_add_d(first, first, phase, MPFR_RNDD);
+// mutation expr/interval.cpp: periodic(mpfr_sin, x, 0.5, 1.5) => periodic(mpfr_sin, x, 0.5, 0.5)
 // mutation expr/interval.cpp: may_contain(x, 0.5, 1) ? Interval::entire() => may_contain(x, 0.5, 2) ? Interval::entire()
 // mutation expr/interval.cpp: increasing(mpfr_cosh, abs(x)) => increasing(mpfr_cosh, x)
 // mutation expr/interval.cpp: const Interval base = n % 2 == 0 ? abs(x) : x; => const Interval base = x;
@@ -26,7 +26,7 @@
 // mutation expr/derivative.cpp: return d.negate(d.times(d.node(Operation::kSin, a), da)); => return d.times(d.node(Operation::kSin, a), da);
 // mutation expr/derivative.cpp: return d.times(d.node(Operation::kSign, a), da); => return da;
 // mutation expr/breakpoints.cpp: return a.hi < b.lo || b.hi < a.lo; => return true;
-// mutation expr/breakpoints.cpp: b.jump = gap.lo > change.hi || -gap.hi > change.hi; => b.jump = gap.lo > 0 || -gap.hi > 0;
+// mutation expr/breakpoints.cpp: b.jump = gap.lo > change.hi || -gap.hi > change.hi; => b.jump = !(gap.lo > change.hi || -gap.hi > change.hi);
 // clang-format on
 #include <gtest/gtest.h>
 
