@@ -3,7 +3,7 @@ project(yieldtrack VERSION 0.1.0 LANGUAGES CXX)
 
 # yieldtrack: planning and certifying yield references for age-structured
 # chemostats. One library per source folder; data flows one way:
-#   model -> {tracker, planner} -> io -> report -> study -> cli
+#   expr -> model -> {tracker, planner} -> io -> report -> workflow -> study -> cli
 # The libraries export cxx_std_20 (their public headers use <span>); the
 # standard is also the default of every target built here.
 set(CMAKE_CXX_STANDARD 20)
@@ -31,14 +31,15 @@ add_compile_options(-Wall -Wextra)
 if(YIELDTRACK_WERROR)
   add_compile_options(-Werror)
 endif()
-# GCC 12 at -O3 reports -Warray-bounds, -Wstringop-overflow and -Wrestrict on
+# GCC 12 at -O3 reports -Warray-bounds, -Wstringop-overflow, -Wstringop-overread and -Wrestrict on
 # std::string copies that cannot overflow (false positives of that compiler;
 # which files they hit changes with inlining, PCH and unity batches). The
 # checks stay on in the -O1 sanitizer builds and with every other compiler.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
    AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   add_compile_options($<$<CONFIG:Release>:-Wno-array-bounds>
-                      $<$<CONFIG:Release>:-Wno-stringop-overflow> $<$<CONFIG:Release>:-Wno-restrict>)
+                      $<$<CONFIG:Release>:-Wno-stringop-overflow> $<$<CONFIG:Release>:-Wno-restrict>
+                      $<$<CONFIG:Release>:-Wno-stringop-overread>)
 endif()
 if(YIELDTRACK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
@@ -51,7 +52,6 @@ if(YIELDTRACK_TSAN)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(muparser REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -60,6 +60,7 @@ find_package(SQLite3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
+pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 
 include(GNUInstallDirs)
 
@@ -117,9 +118,13 @@ endfunction()
 # nothing for a consumer of the installed package to find.
 set(yieldtrack_boost $<BUILD_INTERFACE:Boost::headers>)
 
+# The formula language (expression trees, interval arithmetic), below model.
+yieldtrack_library(yieldtrack_expr expr)
+target_link_libraries(yieldtrack_expr PRIVATE PkgConfig::MPFR)
+
 yieldtrack_library(yieldtrack_model model)
-target_link_libraries(yieldtrack_model PUBLIC Eigen3::Eigen
-                      PRIVATE muparser::muparser ${yieldtrack_boost})
+target_link_libraries(yieldtrack_model PUBLIC yieldtrack_expr Eigen3::Eigen
+                      PRIVATE ${yieldtrack_boost})
 yieldtrack_reuse_precompiled(yieldtrack_model yieldtrack_pch_numerics)
 
 yieldtrack_library(yieldtrack_tracker tracker)
@@ -241,6 +246,7 @@ if(YIELDTRACK_BUILD_TESTS)
   # One test program per source folder: tests/<folder>/*.cpp -> test_<folder>.
   # Each links only its own folder's library; tests/cli runs the program
   # (YIELDTRACK_CLI), so test_cli alone depends on it.
+  set(test_library_expr yieldtrack_expr)
   set(test_library_model yieldtrack_model)
   set(test_library_tracker yieldtrack_tracker)
   set(test_library_planner yieldtrack_planner)
@@ -250,13 +256,15 @@ if(YIELDTRACK_BUILD_TESTS)
   set(test_library_study yieldtrack_study)
   set(test_library_concurrency yieldtrack_report)  # thread-safety tests, also under TSan
   set(test_filter_cli "-SweepMpi.*")  # registered below, with their own properties
-  foreach(folder model tracker planner io report study cli concurrency)
+  foreach(folder expr model tracker planner io report study cli concurrency)
     file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${folder}/*.cpp)
     if(test_sources)
       add_executable(test_${folder} ${test_sources})
       target_link_libraries(test_${folder} PRIVATE ${test_library_${folder}} GTest::gtest_main)
       target_include_directories(test_${folder} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-      yieldtrack_reuse_precompiled(test_${folder} yieldtrack_pch_tests)
+      if(NOT folder STREQUAL "expr")  # no Eigen or JSON below model
+        yieldtrack_reuse_precompiled(test_${folder} yieldtrack_pch_tests)
+      endif()
       target_compile_definitions(test_${folder} PRIVATE
                                  YIELDTRACK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
       if(NOT DEFINED test_filter_${folder})
@@ -273,6 +281,8 @@ if(YIELDTRACK_BUILD_TESTS)
   # The study and CLI tests read and edit a journal with SQLite.
   target_link_libraries(test_study PRIVATE SQLite::SQLite3)
   target_link_libraries(test_cli PRIVATE SQLite::SQLite3)
+  # The formula tests compute reference values with MPFR.
+  target_link_libraries(test_expr PRIVATE PkgConfig::MPFR)
   # The report tests decode the PNG that rsvg-convert renders, with zlib.
   find_package(ZLIB)
   if(ZLIB_FOUND)
@@ -328,7 +338,7 @@ endif()
 # a consumer writes
 #   find_package(yieldtrack REQUIRED)
 #   target_link_libraries(app PRIVATE yieldtrack::yieldtrack)
-# The libraries are static by default; the libraries they link (muparser,
+# The libraries are static by default; the libraries they link (MPFR,
 # NLopt, Ipopt, PLplot, SQLite) are found again by yieldtrackConfig.cmake
 # because a static library's consumer links them, as are Eigen and
 # nlohmann_json, which the public headers include.
@@ -337,7 +347,7 @@ target_include_directories(yieldtrack INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set(yieldtrack_package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/yieldtrack)
-install(TARGETS yieldtrack_model yieldtrack_tracker yieldtrack_planner yieldtrack_io
+install(TARGETS yieldtrack_expr yieldtrack_model yieldtrack_tracker yieldtrack_planner yieldtrack_io
                 yieldtrack_report yieldtrack_workflow yieldtrack_study yieldtrack
         EXPORT yieldtrackTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -355,12 +365,12 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/yieldtrackConfig.cmake.in [=[
 include(CMakeFindDependencyMacro)
 find_dependency(Eigen3 3.4 NO_MODULE)
 find_dependency(nlohmann_json 3.10)
-find_dependency(muparser)
 find_dependency(NLopt)
 find_dependency(SQLite3)
 find_dependency(PkgConfig)
 pkg_check_modules(IPOPT REQUIRED QUIET IMPORTED_TARGET ipopt)
 pkg_check_modules(PLPLOT REQUIRED QUIET IMPORTED_TARGET plplot-c++)
+pkg_check_modules(MPFR REQUIRED QUIET IMPORTED_TARGET mpfr)
 include(${CMAKE_CURRENT_LIST_DIR}/yieldtrackTargets.cmake)
 check_required_components(yieldtrack)
 ]=])

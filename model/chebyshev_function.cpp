@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numbers>
 
@@ -18,7 +19,8 @@ struct Panel {
     double numerator = 0, denominator = 0;
     for (std::size_t j = 0; j < x.size(); ++j) {
       const double d = t - x[j];
-      if (d == 0) return f[j];
+      // At (or within rounding of) a node its value: w_j / d would overflow.
+      if (std::abs(d) <= 4 * std::numeric_limits<double>::epsilon() * (hi - lo)) return f[j];
       numerator += w[j] * f[j] / d;
       denominator += w[j] / d;
     }

@@ -1,6 +1,33 @@
 // Interval arithmetic: the enclosures contain the true values (computed in long double, and in
 // 50 digits when long double is too close to a bound to decide), point arguments give narrow
 // results, exact results stay exact, extrema and poles are found, undefined propagates.
+// Mutations: deliberately broken variants of the interval evaluation, each of
+// which must make this program (test_expr) fail. scripts/mutate-expr applies
+// each line in turn to the sources (the text left of " => " replaced by the
+// text right of it, exactly once), rebuilds test_expr, runs it and restores
+// the file; it reports a mutation that no test notices.
+// clang-format off
+// mutation expr/interval.cpp: directed(f, x, MPFR_RNDU); } => directed(f, x, MPFR_RNDN); }
+// mutation expr/interval.cpp: directed(f, x, MPFR_RNDD); } => directed(f, x, MPFR_RNDN); }
+// mutation expr/interval.cpp: return r.error <= 0 ? r.value : std::nextafter(r.value, kInf); => return r.value;
+// mutation expr/interval.cpp: mpfr_ceil(first, first); => mpfr_floor(first, first);
+// mutation expr/interval.cpp: return mpfr_lessequal_p(first, last) != 0; => return false;
+// mutation expr/interval.cpp: mpfr_sub_d(first, first, phase, MPFR_RNDD); => mpfr_add_d(first, first, phase, MPFR_RNDD);
+// mutation expr/interval.cpp: periodic(mpfr_sin, x, 0.5, 1.5) => periodic(mpfr_sin, x, 0.5, 0.5)
+// mutation expr/interval.cpp: may_contain(x, 0.5, 1) ? Interval::entire() => may_contain(x, 0.5, 2) ? Interval::entire()
+// mutation expr/interval.cpp: increasing(mpfr_cosh, abs(x)) => increasing(mpfr_cosh, x)
+// mutation expr/interval.cpp: const Interval base = n % 2 == 0 ? abs(x) : x; => const Interval base = x;
+// mutation expr/interval.cpp: x.lo > -1 && x.hi < 1 ? increasing(mpfr_atanh, x) => x.lo >= -1 && x.hi <= 1 ? increasing(mpfr_atanh, x)
+// mutation expr/interval.cpp: return {p, std::fma(a, b, -p)}; => return {p, 0};
+// mutation expr/interval_evaluation.cpp: v[i] = n.enclosure; => v[i] = Interval::point(n.value);
+// mutation expr/interval_evaluation.cpp: const Interval h = hull(then_value, else_value); => const Interval h = then_value;
+// mutation expr/parser.cpp: mpfr_strtofr(value, text.c_str(), nullptr, 10, MPFR_RNDU); => mpfr_strtofr(value, text.c_str(), nullptr, 10, MPFR_RNDN);
+// mutation expr/parser.cpp: mpfr_const_pi(pi, MPFR_RNDU); => mpfr_const_pi(pi, MPFR_RNDN);
+// mutation expr/derivative.cpp: return d.negate(d.times(d.node(Operation::kSin, a), da)); => return d.times(d.node(Operation::kSin, a), da);
+// mutation expr/derivative.cpp: return d.times(d.node(Operation::kSign, a), da); => return da;
+// mutation expr/breakpoints.cpp: return a.hi < b.lo || b.hi < a.lo; => return true;
+// mutation expr/breakpoints.cpp: b.jump = gap.lo > change.hi || -gap.hi > change.hi; => b.jump = !(gap.lo > change.hi || -gap.hi > change.hi);
+// clang-format on
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,7 +42,7 @@
 #include <utility>
 #include <vector>
 
-#include <yieldtrack/model/interval.h>
+#include <yieldtrack/expr/interval.h>
 
 namespace yieldtrack {
 namespace {
@@ -166,7 +193,7 @@ double step(double v, int ulps) {
   return v;
 }
 
-constexpr int kWidened = 2 * kLibmUlps;  // width of a widened C library value, in ulps
+constexpr int kWidened = 1;  // MPFR rounds down and up: a point argument gives at most 1 ulp
 
 struct UnaryCase {
   const char* name;
@@ -613,7 +640,11 @@ TEST(Interval, TanIsUndefinedAcrossAPole) {
   EXPECT_FALSE(tan(Interval{1.5, 1.6}).defined);
   EXPECT_FALSE(tan(Interval{-1.6, -1.5}).defined);
   EXPECT_FALSE(tan(Interval{4.7, 4.8}).defined);
-  EXPECT_FALSE(tan(Interval{1, kHalfPi}).defined);
+  // The double nearest pi/2 is below it: [1, that double] holds no pole, and tan there is
+  // about 1.633e16 (decided in 1200 bits, not by a margin).
+  EXPECT_TRUE(tan(Interval{1, kHalfPi}).defined);
+  EXPECT_GT(tan(Interval{1, kHalfPi}).hi, 1.6e16);
+  EXPECT_FALSE(tan(Interval{1, std::nextafter(kHalfPi, 2.0)}).defined);
   const Interval t = tan(Interval{0, 1});
   EXPECT_TRUE(t.defined);
   EXPECT_TRUE(t.contains(std::tan(0.5)));
