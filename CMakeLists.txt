@@ -68,14 +68,15 @@ endif()
 if(YIELDTRACK_WERROR)
   add_compile_options(-Werror)
 endif()
-# GCC 12 at -O3 reports -Warray-bounds, -Wstringop-overflow and -Wrestrict on
+# GCC 12 at -O3 reports -Warray-bounds, -Wstringop-overflow, -Wstringop-overread and -Wrestrict on
 # std::string copies that cannot overflow (false positives of that compiler;
 # which files they hit changes with inlining, PCH and unity batches). The
 # checks stay on in the -O1 sanitizer builds and with every other compiler.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
    AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   add_compile_options($<$<CONFIG:Release>:-Wno-array-bounds>
-                      $<$<CONFIG:Release>:-Wno-stringop-overflow> $<$<CONFIG:Release>:-Wno-restrict>)
+                      $<$<CONFIG:Release>:-Wno-stringop-overflow>
+                      $<$<CONFIG:Release>:-Wno-stringop-overread> $<$<CONFIG:Release>:-Wno-restrict>)
 endif()
 if(YIELDTRACK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
@@ -153,7 +154,10 @@ set(yieldtrack_ipopt_archives)
 if(YIELDTRACK_STATIC_IPOPT)
   foreach(archive ipopt dmumps_seq mumps_common_seq pord_seq mpiseq_seq esmumps scotch scotcherr
                   lapack_pic blas)
-    find_library(yieldtrack_archive_${archive} NAMES lib${archive}.a HINTS ${IPOPT_LIBRARY_DIRS})
+    # PATH_SUFFIXES blas: libblas-dev's reference BLAS (<libdir>/blas/libblas.a). Where ATLAS
+    # is installed (libceres-dev depends on it) <libdir>/libblas.a is ATLAS's, which needs libatlas.
+    find_library(yieldtrack_archive_${archive} NAMES lib${archive}.a HINTS ${IPOPT_LIBRARY_DIRS}
+                 PATH_SUFFIXES blas)
     if(NOT yieldtrack_archive_${archive})
       message(STATUS "yieldtrack: lib${archive}.a not found, the Ipopt module links the shared Ipopt")
       set(yieldtrack_ipopt_archives)
