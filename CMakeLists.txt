@@ -205,9 +205,22 @@ add_dependencies(yieldtrack_planner yieldtrack_ipopt)
 yieldtrack_precompile(yieldtrack_model)
 yieldtrack_precompile(yieldtrack_tracker)
 yieldtrack_precompile(yieldtrack_planner)
+
+# Identification (yieldtrack fit, design-experiment): the model's constants
+# from reactor logs by bounded least squares (Ceres Solver: libceres-dev), on
+# the exact plant's free output. Above model/ and tracker/, below io/. Ceres
+# (with glog, gflags, SuiteSparse, BLAS, LAPACK) is linked only into the module
+# libyieldtrack_ceres.so, opened at the first fit (identify/least_squares_loader.cpp).
+find_package(Ceres REQUIRED)
+yieldtrack_library(yieldtrack_identify identify least_squares.cpp ceres_module.cpp)
+target_link_libraries(yieldtrack_identify PUBLIC yieldtrack_tracker PRIVATE Boost::headers)
+yieldtrack_precompile(yieldtrack_identify)
+yieldtrack_module(yieldtrack_ceres identify/least_squares.cpp identify/ceres_module.cpp)
+target_link_libraries(yieldtrack_ceres PRIVATE Ceres::ceres Eigen3::Eigen)
+add_dependencies(yieldtrack_identify yieldtrack_ceres)
 yieldtrack_library(yieldtrack_io io)
 target_link_libraries(yieldtrack_io PUBLIC yieldtrack_model yieldtrack_tracker yieldtrack_planner
-                      nlohmann_json::nlohmann_json)
+                      yieldtrack_identify nlohmann_json::nlohmann_json)
 target_link_libraries(yieldtrack_io PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only>)
 
 yieldtrack_precompile(yieldtrack_io <nlohmann/json.hpp>)
@@ -256,7 +269,7 @@ yieldtrack_precompile(yieldtrack_study <nlohmann/json.hpp>)
 add_library(yieldtrack INTERFACE)
 add_library(yieldtrack::yieldtrack ALIAS yieldtrack)
 target_link_libraries(yieldtrack INTERFACE yieldtrack_model yieldtrack_tracker yieldtrack_planner
-                      yieldtrack_io yieldtrack_report yieldtrack_study)
+                      yieldtrack_identify yieldtrack_io yieldtrack_report yieldtrack_study)
 
 # The Python module (python/): ON when pybind11 and a Python 3 with numpy are found.
 # The interpreter is the first python3 on PATH that imports numpy (or -DPython3_EXECUTABLE).
@@ -309,13 +322,14 @@ if(YIELDTRACK_BUILD_TESTS)
   set(test_library_model yieldtrack_model)
   set(test_library_tracker yieldtrack_tracker)
   set(test_library_planner yieldtrack_planner)
+  set(test_library_identify yieldtrack_identify)
   set(test_library_io yieldtrack_io)
   set(test_library_report yieldtrack_report)
   set(test_library_cli yieldtrack)
   set(test_library_study yieldtrack_study)
   set(test_library_concurrency yieldtrack_report)  # thread-safety tests, also under TSan
   set(test_filter_cli "-SweepMpi.*")  # registered below, with their own properties
-  foreach(folder model tracker planner io report study cli concurrency)
+  foreach(folder model tracker planner identify io report study cli concurrency)
     file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${folder}/*.cpp)
     if(test_sources)
       add_executable(test_${folder} ${test_sources})
@@ -390,14 +404,14 @@ target_include_directories(yieldtrack INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set(yieldtrack_package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/yieldtrack)
-install(TARGETS yieldtrack_model yieldtrack_tracker yieldtrack_planner yieldtrack_io
+install(TARGETS yieldtrack_model yieldtrack_tracker yieldtrack_planner yieldtrack_identify yieldtrack_io
                 yieldtrack_report yieldtrack_study yieldtrack
         EXPORT yieldtrackTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS yieldtrack_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS yieldtrack_ipopt yieldtrack_plplot yieldtrack_sqlite
+install(TARGETS yieldtrack_ipopt yieldtrack_plplot yieldtrack_sqlite yieldtrack_ceres
         LIBRARY DESTINATION ${yieldtrack_module_dir})
 if(YIELDTRACK_HAVE_MPI)
   install(TARGETS yieldtrack_mpi LIBRARY DESTINATION ${yieldtrack_module_dir})

@@ -21,5 +21,7 @@ void add_tune_command(CLI::App& app, Action& action, bool with_options);
 void add_plan_reference_command(CLI::App& app, Action& action, bool with_options);
 void add_pipeline_command(CLI::App& app, Action& action, bool with_options);
 void add_sweep_command(CLI::App& app, Action& action, bool with_options);
+void add_fit_command(CLI::App& app, Action& action, bool with_options);
+void add_design_experiment_command(CLI::App& app, Action& action, bool with_options);
 
 }  // namespace yieldtrack::cli

@@ -79,7 +79,9 @@ int main(int argc, char** argv) {
       {"tune", cli::add_tune_command},
       {"plan-reference", cli::add_plan_reference_command},
       {"pipeline", cli::add_pipeline_command},
-      {"sweep", cli::add_sweep_command}};
+      {"sweep", cli::add_sweep_command},
+      {"fit", cli::add_fit_command},
+      {"design-experiment", cli::add_design_experiment_command}};
   for (const auto& [name, add] : commands)
     add(app, action, std::any_of(argv + 1, argv + argc, [&](const char* a) {
           return a == std::string_view(name);

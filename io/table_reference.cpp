@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <yieldtrack/io/csv_cells.h>
 #include <yieldtrack/io/table_reference.h>
 #include <yieldtrack/model/errors.h>
 
@@ -19,21 +20,6 @@ struct Table {
   std::size_t next_line = 2;  // the line a missing row would be on
 };
 
-std::string trimmed(const std::string& text) {
-  const auto begin = text.find_first_not_of(" \t\r");
-  if (begin == std::string::npos) return "";
-  return text.substr(begin, text.find_last_not_of(" \t\r") - begin + 1);
-}
-
-std::vector<std::string> cells(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream in(line);
-  std::string cell;
-  while (std::getline(in, cell, ',')) out.push_back(trimmed(cell));
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
-
 class TableReader {
  public:
   TableReader(fs::path file, std::string field)
@@ -45,11 +31,11 @@ class TableReader {
     std::string line;
     if (!std::getline(in, line))
       throw error(1, "", "", "the file is empty; a header t,y is needed");
-    const auto [t_column, y_column] = header(cells(line));
+    const auto [t_column, y_column] = header(csv_cells(line));
     Table table;
     for (std::size_t number = 2; std::getline(in, line); ++number) {
       if (trimmed(line).empty()) continue;
-      const std::vector<std::string> row = cells(line);
+      const std::vector<std::string> row = csv_cells(line);
       table.t.push_back(cell(row, t_column, number, "t"));
       table.y.push_back(cell(row, y_column, number, "y"));
       table.lines.push_back(number);
@@ -86,12 +72,9 @@ class TableReader {
               const std::string& name) const {
     if (column >= row.size()) throw error(line, name, "", "the row has no cell in this column");
     const std::string& text = row[column];
-    char* end = nullptr;
-    errno = 0;
-    const double value = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || errno == ERANGE)
-      throw error(line, name, "\"" + text + "\"", "must be a number");
-    return value;
+    const std::optional<double> value = csv_number(text);
+    if (!value) throw error(line, name, "\"" + text + "\"", "must be a number");
+    return *value;
   }
 
   fs::path file_;

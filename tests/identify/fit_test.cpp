@@ -1,0 +1,99 @@
+// fit against data made by an independent solver (tests/identify/fit_data.h):
+// age-dependent mortality, 1 % relative noise, 20 seeds: every estimate within
+// 3 standard errors of the truth, the 95 % intervals cover the truth in at
+// least 17 of 20, the reported standard errors agree with the spread of the
+// estimates over the seeds within 30 %. With profiles: the profile intervals
+// lie close to the Wald intervals (the model is nearly linear at 1 % noise)
+// and the seeded starts end where the initial values do.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tests/identify/fit_data.h"
+#include <yieldtrack/identify/fit.h>
+
+namespace yieldtrack {
+namespace {
+
+const double kTruth[] = {3.0, 0.5, 1.0};  // k0, m1, c
+
+TEST(Fit, TwentySeedsOfAgeDependentMortality) {
+  const int seeds = 20;
+  std::vector<std::vector<double>> estimates(3), errors(3);
+  std::vector<int> covered(3, 0);
+  for (int seed = 0; seed < seeds; ++seed) {
+    const FitResult r = fit(testing::age_dependent_fit(testing::age_dependent_log(1000 + seed)));
+    ASSERT_TRUE(r.converged) << seed;
+    ASSERT_EQ(r.samples, 50);
+    for (int j = 0; j < 3; ++j) {
+      const ParameterEstimate& e = r.estimates[j];
+      EXPECT_LT(std::abs(e.value - kTruth[j]), 3 * e.standard_error)
+          << e.name << " seed " << seed << ": " << e.value << " +- " << e.standard_error;
+      covered[j] += e.interval_low <= kTruth[j] && kTruth[j] <= e.interval_high;
+      estimates[j].push_back(e.value);
+      errors[j].push_back(e.standard_error);
+    }
+  }
+  for (int j = 0; j < 3; ++j) {
+    double mean = 0, se = 0, spread = 0;
+    for (int s = 0; s < seeds; ++s) mean += estimates[j][s] / seeds, se += errors[j][s] / seeds;
+    for (int s = 0; s < seeds; ++s) spread += std::pow(estimates[j][s] - mean, 2) / (seeds - 1);
+    spread = std::sqrt(spread);
+    EXPECT_GE(covered[j], 17) << "parameter " << j;
+    EXPECT_NEAR(spread / se, 1.0, 0.3)
+        << "parameter " << j << ": spread " << spread << ", reported " << se;
+  }
+}
+
+// One estimate entering as ln c: Delta(c) = n (ln c - ln c_hat)^2 / s^2 exactly,
+// so the profile interval is c_hat exp(+- t s / sqrt(n)).
+TEST(Fit, ProfileIntervalOfALogLinearEstimateIsExact) {
+  FitSpec spec = testing::age_dependent_fit(testing::age_dependent_log(5));
+  spec.estimate = {testing::estimated("c", 2, 0.1, 10)};
+  spec.options.profiles = true;
+  const FitResult r = fit(spec);
+  const ParameterEstimate& c = r.estimates[0];
+  ASSERT_TRUE(c.profile_low && c.profile_high);
+  const double half = r.t_quantile * r.residual_sd / std::sqrt(r.samples);
+  EXPECT_NEAR(*c.profile_low / c.value, std::exp(-half), 1e-4 * half);
+  EXPECT_NEAR(*c.profile_high / c.value, std::exp(half), 1e-4 * half);
+  EXPECT_NEAR(c.standard_error, c.value * r.residual_sd / std::sqrt(r.samples), 1e-6 * c.value);
+}
+
+// The ends of the profile intervals, checked by separate fits with the
+// constant fixed there: Delta = (S - S_min) / s^2 is the threshold t^2.
+TEST(Fit, ProfileEndsAreWhereTheThresholdIs) {
+  const ReactorLog log = testing::age_dependent_log(77);
+  FitSpec spec = testing::age_dependent_fit(log);
+  spec.options.profiles = true;
+  spec.options.starts = 3;
+  const FitResult r = fit(spec);
+  ASSERT_EQ(r.starts.size(), 3u);
+  EXPECT_EQ(r.starts[0].initial[0], 5.0);  // the initial values first
+  const double minimum = std::pow(r.residual_sd, 2) * (r.samples - 3);
+  const double variance = std::pow(r.residual_sd, 2), threshold = std::pow(r.t_quantile, 2);
+  for (int j = 0; j < 2; ++j) {  // k0 and m1
+    const ParameterEstimate& e = r.estimates[j];
+    ASSERT_TRUE(e.profile_low && e.profile_high) << e.name;
+    // Nearly linear at 1 % noise: the profile interval is close to the Wald interval.
+    EXPECT_NEAR(*e.profile_low, e.interval_low, 0.5 * e.standard_error) << e.name;
+    EXPECT_NEAR(*e.profile_high, e.interval_high, 0.5 * e.standard_error) << e.name;
+    for (double end : {*e.profile_low, *e.profile_high}) {
+      FitSpec fixed = testing::age_dependent_fit(log);
+      fixed.model.constants[e.name] = end;
+      fixed.estimate.erase(fixed.estimate.begin() + j);
+      fixed.estimate[0].initial = r.estimates[j == 0 ? 1 : 0].value;
+      fixed.estimate[1].initial = r.estimates[2].value;
+      const FitResult f = fit(fixed);
+      const double delta = (std::pow(f.residual_sd, 2) * (f.samples - 2) - minimum) / variance;
+      EXPECT_NEAR(delta, threshold, 0.03 * threshold) << e.name << " = " << end;
+    }
+  }
+  for (const SearchStart& s : r.starts) {
+    if (!s.converged) continue;
+    EXPECT_NEAR(s.estimate[0], r.estimates[0].value, 1e-3 * r.estimates[0].standard_error);
+  }
+}
+
+}  // namespace
+}  // namespace yieldtrack
