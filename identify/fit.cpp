@@ -97,10 +97,17 @@ std::vector<SearchStart> run_searches(const LeastSquaresProblem& problem, const 
   return starts;
 }
 
-int best_of(const std::vector<SearchStart>& starts) {
+// The start with the smallest cost; among starts that end at the same minimum
+// (sum of squares within 1e-4 s^2 of it) the first, so that the initial
+// values win a tie.
+int best_of(const std::vector<SearchStart>& starts, int dof) {
   int best = -1;
   for (int k = 0; k < static_cast<int>(starts.size()); ++k)
     if (starts[k].usable && (best < 0 || starts[k].cost < starts[best].cost)) best = k;
+  if (best < 0) return best;
+  const double variance = 2 * starts[best].cost / dof;
+  for (int k = 0; k < best; ++k)
+    if (starts[k].usable && 2 * (starts[k].cost - starts[best].cost) <= 1e-4 * variance) return k;
   return best;
 }
 
@@ -343,7 +350,9 @@ void a3_warnings(FitResult& r, const FitSpec& spec, const FreeOutputModel& model
     const A3Check a3 = check_a3(eq, model.initial_profile(eq, theta, e));
     if (!a3.ok)
       r.warnings.push_back("the initial profile of " + spec.experiments[e].log.source +
-                           " at the estimates: " + a3.message);
+                           " at the estimates breaks A3 (the exact plant integrates it as given; "
+                           "\"make_compatible\": true projects it): " +
+                           a3.message);
   }
 }
 
@@ -427,7 +436,7 @@ FitResult fit(const FitSpec& spec) {
       boost::math::quantile(boost::math::students_t(static_cast<double>(run.n - run.p)), 0.975);
   result.starts = run_searches(search, spec, run.n - run.p);
   for (int round = 0;; ++round) {  // again from a lower point that a profile met
-    result.best_start = best_of(result.starts);
+    result.best_start = best_of(result.starts, run.n - run.p);
     if (result.best_start < 0)
       throw NumericalError("no search reached a point where the model can be evaluated (" +
                            residuals.last_error() +

@@ -52,7 +52,6 @@ Figure fit_data_figure(const FitResult& r) {
     panel.title = x.source + ": data and fit (residual sd " + significant(r.residual_sd, 3) + ")";
     panel.x_label = time_label(units);
     panel.y_label = biomass_label("y", units);
-    panel.log_y = true;
     std::vector<double> t, y;
     measured(x, x.y, t, y);
     panel.series.push_back(line("measured y", t, y, kDataColor, LineStyle::kSolid, true));
@@ -97,7 +96,16 @@ Figure fit_profile_figure(const FitResult& r) {
     std::vector<double> v, d;
     for (const ProfilePoint& p : e.profile) v.push_back(p.value), d.push_back(p.delta);
     panel.series.push_back(
-        line("profile (the others refitted)", v, d, kDataColor, LineStyle::kSolid, true));
+        line("profile: the others refitted", v, d, kDataColor, LineStyle::kSolid, true));
+    if (std::isfinite(e.standard_error) && e.standard_error > 0) {
+      std::vector<double> x, q;  // the quadratic the interval_95 assumes
+      for (int k = 0; k <= 100; ++k) {
+        x.push_back(v.front() + (v.back() - v.front()) * k / 100);
+        q.push_back(std::pow((x.back() - e.value) / e.standard_error, 2));
+      }
+      panel.series.push_back(
+          line("((v - estimate) / SE)^2, the interval_95's", x, q, kFitColor, LineStyle::kDotted));
+    }
     HLine level;
     level.label = "95 % threshold t^2 = " + significant(threshold, 4);
     level.y = threshold;

@@ -1,9 +1,10 @@
 // The figures of `yieldtrack fit --plots DIR` (docs/fit.md), from one FitResult:
 //   fit.svg        per log: the measured y, the fitted y and its 95 % band
-//                  (g +- t_{0.975} sqrt(J C J^T), identify/fit.h), on a log axis;
+//                  (g +- t_{0.975} sqrt(J C J^T), identify/fit.h);
 //   residuals.svg  the residuals against t (ln y - ln yhat for relative noise);
 //   profiles.svg   per estimate: the profile likelihood Delta(v) with the
-//                  threshold t_{0.975, n-p}^2 and the estimate.
+//                  threshold t_{0.975, n-p}^2, and the quadratic ((v - estimate)/SE)^2
+//                  that the interval_95 assumes.
 // Axes carry the model's units (model/units.h).
 //
 // Thread safety: pure builders; writing: report/plot.h.
