@@ -157,6 +157,25 @@ class Selection {
   std::vector<int> chosen_;
 };
 
+// The candidates: `candidates` equally spaced points on [0, T], or by default
+// the multiples of a round step (1, 2, 2.5 or 5 times a power of ten) at most
+// T / (40 N), and T.
+std::vector<double> candidate_grid(const DesignSpec& d) {
+  std::vector<double> t;
+  if (d.candidates > 0) {
+    for (int k = 0; k < d.candidates; ++k) t.push_back(d.duration * k / (d.candidates - 1));
+    return t;
+  }
+  const double most = d.duration / (40.0 * d.samples);
+  const double decade = std::pow(10.0, std::floor(std::log10(most)));
+  double step = decade;
+  for (double f : {2.0, 2.5, 5.0})
+    if (f * decade <= most * (1 + 1e-12)) step = f * decade;
+  for (long k = 0; k * step <= d.duration * (1 + 1e-12); ++k) t.push_back(k * step);
+  if (t.back() < d.duration * (1 - 1e-12)) t.push_back(d.duration);
+  return t;
+}
+
 FitSpec as_fit_spec(const DesignSpec& d) {
   FitSpec f;
   f.model = d.model;
@@ -201,10 +220,9 @@ DesignResult design_experiment(const DesignSpec& d) {
   const FitSpec f = as_fit_spec(d);
   validate_estimates(f);
   check_schedule(d.schedule, d.model);
-  const int m = d.candidates > 0 ? d.candidates : std::max(401, 40 * d.samples + 1);
   const double spacing = d.min_spacing > 0 ? d.min_spacing : d.duration / (2.0 * d.samples);
-  std::vector<double> times;
-  for (int k = 0; k < m; ++k) times.push_back(d.duration * k / (m - 1));
+  std::vector<double> times = candidate_grid(d);
+  const int m = static_cast<int>(times.size());
   for (int i = 0; i < d.samples; ++i) times.push_back(d.duration * i / (d.samples - 1));
   const FreeOutputModel model(f, {times}, {d.duration});
   DesignResult r;
@@ -231,12 +249,13 @@ DesignResult design_experiment(const DesignSpec& d) {
     rows.row(k) *= (d.noise == NoiseModel::kRelative ? 1.0 : yhat) / d.noise_level;
   }
   const Eigen::MatrixXd candidates = rows.topRows(m), equal = rows.bottomRows(d.samples);
-  Selection selection(candidates, times, spacing);
+  const std::vector<double> candidate_times(times.begin(), times.begin() + m);
+  Selection selection(candidates, candidate_times, spacing);
   selection.greedy(d.samples);
   r.exchanges = selection.exchange();
   std::vector<int> chosen = selection.chosen();
   std::sort(chosen.begin(), chosen.end());
-  for (int c : chosen) r.times.push_back(times[c]);
+  for (int c : chosen) r.times.push_back(candidate_times[c]);
   r.equal_times.assign(times.end() - d.samples, times.end());
   const Eigen::MatrixXd f_opt = information(candidates, chosen);
   Eigen::MatrixXd f_equal = equal.transpose() * equal;

@@ -25,14 +25,15 @@ inline ReactorLog pump_log(double horizon = 10, double step = 0.2) {
   return log;
 }
 
-// y_i = exp(-int D) u_i exp(sigma eps_i) at every row but the first, where
+// y_i = exp(-int D) u_i exp(sigma eps_i) at the rows from `first` on, where
 // u_i = free_output[i * steps_per_row] is <p, u[t_i]>.
 inline void add_measurements(ReactorLog& log, const std::vector<double>& free_output,
-                             int steps_per_row, double sigma, std::uint64_t seed) {
+                             int steps_per_row, double sigma, std::uint64_t seed,
+                             std::size_t first = 1) {
   std::mt19937_64 random(seed);
   std::normal_distribution<double> normal;
   const std::vector<double> theta = cumulative_dilution(log);
-  for (std::size_t i = 1; i < log.size(); ++i)
+  for (std::size_t i = first; i < log.size(); ++i)
     log.y[i] =
         std::exp(-theta[i]) * free_output[i * steps_per_row] * std::exp(sigma * normal(random));
 }

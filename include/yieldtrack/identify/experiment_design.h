@@ -40,7 +40,9 @@ struct DesignSpec {
   ReactorLog schedule;
   double dilution = NAN;
   double min_spacing = 0;  // 0: T / (2 N)
-  int candidates = 0;      // grid points on [0, T]; 0: max(401, 40 N + 1)
+  // Equally spaced candidates on [0, T]; 0: the multiples of a round step
+  // (1, 2, 2.5 or 5 times a power of ten) of at most T / (40 N), and T.
+  int candidates = 0;
   CharacteristicsOptions plant;
 };
 
