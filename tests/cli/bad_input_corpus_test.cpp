@@ -1,5 +1,6 @@
 // The bad-input corpus (tests/cli/bad_inputs/corpus.json): every case is a
-// small change to a valid model, scenario, plan or pipeline, or a bad option,
+// small change to a valid model, scenario, plan, pipeline, fit, design or
+// reactor log (a CSV, changed by "replace"), or a bad option,
 // run through the built program. Each must end with exit code 2, a message
 // "yieldtrack: error: <field> = <value>: <rule>" naming the field and the
 // value, no file written, within 5 s and below 500 MB of resident memory.
@@ -56,10 +57,22 @@ std::map<std::string, Json> base_files() {
   plan["model"] = "model.json";
   Json pipeline = read_json(kSource / "examples/pipeline/paper_startup.json");
   pipeline["plan"] = "plan.json";
+  Json fit = read_json(kSource / "examples/fit/fit.json");
+  fit["model"] = "fit_model.json";
+  Json design = read_json(kSource / "examples/fit/design.json");
+  design["model"] = "fit_model.json";
   return {{"model.json", read_json(kSource / "examples/paper/model.json")},
           {"scenario.json", scenario},
           {"plan.json", plan},
-          {"pipeline.json", pipeline}};
+          {"pipeline.json", pipeline},
+          {"fit_model.json", read_json(kSource / "examples/fit/model.json")},
+          {"fit.json", fit},
+          {"design.json", design}};
+}
+
+// The text files beside them (a reactor log), changed by "replace" only.
+std::map<std::string, std::string> base_texts() {
+  return {{"run1.csv", read_text(kSource / "examples/fit/run1.csv")}};
 }
 
 std::set<fs::path> regular_files(const fs::path& dir) {
@@ -73,6 +86,15 @@ std::set<fs::path> regular_files(const fs::path& dir) {
 std::string case_text(const Json& c, const std::map<std::string, Json>& base) {
   if (c.contains("text")) return c["text"].get<std::string>();
   const std::string file = c.value("file", "");
+  const auto texts = base_texts();
+  if (const auto text = texts.find(c.value("from", file)); text != texts.end()) {
+    std::string changed = text->second;
+    const std::string from = c["replace"][0], to = c["replace"][1];
+    const auto at = changed.find(from);
+    EXPECT_NE(at, std::string::npos) << from << " not in " << text->first;
+    if (at != std::string::npos) changed.replace(at, from.size(), to);
+    return changed;
+  }
   Json doc = base.at(c.value("from", file));
   const Json set = c.value("set", Json::object()), remove = c.value("remove", Json::array());
   for (const auto& [pointer, value] : set.items()) {
@@ -153,6 +175,7 @@ TEST_P(BadInput, ExitsTwoNamingFieldAndValueWritingNothing) {
   fs::create_directories(dir);
   const auto base = base_files();
   for (const auto& [name, json] : base) std::ofstream(dir / name) << json.dump(1);
+  for (const auto& [name, text] : base_texts()) std::ofstream(dir / name) << text;
   if (c.contains("file")) {
     const fs::path file = dir / c["file"].get<std::string>();
     fs::create_directories(file.parent_path());
@@ -187,8 +210,8 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BadInput, ::testing::ValuesIn(corpus()),
 TEST(BadInputCorpus, CoversEveryCommandWithAtLeastSixtyCases) {
   const auto cases = corpus();
   EXPECT_GE(cases.size(), 60u);
-  for (const char* command :
-       {"analyze-model", "verify-tracking", "certify", "tune", "plan-reference", "pipeline"}) {
+  for (const char* command : {"analyze-model", "verify-tracking", "certify", "tune",
+                              "plan-reference", "pipeline", "fit", "design-experiment"}) {
     int n = 0;
     for (const Json& c : cases) n += c["args"].get<std::string>().rfind(command, 0) == 0;
     EXPECT_GE(n, 5) << command;

@@ -45,7 +45,8 @@ TEST_P(CommandHelp, RunsAndShowsAnExample) {
 
 INSTANTIATE_TEST_SUITE_P(AllCommands, CommandHelp,
                          ::testing::Values("analyze-model", "verify-tracking", "certify", "tune",
-                                           "plan-reference", "pipeline"));
+                                           "plan-reference", "pipeline", "fit",
+                                           "design-experiment"));
 
 // The lines "  yieldtrack ..." that follow "Example:" in a help text.
 std::vector<std::string> example_lines(const std::string& help) {
