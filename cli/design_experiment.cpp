@@ -1,4 +1,4 @@
-// yieldtrack design-experiment DESIGN.json --output PLAN.csv [--json REPORT.json]
+// yieldtrack design-experiment EXPERIMENT.json --output PLAN.csv [--json REPORT.json]
 // Chooses D-optimal sampling times for a fit of the named constants, writes
 // them as a reactor log in fit's CSV format (empty y) and prints the
 // predicted standard errors against equally spaced sampling.
@@ -67,7 +67,7 @@ void add_design_experiment_command(CLI::App& app, Action& action, bool with_opti
       "predicted standard errors with equally spaced sampling.\n\n"
       "Example:\n  yieldtrack design-experiment examples/fit/design.json --output plan.csv\n");
   if (!with_options) return;  // listed by name only (cli/commands.h)
-  command->add_option("spec", options->spec, "DESIGN.json (docs/fit.md)")
+  command->add_option("spec", options->spec, "EXPERIMENT.json (docs/fit.md)")
       ->required()
       ->check(CLI::ExistingFile);
   command

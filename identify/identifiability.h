@@ -1,4 +1,4 @@
-// What a fit's data can and cannot tell (DESIGN: "What the data can tell"),
+// What a fit's data can and cannot tell (docs/fit.md, "What the data can tell"),
 // from the model's structure and the fit's covariance:
 //  - a constant that enters only mu, and there as an age-independent part
 //    (d mu/d c the same at every age, k and p unchanged), acts exactly like

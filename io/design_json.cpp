@@ -1,4 +1,4 @@
-// DESIGN.json -> DesignSpec, the plan CSV and the design's JSON (io/design_json.h).
+// EXPERIMENT.json -> DesignSpec, the plan CSV and the design's JSON (io/design_json.h).
 #include <cmath>
 
 #include <yieldtrack/io/design_json.h>

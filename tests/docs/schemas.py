@@ -6,7 +6,7 @@
 1. Every schema is a valid draft 2020-12 schema.
 2. Every JSON file under examples/ validates against the schema of its
    format (EXAMPLES below; a file that matches no rule is an error), and so
-   does a reference written by plan-reference.
+   do a reference written by plan-reference and a result written by fit.
 3. The bad files of tests/docs/schema_cases/<format>/ (each a reader error
    case) are rejected by the schema and by the reader (exit code 2, nothing
    written).
@@ -44,6 +44,8 @@ EXAMPLES = [
     ("examples/pipeline/*.json", "pipeline"),
     ("examples/sweep/*_reference.json", "reference"),
     ("examples/sweep/*.json", "sweep"),
+    ("examples/fit/fit*.json", "fit"),
+    ("examples/fit/design*.json", "design"),
 ]
 TIMEOUT = 120
 
@@ -109,6 +111,10 @@ class Checker:
             command = [self.cli, "pipeline", path, "--out-dir", out, "--quiet"]
         elif fmt == "sweep":
             command = [self.cli, "sweep", path, "--out-dir", out, "--quiet", "--no-figures"]
+        elif fmt == "fit":
+            command = [self.cli, "fit", path, "--output", out]
+        elif fmt == "design":
+            command = [self.cli, "design-experiment", path, "--output", out]
         elif fmt == "reference":
             scenario = {
                 "model": os.path.join(self.root, "examples", "paper", "model.json"),
@@ -165,6 +171,21 @@ class Checker:
             self.fail("a reference written by plan-reference does not validate against "
                       "reference.schema.json:\n  " + "\n  ".join(errors))
         return [("plan-reference output", "reference", document, self.work)]
+
+    def fit_result(self):
+        """A result written by fit validates against fit_result.schema.json."""
+        spec = os.path.join(self.mirror, "examples", "fit", "fit.json")
+        out = os.path.join(self.work, "fit_result.json")
+        code, output, _ = self.run_reader("fit", spec, out)
+        if code != 0:
+            self.fail(f"fit on {spec} failed ({code}):\n{output}")
+            return
+        with open(out, encoding="utf-8") as f:
+            document = json.load(f)
+        errors = self.schema_errors("fit_result", document)
+        if errors:
+            self.fail("a result written by fit does not validate against fit_result.schema.json:"
+                      "\n  " + "\n  ".join(errors))
 
     def bad_cases(self):
         count = 0
@@ -292,6 +313,7 @@ def main():
     with tempfile.TemporaryDirectory(prefix="yieldtrack-schemas-") as work:
         checker = Checker(args.root, args.cli, work)
         examples = checker.examples() + checker.planned_reference()
+        checker.fit_result()
         bad = checker.bad_cases()
         mutated = checker.mutations(examples)
         checker.schema_key(examples)

@@ -1,4 +1,4 @@
-// The DESIGN.json format of `yieldtrack design-experiment` (docs/fit.md):
+// The EXPERIMENT.json format of `yieldtrack design-experiment` (docs/fit.md):
 // {
 //   "model": "model.json" | {...},      its constants are the nominal values
 //   "initial_profile": "c * exp(-3*a)",  as in FIT.json (io/fit_json.h)
