@@ -3,7 +3,7 @@ project(yieldtrack VERSION 0.1.0 LANGUAGES CXX)
 
 # yieldtrack: planning and certifying yield references for age-structured
 # chemostats. One library per source folder; data flows one way:
-#   model -> {tracker, planner} -> io -> report -> cli
+#   model -> {tracker, planner} -> identify -> io -> report -> cli
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

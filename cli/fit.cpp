@@ -50,22 +50,22 @@ void print_estimate(const ParameterEstimate& e) {
   std::cout << ")\n";
 }
 
-void print_summary(const FitResult& r, const io::FitDocument& doc, const FitArguments& o) {
+void print_summary(const FitResult& r, const FitArguments& o) {
   const ModelUnits& units = r.fitted_model.units;
   std::cout << "yieldtrack fit " << o.spec << ": " << r.samples << " samples from "
             << r.experiments.size() << (r.experiments.size() == 1 ? " log" : " logs") << ", noise "
             << noise_name(r.noise) << "\n"
             << units_note(units);
   for (const ParameterEstimate& e : r.estimates) print_estimate(e);
-  std::cout << "  residual sd " << significant(r.residual_sd, 3) << "; D* = "
-            << value_with_unit(significant(r.equilibrium_dilution, 5), rate_unit(units));
+  std::string dilution = significant(r.equilibrium_dilution, 5);
   if (std::isfinite(r.equilibrium_dilution_se))
-    std::cout << " +- " << significant(r.equilibrium_dilution_se, 2);
+    dilution += " +- " + significant(r.equilibrium_dilution_se, 2);
+  std::cout << "  residual sd " << significant(r.residual_sd, 3)
+            << "; D* = " << value_with_unit(dilution, rate_unit(units));
   std::cout << "; " << (r.converged ? "converged" : "NOT converged") << " in " << r.iterations
             << " iterations (best of " << r.starts.size() << " starts)\n";
   for (const std::string& w : r.warnings) std::cout << "  warning: " << w << "\n";
   for (const std::string& n : r.notes) std::cout << "  note: " << n << "\n";
-  (void)doc;
 }
 
 int run(const FitArguments& o) {
@@ -75,7 +75,7 @@ int run(const FitArguments& o) {
   const io::Json json = io::fit_result_json(result, doc);
   if (!o.model_out.empty()) io::write_json_atomically(o.model_out, json["fitted_model"]);
   io::write_json_atomically(o.output, json);
-  print_summary(result, doc, o);
+  print_summary(result, o);
   std::cout << "  wrote " << o.output << (o.model_out.empty() ? "" : " and " + o.model_out) << "\n";
   if (!o.plots.empty())
     for (const auto& file : report::write_fit_figures(result, o.plots))

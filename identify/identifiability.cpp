@@ -7,6 +7,7 @@
 #include <yieldtrack/identify/sensitivity.h>
 #include <yieldtrack/model/number_text.h>
 #include <yieldtrack/model/spectrum.h>
+#include <yieldtrack/model/units.h>
 
 namespace yieldtrack::identify_detail {
 namespace {
@@ -52,10 +53,11 @@ std::string transient_note(const FreeOutputModel& model, const Equilibrium& fitt
       ++total;
       late += tau > settle;
     }
-  const std::string unit = fitted.model().units.time;
+  const std::string unit = fitted.model().units.time, rate = rate_unit(fitted.model().units);
   return "the information on the population is in the transient, which decays like e^{Re s1 t} "
          "with Re s1 = " +
-         significant(re, 4) + ": " + std::to_string(late) + " of " + std::to_string(total) +
+         significant(re, 4) + (rate.empty() ? "" : " " + rate) + ": " + std::to_string(late) +
+         " of " + std::to_string(total) +
          " samples lie later than t - t0 = 3/|Re s1| = " + significant(settle, 4) +
          (unit.empty() ? "" : " " + unit) + ", where they mostly measure D*";
 }

@@ -19,9 +19,18 @@
 // locks.
 #pragma once
 
+#include <yieldtrack/identify/experiment_design.h>
+#include <yieldtrack/identify/fit.h>
+#include <yieldtrack/identify/fit_spec.h>
+#include <yieldtrack/identify/free_output_model.h>
+#include <yieldtrack/identify/reactor_log.h>
+#include <yieldtrack/identify/sensitivity.h>
 #include <yieldtrack/io/analysis_json.h>
 #include <yieldtrack/io/certificate_json.h>
 #include <yieldtrack/io/command_json.h>
+#include <yieldtrack/io/csv_cells.h>
+#include <yieldtrack/io/design_json.h>
+#include <yieldtrack/io/fit_json.h>
 #include <yieldtrack/io/input_files.h>
 #include <yieldtrack/io/json_text.h>
 #include <yieldtrack/io/json_util.h>
@@ -29,6 +38,7 @@
 #include <yieldtrack/io/model_json.h>
 #include <yieldtrack/io/pipeline_json.h>
 #include <yieldtrack/io/plan_json.h>
+#include <yieldtrack/io/reactor_log_csv.h>
 #include <yieldtrack/io/reference_json.h>
 #include <yieldtrack/io/resource_estimate.h>
 #include <yieldtrack/io/result_json.h>
@@ -62,6 +72,7 @@
 #include <yieldtrack/planner/plan_problem.h>
 #include <yieldtrack/planner/planner.h>
 #include <yieldtrack/report/csv.h>
+#include <yieldtrack/report/fit_figures.h>
 #include <yieldtrack/report/pipeline.h>
 #include <yieldtrack/report/plot.h>
 #include <yieldtrack/report/summary.h>

@@ -127,8 +127,8 @@ TEST(VerifyTrackingCli, BadInputExitsWithTwoAndWritesNothing) {
   expect_exit_2(bad, "printed x0 fails A3");
 }
 
-// Only the commands that plan, plot or journal a sweep load Ipopt, PLplot or
-// SQLite (their modules are opened at first use), and NLopt only where an
+// Only the commands that plan, plot, fit or journal a sweep load Ipopt, PLplot,
+// Ceres or SQLite (their modules are opened at first use), and NLopt only where an
 // optimiser runs (at the paper's gains the observer's (p1, p2) is proven in
 // closed form): the dynamic loader lists every file it opens.
 TEST(VerifyTrackingCli, LoadsNeitherIpoptNorPlplotNorSqliteNorNlopt) {
@@ -141,8 +141,8 @@ TEST(VerifyTrackingCli, LoadsNeitherIpoptNorPlplotNorSqliteNorNlopt) {
   std::ifstream in(trace);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("file=libmuparser.so"), std::string::npos) << "no loader trace";
-  for (const char* library :
-       {"libipopt", "libdmumps", "libplplot", "libsqlite3", "libnlopt", "libyieldtrack_"})
+  for (const char* library : {"libipopt", "libdmumps", "libplplot", "libsqlite3", "libnlopt",
+                              "libglog", "libcholmod", "libyieldtrack_"})
     EXPECT_EQ(text.find(library), std::string::npos) << library << " loaded:\n" << text;
 }
 
