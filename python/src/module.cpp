@@ -14,4 +14,5 @@ PYBIND11_MODULE(_yieldtrack, m) {
   yieldtrack::python::register_objects(m);
   yieldtrack::python::register_commands(m);
   yieldtrack::python::register_sweep(m);
+  yieldtrack::python::register_fit(m);
 }

@@ -12,7 +12,8 @@ for a formula reference's ``y`` and ``derivative`` and a plan's ``weight`` and `
 Each is sampled once, when the document is built (piecewise Chebyshev, to about 1e-14 of
 its largest value; a reference's y' is the interpolant's derivative when not given).
 
-Functions: analyze, plan, simulate, certify, tune, pipeline, sweep. Every result has ``to_dict()``
+Functions: analyze, plan, simulate, certify, tune, pipeline, sweep, fit, design_experiment.
+Every result has ``to_dict()``
 equal to the JSON file the command-line program writes for the same input; its series are
 read-only numpy arrays (``result.t``, ``result.y``, ...) and its other sections attributes
 (``result.metrics.settling_time``, ``result.certificate.rate``).
@@ -44,7 +45,7 @@ from ._yieldtrack import (
 __all__ = [
     "InputError", "NumericalError", "Model", "Scenario", "Plan", "Pipeline", "Sweep",
     "Reference", "Plant", "Record", "Result", "analyze", "plan", "simulate", "certify", "tune",
-    "pipeline", "sweep", "__version__",
+    "pipeline", "sweep", "fit", "design_experiment", "__version__",
 ]
 
 
@@ -132,6 +133,23 @@ class SweepResult(Result):
     """sweep(): summary.json (to_dict: cases, design, parameters, by_status, metrics), and
     ``run``, ``resumed`` (case counts), ``seconds``, ``plants_built``, ``files`` (the paths
     written: cases.csv, summary.json, summary.md, figures), ``out_dir``."""
+
+
+class FitResult(Result):
+    """fit(): the result JSON (to_dict: estimates, covariance, correlation, warnings, notes,
+    fitted_model, ...), ``fitted_model`` (a Model), ``experiments`` (per log: numpy arrays t, D,
+    y, fitted, residuals, used, curve_t, curve_y, band_low, band_high), ``estimates`` by name."""
+
+    def __init__(self, document, extra):
+        extra = dict(extra)
+        extra["fitted_model"] = Model.from_dict(document["fitted_model"])
+        super().__init__(document, extra)
+
+
+class DesignResult(Result):
+    """design_experiment(): times, equal_times (numpy), the predicted standard errors of both,
+    log det F of both (to_dict), and the plan: plan_t, plan_D, plan_measure (numpy), plan_csv
+    (the text design-experiment writes)."""
 
 
 def _document(kind, value, name):
@@ -240,3 +258,45 @@ def sweep(sweep, out_dir, *, threads=1, on_case=None, progress=None, resume=Fals
     s = _document(Sweep, sweep, "sweep")
     return SweepResult(*_c._sweep(s, out_dir, threads, resume, figures, on_case, progress,
                                   allow_many_cases))
+
+
+def _inline_logs(spec):
+    """A copy of a fit's dict whose inline logs hold lists, NaN in y as None (not measured)."""
+    import math
+
+    def log(entry):
+        if not isinstance(entry, dict) or "t" not in entry:
+            return entry
+        entry = dict(entry)
+        for key in ("t", "D", "y"):
+            if key in entry and hasattr(entry[key], "__iter__") and not isinstance(entry[key], str):
+                entry[key] = [float(v) for v in entry[key]]
+        if isinstance(entry.get("y"), list):
+            entry["y"] = [None if math.isnan(v) else v for v in entry["y"]]
+        return entry
+
+    spec = dict(spec)
+    data = spec.get("data")
+    spec["data"] = [log(e) for e in data] if isinstance(data, (list, tuple)) else log(data)
+    return spec
+
+
+def fit(spec, *, base_dir=None):
+    """Estimate a model's constants from reactor logs (``yieldtrack fit``): bounded least squares
+    on the exact plant's free output, standard errors, interval_95 and profile_interval_95,
+    correlations, and what the data cannot tell (``warnings``, ``notes``).
+
+    ``spec``: a dict in the FIT.json format or a file name. A log may be given inline as
+    ``{"t": ..., "D": ..., "y": ...}`` with numpy arrays (NaN in y: not measured); relative
+    file names resolve against ``base_dir`` (default: the current folder) or the file's folder.
+    ``to_dict()`` is the result JSON; ``result.fitted_model`` is a Model."""
+    if isinstance(spec, dict):
+        spec = _inline_logs(spec)
+    return FitResult(*_c._fit(spec, base_dir))
+
+
+def design_experiment(spec, *, base_dir=None):
+    """D-optimal sampling times (``yieldtrack design-experiment``): maximise log det of the
+    Fisher information for the names to estimate; the predicted standard errors against equally
+    spaced samples. ``spec``: a dict in the EXPERIMENT.json format or a file name."""
+    return DesignResult(*_c._design_experiment(spec, base_dir))

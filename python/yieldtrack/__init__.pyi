@@ -182,3 +182,19 @@ def sweep(sweep: Union[Sweep, Mapping[str, Any], Path], out_dir: Path, *, thread
           on_case: Optional[Callable[[SweepCase], None]] = ...,
           progress: Optional[Callable[[SweepProgress], None]] = ..., resume: bool = ...,
           figures: bool = ..., allow_many_cases: bool = ...) -> SweepResult: ...
+
+class FitResult(Result):
+    fitted_model: Model
+    experiments: list[dict[str, Any]]
+
+class DesignResult(Result):
+    times: npt.NDArray[np.float64]
+    equal_times: npt.NDArray[np.float64]
+    plan_t: npt.NDArray[np.float64]
+    plan_D: npt.NDArray[np.float64]
+    plan_measure: npt.NDArray[np.bool_]
+    plan_csv: str
+
+def fit(spec: Union[Mapping[str, Any], Path], *, base_dir: Optional[Path] = ...) -> FitResult: ...
+def design_experiment(spec: Union[Mapping[str, Any], Path], *,
+                      base_dir: Optional[Path] = ...) -> DesignResult: ...
