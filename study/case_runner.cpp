@@ -1,7 +1,9 @@
-// Running one case of a sweep (scenario or pipeline) into a CaseResult.
+// Running one case of a sweep (scenario, pipeline or fit) into a CaseResult.
 #include <algorithm>
 #include <cmath>
 
+#include <yieldtrack/identify/fit.h>
+#include <yieldtrack/io/fit_json.h>
 #include <yieldtrack/io/pipeline_json.h>
 #include <yieldtrack/io/scenario_json.h>
 #include <yieldtrack/model/errors.h>
@@ -113,9 +115,34 @@ void run_pipeline_case(const SweepSpec& spec, const Json& json, PlantCache& plan
   if (spec.certify) add_certificate_metrics(scenario, verified, result.metrics);
 }
 
+// A fit: the estimates with their standard errors, D* and the residual sd.
+void run_fit_case(const SweepSpec& spec, const Json& json, CaseResult& result) {
+  const FitResult r = fit(io::parse_fit(json, spec.base_dir).spec);
+  result.metrics["fit.converged"] = r.converged;
+  result.metrics["fit.residual_sd"] = number_or_null(r.residual_sd);
+  result.metrics["fit.equilibrium_dilution"] = number_or_null(r.equilibrium_dilution);
+  result.metrics["fit.equilibrium_dilution_se"] = number_or_null(r.equilibrium_dilution_se);
+  for (const ParameterEstimate& e : r.estimates) {
+    result.metrics["estimate." + e.name + ".value"] = number_or_null(e.value);
+    result.metrics["estimate." + e.name + ".standard_error"] = number_or_null(e.standard_error);
+  }
+  result.message = joined(r.warnings);
+}
+
+std::vector<std::string> fit_metric_names(const SweepSpec& spec) {
+  std::vector<std::string> names{"fit.converged", "fit.residual_sd", "fit.equilibrium_dilution",
+                                 "fit.equilibrium_dilution_se"};
+  for (const auto& [name, estimate] : spec.base.at("estimate").items()) {
+    names.push_back("estimate." + name + ".value");
+    names.push_back("estimate." + name + ".standard_error");
+  }
+  return names;
+}
+
 }  // namespace
 
 std::vector<std::string> metric_names(const SweepSpec& spec) {
+  if (spec.fit) return fit_metric_names(spec);
   std::vector<std::string> names;
   if (spec.pipeline) names = {"plan.ok", "plan.objective", "plan.margin", "plan.duration"};
   for (const char* name :
@@ -145,7 +172,9 @@ CaseResult run_case(const SweepSpec& spec, long index, const std::vector<Json>& 
   result.status = "ok";
   try {
     const Json json = case_json(spec, values);
-    if (spec.pipeline)
+    if (spec.fit)
+      run_fit_case(spec, json, result);
+    else if (spec.pipeline)
       run_pipeline_case(spec, json, plants, result);
     else
       run_scenario(spec, json, plants, result);

@@ -48,7 +48,8 @@ double quantile(const std::vector<double>& sorted, double q) {
 // Smaller is worse for rates and margins, larger for errors and times.
 bool smaller_is_worse(const std::string& metric) {
   return metric == "decay_rate" || metric == "certificate.rate" || metric == "plan.margin" ||
-         metric == "converged" || metric == "certificate.valid" || metric == "plan.ok";
+         metric == "converged" || metric == "certificate.valid" || metric == "plan.ok" ||
+         metric == "fit.converged";
 }
 
 Json parameters_of(const SweepSpec& spec, const CaseResult& c) {

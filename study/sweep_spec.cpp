@@ -1,6 +1,7 @@
 // The sweep JSON reader (include/yieldtrack/study/sweep_spec.h).
 #include <cmath>
 
+#include <yieldtrack/io/fit_json.h>
 #include <yieldtrack/io/pipeline_json.h>
 #include <yieldtrack/io/scenario_json.h>
 #include <yieldtrack/model/errors.h>
@@ -117,6 +118,16 @@ Json read_base(const Json& base, const fs::path& base_dir, fs::path& resolved_di
   return io::read_json_file(file);
 }
 
+// Reads a case (or the base) as its command does; InputError when it cannot.
+void read_case(const SweepSpec& spec, const Json& json) {
+  if (spec.fit)
+    io::parse_fit(json, spec.base_dir);
+  else if (spec.pipeline)
+    io::parse_pipeline(json, spec.base_dir, "sweep base");
+  else
+    io::parse_scenario(json, spec.base_dir);
+}
+
 // The base with `value` at the parameter's path must still be readable; an
 // error at that path means the path or the value does not fit the base.
 void check_substitution(const SweepSpec& spec, const Parameter& p, const Json& value,
@@ -124,10 +135,7 @@ void check_substitution(const SweepSpec& spec, const Parameter& p, const Json& v
   Json trial = spec.base;
   set_at(trial, parse_json_path(p.path, field + ".path"), value, p.path, field + ".path");
   try {
-    if (spec.pipeline)
-      io::parse_pipeline(trial, spec.base_dir, "sweep base");
-    else
-      io::parse_scenario(trial, spec.base_dir);
+    read_case(spec, trial);
   } catch (const InputError& e) {
     const std::string& at = e.field();
     const bool here = at == p.path || at.ends_with("." + p.path) ||
@@ -169,10 +177,7 @@ void check_value_types(const SweepSpec& spec, const Parameter& p, const std::str
 // The base alone must be readable; its errors name "base.<field>".
 void check_base(const SweepSpec& spec) {
   try {
-    if (spec.pipeline)
-      io::parse_pipeline(spec.base, spec.base_dir, "sweep base");
-    else
-      io::parse_scenario(spec.base, spec.base_dir);
+    read_case(spec, spec.base);
   } catch (const InputError& e) {
     throw InputError(e.field().empty() ? "base" : "base." + e.field(), e.value(), e.rule());
   }
@@ -217,7 +222,8 @@ SweepSpec parse_sweep_spec(const Json& json, const fs::path& base_dir, long case
   spec.base = read_base(r.required("base"), base_dir, spec.base_dir);
   if (!spec.base.is_object())
     throw InputError("base", quoted(spec.base), "must be a scenario or pipeline object");
-  spec.pipeline = spec.base.contains("plan");
+  spec.fit = spec.base.contains("estimate") && spec.base.contains("data");
+  spec.pipeline = !spec.fit && spec.base.contains("plan");
   spec.design = read_design(r.optional_string("design", "grid"));
   const Json& vary = r.required("vary");
   if (!vary.is_array() || vary.empty())
@@ -242,6 +248,8 @@ SweepSpec parse_sweep_spec(const Json& json, const fs::path& base_dir, long case
                      "only monte_carlo and latin_hypercube designs draw samples");
   }
   spec.certify = r.optional_bool("certify", false);
+  if (spec.certify && spec.fit)
+    throw InputError("certify", "true", "a fit has no certificate: leave \"certify\" out");
   r.finish();
   check_case_count(spec, case_limit);
   check_base(spec);

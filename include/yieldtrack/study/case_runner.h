@@ -1,6 +1,7 @@
 // One case of a sweep: the base with the case's values substituted, read as
-// a scenario (then verify_tracking) or a pipeline (plan_reference, then
-// verify_tracking on the exact plant), in-process and without files. A case
+// a scenario (then verify_tracking), a pipeline (plan_reference, then
+// verify_tracking on the exact plant) or a fit (identify/fit.h), in-process
+// and without files. A case
 // that fails is a result too: its status is the exit class of the error
 // ("input_error" for exit 2, "numerical_error" for exit 1) with the message.
 //
@@ -14,6 +15,8 @@
 //   decay_rate                  fitted r in |e| ~ C e^{-r t}
 //   certificate.valid, certificate.rate (L), certificate.binding    with "certify"
 //   plan.ok, plan.objective, plan.margin, plan.duration              pipelines
+//   fit.converged, fit.residual_sd, fit.equilibrium_dilution(_se),
+//   estimate.<name>.value, estimate.<name>.standard_error            fits (no tracking metrics)
 //
 // Thread safety: run_case may be called from many threads at once with one
 // shared PlantCache.

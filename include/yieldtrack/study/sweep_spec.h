@@ -1,7 +1,8 @@
 // The sweep JSON format (`yieldtrack sweep SWEEP.json --out-dir DIR`):
 // {
-//   "base": "startup.json" | {...},   a scenario (verify-tracking) or a pipeline
-//                                     (it has "plan"): inline or a path
+//   "base": "startup.json" | {...},   a scenario (verify-tracking), a pipeline
+//                                     (it has "plan") or a fit (it has "estimate"
+//                                     and "data": yieldtrack fit): inline or a path
 //   "vary": [ {"path": "controller.gamma", "values": [1, 2, 4]},
 //             {"path": "plant_model.constants.k0", "range": [1.8, 2.2], "count": 5,
 //              "log": false},
@@ -47,6 +48,7 @@ enum class Design { kGrid, kMonteCarlo, kLatinHypercube };
 struct SweepSpec {
   Json base;                       // the base scenario or pipeline, file references inlined
   bool pipeline = false;           // the base has "plan": plan, then verify
+  bool fit = false;                // the base has "estimate" and "data": fit (identify/fit.h)
   std::filesystem::path base_dir;  // resolves the base's relative paths
   std::vector<Parameter> vary;
   Design design = Design::kGrid;
