@@ -10,10 +10,6 @@
 //   process/fit, process/verify-tracking   whole processes (CPU time of the child)
 // The counter plant_equivalents is a part's time in plant evaluations.
 #include <benchmark/benchmark.h>
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -23,12 +19,11 @@
 #include <string>
 #include <vector>
 
+#include "bench/child_process.h"
 #include <yieldtrack/identify/fit.h>
 #include <yieldtrack/identify/free_output_model.h>
 #include <yieldtrack/identify/sensitivity.h>
 #include <yieldtrack/io/fit_json.h>
-
-extern char** environ;
 
 namespace {
 
@@ -37,26 +32,7 @@ using namespace yieldtrack;
 
 const fs::path kSource = YIELDTRACK_SOURCE_DIR;
 
-// The child's CPU time (user + system) in ms; throws unless it exits with 0.
-double process_ms(const std::vector<std::string>& command) {
-  std::vector<char*> argv;
-  for (const std::string& a : command) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  int status = 0;
-  struct rusage usage {};
-  const int error = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (error != 0 || wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) ||
-      WEXITSTATUS(status) != 0)
-    throw std::runtime_error("command failed: " + command[1]);
-  auto ms = [](const timeval& t) { return t.tv_sec * 1e3 + t.tv_usec * 1e-3; };
-  return ms(usage.ru_utime) + ms(usage.ru_stime);
-}
+using bench::child_cpu_ms;
 
 fs::path scratch() {
   static const fs::path dir = [] {
@@ -81,7 +57,7 @@ std::vector<std::string> fit_command() {
 double verify_tracking_ms() {
   static const double ms = [] {
     std::vector<double> t;
-    for (int i = 0; i < 9; ++i) t.push_back(process_ms(verify_tracking()));
+    for (int i = 0; i < 9; ++i) t.push_back(child_cpu_ms(verify_tracking()));
     std::sort(t.begin(), t.end());
     return t[t.size() / 2];
   }();
@@ -176,7 +152,7 @@ void BM_Fit(benchmark::State& state, bool full) {
 
 void BM_Process(benchmark::State& state, bool is_fit) {
   double ms = 0;
-  for (auto _ : state) ms += process_ms(is_fit ? fit_command() : verify_tracking());
+  for (auto _ : state) ms += child_cpu_ms(is_fit ? fit_command() : verify_tracking());
   state.counters["cpu_ms"] = benchmark::Counter(ms, benchmark::Counter::kAvgIterations);
   if (is_fit)
     state.counters["ratio_to_verify_tracking"] =

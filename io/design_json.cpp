@@ -85,12 +85,8 @@ DesignSpec parse_design(const Json& json, const fs::path& base_dir) {
   DesignSpec d;
   d.model = parse_model_spec(model_object(r.required("model"), base_dir, "model"), "model");
   d.initial_profile = parse_profile(r.required("initial_profile"), "initial_profile");
-  if (const Json* c = r.optional("constants")) {
-    if (!c->is_object())
-      throw InputError("constants", brief(*c), "must be an object {\"name\": number}");
-    for (auto it = c->begin(); it != c->end(); ++it)
-      d.profile_constants[it.key()] = as_number(it.value(), "constants." + it.key());
-  }
+  if (const Json* c = r.optional("constants"))
+    d.profile_constants = parse_constants(*c, "constants");
   d.estimate = estimates_of(r.required("estimate"), d);
   d.duration = r.required_number("duration");
   r.required("samples");

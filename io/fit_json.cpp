@@ -93,15 +93,6 @@ std::vector<Experiment> experiments(const Json& data, const fs::path& base_dir,
   return out;
 }
 
-Constants constants_of(const Json& json, const std::string& path) {
-  if (!json.is_object())
-    throw InputError(path, brief(json), "must be an object {\"name\": number}");
-  Constants out;
-  for (auto it = json.begin(); it != json.end(); ++it)
-    out[it.key()] = as_number(it.value(), path + "." + it.key());
-  return out;
-}
-
 void parse_options(ObjectReader& r, FitOptions& o) {
   o.starts = r.optional_int("starts", o.starts);
   const int seed = r.optional_int("seed", 1);
@@ -244,7 +235,7 @@ FitDocument parse_fit(const Json& json, const fs::path& base_dir) {
   doc.spec.experiments = experiments(r.required("data"), base_dir, shared_profile);
   doc.spec.estimate = parse_estimates(r.required("estimate"), "estimate");
   if (const Json* c = r.optional("constants"))
-    doc.spec.profile_constants = constants_of(*c, "constants");
+    doc.spec.profile_constants = parse_constants(*c, "constants");
   doc.spec.noise = noise_of(r.optional_string("noise", "relative"), "noise");
   parse_options(r, doc.spec.options);
   r.finish();

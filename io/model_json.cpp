@@ -14,15 +14,6 @@ Calibration parse_calibration(const Json& json, const std::string& path) {
   return calibration;
 }
 
-Constants parse_constants(const Json& json, const std::string& path) {
-  if (!json.is_object())
-    throw InputError(path, brief(json), "must be an object {\"name\": number, ...}");
-  Constants constants;
-  for (auto it = json.begin(); it != json.end(); ++it)
-    constants[it.key()] = as_number(it.value(), path + "." + it.key());
-  return constants;
-}
-
 // {"time": "h", "biomass": "g/L"}: both optional, non-empty strings.
 ModelUnits parse_units(const Json& json, const std::string& path) {
   ObjectReader reader(json, path);
@@ -38,6 +29,15 @@ ModelUnits parse_units(const Json& json, const std::string& path) {
 }
 
 }  // namespace
+
+Constants parse_constants(const Json& json, const std::string& path) {
+  if (!json.is_object())
+    throw InputError(path, brief(json), "must be an object {\"name\": number, ...}");
+  Constants constants;
+  for (auto it = json.begin(); it != json.end(); ++it)
+    constants[it.key()] = as_number(it.value(), path + "." + it.key());
+  return constants;
+}
 
 FunctionSpec parse_function_spec(const Json& json, const std::string& path) {
   FunctionSpec spec;

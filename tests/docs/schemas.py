@@ -157,35 +157,31 @@ class Checker:
             found.append((relative, fmt, document, os.path.dirname(path)))
         return found
 
-    def planned_reference(self):
-        plan = os.path.join(self.root, "examples", "planner", "startup_min_time.json")
-        out = os.path.join(self.work, "planned.json")
-        code, output, _ = self.run_reader("plan", plan, out)
+    def written(self, reader, spec, fmt, what):
+        """Runs `reader` on `spec` and checks that what it wrote validates against `fmt`."""
+        out = os.path.join(self.work, f"written-{fmt}.json")
+        code, output, _ = self.run_reader(reader, spec, out)
         if code != 0:
-            self.fail(f"plan-reference on {plan} failed ({code}):\n{output}")
-            return []
+            self.fail(f"{what} on {spec} failed ({code}):\n{output}")
+            return None
         with open(out, encoding="utf-8") as f:
             document = json.load(f)
-        errors = self.schema_errors("reference", document)
+        errors = self.schema_errors(fmt, document)
         if errors:
-            self.fail("a reference written by plan-reference does not validate against "
-                      "reference.schema.json:\n  " + "\n  ".join(errors))
-        return [("plan-reference output", "reference", document, self.work)]
+            self.fail(f"what {what} wrote does not validate against {fmt}.schema.json:\n  "
+                      + "\n  ".join(errors))
+        return document
+
+    def planned_reference(self):
+        plan = os.path.join(self.root, "examples", "planner", "startup_min_time.json")
+        document = self.written("plan", plan, "reference", "plan-reference")
+        return [] if document is None else [("plan-reference output", "reference", document,
+                                             self.work)]
 
     def fit_result(self):
         """A result written by fit validates against fit_result.schema.json."""
-        spec = os.path.join(self.mirror, "examples", "fit", "fit.json")
-        out = os.path.join(self.work, "fit_result.json")
-        code, output, _ = self.run_reader("fit", spec, out)
-        if code != 0:
-            self.fail(f"fit on {spec} failed ({code}):\n{output}")
-            return
-        with open(out, encoding="utf-8") as f:
-            document = json.load(f)
-        errors = self.schema_errors("fit_result", document)
-        if errors:
-            self.fail("a result written by fit does not validate against fit_result.schema.json:"
-                      "\n  " + "\n  ".join(errors))
+        self.written("fit", os.path.join(self.mirror, "examples", "fit", "fit.json"), "fit_result",
+                     "fit")
 
     def bad_cases(self):
         count = 0

@@ -29,7 +29,7 @@ DesignSpec design_spec() {
   DesignSpec d;
   d.model = testing::age_dependent_model();
   d.model.constants = {{"m0", 0.1}, {"k0", 2.2}, {"m1", 0.3}};
-  d.initial_profile.function = testing::formula_of("c*exp(-3*a)", "initial_profile");
+  d.initial_profile.function = testing::formula_spec("c*exp(-3*a)", "initial_profile");
   d.estimate = {estimated("k0", 2.2, 1, 10), estimated("m1", 0.3, 0, 1),
                 estimated("c", 1, 0.1, 10)};
   d.duration = 10;

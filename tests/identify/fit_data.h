@@ -41,9 +41,9 @@ inline void add_measurements(ReactorLog& log, const std::vector<double>& free_ou
 inline ModelSpec age_dependent_model() {
   ModelSpec m;
   m.age_max = 2;
-  m.mortality = formula_of("m0 + m1*a", "model.mortality");
-  m.birth_kernel = formula_of("k0*a*(2-a)", "model.birth_kernel");
-  m.output_weight = formula_of("1", "model.output_weight");
+  m.mortality = formula_spec("m0 + m1*a", "model.mortality");
+  m.birth_kernel = formula_spec("k0*a*(2-a)", "model.birth_kernel");
+  m.output_weight = formula_spec("1", "model.output_weight");
   m.constants = {{"m0", 0.1}, {"m1", 0.5}, {"k0", 3.0}};
   m.dilution_min = 0.2;
   m.dilution_max = 2.5;
@@ -66,7 +66,7 @@ inline FitSpec age_dependent_fit(const ReactorLog& log) {
   spec.model = age_dependent_model();
   Experiment e;
   e.log = log;
-  e.initial_profile.function = formula_of("c*exp(-3*a)", "initial_profile");
+  e.initial_profile.function = formula_spec("c*exp(-3*a)", "initial_profile");
   spec.experiments.push_back(e);
   spec.estimate = {estimated("k0", 5, 2, 20), estimated("m1", 0.3, 0, 1.5),
                    estimated("c", 2, 0.1, 10)};

@@ -20,7 +20,7 @@ namespace yieldtrack {
 namespace {
 
 using testing::estimated;
-using testing::formula_of;
+using testing::formula_spec;
 
 bool any_contains(const std::vector<std::string>& lines, const std::string& a,
                   const std::string& b = "") {
@@ -54,11 +54,11 @@ TEST(Identifiability, ConstantMortalityIsIdentifiedOnlyThroughTheEquilibriumDilu
   testing::add_measurements(log, u, 5, 0.01, 11);
   FitSpec spec;
   spec.model = testing::age_dependent_model();
-  spec.model.mortality = formula_of("m", "model.mortality");
+  spec.model.mortality = formula_spec("m", "model.mortality");
   spec.model.constants = {{"m", 0.1}, {"k0", 5}};
   Experiment e;
   e.log = log;
-  e.initial_profile.function = formula_of("exp(-3*a)", "initial_profile");
+  e.initial_profile.function = formula_spec("exp(-3*a)", "initial_profile");
   spec.experiments.push_back(e);
   spec.estimate = {estimated("m", 0.1, 0, 1), estimated("k0", 5, 1, 20)};
   spec.options.starts = 1;

@@ -5,13 +5,10 @@
 #include <string>
 #include <vector>
 
+#include "tests/model/paper_model.h"
 #include <yieldtrack/identify/fit_spec.h>
 
 namespace yieldtrack::testing {
-
-inline FunctionSpec formula_of(const std::string& formula, const std::string& field) {
-  return FunctionSpec{formula, {}, {}, field};
-}
 
 inline EstimatedConstant estimated(const std::string& name, double initial, double lower,
                                    double upper) {
@@ -37,15 +34,15 @@ inline FitSpec linear_chain_spec() {
   FitSpec spec;
   ModelSpec& m = spec.model;
   m.age_max = 24;
-  m.mortality = formula_of("m", "model.mortality");
-  m.birth_kernel = formula_of("b*a", "model.birth_kernel");
-  m.output_weight = formula_of("1", "model.output_weight");
+  m.mortality = formula_spec("m", "model.mortality");
+  m.birth_kernel = formula_spec("b*a", "model.birth_kernel");
+  m.output_weight = formula_spec("1", "model.output_weight");
   m.constants = {{"m", 1.0}, {"b", 4.0}};
   m.dilution_min = 0;
   m.dilution_max = 5;
   Experiment e;
   e.log = log_of({0, 4}, {1, 1}, {1, NAN});
-  e.initial_profile.function = formula_of("c*exp(-r*a)", "initial_profile");
+  e.initial_profile.function = formula_spec("c*exp(-r*a)", "initial_profile");
   spec.experiments.push_back(e);
   spec.estimate = {estimated("b", 4, 1, 9), estimated("m", 1, 0.2, 3), estimated("c", 1.5, 0.1, 10),
                    estimated("r", 3, 1, 6)};

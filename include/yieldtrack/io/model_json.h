@@ -19,6 +19,8 @@ namespace yieldtrack::io {
 
 // `path` is the JSON path of `json` (e.g. "model" or "plant_model").
 FunctionSpec parse_function_spec(const Json& json, const std::string& path);
+// {"name": number, ...} at `path` (a model's constants, a fit's fixed profile constants).
+Constants parse_constants(const Json& json, const std::string& path);
 ModelSpec parse_model_spec(const Json& json, const std::string& path = "");
 // Reads a model file, or an inline object; builds (and calibrates) it.
 AgeModel load_model_file(const std::filesystem::path& file);
