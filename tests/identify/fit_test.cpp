@@ -95,5 +95,20 @@ TEST(Fit, ProfileEndsAreWhereTheThresholdIs) {
   }
 }
 
+// One sample 50 % too high: without a loss it pulls ln c up by ln(1.5)/50;
+// a Huber loss of scale 0.03 (3 noise sd) takes most of that pull away.
+TEST(Fit, ARobustLossDownweightsAnOutlier) {
+  ReactorLog log = testing::age_dependent_log(8);
+  log.y[20] *= 1.5;
+  FitSpec spec = testing::age_dependent_fit(log);
+  spec.estimate = {testing::estimated("c", 2, 0.1, 10)};
+  spec.model.constants["k0"] = 3.0;
+  const double plain = fit(spec).estimates[0].value;
+  spec.options.loss = RobustLoss{"huber", 0.03};
+  const double robust = fit(spec).estimates[0].value;
+  EXPECT_GT(std::log(plain), std::log(1.5) / 50 * 0.8);  // the outlier's pull
+  EXPECT_LT(std::abs(std::log(robust)), std::abs(std::log(plain)) / 3);
+}
+
 }  // namespace
 }  // namespace yieldtrack
