@@ -21,6 +21,11 @@ struct DesignArguments {
   std::string spec, output, json;
 };
 
+// A predicted number, or "undetermined" where equal spacing cannot tell.
+std::string number_text(double value) {
+  return std::isfinite(value) ? significant(value, 3) : std::string("undetermined");
+}
+
 std::string times_text(const std::vector<double>& times) {
   std::string text;
   for (double t : times) text += (text.empty() ? "" : ", ") + significant(t, 4);
@@ -38,8 +43,12 @@ void print_summary(const DesignResult& r, const DesignSpec& d, const DesignArgum
   for (std::size_t j = 0; j < r.parameters.size(); ++j)
     std::cout << "    " << std::left << std::setw(22)
               << (r.parameters[j] + " = " + significant(r.nominal[j], 4)) << std::setw(11)
-              << significant(r.standard_errors[j], 3) << significant(r.equal_standard_errors[j], 3)
+              << number_text(r.standard_errors[j]) << number_text(r.equal_standard_errors[j])
               << "\n";
+  if (!std::isfinite(r.equal_log_det)) {
+    std::cout << "  equally spaced samples do not determine every name (F is singular)\n";
+    return;
+  }
   std::cout << "  confidence volume D-optimal / equally spaced: "
             << significant(std::exp(0.5 * (r.equal_log_det - r.log_det)), 3) << " (log det F "
             << significant(r.log_det, 5) << " vs " << significant(r.equal_log_det, 5) << ")\n";

@@ -394,7 +394,8 @@ std::optional<Eigen::VectorXd> report_at(FitResult& r, const FitRun& run,
   r.warnings.clear();
   start_warnings(r, spec, variance);
   if (!r.converged)
-    r.warnings.push_back("the search did not converge: " + r.starts[r.best_start].termination);
+    r.warnings.push_back("the search did not converge (" + r.starts[r.best_start].termination +
+                         "): raise \"max_iterations\" or start nearer the minimum");
   bound_and_rank_warnings(r, spec, c);
   std::optional<Eigen::VectorXd> lower;
   if (spec.options.profiles) lower = fill_profiles(r, spec, search, theta, minimum, variance);
