@@ -181,14 +181,18 @@ void sample_rows(const Report& report, const FitSamples& samples,
   }
 }
 
+// Whether the quantity with gradient `direction` (in theta) moves along a
+// direction the data do not see. A gradient below `negligible` (in scaled
+// variables) is zero: the quantity does not depend on the estimates at all.
 bool in_null_space(const JacobianCovariance& c, const std::vector<double>& scale,
-                   const Eigen::RowVectorXd& direction) {
+                   const Eigen::RowVectorXd& direction, double negligible = 0) {
+  double norm = 0;
+  for (Eigen::Index j = 0; j < direction.size(); ++j) norm += std::pow(direction[j] * scale[j], 2);
+  if (std::sqrt(norm) <= negligible) return false;
   for (Eigen::Index k = 0; k < c.null_space.cols(); ++k) {
-    double dot = 0, norm = 0;
-    for (Eigen::Index j = 0; j < direction.size(); ++j) {
+    double dot = 0;
+    for (Eigen::Index j = 0; j < direction.size(); ++j)
       dot += direction[j] * scale[j] * c.null_space(j, k);
-      norm += std::pow(direction[j] * scale[j], 2);
-    }
     if (std::abs(dot) > 1e-6 * std::sqrt(norm)) return true;
   }
   return false;
@@ -212,7 +216,10 @@ void fill_covariance(FitResult& r, const JacobianCovariance& c, const std::vecto
   for (int j = 0; j < p; ++j)
     for (int k = 0; k < p; ++k)
       r.correlation(j, k) = r.covariance(j, k) / std::sqrt(r.covariance(j, j) * r.covariance(k, k));
-  const bool dilution_known = c.computed && !in_null_space(c, scale, dilution_gradient);
+  // D* held by a calibration: its differences are rounding (below 1e-9 D*).
+  const bool dilution_known =
+      c.computed &&
+      !in_null_space(c, scale, dilution_gradient, 1e-9 * std::max(1.0, std::abs(r.equilibrium_dilution)));
   r.equilibrium_dilution_se =
       dilution_known
           ? std::sqrt(std::max(0.0, (dilution_gradient * full * dilution_gradient.transpose())(0)))
@@ -331,16 +338,17 @@ void bound_and_rank_warnings(FitResult& r, const FitSpec& spec, const JacobianCo
   if (c.rank < static_cast<int>(r.parameters.size())) {
     std::string directions;
     for (Eigen::Index k = 0; k < c.null_space.cols(); ++k) {
-      std::string combination;
+      std::vector<std::string> names;
       for (std::size_t j = 0; j < r.parameters.size(); ++j)
-        if (std::abs(c.null_space(j, k)) > 1e-3)
-          combination += (combination.empty() ? "" : ", ") + r.parameters[j];
+        if (std::abs(c.null_space(j, k)) > 1e-3) names.push_back(r.parameters[j]);
+      std::string combination = names.size() == 1 ? names[0] : "a combination of ";
+      for (std::size_t i = 0; names.size() > 1 && i < names.size(); ++i)
+        combination += (i ? ", " : "") + names[i];
       directions += (directions.empty() ? "" : "; ") + combination;
     }
     r.warnings.push_back("the sensitivities have rank " + std::to_string(c.rank) + " of " +
-                         std::to_string(r.parameters.size()) +
-                         ": the data do not determine some combination of " + directions +
-                         " (their standard errors are null)");
+                         std::to_string(r.parameters.size()) + ": the data do not determine " +
+                         directions + " (the standard errors involved are null)");
   }
 }
 

@@ -118,6 +118,15 @@ std::vector<std::string> structure_notes(const FreeOutputModel& model, const Eig
     notes.push_back(
         "absolute noise: y = exp(-int D) <p, u[t]>, so the dilution record only weights the "
         "samples; the information about the population is in the transient");
+  bool all_equilibrium = true;
+  for (const Experiment& e : model.spec().experiments)
+    all_equilibrium = all_equilibrium && !e.initial_profile.function;
+  if (all_equilibrium) {
+    notes.push_back(
+        "every log starts from the equilibrium profile y0 x*: then y = y0 exp(int (D* - D)) "
+        "exactly, so the data measure D* and y0 and nothing else (there is no transient)");
+    return notes;
+  }
   const std::string transient = transient_note(model, fitted);
   if (!transient.empty()) notes.push_back(transient);
   return notes;
