@@ -11,8 +11,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-Json number_or_null(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
-
 // A name with its nominal value and bounds nominal +- |nominal| (+-1 around 0).
 EstimatedConstant nominal_estimate(const std::string& name, const DesignSpec& d,
                                    Constants& profile_constants, const std::string& path) {

@@ -10,9 +10,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-Json number_or_null(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
-
-Json numbers(const std::vector<double>& values) {
+Json number_array(const std::vector<double>& values) {
   Json out = Json::array();
   for (double x : values) out.push_back(number_or_null(x));
   return out;
@@ -146,17 +144,17 @@ Json experiment_json(const ExperimentFit& x) {
   Json used = Json::array();
   for (bool u : x.used) used.push_back(u);
   return {{"source", x.source},
-          {"t", numbers(x.t)},
-          {"D", numbers(x.dilution)},
-          {"y", numbers(x.y)},
-          {"fitted", numbers(x.fitted)},
-          {"residuals", numbers(x.residuals)},
+          {"t", number_array(x.t)},
+          {"D", number_array(x.dilution)},
+          {"y", number_array(x.y)},
+          {"fitted", number_array(x.fitted)},
+          {"residuals", number_array(x.residuals)},
           {"used", used},
           {"curve",
-           {{"t", numbers(x.curve_t)},
-            {"y", numbers(x.curve_y)},
-            {"low", numbers(x.curve_low)},
-            {"high", numbers(x.curve_high)}}}};
+           {{"t", number_array(x.curve_t)},
+            {"y", number_array(x.curve_y)},
+            {"low", number_array(x.curve_low)},
+            {"high", number_array(x.curve_high)}}}};
 }
 
 }  // namespace
@@ -260,7 +258,7 @@ Json fit_result_json(const FitResult& r, const FitDocument& doc) {
     if (!e.profiled) continue;
     std::vector<double> values, delta;
     for (const ProfilePoint& p : e.profile) values.push_back(p.value), delta.push_back(p.delta);
-    profiles[e.name] = {{"values", numbers(values)}, {"delta", numbers(delta)}};
+    profiles[e.name] = {{"values", number_array(values)}, {"delta", number_array(delta)}};
   }
   Json starts = Json::array();
   for (const SearchStart& s : r.starts)

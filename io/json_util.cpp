@@ -340,4 +340,6 @@ double require_nonnegative(double value, const std::string& path) {
   return value;
 }
 
+Json number_or_null(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
+
 }  // namespace yieldtrack::io

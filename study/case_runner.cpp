@@ -16,7 +16,7 @@ namespace yieldtrack::study {
 
 namespace {
 
-Json number_or_null(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
+using io::number_or_null;
 
 Json optional_number(const std::optional<double>& value) {
   return value ? number_or_null(*value) : Json(nullptr);

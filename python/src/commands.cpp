@@ -18,13 +18,6 @@
 namespace yieldtrack::python {
 namespace {
 
-// Keeps a C++ result alive while numpy views of its series exist.
-template <class T>
-py::capsule owner(std::shared_ptr<T> value) {
-  return py::capsule(new std::shared_ptr<T>(std::move(value)),
-                     [](void* p) { delete static_cast<std::shared_ptr<T>*>(p); });
-}
-
 py::dict run_series(const ClosedLoopResult& run, const py::handle& keep) {
   py::dict series;
   series["t"] = view(run.t, keep);

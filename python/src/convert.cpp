@@ -153,4 +153,8 @@ double finite_number(const py::handle& value, const std::string& field) {
   return *static_cast<const double*>(array.data());
 }
 
+std::string fspath(const py::handle& path) {
+  return py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
+}
+
 }  // namespace yieldtrack::python

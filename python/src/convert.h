@@ -8,6 +8,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,16 @@ struct JsonInput {
 JsonInput to_json(const py::handle& value, const std::string& path = "");
 // The Python form of a JSON value (dict, list, str, int, float, bool, None).
 py::object from_json(const io::Json& json);
+
+// os.fspath(path) as text (a str or a path-like object).
+std::string fspath(const py::handle& path);
+
+// A capsule that keeps a C++ result alive while numpy views of its series exist.
+template <class T>
+py::capsule owner(std::shared_ptr<T> value) {
+  return py::capsule(new std::shared_ptr<T>(std::move(value)),
+                     [](void* p) { delete static_cast<std::shared_ptr<T>*>(p); });
+}
 
 // repr(value), shortened for error messages.
 std::string brief_repr(const py::handle& value);

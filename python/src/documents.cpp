@@ -208,10 +208,6 @@ py::object copy_document(const py::handle& value) {
   return py::reinterpret_borrow<py::object>(value);
 }
 
-std::string fspath(const py::handle& path) {
-  return py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
-}
-
 template <class D>
 std::shared_ptr<D> make_document(const py::object& dict, std::filesystem::path base_dir,
                                  std::string source) {

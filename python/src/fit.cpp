@@ -18,15 +18,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string path_text(const py::handle& path) {
-  return py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
-}
-
 // The document and the folder its relative paths resolve against.
 std::pair<io::Json, fs::path> document_of(const py::object& spec, const py::object& base_dir,
                                           const std::string& what) {
   if (py::isinstance<py::str>(spec) || py::hasattr(spec, "__fspath__")) {
-    const fs::path file = path_text(spec);
+    const fs::path file = fspath(spec);
     return {io::read_json_file(file), file.parent_path()};
   }
   if (!py::isinstance<py::dict>(spec))
@@ -35,13 +31,7 @@ std::pair<io::Json, fs::path> document_of(const py::object& spec, const py::obje
   if (!input.callables.empty())
     throw InputError(input.callables.front().path, "<callable>",
                      "a " + what + " takes formulas, not Python callables");
-  return {input.json, base_dir.is_none() ? fs::current_path() : fs::path(path_text(base_dir))};
-}
-
-template <class T>
-py::capsule owner(std::shared_ptr<T> value) {
-  return py::capsule(new std::shared_ptr<T>(std::move(value)),
-                     [](void* p) { delete static_cast<std::shared_ptr<T>*>(p); });
+  return {input.json, base_dir.is_none() ? fs::current_path() : fs::path(fspath(base_dir))};
 }
 
 py::array_t<double> flags(const std::vector<bool>& values) {

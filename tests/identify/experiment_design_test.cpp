@@ -23,7 +23,7 @@ using testing::estimated;
 
 constexpr int kStepsPerAge = 100;  // the solver's h = 0.02
 const double kStep = 2.0 / kStepsPerAge;
-const Eigen::Vector3d kTruth(2.2, 0.3, 1.0);  // k0, m1, c
+const Eigen::Vector3d kDesignTruth(2.2, 0.3, 1.0);  // k0, m1, c
 
 DesignSpec design_spec() {
   DesignSpec d;
@@ -54,8 +54,8 @@ std::size_t grid_index(double t) {
 double independent_log_det(const std::vector<double>& times, Eigen::Vector3d* errors = nullptr) {
   Eigen::MatrixXd j(times.size(), 3);
   for (int p = 0; p < 3; ++p) {
-    Eigen::Vector3d up = kTruth, down = kTruth;
-    const double h = 1e-4 * kTruth[p];
+    Eigen::Vector3d up = kDesignTruth, down = kDesignTruth;
+    const double h = 1e-4 * kDesignTruth[p];
     up[p] += h;
     down[p] -= h;
     const std::vector<double> yu = solver_output(up), yd = solver_output(down);
@@ -88,7 +88,7 @@ TEST(ExperimentDesign, InformationAgreesWithTheIndependentSolverAndBeatsEqualSpa
 
 TEST(ExperimentDesign, PredictedErrorsAgreeWithTheSpreadOfRefits) {
   const DesignResult r = design_experiment(design_spec());
-  const std::vector<double> u = solver_output(kTruth);
+  const std::vector<double> u = solver_output(kDesignTruth);
   const int seeds = 20;
   std::vector<Eigen::Vector3d> estimates;
   for (int seed = 0; seed < seeds; ++seed) {

@@ -72,6 +72,9 @@ inline FitSpec age_dependent_fit(const ReactorLog& log) {
                    estimated("c", 2, 0.1, 10)};
   spec.options.starts = 1;
   spec.options.profiles = false;
+  // 32 steps across [0, 2]: the plant's error (order 8) stays far below the 1 %
+  // noise, at half the cost of the default 64.
+  spec.options.plant.steps_per_unit_age = 16;
   return spec;
 }
 

@@ -15,7 +15,7 @@
 namespace yieldtrack {
 namespace {
 
-const double kTruth[] = {3.0, 0.5, 1.0};  // k0, m1, c
+const double kSeedTruth[] = {3.0, 0.5, 1.0};  // k0, m1, c
 
 TEST(Fit, TwentySeedsOfAgeDependentMortality) {
   const int seeds = 20;
@@ -27,9 +27,9 @@ TEST(Fit, TwentySeedsOfAgeDependentMortality) {
     ASSERT_EQ(r.samples, 50);
     for (int j = 0; j < 3; ++j) {
       const ParameterEstimate& e = r.estimates[j];
-      EXPECT_LT(std::abs(e.value - kTruth[j]), 3 * e.standard_error)
+      EXPECT_LT(std::abs(e.value - kSeedTruth[j]), 3 * e.standard_error)
           << e.name << " seed " << seed << ": " << e.value << " +- " << e.standard_error;
-      covered[j] += e.interval_low <= kTruth[j] && kTruth[j] <= e.interval_high;
+      covered[j] += e.interval_low <= kSeedTruth[j] && kSeedTruth[j] <= e.interval_high;
       estimates[j].push_back(e.value);
       errors[j].push_back(e.standard_error);
     }
@@ -93,6 +93,41 @@ TEST(Fit, ProfileEndsAreWhereTheThresholdIs) {
     if (!s.converged) continue;
     EXPECT_NEAR(s.estimate[0], r.estimates[0].value, 1e-3 * r.estimates[0].standard_error);
   }
+}
+
+// Two logs of one culture model, each from its own initial profile (c1 exp(-3 a),
+// and 2 exp(-a) c2 at twice the sampling interval): the model's constants are
+// shared, each level belongs to its log; the joint fit is within 3 SE of the
+// truth and its information on k0 larger than the first log's alone.
+TEST(Fit, TwoLogsShareTheModelsConstants) {
+  testing::RenewalModel second = testing::age_dependent_renewal(3.0, 0.1, 0.5, 1.0);
+  second.initial_profile = [](double a) { return 2 * std::exp(-a); };
+  const std::vector<double> u = testing::renewal_free_output(second, 10, 50);
+  ReactorLog other = testing::pump_log(10, 0.4);
+  other.source = "run2";
+  testing::add_measurements(other, u, 10, 0.01, 31);
+  FitSpec spec = testing::age_dependent_fit(testing::age_dependent_log(30));
+  spec.experiments[0].initial_profile.function =
+      testing::formula_spec("c1*exp(-3*a)", "data[0].initial_profile");
+  Experiment e;
+  e.log = other;
+  e.initial_profile.function = testing::formula_spec("2*c2*exp(-a)", "data[1].initial_profile");
+  spec.experiments.push_back(e);
+  spec.estimate = {testing::estimated("k0", 5, 2, 20), testing::estimated("m1", 0.3, 0, 1.5),
+                   testing::estimated("c1", 2, 0.1, 10), testing::estimated("c2", 2, 0.1, 10)};
+  const FitResult both = fit(spec);
+  ASSERT_EQ(both.samples, 75);
+  const double truth[] = {3.0, 0.5, 1.0, 1.0};
+  for (int j = 0; j < 4; ++j)
+    EXPECT_LT(std::abs(both.estimates[j].value - truth[j]), 3 * both.estimates[j].standard_error)
+        << both.estimates[j].name;
+  const FitResult one = fit(testing::age_dependent_fit(testing::age_dependent_log(30)));
+  // More rows can only add information: SE / s (the part that is not the noise's
+  // estimate) shrinks.
+  EXPECT_LT(both.estimates[0].standard_error / both.residual_sd,
+            one.estimates[0].standard_error / one.residual_sd);
+  ASSERT_EQ(both.experiments.size(), 2u);
+  EXPECT_EQ(both.experiments[1].source, "run2");
 }
 
 // One sample 50 % too high: without a loss it pulls ln c up by ln(1.5)/50;

@@ -89,6 +89,9 @@ std::string as_string(const Json& value, const std::string& path);
 std::vector<double> as_numbers(const Json& value, const std::string& path);
 // A short printable form of a JSON value for error messages.
 std::string brief(const Json& value);
+// A finite number as itself, NaN and infinities as null (a number the
+// computation could not determine, in a result).
+Json number_or_null(double value);
 
 // Rule helpers that throw InputError(path, value, rule).
 double require_positive(double value, const std::string& path);
