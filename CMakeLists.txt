@@ -3,7 +3,7 @@ project(yieldtrack VERSION 0.1.0 LANGUAGES CXX)
 
 # yieldtrack: planning and certifying yield references for age-structured
 # chemostats. One library per source folder; data flows one way:
-#   expr -> model -> {tracker, planner} -> io -> report -> workflow -> study -> cli
+#   expr -> model -> {tracker, planner} -> identify -> io -> report -> workflow -> study -> cli
 # The libraries export cxx_std_20 (their public headers use <span>); the
 # standard is also the default of every target built here.
 set(CMAKE_CXX_STANDARD 20)
@@ -137,9 +137,18 @@ yieldtrack_library(yieldtrack_planner planner)
 target_link_libraries(yieldtrack_planner PUBLIC yieldtrack_model PRIVATE PkgConfig::IPOPT)
 yieldtrack_reuse_precompiled(yieldtrack_planner yieldtrack_pch_numerics)
 
+# Identification (yieldtrack fit, design-experiment): the model's constants
+# from reactor logs by bounded least squares (Ceres Solver: libceres-dev), on
+# the exact plant's free output. Above model/ and tracker/, below io/.
+find_package(Ceres REQUIRED)
+yieldtrack_library(yieldtrack_identify identify)
+target_link_libraries(yieldtrack_identify PUBLIC yieldtrack_tracker
+                      PRIVATE Ceres::ceres ${yieldtrack_boost})
+yieldtrack_reuse_precompiled(yieldtrack_identify yieldtrack_pch_numerics)
+
 yieldtrack_library(yieldtrack_io io)
 target_link_libraries(yieldtrack_io PUBLIC yieldtrack_model yieldtrack_tracker yieldtrack_planner
-                      nlohmann_json::nlohmann_json)
+                      yieldtrack_identify nlohmann_json::nlohmann_json)
 yieldtrack_reuse_precompiled(yieldtrack_io yieldtrack_pch_json)
 
 yieldtrack_library(yieldtrack_report report)
@@ -196,7 +205,7 @@ yieldtrack_reuse_precompiled(yieldtrack_study yieldtrack_pch_json)
 add_library(yieldtrack INTERFACE)
 add_library(yieldtrack::yieldtrack ALIAS yieldtrack)
 target_link_libraries(yieldtrack INTERFACE yieldtrack_model yieldtrack_tracker yieldtrack_planner
-                      yieldtrack_io yieldtrack_report yieldtrack_workflow yieldtrack_study)
+                      yieldtrack_identify yieldtrack_io yieldtrack_report yieldtrack_workflow yieldtrack_study)
 
 # The Python module (python/): ON when pybind11 and a Python 3 with numpy are found.
 # The interpreter is the first python3 on PATH that imports numpy (or -DPython3_EXECUTABLE).
@@ -250,13 +259,14 @@ if(YIELDTRACK_BUILD_TESTS)
   set(test_library_model yieldtrack_model)
   set(test_library_tracker yieldtrack_tracker)
   set(test_library_planner yieldtrack_planner)
+  set(test_library_identify yieldtrack_identify)
   set(test_library_io yieldtrack_io)
   set(test_library_report yieldtrack_report)
   set(test_library_cli yieldtrack)
   set(test_library_study yieldtrack_study)
   set(test_library_concurrency yieldtrack_report)  # thread-safety tests, also under TSan
   set(test_filter_cli "-SweepMpi.*")  # registered below, with their own properties
-  foreach(folder expr model tracker planner io report study cli concurrency)
+  foreach(folder expr model tracker planner identify io report study cli concurrency)
     file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${folder}/*.cpp)
     if(test_sources)
       add_executable(test_${folder} ${test_sources})
@@ -338,7 +348,7 @@ endif()
 # a consumer writes
 #   find_package(yieldtrack REQUIRED)
 #   target_link_libraries(app PRIVATE yieldtrack::yieldtrack)
-# The libraries are static by default; the libraries they link (MPFR,
+# The libraries are static by default; the libraries they link (MPFR, Ceres,
 # NLopt, Ipopt, PLplot, SQLite) are found again by yieldtrackConfig.cmake
 # because a static library's consumer links them, as are Eigen and
 # nlohmann_json, which the public headers include.
@@ -347,8 +357,9 @@ target_include_directories(yieldtrack INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set(yieldtrack_package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/yieldtrack)
-install(TARGETS yieldtrack_expr yieldtrack_model yieldtrack_tracker yieldtrack_planner yieldtrack_io
-                yieldtrack_report yieldtrack_workflow yieldtrack_study yieldtrack
+install(TARGETS yieldtrack_expr yieldtrack_model yieldtrack_tracker yieldtrack_planner
+                yieldtrack_identify yieldtrack_io yieldtrack_report yieldtrack_workflow
+                yieldtrack_study yieldtrack
         EXPORT yieldtrackTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -366,6 +377,7 @@ include(CMakeFindDependencyMacro)
 find_dependency(Eigen3 3.4 NO_MODULE)
 find_dependency(nlohmann_json 3.10)
 find_dependency(NLopt)
+find_dependency(Ceres)
 find_dependency(SQLite3)
 find_dependency(PkgConfig)
 pkg_check_modules(IPOPT REQUIRED QUIET IMPORTED_TARGET ipopt)

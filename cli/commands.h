@@ -17,5 +17,7 @@ void add_tune_command(CLI::App& app, Action& action);
 void add_plan_reference_command(CLI::App& app, Action& action);
 void add_pipeline_command(CLI::App& app, Action& action);
 void add_sweep_command(CLI::App& app, Action& action);
+void add_fit_command(CLI::App& app, Action& action);
+void add_design_experiment_command(CLI::App& app, Action& action);
 
 }  // namespace yieldtrack::cli

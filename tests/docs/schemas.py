@@ -6,7 +6,7 @@
 1. Every schema is a valid draft 2020-12 schema.
 2. Every JSON file under examples/ validates against the schema of its
    format (EXAMPLES below; a file that matches no rule is an error), and so
-   does a reference written by plan-reference.
+   do a reference written by plan-reference and a result written by fit.
 3. The bad files of tests/docs/schema_cases/<format>/ (each a reader error
    case) are rejected by the schema and by the reader (exit code 2, nothing
    written).
@@ -44,6 +44,8 @@ EXAMPLES = [
     ("examples/pipeline/*.json", "pipeline"),
     ("examples/sweep/*_reference.json", "reference"),
     ("examples/sweep/*.json", "sweep"),
+    ("examples/fit/fit*.json", "fit"),
+    ("examples/fit/design*.json", "design"),
 ]
 TIMEOUT = 120
 
@@ -109,6 +111,10 @@ class Checker:
             command = [self.cli, "pipeline", path, "--out-dir", out, "--quiet"]
         elif fmt == "sweep":
             command = [self.cli, "sweep", path, "--out-dir", out, "--quiet", "--no-figures"]
+        elif fmt == "fit":
+            command = [self.cli, "fit", path, "--output", out]
+        elif fmt == "design":
+            command = [self.cli, "design-experiment", path, "--output", out]
         elif fmt == "reference":
             scenario = {
                 "model": os.path.join(self.root, "examples", "paper", "model.json"),
@@ -151,20 +157,31 @@ class Checker:
             found.append((relative, fmt, document, os.path.dirname(path)))
         return found
 
-    def planned_reference(self):
-        plan = os.path.join(self.root, "examples", "planner", "startup_min_time.json")
-        out = os.path.join(self.work, "planned.json")
-        code, output, _ = self.run_reader("plan", plan, out)
+    def written(self, reader, spec, fmt, what):
+        """Runs `reader` on `spec` and checks that what it wrote validates against `fmt`."""
+        out = os.path.join(self.work, f"written-{fmt}.json")
+        code, output, _ = self.run_reader(reader, spec, out)
         if code != 0:
-            self.fail(f"plan-reference on {plan} failed ({code}):\n{output}")
-            return []
+            self.fail(f"{what} on {spec} failed ({code}):\n{output}")
+            return None
         with open(out, encoding="utf-8") as f:
             document = json.load(f)
-        errors = self.schema_errors("reference", document)
+        errors = self.schema_errors(fmt, document)
         if errors:
-            self.fail("a reference written by plan-reference does not validate against "
-                      "reference.schema.json:\n  " + "\n  ".join(errors))
-        return [("plan-reference output", "reference", document, self.work)]
+            self.fail(f"what {what} wrote does not validate against {fmt}.schema.json:\n  "
+                      + "\n  ".join(errors))
+        return document
+
+    def planned_reference(self):
+        plan = os.path.join(self.root, "examples", "planner", "startup_min_time.json")
+        document = self.written("plan", plan, "reference", "plan-reference")
+        return [] if document is None else [("plan-reference output", "reference", document,
+                                             self.work)]
+
+    def fit_result(self):
+        """A result written by fit validates against fit_result.schema.json."""
+        self.written("fit", os.path.join(self.mirror, "examples", "fit", "fit.json"), "fit_result",
+                     "fit")
 
     def bad_cases(self):
         count = 0
@@ -292,6 +309,7 @@ def main():
     with tempfile.TemporaryDirectory(prefix="yieldtrack-schemas-") as work:
         checker = Checker(args.root, args.cli, work)
         examples = checker.examples() + checker.planned_reference()
+        checker.fit_result()
         bad = checker.bad_cases()
         mutated = checker.mutations(examples)
         checker.schema_key(examples)

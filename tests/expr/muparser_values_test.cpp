@@ -10,7 +10,9 @@
 // optimizer was off: it folds 0.5 || 0 to 0 by a cast to int where its
 // evaluation gives 1), each at four points or "error" where muparser rejects
 // it. Columns: kind, variable, constants (name=hex,...), x (hex), value (hex
-// or error), formula.
+// or error), formula. Formulas written after muparser was removed (the
+// identification examples') are appended with values computed independently,
+// in Python's double arithmetic and its libm exp.
 //
 // Repository formulas must have muparser's values to 1 ulp (they use no
 // function muparser computes wrongly), random ones to 1e-9 relative (they
