@@ -218,8 +218,8 @@ void fill_covariance(FitResult& r, const JacobianCovariance& c, const std::vecto
       r.correlation(j, k) = r.covariance(j, k) / std::sqrt(r.covariance(j, j) * r.covariance(k, k));
   // D* held by a calibration: its differences are rounding (below 1e-9 D*).
   const bool dilution_known =
-      c.computed &&
-      !in_null_space(c, scale, dilution_gradient, 1e-9 * std::max(1.0, std::abs(r.equilibrium_dilution)));
+      c.computed && !in_null_space(c, scale, dilution_gradient,
+                                   1e-9 * std::max(1.0, std::abs(r.equilibrium_dilution)));
   r.equilibrium_dilution_se =
       dilution_known
           ? std::sqrt(std::max(0.0, (dilution_gradient * full * dilution_gradient.transpose())(0)))

@@ -42,7 +42,8 @@ TEST(ChebyshevFunction, SmoothFunctionToRoundOff) {
 // function's, finite, for the interpolant and for its derivative.
 TEST(ChebyshevFunction, FiniteWithinRoundingOfANode) {
   AgeFunction g = chebyshev_function(vectorised(oscillation), 0, 2, "sin(40 a)", "k");
-  ChebyshevPair pair = chebyshev_function_and_derivative(vectorised(gaussian), 0, 2, "gaussian", "k");
+  ChebyshevPair pair =
+      chebyshev_function_and_derivative(vectorised(gaussian), 0, 2, "gaussian", "k");
   for (double x : {std::nextafter(0.0, 1.0), 1e-310, 1e-300, std::nextafter(2.0, 0.0)}) {
     EXPECT_NEAR(g(x), oscillation(x), 1e-12) << x;
     EXPECT_NEAR(pair.value(x), gaussian(x), 1e-13) << x;
