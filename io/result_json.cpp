@@ -13,6 +13,11 @@ namespace {
 
 Json time_or_null(double t) { return std::isfinite(t) ? Json(t) : Json(nullptr); }
 
+// A bracket [lo, hi] of the validity report, an infinite end (not reached) as null.
+Json bracket_or_null(std::pair<double, double> b) {
+  return {time_or_null(b.first), time_or_null(b.second)};
+}
+
 template <class T>
 Json optional_number(const std::optional<T>& v) {
   return v ? Json(*v) : Json(nullptr);
@@ -80,7 +85,11 @@ Json validity_to_json(const ValidityReport& v) {
           {"proven", v.proven},
           {"checked_window", {v.checked_window.first, time_or_null(v.checked_window.second)}},
           {"reason", v.reason},
-          {"message", v.message}};
+          {"message", v.message},
+          {"method", v.method},
+          {"boxes", v.boxes},
+          {"sup_ratio_bracket", bracket_or_null(v.sup_bracket)},
+          {"inf_ratio_bracket", bracket_or_null(v.inf_bracket)}};
 }
 
 Json metrics_to_json(const TrackingMetrics& m) {

@@ -6,6 +6,7 @@
 
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/formula_reference.h>
+#include <yieldtrack/model/log_derivative_enclosure.h>
 #include <yieldtrack/model/number_text.h>
 
 namespace yieldtrack {
@@ -93,7 +94,10 @@ FormulaReference::FormulaReference(AgeFunction value, AgeFunction derivative, Re
     : value_(std::move(value)),
       derivative_(std::move(derivative)),
       tail_(tail),
-      breakpoints_(std::move(breakpoints)) {}
+      breakpoints_(std::move(breakpoints)) {
+  if (auto enclosure = LogDerivativeEnclosure::of(value_, derivative_))
+    enclosure_ = std::make_shared<const LogDerivativeEnclosure>(std::move(*enclosure));
+}
 
 double FormulaReference::local_time(double t) const {
   if (tail_.kind == ReferenceTail::Kind::kConstantAfter) return std::min(t, tail_.time);
@@ -109,6 +113,21 @@ double FormulaReference::derivative(double t) const {
   return derivative_(local_time(t));
 }
 
+namespace {
+
+// The first proven jump of y or y' inside (0, T), described; empty when none is found.
+std::string jump_inside(const AgeFunction& y, const AgeFunction& dy, double T) {
+  for (const auto& [f, name] : {std::pair{&y, "y_ref"}, std::pair{&dy, "y_ref'"}}) {
+    for (const Breakpoint& b : f->jumps(0.0, T))
+      if (b.lo > 0 && b.hi < T)
+        return std::string(name) + " jumps at t = " + significant(b.at) +
+               " (a discontinuity of the formula inside [0, " + significant(T) + "])";
+  }
+  return {};
+}
+
+}  // namespace
+
 std::string FormulaReference::smoothness_defect() const {
   const double T = tail_.time;
   if (tail_.kind == ReferenceTail::Kind::kUnbounded || !(T > 0)) return {};
@@ -116,12 +135,14 @@ std::string FormulaReference::smoothness_defect() const {
   const double before = derivative_(std::nextafter(T, 0.0)) / value_(T);
   const double scale = 1.0 / T;
   if (tail_.kind == ReferenceTail::Kind::kConstantAfter) {
-    if (std::abs(before) <= kDerivativeTolerance * (std::abs(before) + scale)) return {};
+    if (std::abs(before) <= kDerivativeTolerance * (std::abs(before) + scale))
+      return jump_inside(value_, derivative_, T);
     return "y_ref'/y_ref = " + significant(before) + " just before t = " + significant(T) +
            " jumps to 0 where the constant tail begins";
   }
   const double after = derivative_(std::nextafter(0.0, 1.0)) / value_(0.0);
-  if (std::abs(before - after) <= kDerivativeTolerance * (std::abs(before) + scale)) return {};
+  if (std::abs(before - after) <= kDerivativeTolerance * (std::abs(before) + scale))
+    return jump_inside(value_, derivative_, T);
   return "y_ref'/y_ref = " + significant(before) +
          " at the end of the period t = " + significant(T) + " but " + significant(after) +
          " at its start t = 0";

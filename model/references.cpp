@@ -4,6 +4,7 @@
 
 #include "model/polynomial_roots.h"
 #include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/log_derivative_enclosure.h>
 #include <yieldtrack/model/references.h>
 
 namespace yieldtrack {
@@ -58,6 +59,11 @@ PaperPeriodicReference::PaperPeriodicReference(double mean, double amplitude, do
                      "must exceed |amplitude| = " + format_number(std::abs(amplitude)) +
                          " so that the reference stays positive");
   }
+  const AgeFunction y = AgeFunction::formula(
+      "mean + amplitude*sin(omega*t + sin(omega*t))",
+      {{"mean", mean}, {"amplitude", amplitude}, {"omega", omega}}, "reference", "t");
+  enclosure_ = std::make_shared<const LogDerivativeEnclosure>(
+      *LogDerivativeEnclosure::of(y, *y.derivative()));
 }
 double PaperPeriodicReference::value(double t) const {
   double w = omega_ * t;

@@ -145,54 +145,133 @@ std::string describe(const ValidityReport& r) {
   return out.str();
 }
 
-// proven / checked_window / reason, from what was covered and what was found.
-void settle_proof(ValidityReport& r, const std::string& smoothness_defect) {
-  const bool violated = !r.in_class;
+// How the range of v' was found, which decides what can be proven.
+enum class Coverage {
+  kExact,     // the reference's exact bounds
+  kEnclosed,  // branch and bound on enclosures over the whole structural domain
+  kSampled,   // a structural tail but no enclosure: samples only
+  kWindow,    // an unbounded tail: samples on a window only
+};
+
+struct Found {
+  std::vector<std::pair<double, double>> violations;
+  double sup = 0, inf = 0;  // the extreme values reached (samples, point enclosures, exact)
+};
+
+std::string bracket_text(std::pair<double, double> b) {
+  auto end = [](double x) {
+    return std::isinf(x) ? std::string(x > 0 ? "inf" : "-inf") : significant(x);
+  };
+  return "[" + end(b.first) + ", " + end(b.second) + "]";
+}
+
+std::string not_proven_reason(const ValidityReport& r, Coverage coverage, int samples) {
+  const std::string window = "[0, " + format_number(r.checked_until) + "]";
+  switch (coverage) {
+    case Coverage::kWindow:
+      return "the tail is unbounded (no verified constant_after or periodic tail): y_ref'/y_ref "
+             "stays in the class on " +
+             window + " but nothing is known after it, so membership in Y for all t is not proven";
+    case Coverage::kSampled:
+      return "y_ref has no interval enclosure (a callable): y_ref'/y_ref stays in the class at " +
+             std::to_string(samples) + " samples of " + window +
+             " (local extrema refined), but a value between samples is not seen, so membership "
+             "in Y is not proven";
+    default:
+      return "interval branch and bound on the formula tree did not decide the class within " +
+             std::to_string(r.boxes) + " boxes: sup y_ref'/y_ref in " +
+             bracket_text(r.sup_bracket) + ", inf in " + bracket_text(r.inf_bracket) +
+             ", limits (" + significant(r.limit_lower) + ", " + significant(r.limit_upper) +
+             "); no violation was found, so membership in Y is not proven";
+  }
+}
+
+// in_class / proven / checked_window / reason, from what was covered and what was found.
+void settle_proof(ValidityReport& r, const std::string& smoothness_defect, Coverage coverage,
+                  const Found& found, int samples) {
+  const bool violated =
+      !r.violations.empty() || !(found.sup < r.limit_upper) || !(found.inf > r.limit_lower);
+  const bool inside = r.sup_ratio < r.limit_upper && r.inf_ratio > r.limit_lower;
+  const bool decidable = coverage == Coverage::kExact || coverage == Coverage::kEnclosed;
+  r.in_class = false;
   if (!smoothness_defect.empty()) {
-    r.in_class = false;
     r.proven = true;
     r.reason = "y_ref is not C1 (the class Y needs y_ref' continuous): " + smoothness_defect;
   } else if (violated) {
     r.proven = true;
     r.reason = "y_ref'/y_ref leaves the open interval (D* - D_max, D* - D_min)";
-  } else if (!r.exhaustive) {
-    r.in_class = false;
+  } else if (!decidable || !inside) {
     r.proven = false;
-    r.reason =
-        "the tail is unbounded (no verified constant_after or periodic tail): y_ref'/y_ref "
-        "stays in the class on [0, " +
-        format_number(r.checked_until) +
-        "] but nothing is known after it, so membership in Y for all t is not proven";
+    r.reason = not_proven_reason(r, coverage, samples);
   } else {
     r.proven = true;
+    r.in_class = true;
   }
   r.checked_window = {0.0, r.proven ? kInfinity : r.checked_until};
 }
 
-// Without exact bounds inside the limits: sup and inf of v' from the samples
-// (each local extremum refined), overridden by the exact range where there is
-// one, and the intervals where v' leaves the limits.
-std::vector<std::pair<double, double>> sampled_range_and_violations(
-    ValidityReport& r, const YieldReference& reference, double end, const ValidityOptions& options,
-    const std::optional<std::pair<double, double>>& exact) {
+// sup and inf of v' from the samples (each local extremum refined), replaced
+// by the exact range or by the branch and bound's brackets where there are
+// those, and the intervals where v' leaves the limits (the brackets' extreme
+// points added to the samples).
+Found sampled_range_and_violations(ValidityReport& r, const YieldReference& reference, double end,
+                                   const ValidityOptions& options,
+                                   const std::optional<std::pair<double, double>>& exact,
+                                   const std::optional<LogDerivativeBounds>& bounds) {
   Sampled s = sample(reference, end, end > 0 ? options.samples : 0);
   auto [t_max, sup] = refined_extremum(reference, s, 1.0);
   auto [t_min, inf] = refined_extremum(reference, s, -1.0);
-  if (reference.tail().kind == ReferenceTail::Kind::kConstantAfter) {
-    sup = std::max(sup, 0.0);
-    inf = std::min(inf, 0.0);
+  std::vector<double> candidates{t_max, t_min};
+  if (bounds) {
+    candidates.insert(candidates.end(), {bounds->sup.at, bounds->inf.at});
+    sup = std::max(sup, bounds->sup.lo);
+    inf = std::min(inf, bounds->inf.hi);
   }
-  if (exact) std::tie(inf, sup) = *exact;
+  Found found;
+  found.sup = sup, found.inf = inf;
+  r.sup_bracket = {sup, kInfinity};
+  r.inf_bracket = {-kInfinity, inf};
+  if (bounds) {
+    r.sup_bracket = {sup, std::max(sup, bounds->sup.hi)};
+    r.inf_bracket = {std::min(inf, bounds->inf.lo), inf};
+    if (bounds->enclosed) sup = r.sup_bracket.second, inf = r.inf_bracket.first;
+  }
+  if (exact) {
+    std::tie(inf, sup) = *exact;
+    found.sup = sup, found.inf = inf;
+    r.sup_bracket = {sup, sup};
+    r.inf_bracket = {inf, inf};
+  }
   r.sup_ratio = sup;
   r.inf_ratio = inf;
   auto outside = [&](double v) { return v >= r.limit_upper || v <= r.limit_lower; };
   auto violates = [&](double t) { return outside(checked_ratio(reference, t)); };
   std::vector<double> extra;
-  for (double t : {t_max, t_min}) {
-    if (violates(t)) extra.push_back(t);
+  for (double t : candidates) {
+    if (violates(t) && std::find(extra.begin(), extra.end(), t) == extra.end()) extra.push_back(t);
   }
-  return end > 0 ? violation_intervals(s, outside, violates, extra)
-                 : std::vector<std::pair<double, double>>{};
+  if (end > 0) found.violations = violation_intervals(s, outside, violates, extra);
+  return found;
+}
+
+// The constant tail adds v' = 0 after the switch time.
+void include_zero(ValidityReport& r, Found& found) {
+  r.sup_ratio = std::max(r.sup_ratio, 0.0), r.inf_ratio = std::min(r.inf_ratio, 0.0);
+  found.sup = std::max(found.sup, 0.0), found.inf = std::min(found.inf, 0.0);
+  r.sup_bracket = {std::max(r.sup_bracket.first, 0.0), std::max(r.sup_bracket.second, 0.0)};
+  r.inf_bracket = {std::min(r.inf_bracket.first, 0.0), std::min(r.inf_bracket.second, 0.0)};
+}
+
+std::string method_text(Coverage coverage, const ValidityReport& r, int samples) {
+  switch (coverage) {
+    case Coverage::kExact:
+      return "exact bounds of the reference";
+    case Coverage::kEnclosed:
+      return "interval branch and bound on the formula tree, " + std::to_string(r.boxes) + " boxes";
+    default:
+      return "sampled at " + std::to_string(samples) +
+             " points with Brent refinement (not a proof)";
+  }
 }
 
 }  // namespace
@@ -204,25 +283,41 @@ ValidityReport check_validity(const YieldReference& reference, double equilibriu
   r.limit_lower = equilibrium_dilution - dilution_max;
   r.limit_upper = equilibrium_dilution - dilution_min;
   ReferenceTail tail = reference.tail();
-  double end = tail.kind == ReferenceTail::Kind::kUnbounded
-                   ? std::max(tail.time, options.horizon_for_unbounded)
-                   : tail.time;
+  const bool structural = tail.kind != ReferenceTail::Kind::kUnbounded;
+  double end = structural ? tail.time : std::max(tail.time, options.horizon_for_unbounded);
   if (tail.kind == ReferenceTail::Kind::kPeriodic && !(end > 0)) {
     throw InputError("reference", format_number(end), "a periodic reference needs a period > 0");
   }
   r.checked_until = end;
   const auto exact = reference.exact_log_derivative_range();
-  r.exhaustive = exact.has_value() || tail.kind != ReferenceTail::Kind::kUnbounded;
+  const auto enclosure = exact || !structural ? nullptr : reference.log_derivative_enclosure();
+  const Coverage coverage = exact        ? Coverage::kExact
+                            : enclosure  ? Coverage::kEnclosed
+                            : structural ? Coverage::kSampled
+                                         : Coverage::kWindow;
+  r.exhaustive = coverage != Coverage::kWindow;
+  std::optional<LogDerivativeBounds> bounds;
+  if (enclosure) {
+    bounds = bound_log_derivative(*enclosure, 0.0, end, options.bounds);
+    r.boxes = bounds->boxes;
+  }
   const bool exactly_inside =
       exact && exact->first > r.limit_lower && exact->second < r.limit_upper;
+  const int samples = std::max(options.samples, 16);
+  Found found;
   if (exactly_inside) {  // no violation to locate: the exact range is the whole answer
     std::tie(r.inf_ratio, r.sup_ratio) = *exact;
+    found.sup = r.sup_ratio, found.inf = r.inf_ratio;
+    r.sup_bracket = {r.sup_ratio, r.sup_ratio};
+    r.inf_bracket = {r.inf_ratio, r.inf_ratio};
   } else {
-    r.violations = sampled_range_and_violations(r, reference, end, options, exact);
+    found = sampled_range_and_violations(r, reference, end, options, exact, bounds);
   }
+  const bool constant_tail = tail.kind == ReferenceTail::Kind::kConstantAfter;
+  if (constant_tail) include_zero(r, found);
+  r.violations = found.violations;
   r.margin_lower = r.limit_upper - r.sup_ratio;
   r.margin_upper = r.inf_ratio - r.limit_lower;
-  const bool constant_tail = tail.kind == ReferenceTail::Kind::kConstantAfter;
   bool tail_violates = constant_tail && (0.0 >= r.limit_upper || 0.0 <= r.limit_lower);
   if (tail_violates) r.violations.emplace_back(end, kInfinity);
   bool periodic = tail.kind == ReferenceTail::Kind::kPeriodic;
@@ -236,8 +331,8 @@ ValidityReport check_validity(const YieldReference& reference, double equilibriu
   } else {
     r.t_crit = r.violations.back().second;
   }
-  r.in_class = r.violations.empty() && r.sup_ratio < r.limit_upper && r.inf_ratio > r.limit_lower;
-  settle_proof(r, reference.smoothness_defect());
+  settle_proof(r, reference.smoothness_defect(), coverage, found, samples);
+  r.method = method_text(coverage, r, samples);
   r.message = describe(r);
   if (open_end) r.message += " (still violated at the end of the checked interval)";
   if (periodic && !r.violations.empty()) r.message += " (repeats every period)";

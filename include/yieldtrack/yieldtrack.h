@@ -49,6 +49,8 @@
 #include <yieldtrack/model/formula_reference.h>
 #include <yieldtrack/model/function_bounds.h>
 #include <yieldtrack/model/initial_profile.h>
+#include <yieldtrack/model/log_derivative_bounds.h>
+#include <yieldtrack/model/log_derivative_enclosure.h>
 #include <yieldtrack/model/model_analysis.h>
 #include <yieldtrack/model/number_text.h>
 #include <yieldtrack/model/quadrature.h>

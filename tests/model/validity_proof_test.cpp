@@ -4,12 +4,15 @@
 // t = 250; d/dt (1 + 0.5 sin t) = 0.5 cos t.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <tuple>
+#include <utility>
 
 #include "input_error.h"
+#include <yieldtrack/model/age_function.h>
 #include <yieldtrack/model/bspline_reference.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/formula_reference.h>
@@ -87,15 +90,127 @@ TEST(ValidityProof, AWiderWindowFindsTheExitAtT250) {
   EXPECT_TRUE(std::isinf(r.violations[0].second));
 }
 
-TEST(ValidityProof, StructuralTailsAreProvenForAllTimes) {
-  const ReferencePtr periodic = make_formula_reference(
-      "1 + 0.1*sin(t)", "0.1*cos(t)", {}, {ReferenceTail::Kind::kPeriodic, 2 * std::numbers::pi});
-  const ValidityReport r = paper_check(*periodic);
+// A bump 2e-6 wide between the samples: y = 1 + 0.5 exp(-u^2), u = (t - 3.3) / 1e-6,
+// v' = -1e6 u e^{-u^2} / (1 + 0.5 e^{-u^2}), of size 3e5 near u = +-0.7, far outside the
+// limits 0.5. The periodic variant is periodic by construction (sin of pi (t - 3.3) / 10).
+const char* const kBump = "1 + 0.5*exp(-((t-3.3)/1e-6)^2)";
+const char* const kPeriodicBump = "1 + 0.5*exp(-(10*sin(pi*(t-3.3)/10)/(pi*1e-6))^2)";
+
+// sup |v'| of the bump from its closed form on a grid of 200,001 points of u in [-5, 5].
+double bump_peak() {
+  double peak = 0;
+  for (int i = 0; i <= 200000; ++i) {
+    const double u = -5 + 10.0 * i / 200000, e = std::exp(-u * u);
+    peak = std::max(peak, std::abs(-1e6 * u * e / (1 + 0.5 * e)));
+  }
+  return peak;
+}
+
+TEST(ValidityProof, TheTailProofFailsOnABumpBetweenTheSamples) {
+  const double peak = bump_peak();
+  EXPECT_GT(peak, 3e5);
+  for (const auto& [formula, tail] :
+       {std::pair{kBump, ReferenceTail{ReferenceTail::Kind::kConstantAfter, 10.0}},
+        std::pair{kPeriodicBump, ReferenceTail{ReferenceTail::Kind::kPeriodic, 10.0}}}) {
+    const ReferencePtr y = make_formula_reference(formula, "", {}, tail);
+    // The samples alone (every 5e-4, one of them at the bump's centre where v' = 0) miss it.
+    double sampled = 0;
+    for (int i = 0; i <= 20000; ++i)
+      sampled = std::max(sampled, std::abs(y->log_derivative(10.0 * i / 20000)));
+    EXPECT_LT(sampled, 0.5) << formula;
+    const ValidityReport r = paper_check(*y);
+    EXPECT_FALSE(r.in_class) << r.message;
+    EXPECT_TRUE(r.proven) << r.message;  // a violation is a fact
+    ASSERT_FALSE(r.violations.empty()) << r.message;
+    // |v'| >= 0.5 for |u| <= 3.99 (1e6 |u| e^{-u^2} / (1 + 0.5 e^{-u^2}) = 0.5 there).
+    EXPECT_NEAR(r.violations.front().first, 3.3, 4e-6 + 1e-8);
+    EXPECT_NEAR(r.violations.back().second, 3.3, 4e-6 + 1e-8);
+    // Both ends of the bracket are proven: they hold the closed form's peak.
+    EXPECT_LE(r.sup_bracket.first, peak * (1 + 1e-6)) << formula;
+    EXPECT_GE(r.sup_bracket.second, peak) << formula;
+    EXPECT_LE(r.inf_bracket.first, -peak) << formula;
+    EXPECT_NEAR(r.sup_ratio, peak, 1e-6 * peak);
+    EXPECT_NE(r.method.find("interval branch and bound on the formula tree"), std::string::npos);
+  }
+}
+
+// y = 2 + 0.5 sin(2 pi t / 10): v' = 0.1 pi cos(th) / (2 + 0.5 sin th), th = 2 pi t / 10,
+// extreme where sin th = -1/4: |v'| <= 0.1 pi (sqrt(15) / 4) / (15 / 8) = 0.2 pi / sqrt(15).
+TEST(ValidityProof, ABenignPeriodicFormulaIsProvenWithTheClosedFormBounds) {
+  const ReferencePtr y = make_formula_reference("2 + 0.5*sin(2*pi*t/10)", "", {},
+                                                {ReferenceTail::Kind::kPeriodic, 10.0});
+  const ValidityReport r = paper_check(*y);
   EXPECT_TRUE(r.in_class) << r.message;
   EXPECT_TRUE(r.proven);
   EXPECT_TRUE(std::isinf(r.checked_window.second));
-  // sup of 0.1 cos t / (1 + 0.1 sin t) = 0.1 / sqrt(1 - 0.01) at sin t = -0.1.
-  EXPECT_NEAR(r.sup_ratio, 0.1 / std::sqrt(0.99), 1e-9);
+  const double closed = 0.2 * std::numbers::pi / std::sqrt(15.0);
+  EXPECT_NEAR(r.sup_ratio, closed, 1e-6);
+  EXPECT_NEAR(r.inf_ratio, -closed, 1e-6);
+  double lo = 0, hi = 0;
+  for (int i = 0; i <= 1000000; ++i) {
+    const double t = 10.0 * i / 1000000, th = 2 * std::numbers::pi * t / 10;
+    const double v = 0.1 * std::numbers::pi * std::cos(th) / (2 + 0.5 * std::sin(th));
+    lo = std::min(lo, v), hi = std::max(hi, v);
+  }
+  EXPECT_GE(r.sup_ratio, hi);
+  EXPECT_LE(r.inf_ratio, lo);
+  EXPECT_LE(r.sup_bracket.first, closed);
+  EXPECT_GE(r.sup_bracket.second, closed);
+  EXPECT_GT(r.boxes, 0);
+  EXPECT_NE(r.method.find(std::to_string(r.boxes) + " boxes"), std::string::npos) << r.method;
+}
+
+TEST(ValidityProof, ACallableReferenceIsNeverProvenInClass) {
+  const double period = 2 * std::numbers::pi;
+  const FormulaReference y(
+      AgeFunction::callable([](double t) { return 2 + 0.5 * std::sin(t); }, "sampled y"),
+      AgeFunction::callable([](double t) { return 0.5 * std::cos(t); }, "sampled y'"),
+      {ReferenceTail::Kind::kPeriodic, period});
+  EXPECT_EQ(y.log_derivative_enclosure(), nullptr);
+  const ValidityReport r = paper_check(y);
+  EXPECT_FALSE(r.in_class);
+  EXPECT_FALSE(r.proven);
+  EXPECT_TRUE(r.violations.empty());
+  EXPECT_NE(r.reason.find("no interval enclosure"), std::string::npos) << r.reason;
+  EXPECT_NE(r.method.find("not a proof"), std::string::npos) << r.method;
+  EXPECT_NE(r.message.find("NOT PROVEN"), std::string::npos) << r.message;
+  // A violation found by the samples is still a fact.
+  const FormulaReference fast(
+      AgeFunction::callable([](double t) { return 2 + 1.5 * std::sin(t); }, "fast y"),
+      AgeFunction::callable([](double t) { return 1.5 * std::cos(t); }, "fast y'"),
+      {ReferenceTail::Kind::kPeriodic, period});
+  const ValidityReport v = paper_check(fast);
+  EXPECT_FALSE(v.in_class);
+  EXPECT_TRUE(v.proven);
+  EXPECT_FALSE(v.violations.empty());
+}
+
+// y = exp(a sin t), v' = a cos t: sup a, 1e-8 below the limit 0.5. Twenty boxes cannot
+// separate it from the limit; the default budget can.
+TEST(ValidityProof, AnExhaustedBudgetIsNotProvenAndGivesTheBracket) {
+  const double a = 0.5 - 1e-8;
+  const ReferencePtr y =
+      make_formula_reference("exp(" + format_number(a) + "*sin(t))", "", {},
+                             {ReferenceTail::Kind::kPeriodic, 2 * std::numbers::pi});
+  ValidityOptions o;
+  o.bounds.max_boxes = 10;
+  const ValidityReport r = paper_check(*y, o);
+  EXPECT_FALSE(r.in_class);
+  EXPECT_FALSE(r.proven) << r.message;
+  EXPECT_TRUE(r.violations.empty());
+  EXPECT_LE(r.sup_bracket.first, a);
+  EXPECT_GE(r.sup_bracket.second, 0.5);  // not separated from the limit
+  EXPECT_LE(r.boxes, 2 * (10 + 1));      // the sup and the inf, each one halving past 10
+  EXPECT_NE(r.reason.find("did not decide the class within " + std::to_string(r.boxes) + " boxes"),
+            std::string::npos)
+      << r.reason;
+  EXPECT_NE(r.reason.find("sup y_ref'/y_ref in ["), std::string::npos) << r.reason;
+  EXPECT_TRUE(std::isfinite(r.checked_window.second));
+  const ValidityReport proven = paper_check(*y);
+  EXPECT_TRUE(proven.in_class) << proven.message;
+  EXPECT_TRUE(proven.proven);
+  EXPECT_NEAR(proven.sup_ratio, a, 1e-12);
+  EXPECT_LT(proven.sup_ratio, 0.5);
 }
 
 TEST(ValidityProof, WrongDerivativeIsAnInputErrorSayingWhereAndByHowMuch) {

@@ -14,8 +14,13 @@
 //               No tail ("unbounded"): the validity check covers a window only
 //               and says that membership in Y is not proven (model/validity.h).
 //   smoothness  the class Y needs y_ref in C1: where the constant tail begins
-//               v' must be 0, and a periodic v' must match at 0 and P;
+//               v' must be 0, and a periodic v' must match at 0 and P (both
+//               to 1e-6 relative), and neither y nor y' may jump inside the
+//               domain (a jump proven by the tree's breakpoints);
 //               smoothness_defect() reports a jump (numbers, where).
+//   enclosure   log_derivative_enclosure() encloses y'/y from the trees of y
+//               and y' (model/log_derivative_enclosure.h); none when they are
+//               callables without enclosures (sampled references).
 // Immutable after construction: safe to share between threads.
 #pragma once
 
@@ -37,6 +42,9 @@ class FormulaReference : public YieldReference {
   ReferenceTail tail() const override { return tail_; }
   std::vector<double> breakpoints() const override { return breakpoints_; }
   std::string smoothness_defect() const override;
+  std::shared_ptr<const LogDerivativeEnclosure> log_derivative_enclosure() const override {
+    return enclosure_;
+  }
   std::string type() const override { return "formula"; }
 
  private:
@@ -45,6 +53,7 @@ class FormulaReference : public YieldReference {
   AgeFunction value_, derivative_;
   ReferenceTail tail_;
   std::vector<double> breakpoints_;
+  std::shared_ptr<const LogDerivativeEnclosure> enclosure_;  // nullptr for callables
 };
 
 // Formulas in t (the formula language, `pi` and the constants defined); an

@@ -22,6 +22,8 @@
 
 namespace yieldtrack {
 
+class LogDerivativeEnclosure;  // <yieldtrack/model/log_derivative_enclosure.h>
+
 // How a reference behaves beyond its last interesting time.
 struct ReferenceTail {
   enum class Kind {
@@ -56,6 +58,14 @@ class YieldReference {
   // gives valid bounds; the exact extrema are found from the polynomial pieces).
   virtual std::optional<std::pair<double, double>> exact_log_derivative_range() const {
     return std::nullopt;
+  }
+  // Interval enclosures of v' = y_ref'/y_ref on subintervals of [0, tail().time]
+  // (the formula trees of what value() and derivative() compute), from which
+  // check_validity() proves the class by branch and bound when the tail is
+  // structural; nullptr when the reference has none (a callable: v' can only
+  // be sampled, and membership in Y is then not proven).
+  virtual std::shared_ptr<const LogDerivativeEnclosure> log_derivative_enclosure() const {
+    return nullptr;
   }
   // Empty when y_ref is C1 on t >= 0 (what the class Y needs); otherwise where
   // and by how much y_ref'/y_ref jumps (a degree-1 spline, a spline whose v'

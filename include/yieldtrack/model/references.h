@@ -7,7 +7,7 @@
 //   formula                y(t), y'(t) given as formulas in t (model/formula_reference.h)
 // Constructors check positivity where it can be decided from the parameters
 // (InputError naming the parameter); a formula's positivity is checked by
-// check_validity() on its samples.
+// check_validity() (its enclosures prove y > 0 where they prove the class).
 //
 // Thread safety: every reference here is immutable after construction; safe to share between
 // threads.
@@ -54,10 +54,16 @@ class PaperPeriodicReference : public YieldReference {
   double value(double t) const override;
   double derivative(double t) const override;
   ReferenceTail tail() const override;  // periodic with period 2 pi / omega
+  // From the tree of the formula mean + amplitude sin(omega t + sin(omega t))
+  // (constants mean, amplitude, omega) and its derivative tree.
+  std::shared_ptr<const LogDerivativeEnclosure> log_derivative_enclosure() const override {
+    return enclosure_;
+  }
   std::string type() const override { return "paper_periodic"; }
 
  private:
   double mean_, amplitude_, omega_;
+  std::shared_ptr<const LogDerivativeEnclosure> enclosure_;
 };
 
 class PolynomialTransitionReference : public YieldReference {
