@@ -58,9 +58,32 @@ def test_callable_reference_gives_the_formula_closed_loop(workdir, derivative):
     np.testing.assert_allclose(c.y_ref, f.y_ref, rtol=1e-13)
     np.testing.assert_allclose(c.y, f.y, rtol=1e-8)
     np.testing.assert_allclose(c.dilution, f.dilution, rtol=1e-8, atol=1e-9)
-    assert c.validity.in_class == f.validity.in_class
     assert c.validity.sup_ratio == pytest.approx(f.validity.sup_ratio, abs=1e-9)
-    assert c.certificate.rate == pytest.approx(f.certificate.rate, rel=1e-8)
+    # the same supremum rate is computed, but only the formula's is certified
+    assert c.certificate.rate_supremum == pytest.approx(f.certificate.rate_supremum, rel=1e-8)
+    # The formula is proven in the class Y by interval branch and bound on its tree; the
+    # callable has no enclosure, so it is only sampled: not proven, never VALID.
+    assert f.validity.in_class and f.validity.proven and f.certificate.valid
+    assert not c.validity.in_class and not c.validity.proven
+    assert "no interval enclosure" in c.validity.reason
+    assert not c.certificate.valid
+    assert any(r.startswith("B2 not proven") for r in c.certificate.reasons)
+
+
+# A bump 2e-6 wide between the 20000 samples of one period: y'/y reaches 3.3e5 there.
+BUMP = "1 + 0.5*exp(-(10*sin(pi*(t-3.3)/10)/(pi*1e-6))^2)"
+
+
+@pytest.mark.parametrize("tail", ["constant_after", "periodic"])
+def test_a_bump_between_samples_is_not_in_class(workdir, tail):
+    y = BUMP if tail == "periodic" else "1 + 0.5*exp(-((t-3.3)/1e-6)^2)"
+    s = scenario({"type": "formula", "y": y, "tail": tail, "tail_time": 10})
+    c = yt.certify(s)
+    assert not c.certificate.valid
+    assert not c.validity.in_class and c.validity.proven
+    assert c.validity.sup_ratio > 3e5
+    with pytest.raises(yt.InputError, match="not in the class Y"):
+        yt.simulate(s)  # a proven violation stops the run (allow_invalid_reference runs it)
 
 
 def test_unbounded_callable_reference_covers_the_horizon(workdir):
