@@ -191,7 +191,9 @@ void settle_proof(ValidityReport& r, const std::string& smoothness_defect, Cover
                   const Found& found, int samples) {
   const bool violated =
       !r.violations.empty() || !(found.sup < r.limit_upper) || !(found.inf > r.limit_lower);
-  const bool inside = r.sup_ratio < r.limit_upper && r.inf_ratio > r.limit_lower;
+  // The outer ends of the brackets: proven bounds (exact, or every cell enclosed), else
+  // infinite, so that values reached between unresolved cells never count as a proof.
+  const bool inside = r.sup_bracket.second < r.limit_upper && r.inf_bracket.first > r.limit_lower;
   const bool decidable = coverage == Coverage::kExact || coverage == Coverage::kEnclosed;
   r.in_class = false;
   if (!smoothness_defect.empty()) {

@@ -213,6 +213,27 @@ TEST(ValidityProof, AnExhaustedBudgetIsNotProvenAndGivesTheBracket) {
   EXPECT_LT(proven.sup_ratio, 0.5);
 }
 
+// y = 1.5 + sin t - 0.9 sin t = 1.5 + 0.1 sin t > 0, but the enclosure of the sum on
+// [0, 2 pi] reaches below 0 ([-0.4, 3.4]): one cell proves nothing, and the values
+// reached (|v'| <= 0.07) must not count as a proof.
+TEST(ValidityProof, ValuesBetweenUnresolvedCellsAreNotAProof) {
+  const ReferencePtr y = make_formula_reference(
+      "1.5 + sin(t) - 0.9*sin(t)", "", {}, {ReferenceTail::Kind::kPeriodic, 2 * std::numbers::pi});
+  ValidityOptions o;
+  o.bounds.max_boxes = 1;
+  const ValidityReport r = paper_check(*y, o);
+  EXPECT_FALSE(r.in_class);
+  EXPECT_FALSE(r.proven) << r.message;
+  EXPECT_TRUE(std::isinf(r.sup_bracket.second));
+  EXPECT_LT(r.sup_ratio, 0.5);  // the value reached
+  EXPECT_NE(r.reason.find("inf]"), std::string::npos) << r.reason;
+  const ValidityReport proven = paper_check(*y);
+  EXPECT_TRUE(proven.in_class) << proven.message;
+  EXPECT_TRUE(proven.proven);
+  // sup of 0.1 cos t / (1.5 + 0.1 sin t) = 0.1 / sqrt(1.5^2 - 0.1^2) at sin t = -0.1 / 1.5.
+  EXPECT_NEAR(proven.sup_ratio, 0.1 / std::sqrt(2.25 - 0.01), 1e-9);
+}
+
 TEST(ValidityProof, WrongDerivativeIsAnInputErrorSayingWhereAndByHowMuch) {
   const InputError e = input_error([] {
     make_formula_reference("1 + 0.5*sin(t)", "0", {},
