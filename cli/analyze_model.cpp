@@ -91,6 +91,8 @@ void print_report(const ModelAnalysis& r, const AgeModel& model,
     std::cout << "  calibrated " << name << " = " << significant(model.constants.at(name))
               << " so that D* = " << significant(model.calibration->equilibrium_dilution) << "\n";
   }
+  std::cout << "  effective age_max = " << significant(model.age_max, 10) << ": "
+            << model.support.summary() << "\n";
   std::cout << "  D* = " << significant(r.dilution)
             << "   mean age of k~ = " << significant(r.mean_age) << "\n";
   const Spectrum& spectrum = r.spectrum;

@@ -34,6 +34,11 @@ Json analysis_to_json(const ModelAnalysis& r, const AgeModel& model, const std::
   Json report;
   report["model"] = source;
   report["equilibrium_dilution"] = r.dilution;
+  report["age_max"] = model.written_age_max();
+  report["effective_age_max"] = model.age_max;
+  report["effective_support"] = {{"truncated", model.support.truncated},
+                                 {"proven", model.support.proven},
+                                 {"message", model.support.summary()}};
   if (model.calibration) {
     const std::string& name = model.calibration->constant;
     report["calibrated_constants"] = {{name, model.constants.at(name)}};

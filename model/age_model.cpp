@@ -208,6 +208,25 @@ bool proven_finite(const AgeFunction& f, double age_max) {
   return true;
 }
 
+EffectiveSupport support_of(const AgeModel& model, double dilution_min) {
+  return effective_support(model.mortality, model.birth_kernel, model.output_weight, model.age_max,
+                           dilution_min);
+}
+
+// The support after calibration: the calibrated functions' own on the written
+// axis. Its end is at most the one calibrated on when the constant only scales
+// k (or p); then that end stays (conditions (i) and (ii) of effective_support
+// hold at every later age), with the calibrated model's proof.
+EffectiveSupport calibrated_support(const AgeModel& model, const EffectiveSupport& used,
+                                    const ModelSpec& spec) {
+  AgeModel whole = model;
+  whole.age_max = spec.age_max;
+  EffectiveSupport own = support_of(whole, spec.dilution_min);
+  if (!used.truncated || own.age_max > used.age_max) return own;
+  own.age_max = used.age_max;
+  return own;
+}
+
 }  // namespace
 
 void require_finite_on_ages(const AgeFunction& f, double age_max, const std::string& field) {
@@ -257,13 +276,22 @@ AgeModel build_model(const ModelSpec& spec) {
   AgeModel written = resolve(spec, spec.constants);
   require_finite_functions(spec, written);
   require_continuous_functions(spec, written);
-  AgeModel model = written;
+  EffectiveSupport support = support_of(written, spec.dilution_min);
+  ModelSpec effective = spec;
+  effective.age_max = support.age_max;
+  AgeModel model = resolve(effective, spec.constants);
   if (spec.calibrate) {
-    model = resolve(spec, calibrate(spec, *spec.calibrate));
+    model = resolve(effective, calibrate(effective, *spec.calibrate));
     require_finite_functions(spec, model);
+    support = calibrated_support(model, support, spec);
+    if (support.age_max != effective.age_max) {  // the calibrated model lives on more ages
+      effective.age_max = support.age_max;
+      model = resolve(effective, calibrate(effective, *spec.calibrate));
+    }
   }
   model.calibration = spec.calibrate;
   model.units = spec.units;
+  model.support = support;
   return model;
 }
 

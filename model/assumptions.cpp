@@ -322,12 +322,17 @@ AssumptionCheck check_b1(double dilution_min, double dilution_max, double equili
   return check;
 }
 
+// B3 is strict (< 1) and the integral is computed to about 1e-13: a value
+// within kB3Resolution of 1 does not show it (a kernel so concentrated that
+// lambda -> 0 is best has exactly int k~ = 1).
+constexpr double kB3Resolution = 1e-12;
+
 B3Check check_b3(const Equilibrium& equilibrium) {
   B3Check check;
   const B3Minimum at_zero = minimise_over_lambda(equilibrium, 0.0);
   check.lambda = at_zero.lambda;
   check.value = at_zero.value;
-  check.ok = at_zero.value < 1.0;
+  check.ok = at_zero.value < 1.0 - kB3Resolution;
   // sigma_max: root of g(sigma) = min_lambda f(sigma, lambda) - 1, g increasing.
   // Every minimum found is kept: sigma_max is one of the points evaluated.
   std::vector<std::pair<double, B3Minimum>> evaluated{{0.0, at_zero}};
@@ -349,10 +354,10 @@ B3Check check_b3(const Equilibrium& equilibrium) {
     }
     evaluated.emplace_back(
         sigma, minimise_over_lambda(equilibrium, sigma, guess, std::max(change, 1e-3 * m1.lambda)));
-    return evaluated.back().second.value - 1.0;
+    return evaluated.back().second.value - (1.0 - kB3Resolution);
   };
   const double cap = 600.0 / equilibrium.model().age_max;
-  double lo = 0.0, hi = 0.0, g_lo = at_zero.value - 1.0, g_hi = g_lo;
+  double lo = 0.0, hi = 0.0, g_lo = at_zero.value - (1.0 - kB3Resolution), g_hi = g_lo;
   if (g_lo < 0) {
     for (hi = 0.25; (g_hi = g(hi)) < 0; lo = hi, g_lo = g_hi, hi *= 2)
       if (hi > cap)
@@ -387,8 +392,10 @@ B3Check check_b3(const Equilibrium& equilibrium) {
                                " (lambda = " + significant(check.lambda_at_sigma_max) +
                                " at sigma_max)";
   check.message = check.ok ? "B3 holds: " + found + " < 1; " + weighted
-                           : "B3 fails: " + found + " >= 1; " + weighted +
-                                 "; the certificate of Theorem 1 needs sigma > 0";
+                           : "B3 fails: " + found +
+                                 " >= 1 - 1e-12 (1 to the quadrature's "
+                                 "accuracy); " +
+                                 weighted + "; the certificate of Theorem 1 needs sigma > 0";
   return check;
 }
 

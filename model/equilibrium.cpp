@@ -32,16 +32,51 @@ Eigen::VectorXd sample(const AgeFunction& f, const Eigen::VectorXd& nodes,
   return values;
 }
 
+// Rounds of halving and the most panels they may reach.
+constexpr int kRefinements = 10;
+constexpr std::size_t kMostRefinedPanels = 4096;
+
+// Halves in `edges` the panels where mu, k exp(-int mu) or p exp(-int mu) is
+// not resolved (unresolved_panels, 1e-13 of its largest value): the panels
+// follow the functions' own scales. False when none is (or the budget is spent).
+bool refine(const NodeData& data, std::vector<double>& edges) {
+  const Eigen::ArrayXd survival = (-data.cumulative.array()).exp();
+  const Eigen::VectorXd kernel = (data.kernel.array() * survival).matrix();
+  const Eigen::VectorXd weight = (data.weight.array() * survival).matrix();
+  std::vector<int> panels;
+  // The survival falls by at most e^{-20} across a panel, so that the
+  // survival ratios S(s)/S(a) inside pi are resolved too.
+  const int n = data.rule.points;
+  for (int j = 0; j < data.rule.panel_count(); ++j)
+    if (data.mortality.segment(j * n, n).maxCoeff() * (edges[j + 1] - edges[j]) > 20.0)
+      panels.push_back(j);
+  for (const Eigen::VectorXd* f : {&data.mortality, &kernel, &weight}) {
+    const std::vector<int> own = unresolved_panels(data.rule, *f, f->cwiseAbs().maxCoeff(), 1e-13);
+    panels.insert(panels.end(), own.begin(), own.end());
+  }
+  if (panels.empty() || edges.size() + panels.size() > kMostRefinedPanels + 1) return false;
+  std::sort(panels.begin(), panels.end());
+  panels.erase(std::unique(panels.begin(), panels.end()), panels.end());
+  for (int j : panels) edges.push_back(0.5 * (edges[j] + edges[j + 1]));
+  std::sort(edges.begin(), edges.end());
+  return true;
+}
+
 NodeData node_data(const AgeModel& model, const EquilibriumOptions& options) {
   if (!(model.age_max > 0) || !std::isfinite(model.age_max))
     throw InputError("age_max", format_number(model.age_max), "must be a finite number > 0");
   NodeData data;
-  data.rule =
-      gauss_legendre_rule(0.0, model.age_max, options.panels, options.points, breakpoints(model));
-  data.mortality = sample(model.mortality, data.rule.nodes, "mortality");
-  data.kernel = sample(model.birth_kernel, data.rule.nodes, "birth_kernel");
-  data.weight = sample(model.output_weight, data.rule.nodes, "output_weight");
-  data.cumulative = data.rule.cumulative(data.mortality);
+  std::vector<double> edges =
+      gauss_legendre_rule(0.0, model.age_max, options.panels, options.points, breakpoints(model))
+          .edges;
+  for (int round = 0;; ++round) {
+    data.rule = gauss_legendre_rule_on(edges, options.points);
+    data.mortality = sample(model.mortality, data.rule.nodes, "mortality");
+    data.kernel = sample(model.birth_kernel, data.rule.nodes, "birth_kernel");
+    data.weight = sample(model.output_weight, data.rule.nodes, "output_weight");
+    data.cumulative = data.rule.cumulative(data.mortality);
+    if (round == kRefinements || !refine(data, edges)) break;
+  }
   if (!(data.kernel.cwiseAbs().maxCoeff() > 0))
     if (const auto a = unresolved_positive_age(model.birth_kernel, model.age_max))
       throw InputError("age_max", format_number(model.age_max),
@@ -123,6 +158,41 @@ double equilibrium_dilution(const AgeModel& model, const EquilibriumOptions& opt
   return solve_dilution(node_data(model, options), model.age_max, options.tolerance);
 }
 
+namespace {
+
+// pi at the nodes without dividing two tiny numbers (int_a^A k~ by S(a)):
+// from the right, over each panel [., e],
+//   pi(a) = int_a^e k(s) exp(-D*(s-a) - int_a^s mu) ds + exp(-D*(e-a) - int_a^e mu) pi(e),
+// int_a^s mu from the Legendre interpolant of mu, the first integral by the
+// rule's points on [a, e].
+Eigen::VectorXd adjoint_by_panels(const AgeModel& model, const NodeData& data, double dilution) {
+  const QuadratureRule& rule = data.rule;
+  const PanelInterpolant mortality(rule, data.mortality);
+  const GaussLegendreUnit unit = gauss_legendre_unit(rule.points);
+  const int n = rule.points;
+  Eigen::VectorXd pi(rule.nodes.size());
+  std::vector<double> ages(n), kernel(n);
+  double after = 0.0;  // pi at the panel's right edge
+  for (int j = rule.panel_count() - 1; j >= 0; --j) {
+    const double e = rule.edges[j + 1], m_e = mortality.panel_integral(j, e);
+    auto at = [&](double a) {
+      const double m_a = mortality.panel_integral(j, a), half = 0.5 * (e - a), mid = 0.5 * (e + a);
+      for (int i = 0; i < n; ++i) ages[i] = mid + half * unit.nodes[i];
+      model.birth_kernel.evaluate(ages, kernel);
+      double sum = 0.0;
+      for (int i = 0; i < n; ++i)
+        sum += half * unit.weights[i] * kernel[i] *
+               std::exp(-dilution * (ages[i] - a) - (mortality.panel_integral(j, ages[i]) - m_a));
+      return sum + std::exp(-dilution * (e - a) - (m_e - m_a)) * after;
+    };
+    for (int i = 0; i < n; ++i) pi[j * n + i] = at(rule.nodes[j * n + i]);
+    after = at(rule.edges[j]);
+  }
+  return pi;
+}
+
+}  // namespace
+
 Equilibrium Equilibrium::compute(const AgeModel& model, const EquilibriumOptions& options) {
   const NodeData data = node_data(model, options);
   Equilibrium e;
@@ -142,7 +212,7 @@ Equilibrium Equilibrium::compute(const AgeModel& model, const EquilibriumOptions
                          format_number(e.output_normaliser_));
   e.profile_nodes_ = e.survival_nodes_ / e.output_normaliser_;
   e.g_nodes_ = (e.profile_nodes_.array() * data.weight.array()).matrix();
-  e.adjoint_nodes_ = (e.tail_nodes_.array() / e.survival_nodes_.array()).matrix();
+  e.adjoint_nodes_ = adjoint_by_panels(model, data, e.dilution_);
   e.mean_age_ = rule.integrate((a * e.kernel_nodes_.array()).matrix());
   e.pi_xstar_ = rule.integrate((e.adjoint_nodes_.array() * e.profile_nodes_.array()).matrix());
   const int panels = rule.panel_count(), n = rule.points;

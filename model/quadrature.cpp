@@ -141,7 +141,7 @@ QuadratureRule gauss_legendre_rule(double lo, double hi, int panels, int points,
                      "must be a finite interval with lo < hi");
   if (panels < 1)
     throw InputError("quadrature.panels", std::to_string(panels), "must be at least 1");
-  const Reference& ref = reference(points);
+  reference(points);  // throws for an unsupported count
   std::vector<double> edges;
   for (int j = 0; j <= panels; ++j) edges.push_back(lo + (hi - lo) * j / panels);
   edges.back() = hi;
@@ -154,6 +154,14 @@ QuadratureRule gauss_legendre_rule(double lo, double hi, int panels, int points,
     if (edges[i] - unique.back() > merge) unique.push_back(edges[i]);
   unique.back() = hi;
 
+  return gauss_legendre_rule_on(unique, points);
+}
+
+QuadratureRule gauss_legendre_rule_on(const std::vector<double>& unique, int points) {
+  const Reference& ref = reference(points);
+  if (unique.size() < 2 || !std::is_sorted(unique.begin(), unique.end()))
+    throw InputError("quadrature.edges", std::to_string(unique.size()) + " edges",
+                     "needs at least two ascending panel edges");
   QuadratureRule rule;
   rule.edges = unique;
   rule.points = points;
@@ -167,6 +175,21 @@ QuadratureRule gauss_legendre_rule(double lo, double hi, int panels, int points,
     rule.weights.segment(j * points, points) = half * ref.weights;
   }
   return rule;
+}
+
+std::vector<int> unresolved_panels(const QuadratureRule& rule, const Eigen::VectorXd& values,
+                                   double scale, double tolerance) {
+  const int n = rule.points;
+  std::vector<int> panels;
+  if (n < 3) return panels;
+  const Reference& ref = reference(n);
+  for (int j = 0; j < rule.panel_count(); ++j) {
+    const auto f = values.segment(j * n, n);
+    const double last =
+        std::abs(ref.transform.row(n - 1).dot(f)) + std::abs(ref.transform.row(n - 2).dot(f));
+    if (!(last <= tolerance * scale)) panels.push_back(j);
+  }
+  return panels;
 }
 
 GaussLegendreUnit gauss_legendre_unit(int points) {

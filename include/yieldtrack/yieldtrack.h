@@ -44,6 +44,7 @@
 #include <yieldtrack/model/bspline_basis.h>
 #include <yieldtrack/model/bspline_reference.h>
 #include <yieldtrack/model/chebyshev_function.h>
+#include <yieldtrack/model/effective_support.h>
 #include <yieldtrack/model/equilibrium.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/formula_reference.h>

@@ -134,7 +134,7 @@ TEST(Assumptions, ConcentratedKernelFailsB3) {
   const Equilibrium e = Equilibrium::compute(build_model(spec));
   const B3Check b3 = check_b3(e);
   EXPECT_FALSE(b3.ok) << b3.message;
-  EXPECT_GE(b3.value, 1.0);
+  EXPECT_GE(b3.value, 1.0 - 1e-12);  // int k~ = 1 at lambda = 0: exactly 1
   EXPECT_LT(b3.sigma_max, 0.0);
   EXPECT_NEAR(b3.value, b3_by_kronrod(e, b3.lambda, 0.0), 1e-9);
 }

@@ -14,6 +14,7 @@
 #include <string>
 
 #include <yieldtrack/model/age_function.h>
+#include <yieldtrack/model/effective_support.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/units.h>
 
@@ -47,7 +48,7 @@ struct ModelSpec {
 };
 
 struct AgeModel {
-  double age_max = 0;                      // A
+  double age_max = 0;                      // A: the end of the ages computed on
   AgeFunction mortality;                   // mu(a)
   AgeFunction birth_kernel;                // k(a)
   AgeFunction output_weight;               // p(a)
@@ -56,10 +57,18 @@ struct AgeModel {
   Constants constants;                     // after calibration
   std::optional<Calibration> calibration;  // what was calibrated, if anything
   ModelUnits units;                        // labels only (model/units.h)
+  // Set by build_model: when the survival underflows before the written A,
+  // age_max is the end of the effective support (model/effective_support.h).
+  EffectiveSupport support;
+  // The A the user wrote (age_max unless build_model truncated the axis).
+  double written_age_max() const { return support.truncated ? support.written_age_max : age_max; }
 };
 
 // Builds the functions (InputError on bad formulas/tables) and performs the
 // calibration if asked (InputError if the target D* cannot be reached).
+// When exp(-int mu) max(|k|, |p|) falls below 1e-300 of its maximum for good
+// at some c < A (effective_support), the model is built, calibrated and
+// computed on [0, c]: age_max = c, support says so and why.
 // Checks only what is needed to build (A > 0, finite numbers, mu, k and p
 // finite on [0, A] by require_finite_on_ages, and continuous: a formula
 // proven to jump in (0, A) is InputError(field, formula, "jumps at a = 1.43;

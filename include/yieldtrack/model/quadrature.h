@@ -38,6 +38,17 @@ struct QuadratureRule {
 QuadratureRule gauss_legendre_rule(double lo, double hi, int panels, int points = 20,
                                    const std::vector<double>& breakpoints = {});
 
+// The rule with panels [edges[j], edges[j+1]] (ascending, at least two edges),
+// `points` Gauss-Legendre nodes per panel.
+QuadratureRule gauss_legendre_rule_on(const std::vector<double>& edges, int points);
+
+// The panels of `rule` on which the interpolant of `values` (at its nodes) is
+// not resolved: its last two Legendre coefficients, |c_{n-1}| + |c_{n-2}|,
+// exceed `tolerance` times `scale`. A smooth function on a panel of its own
+// scale has them at rounding level; a panel much wider than that does not.
+std::vector<int> unresolved_panels(const QuadratureRule& rule, const Eigen::VectorXd& values,
+                                   double scale, double tolerance);
+
 // Points per panel supported by gauss_legendre_rule; none above kMostGaussPoints
 // (tables indexed by the count may use it as their size).
 bool gauss_legendre_supported(int points);
