@@ -77,6 +77,9 @@ Json certificate_to_json(const Certificate& c) {
         {"mu1", number(c.terms.reference)},
         {"mu2", number(c.mu2)},
         {"weighted_b3_integral", number(c.weighted_b3_integral)},
+        {"b3_integral", number(c.weighted_b3_integral)},
+        {"b3_quadrature_error_bound", number(c.b3_quadrature_error_bound)},
+        {"b3_enclosure_cells", c.b3_enclosure_cells},
         {"margin_lower", number(c.margin_lower)},
         {"margin_upper", number(c.margin_upper)}}},
       {"overshoot",
@@ -89,7 +92,8 @@ Json certificate_to_json(const Certificate& c) {
       {"model",
        {{"equilibrium_dilution", number(c.equilibrium_dilution)},
         {"dilution_bounds", {c.dilution_min, c.dilution_max}},
-        {"age_max", number(c.age_max)}}},
+        {"age_max", number(c.written_age_max)},
+        {"effective_age_max", number(c.age_max)}}},
       {"note_on_paper",
        "mu1 uses the margins D*-D_min-sup(y'/y) and D_max-D*+inf(y'/y) (mu1(yref)); "
        "the paper's (def_L(yref)) swaps inf and sup"}};

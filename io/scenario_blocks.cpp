@@ -30,7 +30,7 @@ void parse_observer_gains(ObjectReader& r, ControllerGains& gains) {
 }
 
 AgeFunction profile_function(const FunctionSpec& spec, const AgeModel& model) {
-  check_table_ages(spec, model.age_max);
+  check_table_ages(spec, model.written_age_max());
   return make_function(spec, model.constants);
 }
 

@@ -44,11 +44,13 @@ bool refine(const NodeData& data, std::vector<double>& edges) {
   const Eigen::VectorXd kernel = (data.kernel.array() * survival).matrix();
   const Eigen::VectorXd weight = (data.weight.array() * survival).matrix();
   std::vector<int> panels;
-  // The survival falls by at most e^{-20} across a panel, so that the
-  // survival ratios S(s)/S(a) inside pi are resolved too.
+  // The survival falls by at most e^{-20} across a panel where it is not
+  // yet below 1e-300, so that the survival ratios S(s)/S(a) inside pi are
+  // resolved too.
   const int n = data.rule.points;
   for (int j = 0; j < data.rule.panel_count(); ++j)
-    if (data.mortality.segment(j * n, n).maxCoeff() * (edges[j + 1] - edges[j]) > 20.0)
+    if (data.cumulative[j * n] < 690.0 &&
+        data.mortality.segment(j * n, n).maxCoeff() * (edges[j + 1] - edges[j]) > 20.0)
       panels.push_back(j);
   for (const Eigen::VectorXd* f : {&data.mortality, &kernel, &weight}) {
     const std::vector<int> own = unresolved_panels(data.rule, *f, f->cwiseAbs().maxCoeff(), 1e-13);

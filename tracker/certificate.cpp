@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include <yieldtrack/model/assumptions.h>
+#include <yieldtrack/model/b3_enclosure.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/tracker/certificate.h>
 
@@ -420,6 +421,7 @@ CertificateModel certificate_model(const Equilibrium& equilibrium,
   m.dilution_min = assumptions.dilution_min;
   m.dilution_max = assumptions.dilution_max;
   m.age_max = equilibrium.model().age_max;
+  m.written_age_max = equilibrium.model().written_age_max();
   m.a1 = assumptions.a1.ok && assumptions.a1.proven;
   m.a1_message = assumptions.a1.message;
   m.a2 = assumptions.a2.ok;
@@ -444,6 +446,34 @@ CertificateReference certificate_reference(const ValidityReport& validity) {
           validity.proven,    validity.checked_window, validity.reason};
 }
 
+namespace {
+
+// The weighted B3 integral at sigma (its best lambda) and the proven bound of
+// its quadrature error (model/b3_enclosure.h), the enclosure asked to be half
+// as wide as the distance to 1.
+struct B3Margin {
+  double lambda = 0, value = 0, error_bound = 0;
+  int cells = 0;
+  bool holds() const { return value + error_bound < 1; }
+};
+
+B3Margin b3_margin(const CertificateModel& model, double sigma) {
+  B3Margin margin;
+  if (!model.equilibrium) return margin;
+  const B3Minimum b3 = minimise_b3(*model.equilibrium, sigma);
+  margin.lambda = b3.lambda;
+  margin.value = b3.value;
+  if (!(b3.value < 1)) return margin;
+  B3EnclosureOptions options;
+  options.width = 0.5 * (1 - b3.value);
+  const B3Enclosure enclosure = enclose_b3_integral(*model.equilibrium, sigma, b3.lambda, options);
+  margin.error_bound = enclosure.error_bound(b3.value);
+  margin.cells = enclosure.cells;
+  return margin;
+}
+
+}  // namespace
+
 Certificate compute_certificate(const CertificateModel& model,
                                 const CertificateReference& reference, const ControllerGains& gains,
                                 const CertificateOptions& options) {
@@ -454,6 +484,7 @@ Certificate compute_certificate(const CertificateModel& model,
   c.dilution_min = model.dilution_min;
   c.dilution_max = model.dilution_max;
   c.age_max = model.age_max;
+  c.written_age_max = model.written_age_max > 0 ? model.written_age_max : model.age_max;
   c.reference = reference;
   c.margin_lower = model.equilibrium_dilution - model.dilution_min - reference.sup_ratio;
   c.margin_upper = model.dilution_max - model.equilibrium_dilution + reference.inf_ratio;
@@ -495,6 +526,18 @@ Certificate compute_certificate(const CertificateModel& model,
   if (!c.reasons.empty()) return c;  // the parameters cannot be chosen
 
   Triple y = choose_parameters(c, model, options);
+  // The weighted B3 integral plus the proven bound of its quadrature error
+  // must stay below 1 at sigma: when it does not, a free sigma is chosen again
+  // below a lower cap.
+  B3Margin margin = b3_margin(model, y[0]);
+  for (double cap : {0.999, 0.99, 0.9, 0.5}) {
+    if (margin.holds() || options.sigma || !model.equilibrium) break;
+    CertificateModel capped = model;
+    capped.sigma_max = cap * model.sigma_max;
+    c.tradeoff.clear();
+    y = choose_parameters(c, capped, options);
+    margin = b3_margin(model, y[0]);
+  }
   check_parameters(c, y, model.sigma_max, options);
   c.parameters.sigma = y[0];
   c.parameters.M = y[1];
@@ -505,12 +548,18 @@ Certificate compute_certificate(const CertificateModel& model,
   c.log10_overshoot =
       log10_overshoot(c, y[0], y[1], y[2], options.alpha2, options.overshoot_deviation);
   if (model.equilibrium) {
-    const B3Minimum b3 = minimise_b3(*model.equilibrium, y[0]);
-    c.parameters.lambda = b3.lambda;
-    c.weighted_b3_integral = b3.value;
+    c.parameters.lambda = margin.lambda;
+    c.weighted_b3_integral = margin.value;
+    c.b3_quadrature_error_bound = margin.error_bound;
+    c.b3_enclosure_cells = margin.cells;
     if (!(c.weighted_b3_integral < 1)) {
       c.reasons.push_back("the weighted B3 integral at sigma = " + format_number(y[0]) + " is " +
                           format_number(c.weighted_b3_integral) + " >= 1");
+    } else if (!margin.holds()) {
+      c.reasons.push_back("the weighted B3 integral at sigma = " + format_number(y[0]) + " is " +
+                          format_number(margin.value) + " with a proven quadrature error bound " +
+                          format_number(margin.error_bound) + " (" + std::to_string(margin.cells) +
+                          " cells): it may reach 1; choose a smaller sigma");
     }
   } else {
     c.parameters.lambda = model.lambda_at_sigma_max;
@@ -560,6 +609,14 @@ std::string certificate_report(const Certificate& c) {
                   c.parameters.p1, c.parameters.p2, c.parameters.sigma, c.parameters.lambda,
                   c.parameters.M, c.parameters.alpha1, c.parameters.alpha2);
     out << line;
+    if (c.b3_enclosure_cells > 0) {
+      std::snprintf(line, sizeof line,
+                    "  weighted B3 integral at sigma: %.10g + proven quadrature error bound %.3g "
+                    "(%d cells) %s 1\n",
+                    c.weighted_b3_integral, c.b3_quadrature_error_bound, c.b3_enclosure_cells,
+                    c.weighted_b3_integral + c.b3_quadrature_error_bound < 1 ? "<" : ">=");
+      out << line;
+    }
     std::snprintf(line, sizeof line, "  overshoot: log10 kappa(%.3g) = %.4g\n",
                   c.overshoot_deviation, c.log10_overshoot);
     out << line;

@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <map>
 #include <unordered_map>
 
 #include <yieldtrack/model/errors.h>
@@ -102,6 +104,47 @@ void validate(const CharacteristicsOptions& o) {
   }
 }
 
+// The grid intervals holding a breakpoint of mu, k or p (not at a grid
+// point), each with the breakpoints inside it.
+std::map<int, std::vector<double>> kinked_panels(const AgeModel& model, double dt, int panels) {
+  std::map<int, std::vector<double>> kinked;
+  for (double e : breakpoints(model)) {
+    const double r = e / dt;
+    const int j = static_cast<int>(std::floor(r));
+    if (std::abs(r - std::round(r)) <= 1e-9 || j < 0 || j >= panels) continue;
+    kinked[j].push_back(e);
+  }
+  return kinked;
+}
+
+// On the grid interval [lo, lo + dt]: the values at the q Gauss nodes (unit
+// abscissae x on [0, 1]) of the Legendre projection of degree q - 1 of f, its
+// coefficients integrated by 20-point rules split at `cuts`. The interval's
+// q-point rule then integrates f times any polynomial of degree < q (the
+// interpolated psi has degree p < q) as those split rules do, kink included.
+void project_kinked_panel(const std::function<double(double)>& f, double lo, double dt,
+                          const std::vector<double>& cuts, const std::vector<double>& x,
+                          double* values) {
+  const int q = static_cast<int>(x.size());
+  const QuadratureRule split = gauss_legendre_rule(lo, lo + dt, 1, 20, cuts);
+  auto legendre = [q](double t, std::vector<double>& p) {  // P_0..P_{q-1} at t in [-1, 1]
+    p.assign(q, 1.0);
+    if (q > 1) p[1] = t;
+    for (int n = 1; n + 1 < q; ++n) p[n + 1] = ((2 * n + 1) * t * p[n] - n * p[n - 1]) / (n + 1);
+  };
+  std::vector<double> coefficients(q, 0.0), p;
+  for (Eigen::Index i = 0; i < split.nodes.size(); ++i) {
+    const double a = split.nodes[i], value = f(a) * split.weights[i];
+    legendre(2 * (a - lo) / dt - 1, p);
+    for (int n = 0; n < q; ++n) coefficients[n] += (2 * n + 1) / dt * value * p[n];
+  }
+  for (int k = 0; k < q; ++k) {
+    legendre(2 * x[k] - 1, p);
+    values[k] = 0.0;
+    for (int n = 0; n < q; ++n) values[k] += coefficients[n] * p[n];
+  }
+}
+
 }  // namespace
 
 double resolved_steps_per_unit_age(const CharacteristicsOptions& options, double age_max) {
@@ -183,6 +226,16 @@ void CharacteristicsPlant::precompute_panels(const Equilibrium& equilibrium,
     kernel_[idx] *= survival;
     output_kernel_[idx] *= profile;
     psi0_[idx] = psi0_[idx] / (profile * projection_) - 1.0;
+  }
+  // A kink of mu, k or p inside a grid interval: that panel's k~ and g are
+  // replaced by their projections integrated on both sides of the kink.
+  for (const auto& [j, cuts] : kinked_panels(model, dt_, m_)) {
+    const double lo = j * dt_;
+    project_kinked_panel([&](double a) { return model.birth_kernel(a) * equilibrium.survival(a); },
+                         lo, dt_, cuts, gauss_x_, &kernel_[j * q_]);
+    project_kinked_panel(
+        [&](double a) { return model.output_weight(a) * equilibrium.survival(a) * normalise; }, lo,
+        dt_, cuts, gauss_x_, &output_kernel_[j * q_]);
   }
 }
 

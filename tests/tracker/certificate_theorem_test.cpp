@@ -153,6 +153,31 @@ TEST(CertificateTheorem, B3BySecondQuadrature) {
   EXPECT_GT(b3_by_simpson(b3.lambda_at_sigma_max, b3.sigma_max + 0.01), 1.0);
 }
 
+// The chosen sigma has a proven margin: the weighted B3 integral plus the
+// bound of its quadrature error stays below 1, and the bound covers the
+// independent Simpson quadrature. A fixed sigma 1e-7 below sigma_max, where
+// the integral is within 1e-6 of 1, is refused: the bound says it may reach 1.
+TEST(CertificateTheorem, B3MarginIsProven) {
+  const Certificate c = transition_certificate();
+  ASSERT_TRUE(c.valid);
+  EXPECT_GT(c.b3_enclosure_cells, 0);
+  EXPECT_GT(c.b3_quadrature_error_bound, 0.0);
+  EXPECT_LT(c.weighted_b3_integral + c.b3_quadrature_error_bound, 1.0);
+  EXPECT_LE(std::abs(b3_by_simpson(c.parameters.lambda, c.parameters.sigma) -
+                     c.weighted_b3_integral),
+            c.b3_quadrature_error_bound);
+  CertificateOptions options;
+  options.sigma = c.terms.internal - 1e-7;
+  const Certificate near = transition_certificate(options);
+  EXPECT_FALSE(near.valid);
+  EXPECT_GT(near.weighted_b3_integral, 1.0 - 1e-6);
+  EXPECT_LT(near.weighted_b3_integral, 1.0);
+  EXPECT_GE(near.weighted_b3_integral + near.b3_quadrature_error_bound, 1.0);
+  bool named = false;
+  for (const std::string& r : near.reasons) named = named || r.find("may reach 1") != r.npos;
+  EXPECT_TRUE(named);
+}
+
 TEST(CertificateTheorem, TradeoffIsMonotone) {
   Certificate c = transition_certificate();
   ASSERT_GE(c.tradeoff.size(), 3u);

@@ -9,7 +9,9 @@
 #include "tests/tracker/paper_example.h"
 #include <yieldtrack/model/initial_profile.h>
 #include <yieldtrack/model/quadrature.h>
+#include <yieldtrack/model/references.h>
 #include <yieldtrack/tracker/characteristics_plant.h>
+#include <yieldtrack/tracker/closed_loop.h>
 #include <yieldtrack/tracker/upwind_plant.h>
 
 namespace yieldtrack {
@@ -207,6 +209,57 @@ TEST(CharacteristicsPlant, InitialOutputAndConservation) {
   }
   // psi is continuous at t = 0 under A3.
   EXPECT_NEAR(plant.psi(-1e-12), plant.psi(0), 1e-9);
+}
+
+// The kink kernel k = k0 a (2 - a)(0.2 + |a - 1.37|) (the paper's mu and p,
+// k0 calibrated to D* = 1): on the default grid (dt = 1/32) the kink lies
+// inside a grid interval (1.37 / dt = 43.84), whose panel is split there.
+// The closed loop (gains 2, (4, 8), transition 1 -> 3) then agrees with a run
+// on four times the steps to the plant's documented 1e-8; the same kernel as
+// a callable that hides its kink does not.
+AgeModel kink_model(bool hide_kink) {
+  ModelSpec spec;
+  spec.age_max = 2.0;
+  spec.mortality = {"0.1", {}, {}, "mortality"};
+  spec.birth_kernel = {"k0*a*(2-a)*(0.2 + abs(a - 1.37))", {}, {}, "birth_kernel"};
+  spec.output_weight = {"1", {}, {}, "output_weight"};
+  spec.constants = {{"k0", 2.0}};
+  spec.dilution_min = 0.5;
+  spec.dilution_max = 1.5;
+  spec.calibrate = Calibration{"k0", 1.0};
+  AgeModel model = build_model(spec);
+  if (hide_kink) {
+    const AgeFunction k = model.birth_kernel;
+    model.birth_kernel = AgeFunction::callable([k](double a) { return k(a); }, "hidden kink");
+  }
+  return model;
+}
+
+double kink_loop_refinement_error(bool hide_kink) {
+  const Equilibrium eq = Equilibrium::compute(kink_model(hide_kink));
+  const AgeFunction x0 = testing::perturbed_profile(eq);
+  const PolynomialTransitionReference ref(1, 3, 5);
+  ControllerOptions controller;
+  controller.gains = {2.0, 4.0, 8.0};
+  controller.observer_initial = {0.0, 0.5};
+  const CharacteristicsPlant coarse(eq, x0, 20), fine(eq, x0, 20, {128.0, 7, 8});
+  const ClosedLoopOptions options{20, 0.01, 1e-12};
+  const ClosedLoopResult a =
+      simulate_closed_loop(coarse, ref, controller, testing::kBounds, options);
+  const ClosedLoopResult b = simulate_closed_loop(fine, ref, controller, testing::kBounds, options);
+  double worst = 0;
+  for (std::size_t i = 0; i < a.y.size(); ++i)
+    worst = std::max(worst, std::abs(a.y[i] / b.y[i] - 1));
+  return worst;
+}
+
+TEST(CharacteristicsPlant, PanelsSplitAtAKinkKeepTheDocumentedAccuracy) {
+  const double split = kink_loop_refinement_error(false);
+  const double hidden = kink_loop_refinement_error(true);
+  std::printf("kink kernel, closed loop vs 4x finer grid: %.2e split, %.2e kink hidden\n", split,
+              hidden);
+  EXPECT_LT(split, 1e-8);
+  EXPECT_GT(hidden, 1e-8);
 }
 
 TEST(UpwindPlant, ConvergesAtFirstOrderToTheExactPlant) {

@@ -73,8 +73,9 @@ void validate(const CertificateOptions& options);
 struct CertificateModel {
   double equilibrium_dilution = 0;  // D*
   double dilution_min = 0, dilution_max = 0;
-  double age_max = 0;  // A
-  bool a1 = false;     // check_a1(): k, p, mu >= 0 proven (a sampled A1 is not enough)
+  double age_max = 0;          // A: the end of the effective support (AgeModel::age_max)
+  double written_age_max = 0;  // A as written (AgeModel::written_age_max())
+  bool a1 = false;             // check_a1(): k, p, mu >= 0 proven (a sampled A1 is not enough)
   std::string a1_message;
   bool a2 = false;  // 0 <= D_min < D_max
   std::string a2_message;
@@ -140,7 +141,12 @@ struct Certificate {
     double p1 = 0, p2 = 0, sigma = 0, lambda = 0, M = 0, alpha1 = 0, alpha2 = 0;
   } parameters;
   double beta = 0, beta2 = 0, K1 = 0, K2 = 0, K1_tilde = 0, mu2 = 0;
-  double weighted_b3_integral = 0;                      // at (sigma, lambda); < 1 required
+  double weighted_b3_integral = 0;  // at (sigma, lambda); < 1 required
+  // A proven bound of weighted_b3_integral's quadrature error (Riemann
+  // enclosure, model/b3_enclosure.h); the sum must be < 1. Infinite when the
+  // functions have no enclosures.
+  double b3_quadrature_error_bound = 0;
+  int b3_enclosure_cells = 0;
   double margin_lower = 0, margin_upper = 0;            // D* - D_min - sup, D_max - D* + inf
   double overshoot_deviation = 0, log10_overshoot = 0;  // z0 and log10 kappa(z0)
   std::vector<CertificateTradeoff> tradeoff;
@@ -149,6 +155,7 @@ struct Certificate {
   // certify_scenario; the spectrum is not part of the theorem's constants).
   std::optional<AsymptoticRate> asymptotic_rate;
   double equilibrium_dilution = 0, dilution_min = 0, dilution_max = 0, age_max = 0;
+  double written_age_max = 0;      // A as written; age_max is the one in e^{sigma A}
   CertificateReference reference;  // the B2 data the certificate used
 };
 
