@@ -117,6 +117,7 @@ int run(const VerifyTrackingArguments& o) {
   io::write_json_atomically(o.output, json, io::series_number_arrays(json, result));
   print_summary(result, scenario);
   std::cout << "  " << certificate_summary(certificate, certificate_coverage(scenario)) << "\n";
+  if (certificate.b3_enclosure_cells > 0) std::cout << "  " << b3_margin_text(certificate) << "\n";
   if (!contradiction.empty()) {
     std::cout << "  WARNING: " << contradiction << "\n";
     std::cerr << "yieldtrack verify-tracking: WARNING: " << contradiction << "\n";

@@ -257,7 +257,8 @@ AssumptionCheck check_a1(const AgeModel& model) {
                        std::span(values.data(), values.size()));
       const double integral = rule.integrate(values);
       facts.push_back(std::string("int ") + item.name + " = " + significant(integral));
-      const auto unseen = integral > 0 ? std::nullopt : unresolved_positive_age(*item.f, A);
+      // Exactly 0 on every node while positive somewhere: the nodes miss where f lives.
+      const auto unseen = integral != 0 ? std::nullopt : unresolved_positive_age(*item.f, A);
       if (unseen)
         problems.push_back(std::string("int ") + item.name + " da = " + significant(integral) +
                            " on 16 quadrature panels of width " + significant(A / 16) +

@@ -583,6 +583,17 @@ std::string certificate_summary(const Certificate& c) {
   return out.str();
 }
 
+std::string b3_margin_text(const Certificate& c) {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "weighted B3 integral at sigma = %.4f: %.10g + proven quadrature error bound %.3g "
+                "(%d cells) %s 1",
+                c.parameters.sigma, c.weighted_b3_integral, c.b3_quadrature_error_bound,
+                c.b3_enclosure_cells,
+                c.weighted_b3_integral + c.b3_quadrature_error_bound < 1 ? "<" : ">=");
+  return line;
+}
+
 std::string certificate_report(const Certificate& c) {
   std::ostringstream out;
   char line[256];
@@ -609,14 +620,7 @@ std::string certificate_report(const Certificate& c) {
                   c.parameters.p1, c.parameters.p2, c.parameters.sigma, c.parameters.lambda,
                   c.parameters.M, c.parameters.alpha1, c.parameters.alpha2);
     out << line;
-    if (c.b3_enclosure_cells > 0) {
-      std::snprintf(line, sizeof line,
-                    "  weighted B3 integral at sigma: %.10g + proven quadrature error bound %.3g "
-                    "(%d cells) %s 1\n",
-                    c.weighted_b3_integral, c.b3_quadrature_error_bound, c.b3_enclosure_cells,
-                    c.weighted_b3_integral + c.b3_quadrature_error_bound < 1 ? "<" : ">=");
-      out << line;
-    }
+    if (c.b3_enclosure_cells > 0) out << "  " << b3_margin_text(c) << "\n";
     std::snprintf(line, sizeof line, "  overshoot: log10 kappa(%.3g) = %.4g\n",
                   c.overshoot_deviation, c.log10_overshoot);
     out << line;

@@ -41,6 +41,7 @@
 #include <yieldtrack/model/age_function.h>
 #include <yieldtrack/model/age_model.h>
 #include <yieldtrack/model/assumptions.h>
+#include <yieldtrack/model/b3_enclosure.h>
 #include <yieldtrack/model/bspline_basis.h>
 #include <yieldtrack/model/bspline_reference.h>
 #include <yieldtrack/model/chebyshev_function.h>

@@ -1,6 +1,7 @@
 // The exact plant: designed order against an independent solver (characteristics
 // + Volterra equation for the births, time-varying input), conservation of Pi,
-// initial output, and first-order convergence of the upwind baseline towards it.
+// initial output, first-order convergence of the upwind baseline towards it, and
+// the closed loop of a kink kernel whose panel is split at the kink.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -183,6 +183,9 @@ double best_b3_lambda(const Equilibrium& equilibrium, double sigma);
 
 // One-line and multi-line human summaries.
 std::string certificate_summary(const Certificate& c);
+// "weighted B3 integral at sigma = 0.3774: 0.73 + proven quadrature error bound 0.061 (2048
+// cells) < 1" (when b3_enclosure_cells > 0).
+std::string b3_margin_text(const Certificate& c);
 std::string certificate_report(const Certificate& c);
 
 }  // namespace yieldtrack
