@@ -162,20 +162,23 @@ double equilibrium_dilution(const AgeModel& model, const EquilibriumOptions& opt
 
 namespace {
 
-// pi at the nodes without dividing two tiny numbers (int_a^A k~ by S(a)):
-// from the right, over each panel [., e],
+// pi = int_a^A k~ / S(a) at the nodes. Where S is below 1e-3 (old ages, both
+// numbers small: the quotient would lose digits, or be 0/0) the panels from
+// the right end are done without it, each panel [., e] by
 //   pi(a) = int_a^e k(s) exp(-D*(s-a) - int_a^s mu) ds + exp(-D*(e-a) - int_a^e mu) pi(e),
 // int_a^s mu from the Legendre interpolant of mu, the first integral by the
 // rule's points on [a, e].
-Eigen::VectorXd adjoint_by_panels(const AgeModel& model, const NodeData& data, double dilution) {
+Eigen::VectorXd adjoint_values(const AgeModel& model, const NodeData& data, double dilution,
+                               const Eigen::VectorXd& tail, const Eigen::VectorXd& survival) {
   const QuadratureRule& rule = data.rule;
+  const int n = rule.points;
+  Eigen::VectorXd pi = (tail.array() / survival.array()).matrix();
+  if (!(survival[survival.size() - 1] < 1e-3)) return pi;
   const PanelInterpolant mortality(rule, data.mortality);
   const GaussLegendreUnit unit = gauss_legendre_unit(rule.points);
-  const int n = rule.points;
-  Eigen::VectorXd pi(rule.nodes.size());
   std::vector<double> ages(n), kernel(n);
   double after = 0.0;  // pi at the panel's right edge
-  for (int j = rule.panel_count() - 1; j >= 0; --j) {
+  for (int j = rule.panel_count() - 1; j >= 0 && survival[j * n] < 1e-3; --j) {
     const double e = rule.edges[j + 1], m_e = mortality.panel_integral(j, e);
     auto at = [&](double a) {
       const double m_a = mortality.panel_integral(j, a), half = 0.5 * (e - a), mid = 0.5 * (e + a);
@@ -214,7 +217,7 @@ Equilibrium Equilibrium::compute(const AgeModel& model, const EquilibriumOptions
                          format_number(e.output_normaliser_));
   e.profile_nodes_ = e.survival_nodes_ / e.output_normaliser_;
   e.g_nodes_ = (e.profile_nodes_.array() * data.weight.array()).matrix();
-  e.adjoint_nodes_ = adjoint_by_panels(model, data, e.dilution_);
+  e.adjoint_nodes_ = adjoint_values(model, data, e.dilution_, e.tail_nodes_, e.survival_nodes_);
   e.mean_age_ = rule.integrate((a * e.kernel_nodes_.array()).matrix());
   e.pi_xstar_ = rule.integrate((e.adjoint_nodes_.array() * e.profile_nodes_.array()).matrix());
   const int panels = rule.panel_count(), n = rule.points;
