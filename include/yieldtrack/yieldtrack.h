@@ -51,9 +51,11 @@
 #include <yieldtrack/model/age_function.h>
 #include <yieldtrack/model/age_model.h>
 #include <yieldtrack/model/assumptions.h>
+#include <yieldtrack/model/b3_enclosure.h>
 #include <yieldtrack/model/bspline_basis.h>
 #include <yieldtrack/model/bspline_reference.h>
 #include <yieldtrack/model/chebyshev_function.h>
+#include <yieldtrack/model/effective_support.h>
 #include <yieldtrack/model/equilibrium.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/formula_reference.h>
