@@ -4,8 +4,12 @@
 // sweep run by the program, on 1 process of 2 threads against 2 MPI ranks of
 // one thread (mpirun, when built with MPI). The cases are the paper's start-up
 // transition on the exact plant, horizon 20, output step 0.01
-// (examples/paper/transition.json).
+// (examples/paper/transition.json). CPU times: an in-process sweep's is the
+// whole process's, every thread's (MeasureProcessCPUTime: the cost of the
+// cases, which a loaded machine disturbs less than the wall time); the
+// program's is its processes' (the counter cpu_ms, user + system per run).
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -53,6 +57,14 @@ void run(benchmark::State& state, const yieldtrack::study::SweepSpec& sweep) {
       benchmark::Counter(static_cast<double>(cases), benchmark::Counter::kIsRate);
 }
 
+// The CPU time (user + system) of the finished child processes so far, in ms.
+double children_cpu_ms() {
+  struct rusage usage {};
+  ::getrusage(RUSAGE_CHILDREN, &usage);
+  auto ms = [](const timeval& t) { return t.tv_sec * 1e3 + t.tv_usec * 1e-3; };
+  return ms(usage.ru_utime) + ms(usage.ru_stime);
+}
+
 const char* const kGainGrid = R"([
     {"path": "controller.gamma", "range": [1, 4], "count": 40},
     {"path": "controller.observer_gains[0]", "range": [2, 8], "count": 25}])";
@@ -62,7 +74,12 @@ void BM_GainSweepSharedPlant(benchmark::State& state) {
   static const auto sweep = spec(kGainGrid, "grid", 0);
   run(state, sweep);
 }
-BENCHMARK(BM_GainSweepSharedPlant)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_GainSweepSharedPlant)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 // 100 cases: the mortality varies, so every case builds its own plant.
 void BM_ModelSweep(benchmark::State& state) {
@@ -70,7 +87,12 @@ void BM_ModelSweep(benchmark::State& state) {
       spec(R"([{"path": "model.constants.mu", "uniform": [0.05, 0.15]}])", "monte_carlo", 100);
   run(state, sweep);
 }
-BENCHMARK(BM_ModelSweep)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ModelSweep)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 // The gain sweep through the program: arg 0 = one process of 2 threads,
 // arg 1 = mpirun -np 2 --threads 1 (process start, MPI start-up and the
@@ -91,6 +113,7 @@ void BM_GainSweepProgram(benchmark::State& state) {
       (dir / "out").string() + " --quiet --no-figures --threads " + (mpi ? "1" : "2") +
       " > /dev/null";
   long cases = 0;
+  const double cpu_before = children_cpu_ms();
   for (auto _ : state) {
     fs::remove_all(dir / "out");
     if (std::system(command.c_str()) != 0) return state.SkipWithError("the sweep failed");
@@ -99,6 +122,8 @@ void BM_GainSweepProgram(benchmark::State& state) {
   fs::remove_all(dir);
   state.counters["closed_loops_per_s"] =
       benchmark::Counter(static_cast<double>(cases), benchmark::Counter::kIsRate);
+  state.counters["cpu_ms"] =
+      benchmark::Counter(children_cpu_ms() - cpu_before, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_GainSweepProgram)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -1,6 +1,8 @@
 // yieldtrack sweep SWEEP.json --out-dir DIR [--threads N] [--resume] [--quiet]:
 // run every case of a design study and write cases.csv, summary.json,
 // summary.md and figures (MPI: under mpirun, rank 0 writes).
+#include <malloc.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -44,6 +46,14 @@ void print_progress(const study::SweepProgress& p) {
   if (p.done == p.total) std::fprintf(stderr, "\n");
 }
 
+// This process's allocator (glibc, mallopt): every case frees its series
+// (a few hundred kB) and the next one allocates them again; with the default
+// trim threshold each free gave the pages back to the kernel (madvise, a TLB
+// flush on every core the threads run on) and the next case faulted them in
+// again, a third of a gain sweep's CPU time. Freed memory up to 64 MiB stays
+// with the process, which ends with the sweep.
+void keep_freed_memory() { mallopt(M_TRIM_THRESHOLD, 64 << 20); }
+
 int run(const SweepArguments& args) {
   study::SweepOptions options;
   options.out_dir = args.out_dir;
@@ -56,6 +66,7 @@ int run(const SweepArguments& args) {
       args.sweep_file,
       args.allow_many_cases ? std::numeric_limits<long>::max() : study::kDefaultCaseLimit);
   check_options(args, spec, options);
+  keep_freed_memory();
   const study::SweepSummary summary = study::run_sweep(spec, options);
   if (!summary.writer) return 0;
   std::cout << "sweep: " << summary.cases << " cases (" << summary.run << " run, "

@@ -90,16 +90,34 @@ ReferencePtr parse_reference(const Json& json, const std::filesystem::path& base
 }
 
 Scenario parse_scenario(const Json& json, const std::filesystem::path& base_dir) {
+  return parse_scenario(json, base_dir, KnownScenarioBlocks{});
+}
+
+Scenario parse_scenario(const Json& json, const std::filesystem::path& base_dir,
+                        const KnownScenarioBlocks& known) {
   ObjectReader r(json, "");
   Scenario s;
-  s.model = load_model(r.required("model"), base_dir, "model");
-  if (const Json* p = r.optional("plant_model")) {
-    s.plant_model = load_model(*p, base_dir, "plant_model");
-    check_same_units(s.model.units, s.plant_model->units, "plant_model");
+  const Scenario* k = known.scenario;
+  const Json& model = r.required("model");
+  const Json* plant_model = r.optional("plant_model");
+  if (k && known.models) {
+    s.model = k->model;
+    s.plant_model = k->plant_model;
+  } else {
+    s.model = load_model(model, base_dir, "model");
+    if (plant_model) {
+      s.plant_model = load_model(*plant_model, base_dir, "plant_model");
+      check_same_units(s.model.units, s.plant_model->units, "plant_model");
+    }
   }
+  const Json& initial_profile = r.required("initial_profile");
   s.initial_profile =
-      parse_initial_profile(r.required("initial_profile"), s.simulated_model(), "initial_profile");
-  s.reference = parse_reference(r.required("reference"), base_dir, "reference");
+      k && known.models && known.initial_profile
+          ? k->initial_profile
+          : parse_initial_profile(initial_profile, s.simulated_model(), "initial_profile");
+  const Json& reference = r.required("reference");
+  s.reference =
+      k && known.reference ? k->reference : parse_reference(reference, base_dir, "reference");
   if (const Json* c = r.optional("controller"))
     s.controller = parse_loop_controller(*c, s.model.constants);
   SimulationBlock simulation = parse_simulation(r.required("simulation"), "simulation", true);

@@ -95,10 +95,58 @@ VerifiedCase verify_into(const Scenario& scenario, const std::string& key, Plant
   return {std::move(r), options.precomputed};
 }
 
+// Whether a parameter of the sweep enters one of the base's top-level `blocks`.
+bool varies(const SweepSpec& spec, std::initializer_list<const char*> blocks) {
+  for (const Parameter& p : spec.vary) {
+    const std::string block = p.path.substr(0, p.path.find_first_of(".["));
+    for (const char* b : blocks)
+      if (block == b) return true;
+  }
+  return false;
+}
+
+// Whether every parameter is in one of `blocks`.
+bool only_varies(const SweepSpec& spec, std::initializer_list<const char*> blocks) {
+  for (const Parameter& p : spec.vary) {
+    const std::string block = p.path.substr(0, p.path.find_first_of(".["));
+    if (std::none_of(blocks.begin(), blocks.end(), [&](const char* b) { return block == b; }))
+      return false;
+  }
+  return true;
+}
+
+// The case's scenario, with the blocks no parameter changes taken from the
+// base's (parsed once); the whole case read when the base does not parse.
+Scenario case_scenario(const SweepSpec& spec, const Json& json, PlantCache& shared) {
+  io::KnownScenarioBlocks known;
+  known.models = !varies(spec, {"model", "plant_model"});
+  known.initial_profile = !varies(spec, {"initial_profile"});
+  known.reference = !varies(spec, {"reference"});
+  if (!known.models && !known.reference) return io::parse_scenario(json, spec.base_dir);
+  std::shared_ptr<const Scenario> base;
+  try {
+    base = shared.base([&] { return io::parse_scenario(spec.base, spec.base_dir); });
+  } catch (const std::exception&) {  // a varied block may be what breaks the base
+    return io::parse_scenario(json, spec.base_dir);
+  }
+  known.scenario = base.get();
+  return io::parse_scenario(json, spec.base_dir, known);
+}
+
 void run_scenario(const SweepSpec& spec, const Json& json, PlantCache& plants, CaseResult& result) {
-  const Scenario scenario = io::parse_scenario(json, spec.base_dir);
-  const VerifiedCase verified = verify_into(scenario, plant_key(json, scenario.plant.plant), plants,
-                                            result, validity_key(json));
+  const Scenario scenario = case_scenario(spec, json, plants);
+  const auto plant = [&] { return plant_key(json, scenario.plant.plant); };
+  const auto validity = [&] { return validity_key(json); };
+  // A key no parameter changes is made once.
+  const std::string plant_text =
+      only_varies(spec, {"controller", "reference", "allow_invalid_reference", "certificate"})
+          ? *plants.key("plant", plant)
+          : plant();
+  const std::string validity_text =
+      only_varies(spec, {"controller", "certificate", "plant_model", "initial_profile"})
+          ? *plants.key("validity", validity)
+          : validity();
+  const VerifiedCase verified = verify_into(scenario, plant_text, plants, result, validity_text);
   if (spec.certify)
     add_certificate_metrics(scenario, verified.result, *verified.plant, result.metrics);
 }

@@ -32,6 +32,7 @@ class Statement {
     const auto* p = sqlite3_column_text(statement_, column);
     return p ? reinterpret_cast<const char*>(p) : "";
   }
+  void reset() { sqlite3_reset(statement_); }
   long integer(int column) const {
     return static_cast<long>(sqlite3_column_int64(statement_, column));
   }
@@ -109,16 +110,29 @@ std::map<long, CaseResult> Journal::finished() const {
   return cases;
 }
 
-void Journal::record(const CaseResult& result) {
-  Statement s(db_,
-              "insert or replace into cases (\"case\", status, message, \"values\", metrics) "
-              "values (?, ?, ?, ?, ?)");
-  s.bind(1, result.index);
-  s.bind(2, result.status);
-  s.bind(3, result.message);
-  s.bind(4, Json(result.values).dump());
-  s.bind(5, result.metrics.dump());
-  s.step();  // autocommit: one transaction per case
+void Journal::record(const CaseResult& result) { record(std::vector<CaseResult>{result}); }
+
+void Journal::record(const std::vector<CaseResult>& results) {
+  if (results.empty()) return;
+  execute("begin");
+  try {
+    Statement s(db_,
+                "insert or replace into cases (\"case\", status, message, \"values\", metrics) "
+                "values (?, ?, ?, ?, ?)");
+    for (const CaseResult& result : results) {
+      s.bind(1, result.index);
+      s.bind(2, result.status);
+      s.bind(3, result.message);
+      s.bind(4, Json(result.values).dump());
+      s.bind(5, result.metrics.dump());
+      s.step();
+      s.reset();
+    }
+  } catch (...) {
+    sqlite3_exec(db_, "rollback", nullptr, nullptr, nullptr);
+    throw;
+  }
+  execute("commit");
 }
 
 }  // namespace yieldtrack::study

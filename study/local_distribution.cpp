@@ -12,11 +12,14 @@ std::optional<long> LocalDistribution::next() {
 }
 
 void LocalDistribution::finish(CaseResult result) {
+  bool wake = false;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     results_.push_back(std::move(result));
+    ++finished_;
+    wake = results_.size() >= kWakeBatch || finished_ >= pending_.size();
   }
-  ready_.notify_one();
+  if (wake) ready_.notify_one();
 }
 
 std::vector<CaseResult> LocalDistribution::take(int timeout_ms) {

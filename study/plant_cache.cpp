@@ -36,6 +36,15 @@ std::shared_ptr<const ValidityReport> PlantCache::validity(
   return get_or_build(validities_, key, build);
 }
 
+std::shared_ptr<const Scenario> PlantCache::base(const std::function<Scenario()>& build) {
+  return get_or_build(base_, "", build);
+}
+
+std::shared_ptr<const std::string> PlantCache::key(const std::string& name,
+                                                   const std::function<std::string()>& make) {
+  return get_or_build(keys_, name, make);
+}
+
 std::size_t PlantCache::size() const {
   const std::lock_guard<std::mutex> lock(mutex_);
   return plants_.size();

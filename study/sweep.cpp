@@ -60,8 +60,8 @@ class Collector {
         resumed_(static_cast<long>(results.size())) {}
 
   void accept(std::vector<CaseResult> batch) {
+    journal_.record(batch);
     for (CaseResult& r : batch) {
-      journal_.record(r);
       if (options_.on_case) options_.on_case(r);
       results_[r.index] = std::move(r);
     }

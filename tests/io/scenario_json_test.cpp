@@ -2,6 +2,7 @@
 // each rule of the issue is enforced with the JSON path in the message.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "tests/model/input_error.h"
@@ -40,6 +41,40 @@ TEST(ScenarioJson, ReadsTheDocumentedFormat) {
   EXPECT_DOUBLE_EQ(s.simulation.horizon, 6);
   EXPECT_FALSE(s.initial_profile.function.has_value());
   EXPECT_NEAR(s.reference->value(5), 3.0, 1e-15);
+}
+
+TEST(ScenarioJson, KnownBlocksAreTakenFromTheKnownScenarioAndTheOthersRead) {
+  const Scenario base = parse_scenario(base_scenario(), ".");
+  Json json = base_scenario();
+  json["model"] = "no_such_model.json";  // not read: the known scenario's model is taken
+  json["reference"] = {{"type", "no_such_type"}};
+  json["controller"]["gamma"] = 3;
+  KnownScenarioBlocks known;
+  known.scenario = &base;
+  known.models = known.initial_profile = known.reference = true;
+  const Scenario s = parse_scenario(json, ".", known);
+  EXPECT_EQ(s.reference, base.reference);  // the same immutable reference, shared
+  EXPECT_DOUBLE_EQ(s.model.constants.at("k0"), base.model.constants.at("k0"));
+  EXPECT_DOUBLE_EQ(s.controller.gains.gamma, 3);  // read from the case
+  EXPECT_DOUBLE_EQ(base.controller.gains.gamma, 2);
+  // The calibrated k0 against the closed form: D* = 1 for mu = 0.1 needs
+  // 1 = int_0^2 k0 a (2 - a) e^{-1.1 a} da.
+  double integral = 0;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * (i + 0.5) / n;
+    integral += a * (2 - a) * std::exp(-1.1 * a) * 2.0 / n;
+  }
+  EXPECT_NEAR(s.model.constants.at("k0"), 1 / integral, 1e-6);
+  // Blocks not declared known are read, and their errors name their fields.
+  known.reference = false;
+  EXPECT_EQ(testing::error_field_of([&] { parse_scenario(json, ".", known); }), "reference.type");
+  known.models = false;
+  EXPECT_EQ(testing::error_field_of([&] { parse_scenario(json, ".", known); }), "model");
+  // Unknown keys are still rejected with known blocks.
+  json["controllr"] = 1;
+  known.models = known.reference = true;
+  EXPECT_EQ(testing::error_field_of([&] { parse_scenario(json, ".", known); }), "controllr");
 }
 
 TEST(ScenarioJson, BadInputNamesTheField) {

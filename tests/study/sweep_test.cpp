@@ -41,6 +41,17 @@ SweepSummary run(const SweepSpec& spec, const fs::path& dir, int threads, bool r
   return run_sweep(spec, options);
 }
 
+// On 2 threads, each case's metrics into `metrics` by index.
+SweepSummary run_collecting(const SweepSpec& spec, const fs::path& dir,
+                            std::map<long, Json>& metrics) {
+  SweepOptions options;
+  options.out_dir = dir;
+  options.threads = 2;
+  options.figures = false;
+  options.on_case = [&metrics](const CaseResult& c) { metrics[c.index] = c.metrics; };
+  return run_sweep(spec, options);
+}
+
 TEST(Sweep, GainSweepSharesOnePlantAndMatchesVerifyTracking) {
   const SweepSpec spec = gain_sweep();
   testing::ScratchDir dir("sweep_gain");
@@ -102,6 +113,33 @@ TEST(Sweep, FailingCasesAreRecordedAndTheSweepGoesOn) {
             std::string::npos);
 }
 
+TEST(Sweep, ModelSweepRunsEachCaseOnItsOwnModel) {
+  // The cases vary the model (inlined from its file) and x0: nothing of the
+  // base's parse may be reused; each case must give what verify_tracking
+  // gives for its substituted scenario run alone.
+  Json json = Json::parse(R"json({"vary": [
+      {"path": "model.constants.mu", "values": [0.08, 0.12]},
+      {"path": "initial_profile.formula", "values": ["exp(-1.3 * a)", "exp(-a)"]}]})json");
+  json["base"] = testing::small_scenario();
+  json["base"]["initial_profile"] = {{"formula", "1"}, {"make_compatible", true}};
+  const SweepSpec spec = parse_sweep_spec(json, ".");
+  std::map<long, Json> metrics;
+  testing::ScratchDir dir("sweep_model");
+  const SweepSummary summary = run_collecting(spec, dir.path, metrics);
+  EXPECT_EQ(summary.plants_built, 4u);
+  std::vector<double> finals;
+  for (long index = 0; index < 4; ++index) {
+    const Scenario scenario = io::parse_scenario(case_json(spec, case_values(spec, index)), ".");
+    const VerificationResult direct = verify_tracking(scenario);
+    finals.push_back(std::abs(direct.run.log_error.back()));
+    ASSERT_TRUE(metrics.contains(index));
+    EXPECT_DOUBLE_EQ(metrics.at(index)["final_abs_log_error"].get<double>(), finals.back())
+        << "case " << index;
+  }
+  std::sort(finals.begin(), finals.end());
+  EXPECT_EQ(std::adjacent_find(finals.begin(), finals.end()), finals.end());  // 4 different runs
+}
+
 TEST(Sweep, ReferenceSweepChecksAndCertifiesEachCaseOnItsOwnReference) {
   // Cases with the same reference share one validity report; each case's
   // certificate must still be the one of its own reference, as certify_scenario
@@ -113,13 +151,8 @@ TEST(Sweep, ReferenceSweepChecksAndCertifiesEachCaseOnItsOwnReference) {
   json["base"]["simulation"]["horizon"] = 10;
   const SweepSpec spec = parse_sweep_spec(json, ".");
   std::map<long, Json> metrics;
-  SweepOptions options;
   testing::ScratchDir dir("sweep_reference");
-  options.out_dir = dir.path;
-  options.threads = 2;
-  options.figures = false;
-  options.on_case = [&metrics](const CaseResult& c) { metrics[c.index] = c.metrics; };
-  const SweepSummary summary = run_sweep(spec, options);
+  const SweepSummary summary = run_collecting(spec, dir.path, metrics);
   ASSERT_EQ(summary.by_status.at("ok"), 4);
   for (long index = 0; index < 4; ++index) {
     const Scenario scenario = io::parse_scenario(case_json(spec, case_values(spec, index)), ".");

@@ -28,6 +28,21 @@ namespace yieldtrack::io {
 
 // `base_dir` resolves relative model and reference paths.
 Scenario parse_scenario(const Json& json, const std::filesystem::path& base_dir);
+
+// Blocks of a scenario that parse_scenario may take from another scenario
+// instead of reading them again (their formulas parsed, the model built and
+// calibrated): for scenarios whose blocks are the same JSON, as the cases of
+// a sweep that varies other blocks.
+struct KnownScenarioBlocks {
+  const Scenario* scenario = nullptr;  // parsed from JSON whose blocks below are equal
+  bool models = false;                 // "model" and "plant_model"
+  bool initial_profile = false;        // "initial_profile" (with models: it is read on them)
+  bool reference = false;              // "reference" (shared: a reference is immutable)
+};
+// As parse_scenario(json, base_dir), the blocks named in `known` taken from
+// known.scenario (the caller guarantees that they are the same JSON).
+Scenario parse_scenario(const Json& json, const std::filesystem::path& base_dir,
+                        const KnownScenarioBlocks& known);
 Scenario load_scenario_file(const std::filesystem::path& file);
 
 ReferencePtr parse_reference(const Json& json, const std::filesystem::path& base_dir,

@@ -29,7 +29,10 @@ class LocalDistribution {
  public:
   explicit LocalDistribution(std::vector<long> pending) : pending_(std::move(pending)) {}
   std::optional<long> next();  // the next case to run, none when all are handed out
+  // Queues a result; wakes a waiting take() once kWakeBatch results are
+  // queued or every pending case has finished (fewer wake-ups, fewer commits).
   void finish(CaseResult result);
+  static constexpr std::size_t kWakeBatch = 16;
   // Waits up to `timeout_ms` for results and takes them (maybe none).
   std::vector<CaseResult> take(int timeout_ms);
   std::size_t pending() const { return pending_.size(); }
@@ -41,6 +44,7 @@ class LocalDistribution {
   std::mutex mutex_;
   std::condition_variable ready_;
   std::deque<CaseResult> results_;
+  std::size_t finished_ = 0;  // results queued so far
 };
 
 // The MPI layer, when built with it. size is 1 without MPI or when not

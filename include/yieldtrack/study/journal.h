@@ -1,8 +1,9 @@
 // The journal of a sweep: a SQLite database (journal.sqlite in the output
-// folder) with one row per finished case, each committed in its own
-// transaction as the case finishes (write-ahead log), so that a sweep killed
-// at any moment (SIGINT, SIGTERM, kill -9) loses at most the cases that were
-// running, and --resume redoes only those. Users may query a running sweep:
+// folder) with one row per finished case, committed as the writer receives
+// the finished cases (one transaction for the cases it receives at once,
+// write-ahead log), so that a sweep killed at any moment (SIGINT, SIGTERM,
+// kill -9) loses at most the cases that were running or not yet committed,
+// and --resume redoes only those. Users may query a running sweep:
 //   sqlite3 DIR/journal.sqlite "select status, count(*) from cases group by status"
 // Tables: meta(key, value) holds the sweep's identity (its canonical JSON);
 // cases("case", status, message, "values", metrics) holds JSON text for the
@@ -37,6 +38,8 @@ class Journal {
   std::map<long, CaseResult> finished() const;
   // Commits one finished case (its own transaction).
   void record(const CaseResult& result);
+  // Commits finished cases in one transaction (all or none of them).
+  void record(const std::vector<CaseResult>& results);
 
  private:
   void execute(const std::string& sql) const;

@@ -6,7 +6,10 @@
 // on and built once, by the first case that needs them. The same holds for
 // the validity report (B2) of a reference, which depends on the reference,
 // the planning model and the validity options only: a gain sweep checks its
-// reference once.
+// reference once. And the base scenario itself, parsed once: a case takes
+// from it the blocks that no parameter changes (its models, their
+// calibration and formulas, x0, the reference), and the keys of its plant
+// and its reference's validity when no parameter changes what they depend on.
 //
 // Thread safety: get() may be called from many threads at once; an entry is
 // built by one of them while the others wait for it, and entries are
@@ -33,6 +36,12 @@ class PlantCache {
   // The validity report for `key`, built by `build` if absent (as get()).
   std::shared_ptr<const ValidityReport> validity(const std::string& key,
                                                  const std::function<ValidityReport()>& build);
+  // The base scenario, parsed by `build` on first use (as get()).
+  std::shared_ptr<const Scenario> base(const std::function<Scenario()>& build);
+  // The key named `name`, made by `make` on first use (as get()): a key that
+  // is the same for every case is made once.
+  std::shared_ptr<const std::string> key(const std::string& name,
+                                         const std::function<std::string()>& make);
   std::size_t size() const;  // plants built so far
 
  private:
@@ -44,6 +53,8 @@ class PlantCache {
   mutable std::mutex mutex_;
   Entries<PrecomputedPlant> plants_;
   Entries<ValidityReport> validities_;
+  Entries<Scenario> base_;
+  Entries<std::string> keys_;
 };
 
 }  // namespace yieldtrack::study
