@@ -8,7 +8,7 @@
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/study/case_runner.h>
 #include <yieldtrack/study/json_path.h>
-#include <yieldtrack/tracker/certificate_scenario.h>
+#include <yieldtrack/tracker/scenario_analysis.h>
 #include <yieldtrack/workflow/pipeline.h>
 
 namespace yieldtrack::study {
@@ -35,14 +35,10 @@ void add_tracking_metrics(const VerificationResult& r, Json& metrics) {
 }
 
 // The certificate of a verified case: the run's validity report and sharp
-// rate are reused, not computed again.
+// rate, the plant's D* and standing assumptions (B3 included) are reused.
 void add_certificate_metrics(const Scenario& scenario, const VerificationResult& verified,
-                             const PrecomputedPlant& plant, Json& metrics) {
-  ScenarioCertificateOptions options;
-  options.known_asymptotic_rate = verified.asymptotic_rate;
-  options.known_plant_equilibrium = plant.simulated;
-  options.known_assumptions = plant.assumptions;
-  const ScenarioCertificate c = certify_scenario(scenario, options, &verified.validity);
+                             const ScenarioAnalysis& analysis, Json& metrics) {
+  const ScenarioCertificate c = certify_verified(scenario, verified, analysis);
   metrics["certificate.valid"] = c.certificate.valid;
   metrics["certificate.rate"] = number_or_null(c.certificate.rate);
   metrics["certificate.binding"] = c.certificate.binding;
@@ -77,13 +73,15 @@ std::string validity_key(Json json) {
 // `reference_key` non-empty: the validity report is shared by the cases with that key.
 struct VerifiedCase {
   VerificationResult result;
-  std::shared_ptr<const PrecomputedPlant> plant;
+  std::shared_ptr<const ScenarioAnalysis> analysis;
 };
 
-VerifiedCase verify_into(const Scenario& scenario, const std::string& key, PlantCache& plants,
-                         CaseResult& result, const std::string& reference_key = "") {
+VerifiedCase verify_into(const SweepSpec& spec, const Scenario& scenario, const std::string& key,
+                         PlantCache& plants, CaseResult& result,
+                         const std::string& reference_key = "") {
   VerificationOptions options;
-  options.precomputed = plants.get(key, [&] { return precompute_plant(scenario); });
+  const auto analysis = plants.get(key, [&] { return analyse_scenario(scenario, spec.certify); });
+  options.precomputed = analysis->plant;
   if (!reference_key.empty()) {
     const double planning_dilution = options.precomputed->planning->dilution();
     options.validity = plants.validity(
@@ -92,7 +90,7 @@ VerifiedCase verify_into(const Scenario& scenario, const std::string& key, Plant
   VerificationResult r = verify_tracking(scenario, options);
   add_tracking_metrics(r, result.metrics);
   result.message = joined(r.warnings);
-  return {std::move(r), options.precomputed};
+  return {std::move(r), analysis};
 }
 
 // Whether a parameter of the sweep enters one of the base's top-level `blocks`.
@@ -146,9 +144,10 @@ void run_scenario(const SweepSpec& spec, const Json& json, PlantCache& plants, C
       only_varies(spec, {"controller", "certificate", "plant_model", "initial_profile"})
           ? *plants.key("validity", validity)
           : validity();
-  const VerifiedCase verified = verify_into(scenario, plant_text, plants, result, validity_text);
+  const VerifiedCase verified =
+      verify_into(spec, scenario, plant_text, plants, result, validity_text);
   if (spec.certify)
-    add_certificate_metrics(scenario, verified.result, *verified.plant, result.metrics);
+    add_certificate_metrics(scenario, verified.result, *verified.analysis, result.metrics);
 }
 
 void run_pipeline_case(const SweepSpec& spec, const Json& json, PlantCache& plants,
@@ -166,9 +165,9 @@ void run_pipeline_case(const SweepSpec& spec, const Json& json, PlantCache& plan
                                 ? "characteristics"
                                 : names.front();
   const Scenario scenario = workflow::pipeline_scenario(pipeline, planned.reference, plant);
-  const VerifiedCase verified = verify_into(scenario, plant_key(json, plant), plants, result);
+  const VerifiedCase verified = verify_into(spec, scenario, plant_key(json, plant), plants, result);
   if (spec.certify)
-    add_certificate_metrics(scenario, verified.result, *verified.plant, result.metrics);
+    add_certificate_metrics(scenario, verified.result, *verified.analysis, result.metrics);
 }
 
 }  // namespace

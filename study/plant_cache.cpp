@@ -26,7 +26,7 @@ std::shared_ptr<const T> PlantCache::get_or_build(Entries<T>& entries, const std
   return entry.get();  // the builder's exception, if any, for every case of this key
 }
 
-std::shared_ptr<const PrecomputedPlant> PlantCache::get(const std::string& key,
+std::shared_ptr<const ScenarioAnalysis> PlantCache::get(const std::string& key,
                                                         const Builder& build) {
   return get_or_build(plants_, key, build);
 }

@@ -20,7 +20,8 @@ StandingAssumptions scenario_assumptions(const Scenario& scenario, const Equilib
   subject.validity = scenario.validity;
   subject.known_validity = options.known_validity;
   subject.reference_dilution = options.reference_dilution;
-  subject.b3 = options.b3;
+  const bool b3_known = options.known && options.known->b3;  // B3 is the plant's alone
+  subject.b3 = options.b3 && !b3_known;
   if (options.reference) {
     if (!scenario.reference) throw InputError("reference", "", "is required");
     subject.reference = scenario.reference.get();
@@ -33,7 +34,7 @@ StandingAssumptions scenario_assumptions(const Scenario& scenario, const Equilib
   subject.model = false;
   const StandingAssumptions rest = check_standing_assumptions(subject);
   checks.b2 = rest.b2;
-  checks.b3 = rest.b3;
+  if (!(options.b3 && b3_known)) checks.b3 = rest.b3;
   return checks;
 }
 

@@ -96,6 +96,7 @@
 #include <yieldtrack/tracker/plant.h>
 #include <yieldtrack/tracker/production.h>
 #include <yieldtrack/tracker/scenario.h>
+#include <yieldtrack/tracker/scenario_analysis.h>
 #include <yieldtrack/tracker/tuning.h>
 #include <yieldtrack/tracker/upwind_plant.h>
 #include <yieldtrack/tracker/verification.h>

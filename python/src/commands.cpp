@@ -97,10 +97,11 @@ py::tuple simulate(const ScenarioDocument& doc, const std::optional<std::string>
   double started = 0, finished = 0;  // inside the computation, without the GIL
   const io::Json json = compute([&] {
     started = steady_seconds();
-    s->result = verify_tracking(s->scenario, {compare});
-    ScenarioCertificateOptions certify;  // as verify-tracking: the spectrum is searched once
-    certify.known_asymptotic_rate = s->result.asymptotic_rate;
-    s->certificate = certify_scenario(s->scenario, certify, &s->result.validity).certificate;
+    validate_controller(s->scenario.controller);  // the input's errors before the analysis's
+    validate_closed_loop(s->scenario.simulation);
+    const std::shared_ptr<const ScenarioAnalysis> analysis = doc.analyses.get(s->scenario);
+    s->result = verify_analysed(s->scenario, *analysis, compare);
+    s->certificate = certify_verified(s->scenario, s->result, *analysis).certificate;
     io::Json out = io::verification_output_json(s->result, s->scenario, s->certificate);
     finished = steady_seconds();
     return out;

@@ -19,6 +19,7 @@
 #include <yieldtrack/model/chebyshev_function.h>
 #include <yieldtrack/study/sweep_spec.h>
 #include <yieldtrack/tracker/scenario.h>
+#include <yieldtrack/tracker/scenario_analysis.h>
 
 namespace yieldtrack::python {
 
@@ -31,7 +32,13 @@ struct Document {
 };
 
 using ModelDocument = Document<AgeModel>;
-using ScenarioDocument = Document<Scenario>;
+// A scenario carries its analysis across calls (D*, x0, the plant, the
+// spectrum's rightmost roots, A1-A3, B3: tracker/scenario_analysis.h), one per
+// plant name, built by the first simulate() that needs it; the document is
+// immutable, so the analysis stays true for it.
+struct ScenarioDocument : Document<Scenario> {
+  ScenarioAnalyses analyses;
+};
 using PlanDocument = Document<io::PlanSpec>;
 using PipelineDocument = Document<io::PipelineSpec>;
 using SweepDocument = Document<study::SweepSpec>;

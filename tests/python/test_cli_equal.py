@@ -34,6 +34,20 @@ def test_simulate_galerkin_compare_equals_cli(workdir):
     assert list(result.residual) == cli["galerkin"]["residual"]
 
 
+def test_a_scenario_carries_its_analysis_and_every_call_equals_cli(workdir):
+    # The first call analyses the scenario (per plant); the later ones reuse it and must
+    # still give, to the last digit, what the program computes from scratch.
+    path = "examples/paper/transition.json"
+    exact = cli_json("verify-tracking", path, "--output", "e.json", output="e.json")
+    galerkin = cli_json("verify-tracking", path, "--plant", "galerkin", "--output", "g.json",
+                        output="g.json")
+    scenario = yt.Scenario.load(path)
+    for expected, plant in ((exact, None), (galerkin, "galerkin"), (exact, None),
+                            (galerkin, "galerkin"), (exact, "characteristics")):
+        assert yt.simulate(scenario, plant=plant).to_dict() == expected
+    assert exact["series"]["y"] != galerkin["series"]["y"]
+
+
 def test_simulate_upwind_equals_cli(workdir):
     scenario = yt.Scenario.load("examples/paper/transition.json")
     cli = cli_json("verify-tracking", "examples/paper/transition.json", "--plant", "upwind",

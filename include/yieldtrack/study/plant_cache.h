@@ -1,15 +1,14 @@
 // Precomputed plants shared between the cases of a sweep. The plant's free
 // output h(t) depends on the simulated model, x0 and the plant settings only
 // (tracker/plant.h), so cases that differ in the controller or the
-// reference share one PrecomputedPlant: a gain sweep costs one plant and N
-// closed loops. Entries are keyed by the JSON text of what the plant depends
-// on and built once, by the first case that needs them. The same holds for
-// the validity report (B2) of a reference, which depends on the reference,
-// the planning model and the validity options only: a gain sweep checks its
-// reference once. And the base scenario itself, parsed once: a case takes
-// from it the blocks that no parameter changes (its models, their
-// calibration and formulas, x0, the reference), and the keys of its plant
-// and its reference's validity when no parameter changes what they depend on.
+// reference share one PrecomputedPlant (in a ScenarioAnalysis, with B3 when
+// the cases are certified): a gain sweep costs one plant and N closed loops. Entries are keyed by
+// the JSON text of what the plant depends on and built once, by the first case that needs them. The
+// same holds for the validity report (B2) of a reference, which depends on the reference, the
+// planning model and the validity options only: a gain sweep checks its reference once. And the
+// base scenario itself, parsed once: a case takes from it the blocks that no parameter changes (its
+// models, their calibration and formulas, x0, the reference), and the keys of its plant and its
+// reference's validity when no parameter changes what they depend on.
 //
 // Thread safety: get() may be called from many threads at once; an entry is
 // built by one of them while the others wait for it, and entries are
@@ -23,16 +22,17 @@
 #include <mutex>
 #include <string>
 
-#include <yieldtrack/tracker/verification.h>
+#include <yieldtrack/tracker/scenario_analysis.h>
 
 namespace yieldtrack::study {
 
 class PlantCache {
  public:
-  using Builder = std::function<PrecomputedPlant()>;
-  // The entry for `key`, built by `build` if absent. A build that throws
-  // throws the same error for every case with that key (it is deterministic).
-  std::shared_ptr<const PrecomputedPlant> get(const std::string& key, const Builder& build);
+  using Builder = std::function<ScenarioAnalysis()>;
+  // The plant's analysis for `key` (tracker/scenario_analysis.h), built by
+  // `build` if absent. A build that throws throws the same error for every
+  // case with that key (it is deterministic).
+  std::shared_ptr<const ScenarioAnalysis> get(const std::string& key, const Builder& build);
   // The validity report for `key`, built by `build` if absent (as get()).
   std::shared_ptr<const ValidityReport> validity(const std::string& key,
                                                  const std::function<ValidityReport()>& build);
@@ -51,7 +51,7 @@ class PlantCache {
   std::shared_ptr<const T> get_or_build(Entries<T>& entries, const std::string& key,
                                         const std::function<T()>& build);
   mutable std::mutex mutex_;
-  Entries<PrecomputedPlant> plants_;
+  Entries<ScenarioAnalysis> plants_;
   Entries<ValidityReport> validities_;
   Entries<Scenario> base_;
   Entries<std::string> keys_;

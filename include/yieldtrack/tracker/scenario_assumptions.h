@@ -20,7 +20,8 @@ struct ScenarioAssumptionOptions {
   const ValidityReport* known_validity = nullptr;
   bool b3 = true;
   // A1, A2, B1 and A3 already checked for this plant, bounds and x0 (a
-  // PrecomputedPlant's): reused, only B2 and B3 are checked.
+  // PrecomputedPlant's): reused, only B2 and B3 are checked (B3 too is
+  // reused when `known` holds it: it depends on the plant alone).
   const StandingAssumptions* known = nullptr;
 };
 
