@@ -2,10 +2,13 @@
 """The cost of the Python layer (a script, not a Google Benchmark program):
 
 1. simulate() on the paper's transition (examples/paper/transition.json, exact plant,
-   horizon 20, output step 0.01): the whole Python call against the C++ computation
-   inside it (verify_tracking + the certificate + the result JSON, timed in C++ and
-   reported as compute_seconds); the difference is the binding's overhead (the JSON
-   document converted to Python values, the numpy views, the result object).
+   horizon 20, output step 0.01), called again on one Scenario: the whole Python call
+   against the C++ computation inside it (the closed loop on the scenario's analysis,
+   which the Scenario carries from its first call, + the certificate + the result JSON,
+   timed in C++ and reported as compute_seconds); the difference is the binding's
+   overhead (the JSON document converted to Python values, the numpy views, the result
+   object). Beside it, the first call on a fresh Scenario (the analysis included: D*,
+   x0, the plant, the spectrum's rightmost roots, A1-A3, B3) and Scenario.load.
 2. A model written as numpy callables against the same model as formulas: building the
    model (the callables are sampled) and the closed loop on it.
 3. Four simulations on four Python threads against the same run one after another.
@@ -49,7 +52,22 @@ def best(f):
     return min(times), statistics.median(times), value
 
 
-scenario = yt.Scenario.load(ROOT / "examples" / "paper" / "transition.json")
+TRANSITION = ROOT / "examples" / "paper" / "transition.json"
+loads, first_calls = [], []
+for _ in range(REPEATS):
+    start = time.perf_counter()
+    fresh = yt.Scenario.load(TRANSITION)
+    loaded = time.perf_counter()
+    yt.simulate(fresh)
+    loads.append(loaded - start)
+    first_calls.append(time.perf_counter() - loaded)
+report(f"Scenario.load {statistics.median(loads) * 1e3:.2f} ms, first simulate on it "
+       f"{statistics.median(first_calls) * 1e3:.1f} ms (median)",
+       scenario_load_ms=statistics.median(loads) * 1e3,
+       simulate_first_call_ms=statistics.median(first_calls) * 1e3)
+
+scenario = yt.Scenario.load(TRANSITION)
+yt.simulate(scenario)  # its analysis, carried by the Scenario from now on
 calls, inner = [], []
 for _ in range(REPEATS):
     start = time.perf_counter()
@@ -75,7 +93,7 @@ for name, model in (("formulas", formulas), ("numpy callables", callables)):
            "reference": {"type": "polynomial_transition", "from": 1, "to": 2, "duration": 4},
            "simulation": {"horizon": 20, "output_step": 0.01}}
     s = yt.Scenario.from_dict(run)
-    loop, _, _ = best(lambda: yt.simulate(s))
+    loop, _, _ = best(lambda: yt.simulate(s))  # the first call analyses s
     key = name.replace(" ", "_")
     report(f"{name:>16}: Model.from_dict {build * 1e3:.2f} ms, simulate {loop * 1e3:.1f} ms",
            **{f"model_from_dict_{key}_ms": build * 1e3, f"simulate_{key}_ms": loop * 1e3})
