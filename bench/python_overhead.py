@@ -61,6 +61,7 @@ for _ in range(REPEATS):
     yt.simulate(fresh)
     loads.append(loaded - start)
     first_calls.append(time.perf_counter() - loaded)
+    del fresh  # freed here, not inside the next load (it holds its analysis)
 report(f"Scenario.load {statistics.median(loads) * 1e3:.2f} ms, first simulate on it "
        f"{statistics.median(first_calls) * 1e3:.1f} ms (median)",
        scenario_load_ms=statistics.median(loads) * 1e3,

@@ -93,24 +93,22 @@ VerifiedCase verify_into(const SweepSpec& spec, const Scenario& scenario, const 
   return {std::move(r), analysis};
 }
 
-// Whether a parameter of the sweep enters one of the base's top-level `blocks`.
+// Whether the parameter's path is in one of the base's top-level `blocks`.
+bool enters(const Parameter& p, std::initializer_list<const char*> blocks) {
+  const std::string block = p.path.substr(0, p.path.find_first_of(".["));
+  return std::any_of(blocks.begin(), blocks.end(), [&](const char* b) { return block == b; });
+}
+
+// Whether a parameter of the sweep enters one of `blocks`.
 bool varies(const SweepSpec& spec, std::initializer_list<const char*> blocks) {
-  for (const Parameter& p : spec.vary) {
-    const std::string block = p.path.substr(0, p.path.find_first_of(".["));
-    for (const char* b : blocks)
-      if (block == b) return true;
-  }
-  return false;
+  return std::any_of(spec.vary.begin(), spec.vary.end(),
+                     [&](const Parameter& p) { return enters(p, blocks); });
 }
 
 // Whether every parameter is in one of `blocks`.
 bool only_varies(const SweepSpec& spec, std::initializer_list<const char*> blocks) {
-  for (const Parameter& p : spec.vary) {
-    const std::string block = p.path.substr(0, p.path.find_first_of(".["));
-    if (std::none_of(blocks.begin(), blocks.end(), [&](const char* b) { return block == b; }))
-      return false;
-  }
-  return true;
+  return std::all_of(spec.vary.begin(), spec.vary.end(),
+                     [&](const Parameter& p) { return enters(p, blocks); });
 }
 
 // The case's scenario, with the blocks no parameter changes taken from the

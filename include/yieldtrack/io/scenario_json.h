@@ -32,7 +32,8 @@ Scenario parse_scenario(const Json& json, const std::filesystem::path& base_dir)
 // Blocks of a scenario that parse_scenario may take from another scenario
 // instead of reading them again (their formulas parsed, the model built and
 // calibrated): for scenarios whose blocks are the same JSON, as the cases of
-// a sweep that varies other blocks.
+// a sweep that varies other blocks. A plain value; the scenario it points to
+// is only read (share it read-only between threads).
 struct KnownScenarioBlocks {
   const Scenario* scenario = nullptr;  // parsed from JSON whose blocks below are equal
   bool models = false;                 // "model" and "plant_model"

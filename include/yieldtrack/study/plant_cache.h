@@ -10,9 +10,9 @@
 // models, their calibration and formulas, x0, the reference), and the keys of its plant and its
 // reference's validity when no parameter changes what they depend on.
 //
-// Thread safety: get() may be called from many threads at once; an entry is
-// built by one of them while the others wait for it, and entries are
-// immutable once built.
+// Thread safety: get(), validity(), base() and key() may be called from many
+// threads at once; an entry is built by one of them while the others wait
+// for it, and entries are immutable once built.
 #pragma once
 
 #include <functional>
