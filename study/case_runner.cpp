@@ -10,7 +10,7 @@
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/study/case_runner.h>
 #include <yieldtrack/study/json_path.h>
-#include <yieldtrack/tracker/certificate_scenario.h>
+#include <yieldtrack/tracker/scenario_analysis.h>
 #include <yieldtrack/workflow/pipeline.h>
 
 namespace yieldtrack::study {
@@ -37,14 +37,10 @@ void add_tracking_metrics(const VerificationResult& r, Json& metrics) {
 }
 
 // The certificate of a verified case: the run's validity report and sharp
-// rate are reused, not computed again.
+// rate, the plant's D* and standing assumptions (B3 included) are reused.
 void add_certificate_metrics(const Scenario& scenario, const VerificationResult& verified,
-                             const PrecomputedPlant& plant, Json& metrics) {
-  ScenarioCertificateOptions options;
-  options.known_asymptotic_rate = verified.asymptotic_rate;
-  options.known_plant_equilibrium = plant.simulated;
-  options.known_assumptions = plant.assumptions;
-  const ScenarioCertificate c = certify_scenario(scenario, options, &verified.validity);
+                             const ScenarioAnalysis& analysis, Json& metrics) {
+  const ScenarioCertificate c = certify_verified(scenario, verified, analysis);
   metrics["certificate.valid"] = c.certificate.valid;
   metrics["certificate.rate"] = number_or_null(c.certificate.rate);
   metrics["certificate.binding"] = c.certificate.binding;
@@ -79,13 +75,15 @@ std::string validity_key(Json json) {
 // `reference_key` non-empty: the validity report is shared by the cases with that key.
 struct VerifiedCase {
   VerificationResult result;
-  std::shared_ptr<const PrecomputedPlant> plant;
+  std::shared_ptr<const ScenarioAnalysis> analysis;
 };
 
-VerifiedCase verify_into(const Scenario& scenario, const std::string& key, PlantCache& plants,
-                         CaseResult& result, const std::string& reference_key = "") {
+VerifiedCase verify_into(const SweepSpec& spec, const Scenario& scenario, const std::string& key,
+                         PlantCache& plants, CaseResult& result,
+                         const std::string& reference_key = "") {
   VerificationOptions options;
-  options.precomputed = plants.get(key, [&] { return precompute_plant(scenario); });
+  const auto analysis = plants.get(key, [&] { return analyse_scenario(scenario, spec.certify); });
+  options.precomputed = analysis->plant;
   if (!reference_key.empty()) {
     const double planning_dilution = options.precomputed->planning->dilution();
     options.validity = plants.validity(
@@ -94,15 +92,62 @@ VerifiedCase verify_into(const Scenario& scenario, const std::string& key, Plant
   VerificationResult r = verify_tracking(scenario, options);
   add_tracking_metrics(r, result.metrics);
   result.message = joined(r.warnings);
-  return {std::move(r), options.precomputed};
+  return {std::move(r), analysis};
+}
+
+// Whether the parameter's path is in one of the base's top-level `blocks`.
+bool enters(const Parameter& p, std::initializer_list<const char*> blocks) {
+  const std::string block = p.path.substr(0, p.path.find_first_of(".["));
+  return std::any_of(blocks.begin(), blocks.end(), [&](const char* b) { return block == b; });
+}
+
+// Whether a parameter of the sweep enters one of `blocks`.
+bool varies(const SweepSpec& spec, std::initializer_list<const char*> blocks) {
+  return std::any_of(spec.vary.begin(), spec.vary.end(),
+                     [&](const Parameter& p) { return enters(p, blocks); });
+}
+
+// Whether every parameter is in one of `blocks`.
+bool only_varies(const SweepSpec& spec, std::initializer_list<const char*> blocks) {
+  return std::all_of(spec.vary.begin(), spec.vary.end(),
+                     [&](const Parameter& p) { return enters(p, blocks); });
+}
+
+// The case's scenario, with the blocks no parameter changes taken from the
+// base's (parsed once); the whole case read when the base does not parse.
+Scenario case_scenario(const SweepSpec& spec, const Json& json, PlantCache& shared) {
+  io::KnownScenarioBlocks known;
+  known.models = !varies(spec, {"model", "plant_model"});
+  known.initial_profile = !varies(spec, {"initial_profile"});
+  known.reference = !varies(spec, {"reference"});
+  if (!known.models && !known.reference) return io::parse_scenario(json, spec.base_dir);
+  std::shared_ptr<const Scenario> base;
+  try {
+    base = shared.base([&] { return io::parse_scenario(spec.base, spec.base_dir); });
+  } catch (const std::exception&) {  // a varied block may be what breaks the base
+    return io::parse_scenario(json, spec.base_dir);
+  }
+  known.scenario = base.get();
+  return io::parse_scenario(json, spec.base_dir, known);
 }
 
 void run_scenario(const SweepSpec& spec, const Json& json, PlantCache& plants, CaseResult& result) {
-  const Scenario scenario = io::parse_scenario(json, spec.base_dir);
-  const VerifiedCase verified = verify_into(scenario, plant_key(json, scenario.plant.plant), plants,
-                                            result, validity_key(json));
+  const Scenario scenario = case_scenario(spec, json, plants);
+  const auto plant = [&] { return plant_key(json, scenario.plant.plant); };
+  const auto validity = [&] { return validity_key(json); };
+  // A key no parameter changes is made once.
+  const std::string plant_text =
+      only_varies(spec, {"controller", "reference", "allow_invalid_reference", "certificate"})
+          ? *plants.key("plant", plant)
+          : plant();
+  const std::string validity_text =
+      only_varies(spec, {"controller", "certificate", "plant_model", "initial_profile"})
+          ? *plants.key("validity", validity)
+          : validity();
+  const VerifiedCase verified =
+      verify_into(spec, scenario, plant_text, plants, result, validity_text);
   if (spec.certify)
-    add_certificate_metrics(scenario, verified.result, *verified.plant, result.metrics);
+    add_certificate_metrics(scenario, verified.result, *verified.analysis, result.metrics);
 }
 
 void run_pipeline_case(const SweepSpec& spec, const Json& json, PlantCache& plants,
@@ -120,9 +165,9 @@ void run_pipeline_case(const SweepSpec& spec, const Json& json, PlantCache& plan
                                 ? "characteristics"
                                 : names.front();
   const Scenario scenario = workflow::pipeline_scenario(pipeline, planned.reference, plant);
-  const VerifiedCase verified = verify_into(scenario, plant_key(json, plant), plants, result);
+  const VerifiedCase verified = verify_into(spec, scenario, plant_key(json, plant), plants, result);
   if (spec.certify)
-    add_certificate_metrics(scenario, verified.result, *verified.plant, result.metrics);
+    add_certificate_metrics(scenario, verified.result, *verified.analysis, result.metrics);
 }
 
 // A fit: the estimates with their standard errors, D* and the residual sd.

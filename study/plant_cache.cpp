@@ -26,7 +26,7 @@ std::shared_ptr<const T> PlantCache::get_or_build(Entries<T>& entries, const std
   return entry.get();  // the builder's exception, if any, for every case of this key
 }
 
-std::shared_ptr<const PrecomputedPlant> PlantCache::get(const std::string& key,
+std::shared_ptr<const ScenarioAnalysis> PlantCache::get(const std::string& key,
                                                         const Builder& build) {
   return get_or_build(plants_, key, build);
 }
@@ -34,6 +34,15 @@ std::shared_ptr<const PrecomputedPlant> PlantCache::get(const std::string& key,
 std::shared_ptr<const ValidityReport> PlantCache::validity(
     const std::string& key, const std::function<ValidityReport()>& build) {
   return get_or_build(validities_, key, build);
+}
+
+std::shared_ptr<const Scenario> PlantCache::base(const std::function<Scenario()>& build) {
+  return get_or_build(base_, "", build);
+}
+
+std::shared_ptr<const std::string> PlantCache::key(const std::string& name,
+                                                   const std::function<std::string()>& make) {
+  return get_or_build(keys_, name, make);
 }
 
 std::size_t PlantCache::size() const {
