@@ -55,6 +55,7 @@
 #include <yieldtrack/model/bspline_reference.h>
 #include <yieldtrack/model/chebyshev_function.h>
 #include <yieldtrack/model/equilibrium.h>
+#include <yieldtrack/model/equilibrium_enclosure.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/formula_reference.h>
 #include <yieldtrack/model/function_bounds.h>
@@ -67,6 +68,7 @@
 #include <yieldtrack/model/sampled_reference.h>
 #include <yieldtrack/model/spectrum.h>
 #include <yieldtrack/model/table_reference.h>
+#include <yieldtrack/model/uncertainty.h>
 #include <yieldtrack/model/units.h>
 #include <yieldtrack/model/validity.h>
 #include <yieldtrack/planner/nlp_problem.h>
