@@ -12,6 +12,7 @@
 #include "cli/option_names.h"
 #include <yieldtrack/io/plan_json.h>
 #include <yieldtrack/io/reference_json.h>
+#include <yieldtrack/planner/robust_plan.h>
 
 namespace yieldtrack::cli {
 
@@ -48,6 +49,8 @@ int run(const PlanReferenceArguments& options) {
   const PlannedReference planned = io::plan_from_spec(spec, options.solver);
   std::cout << "yieldtrack plan-reference " << options.plan << "\n"
             << units_note(spec.model.units) << planned.summary.full_report();
+  if (const std::string robust = robust_plan_line(planned); !robust.empty())
+    std::cout << "  " << robust << "\n";
   planned.summary.require_usable();  // throws: nothing is written
   io::write_reference_file(options.output, planned, options.samples);
   std::cout << "  wrote " << options.output << "\n";

@@ -2,7 +2,9 @@
 
 #include <yieldtrack/io/model_json.h>
 #include <yieldtrack/io/plan_json.h>
+#include <yieldtrack/io/uncertainty_json.h>
 #include <yieldtrack/model/equilibrium.h>
+#include <yieldtrack/planner/robust_plan.h>
 
 namespace yieldtrack::io {
 namespace {
@@ -112,6 +114,15 @@ PlanSpec parse_plan(const Json& json, const std::filesystem::path& base_dir,
       throw InputError(r.child_path("equilibrium_interval"), brief(*e), "must be [D*_lo, D*_hi]");
     q.equilibrium_interval = std::make_pair(v[0], v[1]);
   }
+  if (const Json* u = r.optional("uncertainty")) {
+    if (q.equilibrium_interval)
+      throw InputError(r.child_path("equilibrium_interval"),
+                       brief(r.required("equilibrium_interval")),
+                       "is computed from uncertainty (the proven D* range over the box); give "
+                       "one of them");
+    spec.uncertainty = parse_uncertainty(*u, base_dir, r.child_path("uncertainty"));
+    validate(*spec.uncertainty, spec.model);
+  }
   if (const Json* b = r.optional("bounds")) parse_bounds(*b, r.child_path("bounds"), q);
   if (r.has("slew")) q.slew = r.required_number("slew");
   r.finish();
@@ -145,6 +156,8 @@ PlannedReference plan_from_spec(const PlanSpec& spec, const PlanOptions& options
                      "give a number here");
   }
   try {
+    if (spec.uncertainty)
+      return plan_robust_reference(spec.request, spec.model, *spec.uncertainty, options);
     return plan_reference(spec.request, spec.model, options);
   } catch (const InputError& e) {
     throw path.empty() ? e : e.within(path);

@@ -1,7 +1,9 @@
 #include <cmath>
 
 #include <yieldtrack/io/reference_json.h>
+#include <yieldtrack/io/uncertainty_json.h>
 #include <yieldtrack/model/bspline_reference.h>
+#include <yieldtrack/planner/robust_plan.h>
 
 namespace yieldtrack::io {
 namespace {
@@ -130,6 +132,11 @@ Json reference_to_json(const PlannedReference& planned, int samples) {
       {"sup_ratio", s.sup_ratio},
       {"inf_ratio", s.inf_ratio},
       {"ipopt", {{"status", s.status}, {"iterations", s.iterations}, {"seconds", s.seconds}}}};
+  if (planned.uncertainty && planned.enclosure) {
+    json["report"]["uncertainty"] = uncertainty_json(*planned.uncertainty);
+    json["report"]["equilibrium_interval"] = {planned.enclosure->lo, planned.enclosure->hi};
+    json["report"]["robust"] = robust_plan_line(planned);
+  }
   return json;
 }
 

@@ -90,5 +90,41 @@ TEST(RobustPlanTracking, TrackedOnPlantsAcrossItsInterval) {
   }
 }
 
+// A plan with an uncertainty box (startup_robust.json: k0 in [2.9, 3.1], m1
+// in [0.45, 0.55]) is in class Y for each vertex plant (judged by
+// check_validity with that plant's own D*) and tracked there to
+// |ln(y/y_ref)| < 1e-6 at the end; the nominal plan of the same request
+// leaves class Y for at least one of them.
+TEST(RobustPlanTracking, BoxPlanIsTrackedOnEveryVertexPlant) {
+  const io::PlanSpec spec = io::load_plan_file(kPlans / "startup_robust.json");
+  ASSERT_TRUE(spec.uncertainty);
+  const PlannedReference robust = io::plan_from_spec(spec);
+  ASSERT_TRUE(robust.summary.ok) << robust.summary.full_report();
+  io::PlanSpec nominal_spec = spec;
+  nominal_spec.uncertainty.reset();
+  const PlannedReference nominal = io::plan_from_spec(nominal_spec);
+  ASSERT_TRUE(nominal.summary.ok);
+  bool nominal_leaves = false;
+  for (const Constants& vertex : box_vertices(*spec.uncertainty)) {
+    Scenario scenario;
+    scenario.model = model_at(spec.model, vertex);
+    scenario.reference = robust.reference;
+    scenario.initial_profile.equilibrium_output = 1.2;
+    scenario.plant.plant = "characteristics";
+    scenario.simulation.horizon = 30.0;
+    scenario.simulation.output_step = 0.02;
+    scenario.metrics.max_after = {0.0, 29.0};
+    const VerificationResult result = verify_tracking(scenario);
+    const std::string plant = plant_text(*spec.uncertainty, vertex);
+    EXPECT_TRUE(result.validity.in_class) << plant << ": " << result.validity.message;
+    EXPECT_LT(result.metrics.max_abs_log_error_after[1].second, 1e-6) << plant;
+    scenario.reference = nominal.reference;
+    scenario.metrics.max_after = {0.0};
+    scenario.allow_invalid_reference = true;  // judged, then run anyway
+    nominal_leaves |= !verify_tracking(scenario).validity.in_class;
+  }
+  EXPECT_TRUE(nominal_leaves);
+}
+
 }  // namespace
 }  // namespace yieldtrack

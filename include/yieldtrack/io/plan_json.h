@@ -12,6 +12,9 @@
 //   "smoothness": 0,               weight of int v''^2 dt
 //   "margin": 0.05,                validity margin (least margin for "margin")
 //   "equilibrium_interval": [0.9, 1.1],   robust interval for D* (default: nominal D*)
+//   "uncertainty": {"constants": {"k0": [1.9, 2.1]}} | {"fit": "fit_result.json", "level": 0.95},
+//                                  plan for every plant of the box (io/uncertainty_json.h;
+//                                  instead of equilibrium_interval)
 //   "bounds": {"y_min": 1, "y_max": 3},   capacity (transitions: default [from, to])
 //   "slew": 0.5                    |v''| limit
 // }
@@ -24,10 +27,12 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include <yieldtrack/io/json_util.h>
 #include <yieldtrack/model/age_model.h>
+#include <yieldtrack/model/uncertainty.h>
 #include <yieldtrack/planner/planner.h>
 
 namespace yieldtrack::io {
@@ -40,6 +45,7 @@ struct PlanSpec {
   // profile, filled in by the pipeline before planning (request.from holds `to`
   // until then).
   bool from_initial = false;
+  std::optional<Uncertainty> uncertainty;  // plan for every plant of this box
 };
 
 // `path` is the JSON path of the plan object ("" for a plan file, "plan" in a pipeline).
@@ -53,7 +59,8 @@ PlanSpec parse_plan(const Json& json, const std::filesystem::path& base_dir,
 void check_plan_request(const PlanSpec& spec, const std::string& path = "");
 PlanSpec load_plan_file(const std::filesystem::path& file);
 
-// Plans the spec's request on its model (D* from the model) and reports
+// Plans the spec's request on its model (D* from the model; with an
+// uncertainty box, for every plant of it: plan_robust_reference) and reports
 // planner InputErrors with `path` in front of the field.
 PlannedReference plan_from_spec(const PlanSpec& spec, const PlanOptions& options = {},
                                 const std::string& path = "");

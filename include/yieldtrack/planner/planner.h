@@ -27,7 +27,9 @@
 #include <yieldtrack/model/age_function.h>
 #include <yieldtrack/model/age_model.h>
 #include <yieldtrack/model/bspline_reference.h>
+#include <yieldtrack/model/equilibrium_enclosure.h>
 #include <yieldtrack/model/errors.h>
+#include <yieldtrack/model/uncertainty.h>
 #include <yieldtrack/planner/plan_problem.h>
 
 namespace yieldtrack {
@@ -106,6 +108,10 @@ struct PlannedReference {
   std::shared_ptr<const BsplineLogReference> reference;  // null unless summary.ok
   PlanSummary summary;
   double dilution = 1.0;  // nominal D*, for the sampled D_ref = D* - v'
+  // A plan for an uncertainty box (planner/robust_plan.h): the box and the
+  // proven D* range over it, the plan's equilibrium interval.
+  std::optional<Uncertainty> uncertainty;
+  std::optional<EquilibriumEnclosure> enclosure;
 };
 
 // Plans a reference for a plant with nominal equilibrium dilution D* and
