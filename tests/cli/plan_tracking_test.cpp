@@ -62,6 +62,21 @@ INSTANTIATE_TEST_SUITE_P(Examples, PlanTracking,
                          ::testing::Values("startup_min_time", "startup_margin", "periodic_harvest",
                                            "seasonal_demand"));
 
+// The closed loop on the exact plant of `model` from equilibrium at y0, with
+// the largest |ln(y/y_ref)| reported after 0 and after `settled`.
+Scenario exact_plant_scenario(const AgeModel& model, ReferencePtr reference, double y0,
+                              double horizon, double settled) {
+  Scenario scenario;
+  scenario.model = model;
+  scenario.reference = std::move(reference);
+  scenario.initial_profile.equilibrium_output = y0;
+  scenario.plant.plant = "characteristics";
+  scenario.simulation.horizon = horizon;
+  scenario.simulation.output_step = 0.02;
+  scenario.metrics.max_after = {0.0, settled};
+  return scenario;
+}
+
 // A robust plan (equilibrium_interval [0.85, 1.15]) is tracked on plants whose
 // D* is anywhere in the interval (the paper's model recalibrated), while the
 // controller knows only D_min, D_max.
@@ -74,14 +89,9 @@ TEST(RobustPlanTracking, TrackedOnPlantsAcrossItsInterval) {
   for (double d_star : {0.85, 1.0, 1.15}) {
     ModelSpec plant_spec = io::parse_model_spec(model_json, "model");
     plant_spec.calibrate->equilibrium_dilution = d_star;
-    Scenario scenario;
-    scenario.model = build_model(plant_spec);  // validity judged for this plant's D*
-    scenario.reference = planned.reference;
-    scenario.initial_profile.equilibrium_output = 1.3;
-    scenario.plant.plant = "characteristics";
-    scenario.simulation.horizon = 25.0;
-    scenario.simulation.output_step = 0.02;
-    scenario.metrics.max_after = {0.0, 15.0};
+    // Validity judged for this plant's D*.
+    const Scenario scenario =
+        exact_plant_scenario(build_model(plant_spec), planned.reference, 1.3, 25.0, 15.0);
     const VerificationResult result = verify_tracking(scenario);
     EXPECT_NEAR(result.plant_dilution, d_star, 1e-9);
     EXPECT_TRUE(result.validity.in_class) << d_star << ": " << result.validity.message;
@@ -106,14 +116,8 @@ TEST(RobustPlanTracking, BoxPlanIsTrackedOnEveryVertexPlant) {
   ASSERT_TRUE(nominal.summary.ok);
   bool nominal_leaves = false;
   for (const Constants& vertex : box_vertices(*spec.uncertainty)) {
-    Scenario scenario;
-    scenario.model = model_at(spec.model, vertex);
-    scenario.reference = robust.reference;
-    scenario.initial_profile.equilibrium_output = 1.2;
-    scenario.plant.plant = "characteristics";
-    scenario.simulation.horizon = 30.0;
-    scenario.simulation.output_step = 0.02;
-    scenario.metrics.max_after = {0.0, 29.0};
+    Scenario scenario =
+        exact_plant_scenario(model_at(spec.model, vertex), robust.reference, 1.2, 30.0, 29.0);
     const VerificationResult result = verify_tracking(scenario);
     const std::string plant = plant_text(*spec.uncertainty, vertex);
     EXPECT_TRUE(result.validity.in_class) << plant << ": " << result.validity.message;
