@@ -225,6 +225,7 @@ std::string end_name(const UncertainInterval& r, double v) {
 [[noreturn]] void refuse_plant(const Uncertainty& u, const Constants& values,
                                const std::string& what) {
   std::string plant, field = u.path + (u.source == "fit" ? ".fit" : ".constants");
+  std::string value = box_text(u);
   bool named = false;
   for (const auto& [name, range] : u.constants) {
     const auto it = values.find(name);
@@ -232,9 +233,11 @@ std::string end_name(const UncertainInterval& r, double v) {
     plant += (plant.empty() ? "" : ", ") + name + " = " + format_number(it->second) +
              end_name(range, it->second);
     if (!named && u.source != "fit" && (it->second == range.lo || it->second == range.hi))
-      field += "." + name, named = true;
+      field += "." + name,
+          named = true,
+          value = "[" + format_number(range.lo) + ", " + format_number(range.hi) + "]";
   }
-  throw InputError(field, box_text(u), "the plant at " + plant + " " + what);
+  throw InputError(field, value, "the plant at " + plant + " " + what);
 }
 
 // D* of one plant of the box, checked against B1.

@@ -41,6 +41,7 @@ EXAMPLES = [
     ("examples/paper/*.json", "scenario"),
     ("examples/loop/*.json", "scenario"),
     ("examples/planner/*.json", "plan"),
+    ("examples/design_loop/plan*.json", "plan"),
     ("examples/pipeline/*.json", "pipeline"),
     ("examples/sweep/*_reference.json", "reference"),
     ("examples/sweep/*.json", "sweep"),

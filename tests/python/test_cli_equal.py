@@ -70,6 +70,19 @@ def test_plan_equals_plan_reference(workdir):
     assert list(result.reference.value(t)) == result.samples.y
 
 
+def test_robust_plan_equals_plan_reference(workdir):
+    plan = "examples/planner/startup_robust.json"
+    cli = cli_json("plan-reference", plan, "--samples", "51", "--output", "ref.json",
+                   output="ref.json")
+    result = yt.plan(plan, samples=51)
+    assert without_timing(result.to_dict()) == without_timing(cli)
+    report = result.to_dict()["report"]
+    assert report["uncertainty"]["constants"] == {"k0": [2.9, 3.1], "m1": [0.45, 0.55]}
+    lo, hi = report["equilibrium_interval"]
+    assert lo < hi
+    assert report["robust"].startswith("robust class Y proven for the box k0")
+
+
 def test_pipeline_equals_cli(workdir):
     spec = "examples/pipeline/paper_startup.json"
     cli = cli_json("pipeline", spec, "--quiet", "--out-dir", "cli", output="cli/summary.json")
