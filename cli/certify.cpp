@@ -21,6 +21,7 @@
 #include <yieldtrack/io/scenario_json.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
+#include <yieldtrack/tracker/robust_certificate.h>
 
 namespace yieldtrack::cli {
 namespace {
@@ -30,6 +31,7 @@ struct CertifyArguments {
   double target_fraction = 0.9, overshoot_deviation = 0.1, alpha2 = 1.0;
   std::optional<double> overshoot_cap, sigma, M, alpha1;
   bool check_simulation = false, series = false, allow_large_run = false;
+  RobustCertificateOptions robust;
 };
 
 CertificateOptions certificate_options(const CertifyArguments& o) {
@@ -63,18 +65,27 @@ int run(const CertifyArguments& o) {
     exact.plant.plant = "characteristics";
     io::enforce_limits(io::estimate_scenario(exact), {}, o.allow_large_run);
   }
-  ScenarioCertificate result = certify_scenario(scenario, options);
+  validate_as_options([&] { validate(o.robust); });
+  Scenario nominal = scenario;
+  nominal.uncertainty.reset();
+  ScenarioCertificate result = certify_scenario(nominal, options);
   reject_bad_parameters(result.certificate);
+  std::optional<RobustCertificate> robust;
+  if (scenario.uncertainty)
+    robust = certify_over_box(scenario, *scenario.uncertainty, options, o.robust);
 
   std::cout << "yieldtrack certify " << o.scenario << "\n"
             << units_note(scenario.model.units) << certificate_report(result.certificate);
   for (const auto& w : result.warnings) std::cout << "  warning: " << w << "\n";
+  if (robust)
+    std::cout << "  box " << box_text(*scenario.uncertainty) << ": " << robust->message << "\n";
   if (result.lyapunov) {
     std::cout << "  simulation check (exact plant): " << (result.lyapunov->ok ? "OK" : "VIOLATED")
               << "\n    " << result.lyapunov->message << "\n";
   }
   if (!o.output.empty()) {
-    io::write_json_atomically(o.output, io::certify_output_json(result, o.scenario, o.series));
+    io::write_json_atomically(o.output, io::certify_output_json(result, o.scenario, o.series,
+                                                                robust ? &*robust : nullptr));
     std::cout << "  wrote " << o.output << "\n";
   }
   return 0;
@@ -111,6 +122,10 @@ void add_certify_command(CLI::App& app, Action& action) {
   command->add_flag("--check-simulation", o->check_simulation,
                     "run the closed loop on the exact plant and check V against its bounds");
   command->add_flag("--series", o->series, "with --check-simulation: write the V series too");
+  command->add_option("--samples", o->robust.samples,
+                      "with an uncertainty box: interior plants certified beside its vertices "
+                      "(default 16)");
+  command->add_option("--seed", o->robust.seed, "seed of those plants (default 1)");
   add_allow_large_run(command, o->allow_large_run);
   command->callback([&action, o] { action = [o] { return run(*o); }; });
 }

@@ -24,14 +24,28 @@ Json verification_output_json(const VerificationResult& result, const Scenario& 
   return json;
 }
 
-Json certify_output_json(const ScenarioCertificate& result, const std::string& source,
-                         bool series) {
+Json robust_certificate_json(const RobustCertificate& robust) {
+  Json each = Json::array();
+  for (const PlantCertificate& p : robust.each)
+    each.push_back({{"at", p.at}, {"valid", p.valid}, {"rate", p.rate}});
+  return {{"plants", robust.plants},
+          {"certified", robust.certified},
+          {"worst_rate", robust.worst_rate},
+          {"worst_at", robust.worst_at},
+          {"proven", robust.proven},
+          {"message", robust.message},
+          {"each", each}};
+}
+
+Json certify_output_json(const ScenarioCertificate& result, const std::string& source, bool series,
+                         const RobustCertificate* robust) {
   Json json;
   json["certificate"] = certificate_to_json(result.certificate);
   json["scenario"] = source;
   json["validity"] = validity_to_json(result.validity);
   json["warnings"] = result.warnings;
   if (result.lyapunov) json["lyapunov_check"] = lyapunov_check_to_json(*result.lyapunov, series);
+  if (robust) json["robust"] = robust_certificate_json(*robust);
   return json;
 }
 

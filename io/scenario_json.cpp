@@ -4,6 +4,7 @@
 #include <yieldtrack/io/scenario_blocks.h>
 #include <yieldtrack/io/scenario_json.h>
 #include <yieldtrack/io/table_reference.h>
+#include <yieldtrack/io/uncertainty_json.h>
 #include <yieldtrack/model/references.h>
 
 namespace yieldtrack::io {
@@ -111,6 +112,10 @@ Scenario parse_scenario(const Json& json, const std::filesystem::path& base_dir)
   if (const Json* p = r.optional("production"))
     s.simulation.production = parse_production(*p, s.model.constants);
   s.allow_invalid_reference = r.optional_bool("allow_invalid_reference", false);
+  if (const Json* u = r.optional("uncertainty")) {
+    s.uncertainty = parse_uncertainty(*u, base_dir, "uncertainty");
+    validate(*s.uncertainty, s.simulated_model());
+  }
   r.finish();
   return s;
 }

@@ -174,6 +174,10 @@ ValidityReport scenario_validity(const Scenario& s, double planning_dilution) {
 
 VerificationResult verify_tracking(const Scenario& s, const VerificationOptions& options) {
   if (!s.reference) throw InputError("reference", "", "is required");
+  if (s.uncertainty)
+    throw InputError(s.uncertainty->path, box_text(*s.uncertainty),
+                     "verify-tracking runs the one plant of the scenario; the plants of a box are "
+                     "certified by certify (give plant_model for another plant)");
   validate_controller(s.controller);
   validate_closed_loop(s.simulation);
   VerificationResult result;

@@ -42,6 +42,7 @@ EXAMPLES = [
     ("examples/loop/*.json", "scenario"),
     ("examples/planner/*.json", "plan"),
     ("examples/design_loop/plan*.json", "plan"),
+    ("examples/design_loop/certify*.json", "scenario"),
     ("examples/pipeline/*.json", "pipeline"),
     ("examples/sweep/*_reference.json", "reference"),
     ("examples/sweep/*.json", "sweep"),
@@ -59,6 +60,15 @@ class Checker:
         self.mirror = os.path.join(work, "source")
         for folder in ("examples", os.path.join("tests", "docs", "schema_cases")):
             shutil.copytree(os.path.join(self.root, folder), os.path.join(self.mirror, folder))
+        # The design loop's examples read what fit and plan-reference write
+        # (examples/design_loop/README.md): written into the copy as the loop does.
+        loop = os.path.join(self.mirror, "examples", "design_loop")
+        for command in (["fit", os.path.join(self.mirror, "examples", "fit", "fit.json"),
+                         "--output", os.path.join(loop, "fit_result.json"),
+                         "--model-out", os.path.join(loop, "fitted_model.json")],
+                        ["plan-reference", os.path.join(loop, "plan_startup.json"),
+                         "--output", os.path.join(loop, "startup.json")]):
+            subprocess.run([self.cli] + command, check=True, capture_output=True, timeout=TIMEOUT)
         self.schema_dir = os.path.join(root, "docs", "schema")
         self.failures = []
         self.schemas = {}
@@ -105,7 +115,11 @@ class Checker:
         if fmt == "model":
             command = [self.cli, "analyze-model", path, "--output", out]
         elif fmt == "scenario":
-            command = [self.cli, "verify-tracking", path, "--output", out]
+            with open(path, encoding="utf-8") as f:
+                document = json.load(f)
+            boxed = isinstance(document, dict) and "uncertainty" in document
+            # A scenario with an uncertainty box is certify's (verify-tracking runs one plant).
+            command = [self.cli, "certify" if boxed else "verify-tracking", path, "--output", out]
         elif fmt == "plan":
             command = [self.cli, "plan-reference", path, "--output", out]
         elif fmt == "pipeline":

@@ -5,7 +5,8 @@
 //     "certificate_covers": {"run": bool, "law": "feedback", "not_covered": [...], "note"}
 //     (tracker/certificate_coverage.h: an open-loop, sampled, noisy, late or
 //     slew-limited run is not the system Theorem 1 is about);
-//   certify --output: {"certificate", "scenario", "validity", "warnings", "lyapunov_check"};
+//   certify --output: {"certificate", "scenario", "validity", "warnings", "lyapunov_check",
+//     "robust" (with an uncertainty box)};
 //   tune --output: {"tuning", "controller" (the tuned block to paste into a scenario), "scenario"}.
 // `source` is what the file names as "scenario" (the CLI: the scenario path).
 // Thread-safety: pure functions of their arguments.
@@ -16,6 +17,7 @@
 #include <yieldtrack/io/json_util.h>
 #include <yieldtrack/tracker/certificate_coverage.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
+#include <yieldtrack/tracker/robust_certificate.h>
 #include <yieldtrack/tracker/tuning.h>
 #include <yieldtrack/tracker/verification.h>
 
@@ -25,8 +27,13 @@ Json certificate_coverage_to_json(const CertificateCoverage& coverage);
 // series_values: as verification_to_json (io/result_json.h).
 Json verification_output_json(const VerificationResult& result, const Scenario& scenario,
                               const Certificate& certificate, bool series_values = true);
-// `series`: also the V series of the Lyapunov check.
-Json certify_output_json(const ScenarioCertificate& result, const std::string& source, bool series);
+// `series`: also the V series of the Lyapunov check; `robust`: the
+// certificates over the scenario's uncertainty box, in "robust".
+Json certify_output_json(const ScenarioCertificate& result, const std::string& source, bool series,
+                         const RobustCertificate* robust = nullptr);
+// {"plants", "certified", "worst_rate", "worst_at": {name: value}, "proven",
+//  "message", "each": [{"at", "valid", "rate"}]}
+Json robust_certificate_json(const RobustCertificate& robust);
 Json tuning_output_json(const TuningResult& result, const std::string& source);
 
 }  // namespace yieldtrack::io

@@ -14,6 +14,7 @@
 #include <yieldtrack/model/age_function.h>
 #include <yieldtrack/model/age_model.h>
 #include <yieldtrack/model/reference.h>
+#include <yieldtrack/model/uncertainty.h>
 #include <yieldtrack/model/validity.h>
 #include <yieldtrack/tracker/characteristics_plant.h>
 #include <yieldtrack/tracker/closed_loop.h>
@@ -49,6 +50,9 @@ struct Scenario {
   MetricsOptions metrics;
   ValidityOptions validity;
   bool allow_invalid_reference = false;
+  // The plants of this box (certify: tracker/robust_certificate.h); the
+  // simulated model with other values of some constants.
+  std::optional<Uncertainty> uncertainty;
 
   const AgeModel& simulated_model() const { return plant_model ? *plant_model : model; }
 };

@@ -97,6 +97,7 @@ struct VerificationResult {
 // The initial profile of a scenario on the simulated model's equilibrium.
 AgeFunction resolve_initial_profile(const InitialProfileSpec& spec, const Equilibrium& plant);
 
+// InputError for a scenario with an uncertainty box (certify runs its plants).
 VerificationResult verify_tracking(const Scenario& scenario,
                                    const VerificationOptions& options = {});
 

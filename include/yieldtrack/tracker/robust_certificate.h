@@ -1,0 +1,62 @@
+// The certificate of Theorem 1 over an uncertainty box (docs/design_loop.md):
+// the scenario's reference and controller certified on each plant theta of a
+// finite set (the box's 2^n vertices and `samples` interior plants drawn
+// uniformly with a seeded generator), the plant being the scenario's
+// simulated model with theta's constants (model_at). Reported: how many
+// plants, how many certified (VALID), the least rate L over them (0 for a
+// plant whose certificate is not valid) and the plant where it is least.
+//
+// A sample proves nothing between its plants: `proven` is false, and the
+// text says "certified on N sampled plants, not proven for the box". (A
+// proof would need the certificate's terms enclosed over sub-boxes, which is
+// not done.)
+//
+// Thread safety: certify_over_box keeps no state and may be called from any
+// thread; it runs the plants on its own threads (each certificate is
+// computed independently from immutable inputs).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <yieldtrack/model/uncertainty.h>
+#include <yieldtrack/tracker/certificate_scenario.h>
+
+namespace yieldtrack {
+
+struct RobustCertificateOptions {
+  int samples = 16;   // interior plants beside the vertices
+  unsigned seed = 1;  // of the interior sample
+  int threads = 0;    // 0: std::thread::hardware_concurrency()
+};
+
+// InputError naming the field unless samples in [0, 100000], threads >= 0.
+void validate(const RobustCertificateOptions& options);
+
+struct PlantCertificate {
+  Constants at;  // theta
+  bool valid = false;
+  double rate = 0;  // L(y_ref) when valid, else 0
+};
+
+struct RobustCertificate {
+  int plants = 0;     // vertices + samples
+  int certified = 0;  // plants with a VALID certificate
+  double worst_rate = 0;
+  Constants worst_at;
+  bool proven = false;                 // never true: see above
+  std::vector<PlantCertificate> each;  // in the order of box_plants()
+  std::string message;  // "certified for n of N plants; worst L = ... at ...; certified on N ..."
+};
+
+// The vertices, then `samples` plants drawn uniformly in the box (std::mt19937 seeded
+// with `seed`, one uniform per constant in name order).
+std::vector<Constants> box_plants(const Uncertainty& uncertainty, int samples, unsigned seed);
+
+// The certificate on every plant of box_plants (options.check_simulation is
+// not used here). A plant breaking A1, A2 or B1 is an InputError naming it.
+RobustCertificate certify_over_box(const Scenario& scenario, const Uncertainty& uncertainty,
+                                   const ScenarioCertificateOptions& options = {},
+                                   const RobustCertificateOptions& robust = {});
+
+}  // namespace yieldtrack
