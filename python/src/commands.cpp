@@ -126,8 +126,8 @@ CertificateOptions certificate_options(const py::dict& kw) {
   return c;
 }
 
-py::tuple certify(const ScenarioDocument& doc, bool check_simulation, bool series,
-                  const py::kwargs& kw) {
+py::tuple certify(const ScenarioDocument& doc, bool check_simulation, bool series, int samples,
+                  unsigned seed, const py::kwargs& kw) {
   for (auto item : kw) {
     const std::string key = py::str(item.first);
     static const char* known[] = {
@@ -139,11 +139,17 @@ py::tuple certify(const ScenarioDocument& doc, bool check_simulation, bool serie
   ScenarioCertificateOptions options;
   options.certificate = certificate_options(kw);
   options.check_simulation = check_simulation;
+  RobustCertificateOptions robust_options;
+  robust_options.samples = samples, robust_options.seed = seed;
+  validate(robust_options);  // named as the keywords
   const io::Json json = compute([&] {
     const ScenarioCertificate result = certify_scenario(doc.value, options);
     for (const RejectedParameter& p : result.certificate.rejected_parameters)
       throw InputError(p.name, format_number(p.value), p.rule);  // as the CLI: bad input
-    return io::certify_output_json(result, doc.source, series);
+    std::optional<RobustCertificate> robust;
+    if (doc.value.uncertainty)
+      robust = certify_over_box(doc.value, *doc.value.uncertainty, options, robust_options);
+    return io::certify_output_json(result, doc.source, series, robust ? &*robust : nullptr);
   });
   return py::make_tuple(from_json(json), py::dict());
 }
@@ -240,7 +246,8 @@ void register_commands(py::module_& m) {
   m.def("_analyze", &analyze, "model"_a, "initial_profile"_a = py::none(),
         "make_compatible"_a = false, "spectrum_box"_a = py::none());
   m.def("_simulate", &simulate, "scenario"_a, "plant"_a = py::none(), "compare"_a = false);
-  m.def("_certify", &certify, "scenario"_a, "check_simulation"_a = false, "series"_a = false);
+  m.def("_certify", &certify, "scenario"_a, "check_simulation"_a = false, "series"_a = false,
+        "samples"_a = 16, "seed"_a = 1u);
   m.def("_tune", &tune, "scenario"_a, "objective"_a = "guaranteed", "gamma_range"_a = py::none(),
         "l1_range"_a = py::none(), "l2_range"_a = py::none(), "max_evaluations"_a = py::none(),
         "supremum"_a = false, "progress"_a = py::none());

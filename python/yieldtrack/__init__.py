@@ -192,14 +192,16 @@ def simulate(scenario, *, plant=None, compare=False):
     return SimulationResult(*_c._simulate(s, plant, compare))
 
 
-def certify(scenario, *, check_simulation=False, series=False, **options):
+def certify(scenario, *, check_simulation=False, series=False, samples=16, seed=1, **options):
     """The certificate of Theorem 1 (``yieldtrack certify``): the guaranteed rate L(y_ref)
     (def_L(yref)), its supremum min(beta1, sigma_max, mu1), the binding term, the analysis
     parameters and the rate/overshoot trade-off. ``options``: target_fraction (0.9),
     overshoot_cap (log10), overshoot_deviation (0.1), sigma, M, alpha1, alpha2 (1).
-    ``check_simulation`` checks V along a run on the exact plant (``series``: the V series)."""
+    ``check_simulation`` checks V along a run on the exact plant (``series``: the V series).
+    A scenario with ``uncertainty`` is also certified on the box's vertices and ``samples``
+    interior plants drawn with ``seed`` (``robust`` in ``to_dict()``)."""
     s = _document(Scenario, scenario, "scenario")
-    return CertificateResult(*_c._certify(s, check_simulation, series, **options))
+    return CertificateResult(*_c._certify(s, check_simulation, series, samples, seed, **options))
 
 
 def tune(scenario, *, objective="guaranteed", gamma_range=None, l1_range=None, l2_range=None,

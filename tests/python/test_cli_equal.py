@@ -1,6 +1,8 @@
 """Every function gives the document the command-line program writes for the same input:
 the same keys and the same numbers to the last digit written."""
 
+import json
+
 import yieldtrack as yt
 
 from conftest import cli_json, without_timing
@@ -48,6 +50,20 @@ def test_certify_equals_cli(workdir):
     result = yt.certify(scenario, target_fraction=0.75)
     assert result.to_dict() == cli
     assert result.certificate.rate == cli["certificate"]["rate"]
+
+
+def test_certify_over_a_box_equals_cli(workdir):
+    scenario = json.load(open("examples/paper/certify_transition.json"))
+    scenario["uncertainty"] = {"constants": {"mu": [0.09, 0.11]}}
+    with open("examples/paper/certify_box.json", "w") as f:
+        json.dump(scenario, f)
+    cli = cli_json("certify", "examples/paper/certify_box.json", "--samples", "3", "--output",
+                   "c.json", output="c.json")
+    result = yt.certify("examples/paper/certify_box.json", samples=3)
+    assert result.to_dict() == cli
+    robust = cli["robust"]
+    assert robust["plants"] == 5 and not robust["proven"]
+    assert robust["worst_rate"] == min(p["rate"] for p in robust["each"])
 
 
 def test_tune_equals_cli(workdir):
