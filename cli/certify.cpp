@@ -31,7 +31,7 @@ struct CertifyArguments {
   double target_fraction = 0.9, overshoot_deviation = 0.1, alpha2 = 1.0;
   std::optional<double> overshoot_cap, sigma, M, alpha1;
   bool check_simulation = false, series = false, allow_large_run = false;
-  RobustCertificateOptions robust;
+  BoxSampleOptions robust;
 };
 
 CertificateOptions certificate_options(const CertifyArguments& o) {

@@ -10,6 +10,7 @@
 
 #include "cli/commands.h"
 #include "cli/guards.h"
+#include "cli/option_names.h"
 #include <yieldtrack/io/command_json.h>
 #include <yieldtrack/io/result_json.h>
 #include <yieldtrack/io/scenario_blocks.h>
@@ -20,6 +21,7 @@
 #include <yieldtrack/report/verification_figures.h>
 #include <yieldtrack/tracker/certificate_coverage.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
+#include <yieldtrack/tracker/robust_verification.h>
 #include <yieldtrack/tracker/verification.h>
 
 namespace yieldtrack::cli {
@@ -28,6 +30,7 @@ namespace {
 struct VerifyTrackingArguments {
   std::string scenario, output, csv, plant, plots;
   bool compare = false, allow_large_run = false;
+  BoxSampleOptions box;  // the plants of an uncertainty box
 };
 
 // The files verify-tracking writes, checked against its inputs first.
@@ -86,7 +89,10 @@ void print_summary(const VerificationResult& r, const Scenario& s) {
 
 int run(const VerifyTrackingArguments& o) {
   check_outputs(o);
-  Scenario scenario = io::load_scenario_file(o.scenario);
+  validate_as_options([&] { validate(o.box); });
+  const Scenario boxed = io::load_scenario_file(o.scenario);
+  Scenario scenario = boxed;  // the model as given; the box's plants after it
+  scenario.uncertainty.reset();
   if (!o.plant.empty()) scenario.plant.plant = io::require_plant_name(o.plant, "--plant");
   io::ResourceEstimate estimate = io::estimate_scenario(scenario);
   if (o.compare) {  // the exact and the Galerkin plant both run
@@ -111,12 +117,20 @@ int run(const VerifyTrackingArguments& o) {
       certify_scenario(scenario, certify, &result.validity).certificate;  // Theorem 1
   // The series go from their vectors straight into the file (no Json copy).
   io::Json json = io::verification_output_json(result, scenario, certificate, false);
+  std::optional<RobustVerification> robust;
+  if (boxed.uncertainty) {
+    progress.step("closed loop on the plants of the box");
+    robust = verify_over_box(boxed, *boxed.uncertainty, o.box);
+    json["robust"] = io::robust_verification_json(*robust);
+  }
   const std::string contradiction = certificate_contradiction(certificate, scenario, result.run);
   if (!contradiction.empty()) json["warnings"].push_back(contradiction);
   if (!o.csv.empty()) io::write_file_atomically(o.csv, io::series_to_csv(result));
   io::write_json_atomically(o.output, json, io::series_number_arrays(json, result));
   print_summary(result, scenario);
   std::cout << "  " << certificate_summary(certificate, certificate_coverage(scenario)) << "\n";
+  if (robust)
+    std::cout << "  box " << box_text(*boxed.uncertainty) << ": " << robust->message << "\n";
   if (!contradiction.empty()) {
     std::cout << "  WARNING: " << contradiction << "\n";
     std::cerr << "yieldtrack verify-tracking: WARNING: " << contradiction << "\n";
@@ -152,6 +166,10 @@ void add_verify_tracking_command(CLI::App& app, Action& action) {
                       "write tracking.svg, reference.svg (and residual.svg for galerkin) into DIR");
   command->add_option("--plant", options->plant,
                       "override simulation.plant: characteristics, galerkin or upwind");
+  command->add_option("--samples", options->box.samples,
+                      "with an uncertainty box: interior plants run beside its vertices "
+                      "(default 16)");
+  command->add_option("--seed", options->box.seed, "seed of those plants (default 1)");
   add_allow_large_run(command, options->allow_large_run);
   command->callback([&action, options] { action = [options] { return run(*options); }; });
 }

@@ -37,6 +37,28 @@ Json robust_certificate_json(const RobustCertificate& robust) {
           {"each", each}};
 }
 
+Json robust_verification_json(const RobustVerification& robust) {
+  Json each = Json::array();
+  for (const PlantRun& p : robust.each)
+    each.push_back({{"at", p.at},
+                    {"final_error", p.final_error},
+                    {"settling_time", p.settling_time ? Json(*p.settling_time) : Json(nullptr)},
+                    {"time_outside_capacity", p.time_outside_capacity},
+                    {"harvest", p.harvest},
+                    {"in_class", p.in_class}});
+  return {{"plants", robust.plants},
+          {"in_class", robust.in_class},
+          {"worst_final_error", robust.worst_final_error},
+          {"worst_final_at", robust.worst_final_at},
+          {"worst_settling_time",
+           robust.worst_settling_time ? Json(*robust.worst_settling_time) : Json(nullptr)},
+          {"never_settled", robust.never_settled},
+          {"worst_time_outside_capacity", robust.worst_time_outside_capacity},
+          {"harvest", {robust.harvest_lo, robust.harvest_hi}},
+          {"message", robust.message},
+          {"each", each}};
+}
+
 Json certify_output_json(const ScenarioCertificate& result, const std::string& source, bool series,
                          const RobustCertificate* robust) {
   Json json;

@@ -1,18 +1,15 @@
 // The certificate on the plants of an uncertainty box: vertices and a seeded
 // interior sample, one certificate per plant on a few threads.
 #include <algorithm>
-#include <atomic>
-#include <exception>
-#include <mutex>
 #include <random>
-#include <thread>
 
+#include "tracker/parallel_for.h"
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/tracker/robust_certificate.h>
 
 namespace yieldtrack {
 
-void validate(const RobustCertificateOptions& o) {
+void validate(const BoxSampleOptions& o) {
   if (o.samples < 0 || o.samples > 100000)
     throw InputError("samples", std::to_string(o.samples), "must be an integer in [0, 100000]");
   if (o.threads < 0) throw InputError("threads", std::to_string(o.threads), "must be >= 0");
@@ -50,44 +47,18 @@ PlantCertificate certify_plant(const Scenario& scenario, const Uncertainty& u, c
   }
 }
 
-// f(i) for i in [0, n) on `threads` threads; the first exception is rethrown.
-template <class F>
-void for_each_index(int n, int threads, F&& f) {
-  std::atomic<int> next{0};
-  std::exception_ptr failure;
-  std::mutex lock;
-  auto work = [&] {
-    for (int i = next++; i < n; i = next++) {
-      try {
-        f(i);
-      } catch (...) {
-        const std::lock_guard<std::mutex> guard(lock);
-        if (!failure) failure = std::current_exception();
-        next = n;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
-}
-
 }  // namespace
 
 RobustCertificate certify_over_box(const Scenario& scenario, const Uncertainty& u,
                                    const ScenarioCertificateOptions& options,
-                                   const RobustCertificateOptions& robust) {
+                                   const BoxSampleOptions& robust) {
   validate(robust);
   validate(u, scenario.simulated_model());
   const std::vector<Constants> plants = box_plants(u, robust.samples, robust.seed);
   RobustCertificate out;
   out.plants = static_cast<int>(plants.size());
   out.each.resize(plants.size());
-  const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int threads = std::min(robust.threads > 0 ? robust.threads : hardware, out.plants);
-  for_each_index(out.plants, threads,
+  for_each_index(out.plants, thread_count(robust.threads, out.plants),
                  [&](int i) { out.each[i] = certify_plant(scenario, u, plants[i], options); });
   out.worst_rate = out.each.front().rate, out.worst_at = out.each.front().at;
   for (const PlantCertificate& p : out.each) {

@@ -176,8 +176,8 @@ VerificationResult verify_tracking(const Scenario& s, const VerificationOptions&
   if (!s.reference) throw InputError("reference", "", "is required");
   if (s.uncertainty)
     throw InputError(s.uncertainty->path, box_text(*s.uncertainty),
-                     "verify-tracking runs the one plant of the scenario; the plants of a box are "
-                     "certified by certify (give plant_model for another plant)");
+                     "verify_tracking runs the one plant of the scenario; verify_over_box runs the "
+                     "plants of a box (as yieldtrack verify-tracking does)");
   validate_controller(s.controller);
   validate_closed_loop(s.simulation);
   VerificationResult result;

@@ -139,7 +139,7 @@ py::tuple certify(const ScenarioDocument& doc, bool check_simulation, bool serie
   ScenarioCertificateOptions options;
   options.certificate = certificate_options(kw);
   options.check_simulation = check_simulation;
-  RobustCertificateOptions robust_options;
+  BoxSampleOptions robust_options;
   robust_options.samples = samples, robust_options.seed = seed;
   validate(robust_options);  // named as the keywords
   const io::Json json = compute([&] {

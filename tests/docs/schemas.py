@@ -115,11 +115,7 @@ class Checker:
         if fmt == "model":
             command = [self.cli, "analyze-model", path, "--output", out]
         elif fmt == "scenario":
-            with open(path, encoding="utf-8") as f:
-                document = json.load(f)
-            boxed = isinstance(document, dict) and "uncertainty" in document
-            # A scenario with an uncertainty box is certify's (verify-tracking runs one plant).
-            command = [self.cli, "certify" if boxed else "verify-tracking", path, "--output", out]
+            command = [self.cli, "verify-tracking", path, "--output", out]
         elif fmt == "plan":
             command = [self.cli, "plan-reference", path, "--output", out]
         elif fmt == "pipeline":

@@ -30,7 +30,7 @@ Uncertainty box() {
 
 TEST(RobustCertificate, WorstRateIsTheLeastRateOfTheSampledPlants) {
   const Scenario scenario = startup_scenario();
-  RobustCertificateOptions options;
+  BoxSampleOptions options;
   options.samples = 6, options.threads = 2;
   const RobustCertificate robust = certify_over_box(scenario, box(), {}, options);
   const std::vector<Constants> plants = box_plants(box(), 6, options.seed);

@@ -1,6 +1,7 @@
 // The JSON files the commands write, assembled in one place so that the CLI
 // and the Python module write the same document for the same inputs:
-//   verify-tracking --output: the result JSON (io/result_json.h) with the
+//   verify-tracking --output: the result JSON (io/result_json.h; with an
+//     uncertainty box, "robust": robust_verification_json) with the
 //     certificate of Theorem 1 in "certificate" and what it covers in
 //     "certificate_covers": {"run": bool, "law": "feedback", "not_covered": [...], "note"}
 //     (tracker/certificate_coverage.h: an open-loop, sampled, noisy, late or
@@ -18,6 +19,7 @@
 #include <yieldtrack/tracker/certificate_coverage.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
 #include <yieldtrack/tracker/robust_certificate.h>
+#include <yieldtrack/tracker/robust_verification.h>
 #include <yieldtrack/tracker/tuning.h>
 #include <yieldtrack/tracker/verification.h>
 
@@ -34,6 +36,11 @@ Json certify_output_json(const ScenarioCertificate& result, const std::string& s
 // {"plants", "certified", "worst_rate", "worst_at": {name: value}, "proven",
 //  "message", "each": [{"at", "valid", "rate"}]}
 Json robust_certificate_json(const RobustCertificate& robust);
+// {"plants", "in_class", "worst_final_error", "worst_final_at", "worst_settling_time"
+//  (null: no plant settles), "never_settled", "worst_time_outside_capacity",
+//  "harvest": [lo, hi], "message", "each": [{"at", "final_error", "settling_time",
+//  "time_outside_capacity", "harvest", "in_class"}]}
+Json robust_verification_json(const RobustVerification& robust);
 Json tuning_output_json(const TuningResult& result, const std::string& source);
 
 }  // namespace yieldtrack::io

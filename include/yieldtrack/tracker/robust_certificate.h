@@ -24,14 +24,14 @@
 
 namespace yieldtrack {
 
-struct RobustCertificateOptions {
+struct BoxSampleOptions {
   int samples = 16;   // interior plants beside the vertices
   unsigned seed = 1;  // of the interior sample
   int threads = 0;    // 0: std::thread::hardware_concurrency()
 };
 
 // InputError naming the field unless samples in [0, 100000], threads >= 0.
-void validate(const RobustCertificateOptions& options);
+void validate(const BoxSampleOptions& options);
 
 struct PlantCertificate {
   Constants at;  // theta
@@ -57,6 +57,6 @@ std::vector<Constants> box_plants(const Uncertainty& uncertainty, int samples, u
 // not used here). A plant breaking A1, A2 or B1 is an InputError naming it.
 RobustCertificate certify_over_box(const Scenario& scenario, const Uncertainty& uncertainty,
                                    const ScenarioCertificateOptions& options = {},
-                                   const RobustCertificateOptions& robust = {});
+                                   const BoxSampleOptions& robust = {});
 
 }  // namespace yieldtrack

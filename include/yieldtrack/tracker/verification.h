@@ -97,7 +97,8 @@ struct VerificationResult {
 // The initial profile of a scenario on the simulated model's equilibrium.
 AgeFunction resolve_initial_profile(const InitialProfileSpec& spec, const Equilibrium& plant);
 
-// InputError for a scenario with an uncertainty box (certify runs its plants).
+// InputError for a scenario with an uncertainty box (verify_over_box runs its
+// plants, tracker/robust_verification.h).
 VerificationResult verify_tracking(const Scenario& scenario,
                                    const VerificationOptions& options = {});
 

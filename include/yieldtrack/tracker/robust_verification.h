@@ -1,0 +1,52 @@
+// The closed loop over an uncertainty box (docs/design_loop.md): the
+// scenario's reference and controller run on each plant theta of the box's
+// sample (box_plants: the vertices and seeded interior plants), the plant
+// being the scenario's simulated model with theta's constants and the
+// controller's model unchanged. Reported over the plants: the largest final
+// |ln(y/y_ref)|, the latest settling time (or how many never settle), the
+// longest time outside the capacity bounds, the range of the harvest
+// int D y dt, and how many plants have the reference in class Y for their D*.
+// A sample: it says what was run, it proves nothing between the plants.
+//
+// Thread safety: verify_over_box keeps no state and may be called from any
+// thread; it runs the plants on its own threads.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <yieldtrack/model/uncertainty.h>
+#include <yieldtrack/tracker/robust_certificate.h>
+#include <yieldtrack/tracker/verification.h>
+
+namespace yieldtrack {
+
+struct PlantRun {
+  Constants at;                         // theta
+  double final_error = 0;               // |ln(y/y_ref)| at the end of the run
+  std::optional<double> settling_time;  // none: it never settles
+  double time_outside_capacity = 0;     // total time outside [y_min, y_max] (0 without bounds)
+  double harvest = 0;                   // int_0^T D y dt
+  bool in_class = false;                // the reference in class Y for this plant's D*
+};
+
+struct RobustVerification {
+  int plants = 0;
+  int in_class = 0;
+  double worst_final_error = 0;
+  Constants worst_final_at;
+  std::optional<double> worst_settling_time;  // over the plants that settle
+  int never_settled = 0;
+  double worst_time_outside_capacity = 0;
+  double harvest_lo = 0, harvest_hi = 0;
+  std::vector<PlantRun> each;  // in the order of box_plants()
+  std::string message;
+};
+
+// The runs (verify_tracking on each plant, in parallel); InputError naming
+// the plant for a plant that cannot be run (A1, B1, ...).
+RobustVerification verify_over_box(const Scenario& scenario, const Uncertainty& uncertainty,
+                                   const BoxSampleOptions& sample = {});
+
+}  // namespace yieldtrack

@@ -1,0 +1,86 @@
+// The closed loop on the plants of an uncertainty box, one run per plant on
+// a few threads, and the worst figures over them.
+#include <algorithm>
+#include <cmath>
+
+#include "tracker/parallel_for.h"
+#include <yieldtrack/model/errors.h>
+#include <yieldtrack/tracker/robust_verification.h>
+
+namespace yieldtrack {
+
+namespace {
+
+double total_duration(const std::optional<std::vector<std::pair<double, double>>>& intervals) {
+  double total = 0;
+  if (intervals)
+    for (const auto& [from, to] : *intervals) total += to - from;
+  return total;
+}
+
+PlantRun run_plant(const Scenario& scenario, const Uncertainty& u, const Constants& at) {
+  Scenario plant = scenario;
+  plant.uncertainty.reset();
+  plant.plant_model = model_at(scenario.simulated_model(), at);
+  try {
+    const VerificationResult r = verify_tracking(plant);
+    PlantRun run;
+    run.at = at;
+    run.final_error = r.run.log_error.empty() ? 0.0 : std::abs(r.run.log_error.back());
+    run.settling_time = r.metrics.settling_time;
+    run.time_outside_capacity = total_duration(r.production.capacity_violations);
+    run.harvest = r.production.harvest;
+    run.in_class = r.validity.in_class;
+    return run;
+  } catch (const InputError& e) {
+    throw InputError(u.path, box_text(u),
+                     "the plant at " + plant_text(u, at) + " cannot be run: " + e.what());
+  }
+}
+
+std::string summary_of(const RobustVerification& r, const Uncertainty& u) {
+  std::string text = "ran " + std::to_string(r.plants) + " plants (" + std::to_string(r.in_class) +
+                     " with the reference in class Y); worst final |ln(y/y_ref)| = " +
+                     format_number(r.worst_final_error) + " at " + plant_text(u, r.worst_final_at) +
+                     "; ";
+  text += r.worst_settling_time ? "latest settling time " + format_number(*r.worst_settling_time)
+                                : std::string("no plant settles");
+  if (r.never_settled > 0) text += " (" + std::to_string(r.never_settled) + " never settle)";
+  text += "; longest time outside capacity " + format_number(r.worst_time_outside_capacity) +
+          "; harvest in [" + format_number(r.harvest_lo) + ", " + format_number(r.harvest_hi) +
+          "]; a sample of the box, not a proof for it";
+  return text;
+}
+
+}  // namespace
+
+RobustVerification verify_over_box(const Scenario& scenario, const Uncertainty& u,
+                                   const BoxSampleOptions& sample) {
+  validate(sample);
+  validate(u, scenario.simulated_model());
+  const std::vector<Constants> plants = box_plants(u, sample.samples, sample.seed);
+  RobustVerification out;
+  out.plants = static_cast<int>(plants.size());
+  out.each.resize(plants.size());
+  for_each_index(out.plants, thread_count(sample.threads, out.plants),
+                 [&](int i) { out.each[i] = run_plant(scenario, u, plants[i]); });
+  out.harvest_lo = out.harvest_hi = out.each.front().harvest;
+  out.worst_final_at = out.each.front().at;
+  for (const PlantRun& p : out.each) {
+    out.in_class += p.in_class ? 1 : 0;
+    if (p.final_error > out.worst_final_error)
+      out.worst_final_error = p.final_error, out.worst_final_at = p.at;
+    if (!p.settling_time)
+      ++out.never_settled;
+    else
+      out.worst_settling_time = std::max(out.worst_settling_time.value_or(0.0), *p.settling_time);
+    out.worst_time_outside_capacity =
+        std::max(out.worst_time_outside_capacity, p.time_outside_capacity);
+    out.harvest_lo = std::min(out.harvest_lo, p.harvest);
+    out.harvest_hi = std::max(out.harvest_hi, p.harvest);
+  }
+  out.message = summary_of(out, u);
+  return out;
+}
+
+}  // namespace yieldtrack
