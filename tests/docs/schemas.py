@@ -43,6 +43,7 @@ EXAMPLES = [
     ("examples/planner/*.json", "plan"),
     ("examples/design_loop/plan*.json", "plan"),
     ("examples/design_loop/certify*.json", "scenario"),
+    ("examples/design_loop/verify*.json", "scenario"),
     ("examples/pipeline/*.json", "pipeline"),
     ("examples/sweep/*_reference.json", "reference"),
     ("examples/sweep/*.json", "sweep"),
