@@ -94,7 +94,8 @@ nlohmann::json plan_json(const PlanOutcome& p) {
           {"in_class", p.in_class},
           {"solver",
            {{"status", p.solver_status}, {"iterations", p.iterations}, {"seconds", p.seconds}}},
-          {"message", p.message}};
+          {"message", p.message},
+          {"robust", p.robust.empty() ? nlohmann::json(nullptr) : nlohmann::json(p.robust)}};
 }
 
 nlohmann::json certificate_json(const Certificate& c) {
@@ -135,6 +136,7 @@ std::string summary_markdown(const SummaryInput& input) {
   if (input.plan) {
     out << plan_sentence(*input.plan) << " " << class_sentence(*input.plan) << "\n\n";
     if (!input.plan->message.empty()) out << "Planner: " << input.plan->message << "\n\n";
+    if (!input.plan->robust.empty()) out << "Uncertainty: " << input.plan->robust << ".\n\n";
   } else {
     out << "No plan (the reference was given directly).\n\n";
   }

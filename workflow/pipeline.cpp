@@ -12,6 +12,7 @@
 #include <yieldtrack/model/equilibrium.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/spectrum.h>
+#include <yieldtrack/planner/robust_plan.h>
 #include <yieldtrack/report/csv.h>
 #include <yieldtrack/report/plot.h>
 #include <yieldtrack/report/summary.h>
@@ -129,6 +130,7 @@ PlanOutcome plan_outcome(const PipelineSpec& spec, const PipelineResult& result)
   p.iterations = s.iterations;
   p.seconds = s.seconds;
   p.message = s.message;
+  p.robust = robust_plan_line(result.plan);
   return p;
 }
 

@@ -44,6 +44,7 @@ EXAMPLES = [
     ("examples/design_loop/plan*.json", "plan"),
     ("examples/design_loop/certify*.json", "scenario"),
     ("examples/design_loop/verify*.json", "scenario"),
+    ("examples/design_loop/pipeline*.json", "pipeline"),
     ("examples/pipeline/*.json", "pipeline"),
     ("examples/sweep/*_reference.json", "reference"),
     ("examples/sweep/*.json", "sweep"),

@@ -38,6 +38,8 @@ struct PlanOutcome {
   int iterations = 0;
   double seconds = 0.0;
   std::string message;
+  // A plan for an uncertainty box: "robust class Y proven for the box ..." ("" otherwise).
+  std::string robust;
 };
 
 struct PlantOutcome {
