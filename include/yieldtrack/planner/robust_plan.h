@@ -4,8 +4,9 @@
 // interval, so the plan satisfies, for every theta in Theta and every t,
 //   D_min + margin <= D*(theta) - v'(t) <= D_max - margin      (ValidYref)
 // (v = ln y_ref, v' certified through its coefficients' hull): robust class Y
-// proven for the box. A min-time transition then takes about
-// ln(y1/y0) / (D_max - margin - D*_hi) upward.
+// proven for the box. A min-time transition then takes at least
+// ln(y1/y0) / (D*_lo - D_min - margin) up (y1 > y0) and
+// ln(y0/y1) / (D_max - margin - D*_hi) down: the slowest plant sets the pace.
 //
 // Thread safety: like plan_reference (planner.h); the results are plain values.
 #pragma once
