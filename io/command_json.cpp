@@ -39,7 +39,7 @@ Json robust_certificate_json(const RobustCertificate& robust) {
 
 Json robust_verification_json(const RobustVerification& robust) {
   Json each = Json::array();
-  for (const PlantRun& p : robust.each)
+  for (const BoxPlantRun& p : robust.each)
     each.push_back({{"at", p.at},
                     {"final_error", p.final_error},
                     {"settling_time", p.settling_time ? Json(*p.settling_time) : Json(nullptr)},

@@ -17,14 +17,14 @@ namespace yieldtrack {
 
 namespace {
 
-using Box = std::vector<Interval>;  // one interval per constant of Setup::names
+using SubBox = std::vector<Interval>;  // one interval per constant of Setup::names
 
 // What the enclosure of F needs, fixed for the whole search.
 struct Setup {
   const AgeModel* model = nullptr;
   const Uncertainty* uncertainty = nullptr;
   std::vector<std::string> names;  // the box's constants that mu or k use
-  Box whole;
+  SubBox whole;
   std::optional<AgeFunction> k1, k2, mu1, mu2;  // derivatives in a (all or none)
   int age_cells = 0;                            // uniform cells before the breakpoints
   std::vector<double> edges;                    // age cells
@@ -33,7 +33,7 @@ struct Setup {
   EquilibriumEnclosureOptions options;
 };
 
-ConstantIntervals constants_of(const Setup& s, const Box& box) {
+ConstantIntervals constants_of(const Setup& s, const SubBox& box) {
   ConstantIntervals c;
   for (std::size_t i = 0; i < s.names.size(); ++i) c[s.names[i]] = box[i];
   return c;
@@ -69,7 +69,7 @@ Interval taylor_integral(const TaylorWeights& w, const Interval& f, const Interv
 }
 
 // One age cell [a, b] on one sub-box: everything that does not depend on D.
-struct Cell {
+struct AgeCell {
   double a = 0, m = 0, b = 0;
   bool taylor = false;
   TaylorWeights weights;
@@ -87,7 +87,7 @@ Interval mortality_integral(const Setup& s, double from, double to, const Consta
 }
 
 // Fills the Taylor part of `cell`; false when some value is unbounded there.
-bool fill_taylor(const Setup& s, const ConstantIntervals& c, const Interval& M_a, Cell& cell,
+bool fill_taylor(const Setup& s, const ConstantIntervals& c, const Interval& M_a, AgeCell& cell,
                  Interval& M_b) {
   if (!s.k1) return false;
   const Interval at_m = point(cell.m), on = {cell.a, cell.b};
@@ -106,13 +106,13 @@ bool fill_taylor(const Setup& s, const ConstantIntervals& c, const Interval& M_a
   return true;
 }
 
-std::vector<Cell> cells_on(const Setup& s, const Box& box, bool with_derivatives) {
+std::vector<AgeCell> cells_on(const Setup& s, const SubBox& box, bool with_derivatives) {
   const ConstantIntervals c = constants_of(s, box);
-  std::vector<Cell> cells;
+  std::vector<AgeCell> cells;
   Interval M_a = point(0);
   std::vector<Interval> M_theta_a(with_derivatives ? s.names.size() : 0, point(0));
   for (std::size_t i = 0; i + 1 < s.edges.size(); ++i) {
-    Cell cell;
+    AgeCell cell;
     cell.a = s.edges[i], cell.b = s.edges[i + 1], cell.m = 0.5 * (cell.a + cell.b);
     const Interval on = {cell.a, cell.b};
     cell.k_c = enclose_with(s.model->birth_kernel, on, c);
@@ -138,11 +138,11 @@ std::vector<Cell> cells_on(const Setup& s, const Box& box, bool with_derivatives
 // F(D, box) from the cells (entire() when some value is unbounded), and
 // with `slopes` the Riemann enclosures of dF/dtheta_i over the box,
 //   dF/dtheta_i = int (dk/dtheta_i - k dM/dtheta_i) exp(-D a - M) da.
-Interval lotka_sharpe_enclosure(const std::vector<Cell>& cells, double dilution,
+Interval lotka_sharpe_enclosure(const std::vector<AgeCell>& cells, double dilution,
                                 std::vector<Interval>* slopes = nullptr) {
   const Interval D = point(dilution);
   Interval sum = point(0);
-  for (const Cell& c : cells) {
+  for (const AgeCell& c : cells) {
     const Interval decay_c = exp(-(D * Interval{c.a, c.b} + c.M_c));
     const Interval h = point(c.b) - point(c.a);
     if (slopes)
@@ -164,8 +164,8 @@ Interval lotka_sharpe_enclosure(const std::vector<Cell>& cells, double dilution,
 
 // The cells of a sub-box: on the whole sub-box (with the slopes) and at its centre.
 struct BoxCells {
-  std::vector<Cell> whole, centre;
-  Box offsets;  // B_i - centre_i
+  std::vector<AgeCell> whole, centre;
+  SubBox offsets;  // B_i - centre_i
 };
 
 // F(D, B) as the intersection of the direct enclosure and the mean-value form
@@ -259,27 +259,27 @@ double plant_dilution(const Setup& s, const Constants& values) {
   return d;
 }
 
-struct Sample {
+struct PlantDilution {
   double dilution = 0;
   Constants at;
 };
 
 struct Node {
-  Box box;
+  SubBox box;
   double bound = 0;
   bool proven = false;
   int split = -1;  // the constant to split next
 };
 
-std::vector<double> centre(const Box& box) {
+std::vector<double> centre(const SubBox& box) {
   std::vector<double> x;
   for (const Interval& i : box) x.push_back(0.5 * (i.lo + i.hi));
   return x;
 }
 
-BoxCells box_cells(const Setup& s, const Box& box) {
+BoxCells box_cells(const Setup& s, const SubBox& box) {
   BoxCells cells;
-  Box centre_box;
+  SubBox centre_box;
   for (const Interval& b : box) {
     const double c = 0.5 * (b.lo + b.hi);
     centre_box.push_back(point(c));
@@ -292,7 +292,7 @@ BoxCells box_cells(const Setup& s, const Box& box) {
 
 // The constant to split: the largest share |dF/dtheta_i| (B_i - c_i) of the
 // mean-value form's width at D (-1: no constant has width).
-int split_dimension(const BoxCells& cells, const Box& box, double dilution) {
+int split_dimension(const BoxCells& cells, const SubBox& box, double dilution) {
   std::vector<Interval> slopes(box.size(), point(0));
   lotka_sharpe_enclosure(cells.whole, dilution, &slopes);
   int best = -1;
@@ -310,14 +310,14 @@ int split_dimension(const BoxCells& cells, const Box& box, double dilution) {
 
 struct EndResult {
   double bound = 0;
-  Sample best;
+  PlantDilution best;
   int boxes = 0;
   bool within = false;
 };
 
 class EndSearch {
  public:
-  EndSearch(const Setup& s, bool upper, Sample best) : s_(s), upper_(upper), best_(best) {}
+  EndSearch(const Setup& s, bool upper, PlantDilution best) : s_(s), upper_(upper), best_(best) {}
 
   EndResult run() {
     push(s_.whole);
@@ -327,7 +327,7 @@ class EndSearch {
       if (top.proven && std::abs(top.bound - best_.dilution) <= tol) return result(true);
       const int dim = top.split;
       if (boxes_ >= s_.options.max_boxes || dim < 0) break;
-      Box left = top.box, right = top.box;
+      SubBox left = top.box, right = top.box;
       const double mid = 0.5 * (top.box[dim].lo + top.box[dim].hi);
       left[dim].hi = mid, right[dim].lo = mid;
       queue_.pop();
@@ -343,7 +343,7 @@ class EndSearch {
   }
 
  private:
-  void push(const Box& box) {
+  void push(const SubBox& box) {
     ++boxes_;
     const Constants at = values_at(s_, centre(box));
     const double d = plant_dilution(s_, at);
@@ -371,7 +371,7 @@ class EndSearch {
 
   const Setup& s_;
   bool upper_;
-  Sample best_;
+  PlantDilution best_;
   int boxes_ = 0;
   std::priority_queue<Node, std::vector<Node>, Outer> queue_{Outer{upper_}};
 };
@@ -465,7 +465,7 @@ void validate_options(const EquilibriumEnclosureOptions& o) {
 // Doubles the age cells (at most 6 times) until the nominal plant's D* is
 // enclosed within tolerance / 4: the quadrature's share of the width.
 void refine_cells(Setup& s, const Constants& nominal, double dilution) {
-  Box point_box;
+  SubBox point_box;
   for (const std::string& name : s.names) point_box.push_back(point(nominal.at(name)));
   const double step = s.options.tolerance / 8;
   for (int round = 0; round < 6; ++round) {
@@ -487,7 +487,7 @@ EquilibriumEnclosure enclose_equilibrium(const AgeModel& model, const Uncertaint
   require_a1(s, box_intervals(u));
   Constants nominal;
   for (const std::string& name : s.names) nominal[name] = model.constants.at(name);
-  Sample low{plant_dilution(s, nominal), nominal}, high = low;
+  PlantDilution low{plant_dilution(s, nominal), nominal}, high = low;
   refine_cells(s, nominal, low.dilution);
   for (const Constants& v : box_vertices(u)) {
     const double d = plant_dilution(s, v);

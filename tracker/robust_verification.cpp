@@ -18,13 +18,13 @@ double total_duration(const std::optional<std::vector<std::pair<double, double>>
   return total;
 }
 
-PlantRun run_plant(const Scenario& scenario, const Uncertainty& u, const Constants& at) {
+BoxPlantRun run_box_plant(const Scenario& scenario, const Uncertainty& u, const Constants& at) {
   Scenario plant = scenario;
   plant.uncertainty.reset();
   plant.plant_model = model_at(scenario.simulated_model(), at);
   try {
     const VerificationResult r = verify_tracking(plant);
-    PlantRun run;
+    BoxPlantRun run;
     run.at = at;
     run.final_error = r.run.log_error.empty() ? 0.0 : std::abs(r.run.log_error.back());
     run.settling_time = r.metrics.settling_time;
@@ -63,10 +63,10 @@ RobustVerification verify_over_box(const Scenario& scenario, const Uncertainty& 
   out.plants = static_cast<int>(plants.size());
   out.each.resize(plants.size());
   for_each_index(out.plants, thread_count(sample.threads, out.plants),
-                 [&](int i) { out.each[i] = run_plant(scenario, u, plants[i]); });
+                 [&](int i) { out.each[i] = run_box_plant(scenario, u, plants[i]); });
   out.harvest_lo = out.harvest_hi = out.each.front().harvest;
   out.worst_final_at = out.each.front().at;
-  for (const PlantRun& p : out.each) {
+  for (const BoxPlantRun& p : out.each) {
     out.in_class += p.in_class ? 1 : 0;
     if (p.final_error > out.worst_final_error)
       out.worst_final_error = p.final_error, out.worst_final_at = p.at;

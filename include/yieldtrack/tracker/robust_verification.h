@@ -22,7 +22,7 @@
 
 namespace yieldtrack {
 
-struct PlantRun {
+struct BoxPlantRun {
   Constants at;                         // theta
   double final_error = 0;               // |ln(y/y_ref)| at the end of the run
   std::optional<double> settling_time;  // none: it never settles
@@ -40,7 +40,7 @@ struct RobustVerification {
   int never_settled = 0;
   double worst_time_outside_capacity = 0;
   double harvest_lo = 0, harvest_hi = 0;
-  std::vector<PlantRun> each;  // in the order of box_plants()
+  std::vector<BoxPlantRun> each;  // in the order of box_plants()
   std::string message;
 };
 
