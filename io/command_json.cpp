@@ -24,14 +24,50 @@ Json verification_output_json(const VerificationResult& result, const Scenario& 
   return json;
 }
 
-Json certify_output_json(const ScenarioCertificate& result, const std::string& source,
-                         bool series) {
+Json robust_certificate_json(const RobustCertificate& robust) {
+  Json each = Json::array();
+  for (const PlantCertificate& p : robust.each)
+    each.push_back({{"at", p.at}, {"valid", p.valid}, {"rate", p.rate}});
+  return {{"plants", robust.plants},
+          {"certified", robust.certified},
+          {"worst_rate", robust.worst_rate},
+          {"worst_at", robust.worst_at},
+          {"proven", robust.proven},
+          {"message", robust.message},
+          {"each", each}};
+}
+
+Json robust_verification_json(const RobustVerification& robust) {
+  Json each = Json::array();
+  for (const BoxPlantRun& p : robust.each)
+    each.push_back({{"at", p.at},
+                    {"final_error", p.final_error},
+                    {"settling_time", p.settling_time ? Json(*p.settling_time) : Json(nullptr)},
+                    {"time_outside_capacity", p.time_outside_capacity},
+                    {"harvest", p.harvest},
+                    {"in_class", p.in_class}});
+  return {{"plants", robust.plants},
+          {"in_class", robust.in_class},
+          {"worst_final_error", robust.worst_final_error},
+          {"worst_final_at", robust.worst_final_at},
+          {"worst_settling_time",
+           robust.worst_settling_time ? Json(*robust.worst_settling_time) : Json(nullptr)},
+          {"never_settled", robust.never_settled},
+          {"worst_time_outside_capacity", robust.worst_time_outside_capacity},
+          {"harvest", {robust.harvest_lo, robust.harvest_hi}},
+          {"message", robust.message},
+          {"each", each}};
+}
+
+Json certify_output_json(const ScenarioCertificate& result, const std::string& source, bool series,
+                         const RobustCertificate* robust) {
   Json json;
   json["certificate"] = certificate_to_json(result.certificate);
   json["scenario"] = source;
   json["validity"] = validity_to_json(result.validity);
   json["warnings"] = result.warnings;
   if (result.lyapunov) json["lyapunov_check"] = lyapunov_check_to_json(*result.lyapunov, series);
+  if (robust) json["robust"] = robust_certificate_json(*robust);
   return json;
 }
 

@@ -174,6 +174,10 @@ ValidityReport scenario_validity(const Scenario& s, double planning_dilution) {
 
 VerificationResult verify_tracking(const Scenario& s, const VerificationOptions& options) {
   if (!s.reference) throw InputError("reference", "", "is required");
+  if (s.uncertainty)
+    throw InputError(s.uncertainty->path, box_text(*s.uncertainty),
+                     "verify_tracking runs the one plant of the scenario; verify_over_box runs the "
+                     "plants of a box (as yieldtrack verify-tracking does)");
   validate_controller(s.controller);
   validate_closed_loop(s.simulation);
   VerificationResult result;

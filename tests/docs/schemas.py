@@ -41,6 +41,10 @@ EXAMPLES = [
     ("examples/paper/*.json", "scenario"),
     ("examples/loop/*.json", "scenario"),
     ("examples/planner/*.json", "plan"),
+    ("examples/design_loop/plan*.json", "plan"),
+    ("examples/design_loop/certify*.json", "scenario"),
+    ("examples/design_loop/verify*.json", "scenario"),
+    ("examples/design_loop/pipeline*.json", "pipeline"),
     ("examples/pipeline/*.json", "pipeline"),
     ("examples/sweep/*_reference.json", "reference"),
     ("examples/sweep/*.json", "sweep"),
@@ -58,6 +62,15 @@ class Checker:
         self.mirror = os.path.join(work, "source")
         for folder in ("examples", os.path.join("tests", "docs", "schema_cases")):
             shutil.copytree(os.path.join(self.root, folder), os.path.join(self.mirror, folder))
+        # The design loop's examples read what fit and plan-reference write
+        # (examples/design_loop/README.md): written into the copy as the loop does.
+        loop = os.path.join(self.mirror, "examples", "design_loop")
+        for command in (["fit", os.path.join(self.mirror, "examples", "fit", "fit.json"),
+                         "--output", os.path.join(loop, "fit_result.json"),
+                         "--model-out", os.path.join(loop, "fitted_model.json")],
+                        ["plan-reference", os.path.join(loop, "plan_startup.json"),
+                         "--output", os.path.join(loop, "startup.json")]):
+            subprocess.run([self.cli] + command, check=True, capture_output=True, timeout=TIMEOUT)
         self.schema_dir = os.path.join(root, "docs", "schema")
         self.failures = []
         self.schemas = {}

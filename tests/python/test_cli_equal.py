@@ -1,6 +1,8 @@
 """Every function gives the document the command-line program writes for the same input:
 the same keys and the same numbers to the last digit written."""
 
+import json
+
 import yieldtrack as yt
 
 from conftest import cli_json, without_timing
@@ -64,6 +66,20 @@ def test_certify_equals_cli(workdir):
     assert result.certificate.rate == cli["certificate"]["rate"]
 
 
+def test_certify_over_a_box_equals_cli(workdir):
+    scenario = json.load(open("examples/paper/certify_transition.json"))
+    scenario["uncertainty"] = {"constants": {"mu": [0.09, 0.11]}}
+    with open("examples/paper/certify_box.json", "w") as f:
+        json.dump(scenario, f)
+    cli = cli_json("certify", "examples/paper/certify_box.json", "--samples", "3", "--output",
+                   "c.json", output="c.json")
+    result = yt.certify("examples/paper/certify_box.json", samples=3)
+    assert result.to_dict() == cli
+    robust = cli["robust"]
+    assert robust["plants"] == 5 and not robust["proven"]
+    assert robust["worst_rate"] == min(p["rate"] for p in robust["each"])
+
+
 def test_tune_equals_cli(workdir):
     scenario = "examples/paper/certify_transition.json"
     cli = cli_json("tune", scenario, "--max-evaluations", "21", "--quiet", "--output", "t.json",
@@ -82,6 +98,19 @@ def test_plan_equals_plan_reference(workdir):
     assert without_timing(result.to_dict()) == without_timing(cli)
     t = result.samples.t
     assert list(result.reference.value(t)) == result.samples.y
+
+
+def test_robust_plan_equals_plan_reference(workdir):
+    plan = "examples/planner/startup_robust.json"
+    cli = cli_json("plan-reference", plan, "--samples", "51", "--output", "ref.json",
+                   output="ref.json")
+    result = yt.plan(plan, samples=51)
+    assert without_timing(result.to_dict()) == without_timing(cli)
+    report = result.to_dict()["report"]
+    assert report["uncertainty"]["constants"] == {"k0": [2.9, 3.1], "m1": [0.45, 0.55]}
+    lo, hi = report["equilibrium_interval"]
+    assert lo < hi
+    assert report["robust"].startswith("robust class Y proven for the box k0")
 
 
 def test_pipeline_equals_cli(workdir):
