@@ -1,6 +1,6 @@
 // The whole design loop in one call (`yieldtrack pipeline`):
 //   1. plan a yield reference with Ipopt (planner/planner.h);
-//   2. check it against the validity class Y (ValidYref) by dense sampling;
+//   2. check it against the validity class Y (ValidYref; model/validity.h);
 //   3. simulate the closed loop (D_FF)-(D_CL) on the Galerkin model (section 6,
 //      lambda_dot) and on the exact plant (characteristics / delay model, IDE_psi);
 //   4. certify it: L(y_ref) of Theorem 1 (def_L(yref)) and which term binds,
