@@ -262,11 +262,12 @@ if(YIELDTRACK_BUILD_TESTS)
   set(test_library_identify yieldtrack_identify)
   set(test_library_io yieldtrack_io)
   set(test_library_report yieldtrack_report)
+  set(test_library_workflow yieldtrack_workflow)
   set(test_library_cli yieldtrack)
   set(test_library_study yieldtrack_study)
   set(test_library_concurrency yieldtrack_report)  # thread-safety tests, also under TSan
   set(test_filter_cli "-SweepMpi.*")  # registered below, with their own properties
-  foreach(folder expr model tracker planner identify io report study cli concurrency)
+  foreach(folder expr model tracker planner identify io report workflow study cli concurrency)
     file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${folder}/*.cpp)
     if(test_sources)
       add_executable(test_${folder} ${test_sources})
