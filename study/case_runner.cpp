@@ -34,6 +34,7 @@ void add_tracking_metrics(const VerificationResult& r, Json& metrics) {
   metrics["integral_squared_log_error"] = number_or_null(r.metrics.integral_squared_log_error);
   metrics["saturation_fraction"] = number_or_null(r.metrics.saturation_fraction);
   metrics["decay_rate"] = optional_number(r.metrics.decay_rate);
+  metrics["equilibrium_dilution"] = number_or_null(r.plant_dilution);  // D* of the case's plant
 }
 
 // The certificate of a verified case: the run's validity report and sharp
@@ -202,7 +203,7 @@ std::vector<std::string> metric_names(const SweepSpec& spec) {
   if (spec.pipeline) names = {"plan.ok", "plan.objective", "plan.margin", "plan.duration"};
   for (const char* name :
        {"converged", "settling_time_1_percent", "max_abs_log_error", "final_abs_log_error",
-        "integral_squared_log_error", "saturation_fraction", "decay_rate"})
+        "integral_squared_log_error", "saturation_fraction", "decay_rate", "equilibrium_dilution"})
     names.emplace_back(name);
   if (spec.certify)
     for (const char* name : {"certificate.valid", "certificate.rate", "certificate.binding"})

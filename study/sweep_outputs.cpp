@@ -96,6 +96,16 @@ std::string number_text(const Json& value) {
   return out.str();
 }
 
+// How many cases have a VALID certificate, of all cases (certified studies).
+long certified_cases(const std::vector<CaseResult>& cases) {
+  long n = 0;
+  for (const CaseResult& c : cases) {
+    const auto it = c.metrics.find("certificate.valid");
+    n += it != c.metrics.end() && it->is_boolean() && it->get<bool>();
+  }
+  return n;
+}
+
 }  // namespace
 
 std::string cases_csv(const SweepSpec& spec, const std::vector<CaseResult>& cases) {
@@ -124,15 +134,18 @@ std::string cases_csv(const SweepSpec& spec, const std::vector<CaseResult>& case
 Json sweep_summary_json(const SweepSpec& spec, const std::vector<CaseResult>& cases) {
   Json by_status = Json::object();
   for (const CaseResult& c : cases) by_status[c.status] = by_status.value(c.status, 0) + 1;
+
   Json parameters = Json::array();
   for (const Parameter& p : spec.vary) parameters.push_back(p.path);
   Json metrics = Json::object();
   for (const std::string& m : metric_names(spec)) metrics[m] = metric_summary(spec, cases, m);
-  return {{"cases", cases.size()},
-          {"design", design_name(spec.design)},
-          {"parameters", parameters},
-          {"by_status", by_status},
-          {"metrics", metrics}};
+  Json summary = {{"cases", cases.size()},
+                  {"design", design_name(spec.design)},
+                  {"parameters", parameters},
+                  {"by_status", by_status},
+                  {"metrics", metrics}};
+  if (spec.certify && !spec.fit) summary["certified"] = certified_cases(cases);
+  return summary;
 }
 
 std::string sweep_summary_markdown(const SweepSpec& spec, const std::vector<CaseResult>& cases,
@@ -142,7 +155,11 @@ std::string sweep_summary_markdown(const SweepSpec& spec, const std::vector<Case
   md << "# Sweep summary\n\n"
      << cases.size() << " cases, design " << design_name(spec.design) << ", parameters:";
   for (const Parameter& p : spec.vary) md << " `" << p.path << "`";
-  md << ".\n\n| status | cases |\n|---|---|\n";
+  md << ".";
+  if (summary.contains("certified"))
+    md << " Certified (certificate VALID) in " << summary["certified"].get<long>() << " of "
+       << cases.size() << " cases.";
+  md << "\n\n| status | cases |\n|---|---|\n";
   for (const auto& [status, count] : summary["by_status"].items())
     md << "| " << status << " | " << count.get<long>() << " |\n";
   md << "\n| metric | count | min | 5 % | median | 95 % | max | worst case |\n"

@@ -10,6 +10,7 @@
 #include <map>
 
 #include "tests/study/sweep_fixtures.h"
+#include <yieldtrack/io/json_util.h>
 #include <yieldtrack/io/scenario_json.h>
 #include <yieldtrack/study/case_runner.h>
 #include <yieldtrack/study/design.h>
@@ -154,13 +155,19 @@ TEST(Sweep, ReferenceSweepChecksAndCertifiesEachCaseOnItsOwnReference) {
   testing::ScratchDir dir("sweep_reference");
   const SweepSummary summary = run_collecting(spec, dir.path, metrics);
   ASSERT_EQ(summary.by_status.at("ok"), 4);
+  long valid = 0;
   for (long index = 0; index < 4; ++index) {
     const Scenario scenario = io::parse_scenario(case_json(spec, case_values(spec, index)), ".");
     const ScenarioCertificate direct = certify_scenario(scenario);
+    valid += direct.certificate.valid;
+    // D* of the case's plant: the paper model is calibrated to D* = 1
+    EXPECT_NEAR(metrics.at(index)["equilibrium_dilution"].get<double>(), 1.0, 1e-9);
     EXPECT_DOUBLE_EQ(metrics.at(index)["certificate.rate"].get<double>(), direct.certificate.rate)
         << "case " << index;
     EXPECT_EQ(metrics.at(index)["certificate.binding"], direct.certificate.binding);
   }
+  // summary.json counts the cases whose certificate is VALID
+  EXPECT_EQ(io::read_json_file(dir.path / "summary.json").at("certified").get<long>(), valid);
   // the reference binds the rate here: the two durations give different rates
   EXPECT_NE(metrics.at(0)["certificate.rate"], metrics.at(2)["certificate.rate"]);
 }
