@@ -294,6 +294,12 @@ if(YIELDTRACK_BUILD_TESTS)
   target_link_libraries(test_cli PRIVATE SQLite::SQLite3)
   # The formula tests compute reference values with MPFR.
   target_link_libraries(test_expr PRIVATE PkgConfig::MPFR)
+  # GCC 12 at -O1 with the sanitizers reports a variable of libstdc++'s <regex>
+  # automaton as maybe uninitialized (the formula corpus's regular expressions);
+  # the report is inside libstdc++, not in this code.
+  if(YIELDTRACK_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(test_expr PRIVATE -Wno-maybe-uninitialized)
+  endif()
   # The report tests decode the PNG that rsvg-convert renders, with zlib.
   find_package(ZLIB)
   if(ZLIB_FOUND)
