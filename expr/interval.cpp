@@ -10,6 +10,7 @@
 #include <limits>
 #include <optional>
 
+#include "expr/mpfr_caches.h"
 #include <yieldtrack/expr/interval.h>
 
 namespace yieldtrack {
@@ -118,6 +119,7 @@ Interval corners(const Interval& x, const Interval& y, Interval (*at)(double, do
 using MpfrUnary = int (*)(mpfr_ptr, mpfr_srcptr, mpfr_rnd_t);
 
 double directed(MpfrUnary f, double x, mpfr_rnd_t direction) {
+  expr_detail::free_mpfr_caches_at_thread_exit();
   MPFR_DECL_INIT(argument, 53);
   MPFR_DECL_INIT(result, 53);
   mpfr_set_d(argument, x, MPFR_RNDN);  // exact
@@ -140,6 +142,7 @@ Interval decreasing(MpfrUnary f, const Interval& x) {
 
 // pi rounded up.
 double pi_up() {
+  expr_detail::free_mpfr_caches_at_thread_exit();
   MPFR_DECL_INIT(pi, 53);
   mpfr_const_pi(pi, MPFR_RNDU);
   return mpfr_get_d(pi, MPFR_RNDU);
@@ -151,6 +154,7 @@ double pi_up() {
 // such a point (and for infinite ends); |x| < 2^1024 keeps more than 150 fraction bits of x / pi.
 bool may_contain(const Interval& x, double phase, double period) {
   if (!std::isfinite(x.lo) || !std::isfinite(x.hi)) return true;
+  expr_detail::free_mpfr_caches_at_thread_exit();
   MPFR_DECL_INIT(pi_down, kReductionBits);
   MPFR_DECL_INIT(pi_up, kReductionBits);
   mpfr_const_pi(pi_down, MPFR_RNDD);
@@ -179,6 +183,7 @@ Interval periodic(MpfrUnary f, const Interval& x, double max_phase, double min_p
 
 // a^n, n an integer, rounded down and up by MPFR (exact when a^n is a double).
 Interval point_power(double a, long n) {
+  expr_detail::free_mpfr_caches_at_thread_exit();
   MPFR_DECL_INIT(base, 53);
   MPFR_DECL_INIT(result, 53);
   mpfr_set_d(base, a, MPFR_RNDN);

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <numbers>
 
+#include "expr/mpfr_caches.h"
 #include <yieldtrack/expr/parser.h>
 
 namespace yieldtrack {
@@ -59,6 +60,7 @@ const FunctionName* find_function(const std::string& name) {
 
 // The decimal number `text` rounded down and up to doubles (a point when exact).
 Interval decimal_enclosure(const std::string& text) {
+  expr_detail::free_mpfr_caches_at_thread_exit();
   MPFR_DECL_INIT(value, 53);
   mpfr_strtofr(value, text.c_str(), nullptr, 10, MPFR_RNDD);
   const double lo = mpfr_get_d(value, MPFR_RNDD);
@@ -240,6 +242,7 @@ class Parser {
     if (word == "pi") {
       n.op = Operation::kNumber;
       n.value = std::numbers::pi;
+      expr_detail::free_mpfr_caches_at_thread_exit();
       MPFR_DECL_INIT(pi, 53);
       mpfr_const_pi(pi, MPFR_RNDD);
       const double lo = mpfr_get_d(pi, MPFR_RNDD);
