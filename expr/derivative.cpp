@@ -27,14 +27,7 @@ class DerivativeBuilder {
     n.enclosure = Interval::point(v);
     return push(n);
   }
-  int node(Operation op, int a, int b = -1, int c = -1) {
-    ExpressionNode n;
-    n.op = op;
-    n.arg[0] = a;
-    n.arg[1] = b;
-    n.arg[2] = c;
-    return push(n);
-  }
+  int node(Operation op, int a, int b = -1, int c = -1) { return append_node(nodes_, op, a, b, c); }
   bool is_number(int i, double v) const {
     return i >= 0 && nodes_[i].op == Operation::kNumber && nodes_[i].enclosure.is_point() &&
            nodes_[i].value == v;
@@ -64,10 +57,7 @@ class DerivativeBuilder {
   const ExpressionNode& at(int i) const { return nodes_[i]; }
 
  private:
-  int push(const ExpressionNode& n) {
-    nodes_.push_back(n);
-    return static_cast<int>(nodes_.size()) - 1;
-  }
+  int push(const ExpressionNode& n) { return append_node(nodes_, n); }
   std::vector<ExpressionNode> nodes_;
 };
 

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <numbers>
 
+#include "expr/expression_data.h"
 #include "expr/mpfr_caches.h"
 #include <yieldtrack/expr/parser.h>
 
@@ -315,18 +316,8 @@ class Parser {
   }
 
   // --- nodes ---
-  int push(const ExpressionNode& n) {
-    nodes_.push_back(n);
-    return static_cast<int>(nodes_.size()) - 1;
-  }
-  int node(Operation op, int a, int b = -1, int c = -1) {
-    ExpressionNode n;
-    n.op = op;
-    n.arg[0] = a;
-    n.arg[1] = b;
-    n.arg[2] = c;
-    return push(n);
-  }
+  int push(const ExpressionNode& n) { return append_node(nodes_, n); }
+  int node(Operation op, int a, int b = -1, int c = -1) { return append_node(nodes_, op, a, b, c); }
 
   const std::string& text_;
   const std::string& variable_;
