@@ -333,7 +333,7 @@ if(YIELDTRACK_BUILD_BENCH)
       YIELDTRACK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   endforeach()
   # The benchmarks that run the program (and, for bench_process, the floor).
-  foreach(bench_name bench_model bench_process bench_sweep)
+  foreach(bench_name bench_fit bench_model bench_process bench_sweep)
     add_dependencies(${bench_name} yieldtrack_cli)
     target_compile_definitions(${bench_name} PRIVATE
       YIELDTRACK_CLI="$<TARGET_FILE:yieldtrack_cli>"
