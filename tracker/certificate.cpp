@@ -9,7 +9,6 @@
 #include <stdexcept>
 
 #include <yieldtrack/model/assumptions.h>
-#include <yieldtrack/model/b3_enclosure.h>
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/tracker/certificate.h>
 
@@ -448,28 +447,11 @@ CertificateReference certificate_reference(const ValidityReport& validity) {
 
 namespace {
 
-// The weighted B3 integral at sigma (its best lambda) and the proven bound of
-// its quadrature error (model/b3_enclosure.h), the enclosure asked to be half
-// as wide as the distance to 1.
-struct B3Margin {
-  double lambda = 0, value = 0, error_bound = 0;
-  int cells = 0;
-  bool holds() const { return value + error_bound < 1; }
-};
-
-B3Margin b3_margin(const CertificateModel& model, double sigma) {
-  B3Margin margin;
-  if (!model.equilibrium) return margin;
-  const B3Minimum b3 = minimise_b3(*model.equilibrium, sigma);
-  margin.lambda = b3.lambda;
-  margin.value = b3.value;
-  if (!(b3.value < 1)) return margin;
-  B3EnclosureOptions options;
-  options.width = 0.5 * (1 - b3.value);
-  const B3Enclosure enclosure = enclose_b3_integral(*model.equilibrium, sigma, b3.lambda, options);
-  margin.error_bound = enclosure.error_bound(b3.value);
-  margin.cells = enclosure.cells;
-  return margin;
+B3Margin margin_at(const CertificateModel& model, double sigma) {
+  if (!model.equilibrium) return {};
+  if (model.b3_margins && &model.b3_margins->equilibrium() == model.equilibrium)
+    return model.b3_margins->at(sigma);
+  return b3_margin(*model.equilibrium, sigma);
 }
 
 }  // namespace
@@ -529,14 +511,14 @@ Certificate compute_certificate(const CertificateModel& model,
   // The weighted B3 integral plus the proven bound of its quadrature error
   // must stay below 1 at sigma: when it does not, a free sigma is chosen again
   // below a lower cap.
-  B3Margin margin = b3_margin(model, y[0]);
+  B3Margin margin = margin_at(model, y[0]);
   for (double cap : {0.999, 0.99, 0.9, 0.5}) {
     if (margin.holds() || options.sigma || !model.equilibrium) break;
     CertificateModel capped = model;
     capped.sigma_max = cap * model.sigma_max;
     c.tradeoff.clear();
     y = choose_parameters(c, capped, options);
-    margin = b3_margin(model, y[0]);
+    margin = margin_at(model, y[0]);
   }
   check_parameters(c, y, model.sigma_max, options);
   c.parameters.sigma = y[0];

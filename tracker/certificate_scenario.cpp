@@ -54,9 +54,10 @@ ScenarioCertificate certify_scenario(const Scenario& scenario,
   // A reference outside Y makes the certificate NOT VALID (its reasons), not an input error.
   require_standing_assumptions(checks, scenario_fields(scenario), true);
   out.validity = *checks.b2;
-  out.certificate =
-      compute_certificate(certificate_model(plant, checks), certificate_reference(out.validity),
-                          scenario.controller.gains, options.certificate);
+  CertificateModel model = certificate_model(plant, checks);
+  model.b3_margins = options.known_b3_margins.get();
+  out.certificate = compute_certificate(model, certificate_reference(out.validity),
+                                        scenario.controller.gains, options.certificate);
   out.certificate.asymptotic_rate =
       options.known_asymptotic_rate
           ? *options.known_asymptotic_rate

@@ -13,6 +13,7 @@ ScenarioAnalysis analyse_scenario(const Scenario& s, bool b3) {
   checks.reference = false;  // B2 is the reference's: checked by each run
   a.with_b3 = std::make_shared<const StandingAssumptions>(
       scenario_assumptions(s, *a.plant->simulated, checks));
+  a.b3_margins = std::make_shared<const B3MarginMemo>(a.plant->simulated);
   return a;
 }
 
@@ -30,6 +31,7 @@ ScenarioCertificate certify_verified(const Scenario& s, const VerificationResult
   options.known_asymptotic_rate = verified.asymptotic_rate;
   options.known_plant_equilibrium = analysis.plant->simulated;
   options.known_assumptions = analysis.with_b3 ? analysis.with_b3 : analysis.plant->assumptions;
+  options.known_b3_margins = analysis.b3_margins;
   return certify_scenario(s, options, &verified.validity);
 }
 

@@ -3,6 +3,7 @@
 // parser shared between threads made them differ by up to 1e-3).
 #include <gtest/gtest.h>
 
+#include "tests/concurrency/formula_model.h"
 #include "tests/concurrency/parallel.h"
 #include <yieldtrack/model/age_model.h>
 #include <yieldtrack/model/equilibrium.h>
@@ -16,20 +17,8 @@ namespace {
 constexpr int kLoopThreads = 8;
 constexpr int kLoopsPerThread = 100;
 
-AgeModel formula_model() {
-  ModelSpec spec;
-  spec.age_max = 2.0;
-  spec.mortality = {"mu*(1 + 0.2*a)", {}, {}, "mortality"};
-  spec.birth_kernel = {"k0*a*(2-a)", {}, {}, "birth_kernel"};
-  spec.output_weight = {"1 + 0.1*a", {}, {}, "output_weight"};
-  spec.constants = {{"mu", 0.1}, {"k0", 2.0}};
-  spec.dilution_min = 0.5;
-  spec.dilution_max = 1.5;
-  return build_model(spec);
-}
-
 struct Shared {
-  AgeModel model = formula_model();
+  AgeModel model = testing::formula_model();
   Equilibrium eq = Equilibrium::compute(model);
   AgeFunction x0 = AgeFunction::formula("exp(-1.1*a)*(1.2 + 0.1*cos(3*a))", {}, "x0");
   CharacteristicsPlant plant{eq, x0, 4.0};

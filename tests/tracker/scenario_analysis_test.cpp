@@ -45,6 +45,8 @@ TEST(ScenarioAnalysis, RunsAndCertificatesOnItEqualThoseComputedFromScratch) {
     EXPECT_EQ(c.valid, direct.valid);
     EXPECT_EQ(c.rate, direct.rate);
     EXPECT_EQ(c.binding, direct.binding);
+    EXPECT_EQ(c.weighted_b3_integral, direct.weighted_b3_integral);  // the memo's margin
+    EXPECT_EQ(c.b3_quadrature_error_bound, direct.b3_quadrature_error_bound);
   }
   // The gains reach the shared analysis's runs: other gains, another run.
   const double y_fast = verify_analysed(s, analysis).run.y[40];

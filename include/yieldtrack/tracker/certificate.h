@@ -39,6 +39,7 @@
 #include <yieldtrack/model/standing_assumptions.h>
 #include <yieldtrack/model/validity.h>
 #include <yieldtrack/tracker/asymptotic_rate.h>
+#include <yieldtrack/tracker/b3_margin.h>
 #include <yieldtrack/tracker/controller.h>
 #include <yieldtrack/tracker/observer_certificate.h>
 
@@ -90,6 +91,9 @@ struct CertificateModel {
   double sigma_max = 0;  // from check_b3
   double lambda_at_sigma_max = 0;
   const Equilibrium* equilibrium = nullptr;  // for lambda(sigma); may be null
+  // Margins of *equilibrium already computed (tracker/b3_margin.h); used only
+  // when it is the memo of that same equilibrium; null: computed.
+  const B3MarginMemo* b3_margins = nullptr;
 };
 CertificateModel certificate_model(const Equilibrium& equilibrium);
 // From checks already made (their b3 required; A3 taken when checked).

@@ -41,6 +41,9 @@ struct ScenarioCertificateOptions {
   // A1, A2, B1 and A3 already checked for that plant, the bounds and x0
   // (PrecomputedPlant::assumptions); null: checked.
   std::shared_ptr<const StandingAssumptions> known_assumptions;
+  // The B3 margins of that plant's equilibrium remembered across certificates
+  // (tracker/b3_margin.h; used when it is the memo of the plant certified); null: computed.
+  std::shared_ptr<const B3MarginMemo> known_b3_margins;
 };
 
 struct ScenarioCertificate {

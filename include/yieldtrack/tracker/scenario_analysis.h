@@ -3,7 +3,8 @@
 // and not on its controller or reference. That is the PrecomputedPlant of
 // verify_tracking (D* of both models, x0 resolved, the plant's free output
 // h(t), the rightmost roots of the spectrum, A1, A2, B1 and A3) and B3 of the
-// simulated model (the certificate's model-only term, model/assumptions.h).
+// simulated model (the certificate's model-only term, model/assumptions.h)
+// with a memo of its B3 margins (one per sigma a certificate chose).
 // A Python Scenario carries one per plant; a sweep's cases share one per plant.
 //
 //   verify_analysed(s, analysis)   = verify_tracking(s) without recomputing it
@@ -30,6 +31,9 @@ struct ScenarioAnalysis {
   // plant->assumptions with B3 of plant->simulated (ScenarioCertificateOptions::known_assumptions);
   // null when built without B3 (then certify_verified checks B3).
   std::shared_ptr<const StandingAssumptions> with_b3;
+  // The certificate's B3 margins of plant->simulated, remembered across the
+  // certificates of this analysis (tracker/b3_margin.h); null without B3.
+  std::shared_ptr<const B3MarginMemo> b3_margins;
 };
 
 // precompute_plant(s) (InputError as verify_tracking for A1, A2, B1, A3) and,
