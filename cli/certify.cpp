@@ -126,6 +126,9 @@ void add_certify_command(CLI::App& app, Action& action) {
                       "with an uncertainty box: interior plants certified beside its vertices "
                       "(default 16)");
   command->add_option("--seed", o->robust.seed, "seed of those plants (default 1)");
+  command->add_option("--proof-boxes", o->robust.proof.max_boxes,
+                      "with an uncertainty box: sub-boxes the proof of the rate over the whole "
+                      "box may use (default 64; 0: sample only, no proof)");
   add_allow_large_run(command, o->allow_large_run);
   command->callback([&action, o] { action = [o] { return run(*o); }; });
 }

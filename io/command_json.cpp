@@ -27,14 +27,29 @@ Json verification_output_json(const VerificationResult& result, const Scenario& 
 Json robust_certificate_json(const RobustCertificate& robust) {
   Json each = Json::array();
   for (const PlantCertificate& p : robust.each)
-    each.push_back({{"at", p.at}, {"valid", p.valid}, {"rate", p.rate}});
-  return {{"plants", robust.plants},
-          {"certified", robust.certified},
-          {"worst_rate", robust.worst_rate},
-          {"worst_at", robust.worst_at},
-          {"proven", robust.proven},
-          {"message", robust.message},
-          {"each", each}};
+    each.push_back(
+        {{"at", p.at}, {"valid", p.valid}, {"rate", p.rate}, {"sigma_max", p.sigma_max}});
+  Json json = {{"plants", robust.plants},
+               {"certified", robust.certified},
+               {"worst_rate", robust.worst_rate},
+               {"worst_at", robust.worst_at},
+               {"proven", robust.proven},
+               {"message", robust.message},
+               {"each", each}};
+  if (robust.proof) json["proof"] = box_rate_proof_json(*robust.proof);
+  return json;
+}
+
+Json box_rate_proof_json(const BoxRateProof& p) {
+  Json json = {{"proven", p.proven},
+               {"rate", p.rate},
+               {"sigma_max_sampled", p.sigma_max_sampled},
+               {"sub_boxes", p.sub_boxes},
+               {"message", p.message}};
+  if (p.equilibrium_dilution.hi > 0)
+    json["equilibrium_interval"] = {p.equilibrium_dilution.lo, p.equilibrium_dilution.hi};
+  if (p.sigma > 0) json["parameters"] = {{"sigma", p.sigma}, {"M", p.M}, {"alpha1", p.alpha1}};
+  return json;
 }
 
 Json robust_verification_json(const RobustVerification& robust) {

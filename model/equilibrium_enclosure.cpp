@@ -507,4 +507,20 @@ EquilibriumEnclosure enclose_equilibrium(const AgeModel& model, const Uncertaint
   return e;
 }
 
+std::optional<Interval> enclose_equilibrium_on(const AgeModel& model, const Uncertainty& box,
+                                               int age_cells) {
+  EquilibriumEnclosureOptions options;
+  options.age_cells = age_cells;
+  validate_options(options);
+  const Setup s = make_setup(model, box, options);
+  Constants centre_values;
+  for (const auto& [name, range] : box.constants) centre_values[name] = 0.5 * (range.lo + range.hi);
+  const double centre_dilution = plant_dilution(s, centre_values);
+  const BoxCells cells = box_cells(s, s.whole);
+  const std::optional<double> hi = box_bound(s, cells, centre_dilution, true);
+  const std::optional<double> lo = box_bound(s, cells, centre_dilution, false);
+  if (!hi || !lo) return std::nullopt;
+  return Interval{*lo, *hi, true};
+}
+
 }  // namespace yieldtrack

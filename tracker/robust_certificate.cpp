@@ -13,6 +13,10 @@ void validate(const BoxSampleOptions& o) {
   if (o.samples < 0 || o.samples > 100000)
     throw InputError("samples", std::to_string(o.samples), "must be an integer in [0, 100000]");
   if (o.threads < 0) throw InputError("threads", std::to_string(o.threads), "must be >= 0");
+  if (o.proof.max_boxes < 0)
+    throw InputError("proof_boxes", std::to_string(o.proof.max_boxes), "must be >= 0");
+  if (o.proof.max_cells < 256 || o.proof.max_cells > (1 << 20))
+    throw InputError("proof_cells", std::to_string(o.proof.max_cells), "must be in [256, 1048576]");
 }
 
 std::vector<Constants> box_plants(const Uncertainty& u, int samples, unsigned seed) {
@@ -40,7 +44,8 @@ PlantCertificate certify_plant(const Scenario& scenario, const Uncertainty& u, c
   one.known_asymptotic_rate.reset();
   try {
     const ScenarioCertificate c = certify_scenario(plant, one);
-    return {at, c.certificate.valid, c.certificate.valid ? c.certificate.rate : 0.0};
+    return {at, c.certificate.valid, c.certificate.valid ? c.certificate.rate : 0.0,
+            c.certificate.terms.internal};
   } catch (const InputError& e) {
     throw InputError(u.path, box_text(u),
                      "the plant at " + plant_text(u, at) + " cannot be certified: " + e.what());
@@ -67,8 +72,19 @@ RobustCertificate certify_over_box(const Scenario& scenario, const Uncertainty& 
   }
   out.message = "certified for " + std::to_string(out.certified) + " of " +
                 std::to_string(out.plants) + " plants; worst L = " + format_number(out.worst_rate) +
-                " at " + plant_text(u, out.worst_at) + "; certified on " +
-                std::to_string(out.plants) + " sampled plants, not proven for the box";
+                " at " + plant_text(u, out.worst_at) + "; ";
+  if (robust.proof.max_boxes > 0) {
+    std::vector<double> sigma_max;
+    for (const PlantCertificate& p : out.each) sigma_max.push_back(p.sigma_max);
+    out.proof = prove_rate_over_box(scenario, u, sigma_max, out.certified == out.plants,
+                                    options.certificate, robust.proof);
+    out.proven = out.proof->proven;
+  }
+  if (out.proven)
+    out.message += out.proof->message;
+  else
+    out.message += "certified on " + std::to_string(out.plants) + " sampled plants, " +
+                   (out.proof ? out.proof->message : "not proven for the box (proof not tried)");
   return out;
 }
 

@@ -76,7 +76,8 @@ def test_certify_over_a_box_equals_cli(workdir):
     result = yt.certify("examples/paper/certify_box.json", samples=3)
     assert result.to_dict() == cli
     robust = cli["robust"]
-    assert robust["plants"] == 5 and not robust["proven"]
+    assert robust["plants"] == 5 and robust["proven"]  # the rate proven for the whole box
+    assert 0 < robust["proof"]["rate"] <= robust["worst_rate"]
     assert robust["worst_rate"] == min(p["rate"] for p in robust["each"])
 
 

@@ -163,9 +163,9 @@ TEST(CertificateTheorem, B3MarginIsProven) {
   EXPECT_GT(c.b3_enclosure_cells, 0);
   EXPECT_GT(c.b3_quadrature_error_bound, 0.0);
   EXPECT_LT(c.weighted_b3_integral + c.b3_quadrature_error_bound, 1.0);
-  EXPECT_LE(std::abs(b3_by_simpson(c.parameters.lambda, c.parameters.sigma) -
-                     c.weighted_b3_integral),
-            c.b3_quadrature_error_bound);
+  EXPECT_LE(
+      std::abs(b3_by_simpson(c.parameters.lambda, c.parameters.sigma) - c.weighted_b3_integral),
+      c.b3_quadrature_error_bound);
   CertificateOptions options;
   options.sigma = c.terms.internal - 1e-7;
   const Certificate near = transition_certificate(options);

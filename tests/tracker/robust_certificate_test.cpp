@@ -6,7 +6,7 @@
 
 #include <memory>
 
-#include "paper_example.h"
+#include "tests/tracker/paper_box.h"
 #include <yieldtrack/model/references.h>
 #include <yieldtrack/tracker/robust_certificate.h>
 
@@ -15,25 +15,15 @@ namespace {
 
 // The paper's system without calibration (k0 = 2.0004, D* near 1), the
 // paper's start-up 1 -> 3 in 5 time units.
-Scenario startup_scenario() {
-  Scenario s;
-  s.model = testing::paper_model(0.1, false);
-  s.reference = std::make_shared<PolynomialTransitionReference>(1.0, 3.0, 5.0);
-  return s;
-}
-
-Uncertainty box() {
-  Uncertainty u;
-  u.constants = {{"k0", {1.95, 2.05}}, {"mu", {0.08, 0.12}}};
-  return u;
-}
 
 TEST(RobustCertificate, WorstRateIsTheLeastRateOfTheSampledPlants) {
-  const Scenario scenario = startup_scenario();
+  const Scenario scenario = testing::paper_startup_scenario();
   BoxSampleOptions options;
   options.samples = 6, options.threads = 2;
-  const RobustCertificate robust = certify_over_box(scenario, box(), {}, options);
-  const std::vector<Constants> plants = box_plants(box(), 6, options.seed);
+  options.proof.max_boxes = 0;  // the sample alone (the proof: box_certificate_test.cpp)
+  const RobustCertificate robust =
+      certify_over_box(scenario, testing::paper_k0_mu_box(), {}, options);
+  const std::vector<Constants> plants = box_plants(testing::paper_k0_mu_box(), 6, options.seed);
   ASSERT_EQ(robust.plants, 10);
   ASSERT_EQ(plants.size(), 10u);
   double least = 1e300;
@@ -53,16 +43,18 @@ TEST(RobustCertificate, WorstRateIsTheLeastRateOfTheSampledPlants) {
   EXPECT_EQ(robust.certified, certified);
   EXPECT_GT(robust.worst_rate, 0);  // a box that is certified everywhere sampled
   EXPECT_FALSE(robust.proven);
-  EXPECT_NE(robust.message.find("certified on 10 sampled plants, not proven for the box"),
+  EXPECT_NE(robust.message.find(
+                "certified on 10 sampled plants, not proven for the box (proof not tried)"),
             std::string::npos)
       << robust.message;
   // One thread gives the same numbers.
   options.threads = 1;
-  EXPECT_EQ(certify_over_box(scenario, box(), {}, options).worst_rate, robust.worst_rate);
+  EXPECT_EQ(certify_over_box(scenario, testing::paper_k0_mu_box(), {}, options).worst_rate,
+            robust.worst_rate);
 }
 
 TEST(RobustCertificate, SampleIsTheVerticesThenSeededInteriorPlants) {
-  const std::vector<Constants> plants = box_plants(box(), 20, 7);
+  const std::vector<Constants> plants = box_plants(testing::paper_k0_mu_box(), 20, 7);
   ASSERT_EQ(plants.size(), 24u);
   EXPECT_EQ(plants[0].at("k0"), 1.95);
   EXPECT_EQ(plants[0].at("mu"), 0.08);
@@ -72,8 +64,8 @@ TEST(RobustCertificate, SampleIsTheVerticesThenSeededInteriorPlants) {
     EXPECT_GT(plants[i].at("k0"), 1.95);
     EXPECT_LT(plants[i].at("k0"), 2.05);
   }
-  EXPECT_EQ(box_plants(box(), 20, 7)[10], plants[10]);
-  EXPECT_NE(box_plants(box(), 20, 8)[10], plants[10]);
+  EXPECT_EQ(box_plants(testing::paper_k0_mu_box(), 20, 7)[10], plants[10]);
+  EXPECT_NE(box_plants(testing::paper_k0_mu_box(), 20, 8)[10], plants[10]);
 }
 
 }  // namespace

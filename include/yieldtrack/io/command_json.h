@@ -36,6 +36,10 @@ Json certify_output_json(const ScenarioCertificate& result, const std::string& s
 // {"plants", "certified", "worst_rate", "worst_at": {name: value}, "proven",
 //  "message", "each": [{"at", "valid", "rate"}]}
 Json robust_certificate_json(const RobustCertificate& robust);
+// The proof over the box (tracker/box_certificate.h): "proven", "rate" (L
+// proven for every plant; 0 when not proven), "equilibrium_interval",
+// "parameters" {sigma, M, alpha1}, "sigma_max_sampled", "sub_boxes", "message".
+Json box_rate_proof_json(const BoxRateProof& proof);
 // {"plants", "in_class", "worst_final_error", "worst_final_at", "worst_settling_time"
 //  (null: no plant settles), "never_settled", "worst_time_outside_capacity",
 //  "harvest": [lo, hi], "message", "each": [{"at", "final_error", "settling_time",

@@ -33,6 +33,8 @@
 // Thread safety: a pure function of its arguments; safe from any thread.
 #pragma once
 
+#include <optional>
+
 #include <yieldtrack/model/age_model.h>
 #include <yieldtrack/model/uncertainty.h>
 
@@ -64,5 +66,15 @@ struct EquilibriumEnclosure {
 // is proven for every plant.
 EquilibriumEnclosure enclose_equilibrium(const AgeModel& model, const Uncertainty& uncertainty,
                                          const EquilibriumEnclosureOptions& options = {});
+
+// A proven enclosure of D* over a sub-box without branch and bound: the
+// bisection in D on the whole of `box` (its intervals need not contain the
+// model's values; it is not validated), started from D* at its centre, on
+// `age_cells` uniform age cells (EquilibriumEnclosure::age_cells of the whole
+// box). Wider than the true range by the enclosure's excess, which falls like
+// the square of the box's width. nullopt when the bounds are not proven
+// inside (D_min, D_max); InputError when the centre plant breaks B1.
+std::optional<Interval> enclose_equilibrium_on(const AgeModel& model, const Uncertainty& box,
+                                               int age_cells);
 
 }  // namespace yieldtrack

@@ -6,20 +6,24 @@
 // plants, how many certified (VALID), the least rate L over them (0 for a
 // plant whose certificate is not valid) and the plant where it is least.
 //
-// A sample proves nothing between its plants: `proven` is false, and the
-// text says "certified on N sampled plants, not proven for the box". (A
-// proof would need the certificate's terms enclosed over sub-boxes, which is
-// not done.)
+// A sample proves nothing between its plants. When every sampled plant is
+// certified, the rate is then proven for the whole box where it can be
+// (tracker/box_certificate.h: D* and the weighted B3 inequality enclosed over
+// sub-boxes): `proven` is true and `proof.rate` is a lower bound of L for
+// every plant of the box. Otherwise the text says "certified on N sampled
+// plants, not proven for the box" and why.
 //
 // Thread safety: certify_over_box keeps no state and may be called from any
 // thread; it runs the plants on its own threads (each certificate is
 // computed independently from immutable inputs).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <yieldtrack/model/uncertainty.h>
+#include <yieldtrack/tracker/box_certificate.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
 
 namespace yieldtrack {
@@ -28,6 +32,8 @@ struct BoxSampleOptions {
   int samples = 16;   // interior plants beside the vertices
   unsigned seed = 1;  // of the interior sample
   int threads = 0;    // 0: std::thread::hardware_concurrency()
+  // certify_over_box: the proof over the box (box_certificate.h); max_boxes 0: not tried
+  BoxProofOptions proof;
 };
 
 // InputError naming the field unless samples in [0, 100000], threads >= 0.
@@ -36,7 +42,8 @@ void validate(const BoxSampleOptions& options);
 struct PlantCertificate {
   Constants at;  // theta
   bool valid = false;
-  double rate = 0;  // L(y_ref) when valid, else 0
+  double rate = 0;       // L(y_ref) when valid, else 0
+  double sigma_max = 0;  // sigma_max(theta) of the weighted B3 inequality
 };
 
 struct RobustCertificate {
@@ -44,9 +51,12 @@ struct RobustCertificate {
   int certified = 0;  // plants with a VALID certificate
   double worst_rate = 0;
   Constants worst_at;
-  bool proven = false;                 // never true: see above
+  bool proven = false;                 // proof.proven (see above)
+  std::optional<BoxRateProof> proof;   // when tried (proof.max_boxes > 0)
   std::vector<PlantCertificate> each;  // in the order of box_plants()
-  std::string message;  // "certified for n of N plants; worst L = ... at ...; certified on N ..."
+  // "certified for n of N plants; worst L = ... at ...; " and "proven for the
+  // box: L >= ..." or "certified on N sampled plants, not proven for the box: ..."
+  std::string message;
 };
 
 // The vertices, then `samples` plants drawn uniformly in the box (std::mt19937 seeded
