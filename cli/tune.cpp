@@ -62,6 +62,10 @@ io::Json controller_block(const Scenario& scenario, const ControllerGains& gains
   return io::controller_to_json(controller);
 }
 
+void print_warnings(const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) std::cout << "  warning: " << w << "\n";
+}
+
 int run_pole_placement(const TuneArguments& o) {
   Scenario scenario = io::load_scenario_file(o.scenario);
   PolePlacementResult r = tune_by_pole_placement(scenario, *o.rate);
@@ -72,13 +76,15 @@ int run_pole_placement(const TuneArguments& o) {
               r.gains.l1, r.gains.l2);
   std::cout << "  " << asymptotic_rate_summary(r.asymptotic_rate) << "\n";
   std::cout << "  certificate for these gains: " << certificate_summary(r.certificate) << "\n";
+  print_warnings(r.warnings);
   if (!o.output.empty()) {
     io::Json json;
     json["tuning"] = {{"objective", "pole_placement"},
                       {"requested_rate", r.requested_rate},
                       {"gains", io::gains_to_json(r.gains)},
                       {"asymptotic_rate", io::asymptotic_rate_to_json(r.asymptotic_rate)},
-                      {"certificate", io::certificate_to_json(r.certificate)}};
+                      {"certificate", io::certificate_to_json(r.certificate)},
+                      {"warnings", r.warnings}};
     json["controller"] = controller_block(scenario, r.gains);
     json["scenario"] = o.scenario;
     io::write_json_atomically(o.output, json);
@@ -119,6 +125,7 @@ int run(const TuneArguments& o) {
   print_row("before", r.initial, r.initial_objective, r.initial_certificate);
   print_row("after", r.best, r.best_objective, r.best_certificate);
   std::cout << "  tuned certificate: " << certificate_summary(r.best_certificate) << "\n";
+  print_warnings(r.warnings);
   if (!o.output.empty()) {
     io::write_json_atomically(o.output, io::tuning_output_json(r, o.scenario));
     std::cout << "  wrote " << o.output << "\n";

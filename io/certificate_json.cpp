@@ -136,6 +136,7 @@ Json tuning_to_json(const TuningResult& r) {
           {"algorithm", r.algorithm},
           {"evaluations", r.evaluations},
           {"stop_reason", r.stop_reason},
+          {"warnings", r.warnings},
           {"initial", point(r.initial, r.initial_objective, r.initial_certificate)},
           {"tuned", point(r.best, r.best_objective, r.best_certificate)},
           {"certificate", certificate_to_json(r.best_certificate)}};

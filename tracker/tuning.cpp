@@ -7,6 +7,7 @@
 
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/spectrum.h>
+#include <yieldtrack/model/uncertainty.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
 #include <yieldtrack/tracker/characteristics_plant.h>
 #include <yieldtrack/tracker/metrics.h>
@@ -202,7 +203,15 @@ TuningResult tune_scenario(const Scenario& scenario, const TuningOptions& option
                               scenario.controller.gains, options, ise);
   r.tuned_controller = scenario.controller;
   r.tuned_controller.gains = r.best;
+  r.warnings = tuning_box_warnings(scenario);
   return r;
+}
+
+std::vector<std::string> tuning_box_warnings(const Scenario& scenario) {
+  if (!scenario.uncertainty) return {};
+  return {"the uncertainty box (" + box_text(*scenario.uncertainty) +
+          ") is not used by tuning: the gains are tuned for the nominal plant; certify the "
+          "tuned scenario over the box (yieldtrack certify) to see what they give there"};
 }
 
 PolePlacementResult tune_by_pole_placement(const Scenario& scenario, double rate,
@@ -217,6 +226,7 @@ PolePlacementResult tune_by_pole_placement(const Scenario& scenario, double rate
   CertificateModel model = scenario_certificate_model(scenario, plant);
   r.certificate = compute_certificate(model, scenario_reference(scenario, plant, model), r.gains);
   r.certificate.asymptotic_rate = r.asymptotic_rate;
+  r.warnings = tuning_box_warnings(scenario);
   return r;
 }
 

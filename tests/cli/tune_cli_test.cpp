@@ -51,6 +51,30 @@ TEST(TuneCli, SimulatedIseImprovesQuietly) {
   EXPECT_EQ(fs::file_size(err), 0u);
 }
 
+// A scenario with an uncertainty box is tuned for its nominal plant, and
+// says so; without a box there is no such warning.
+TEST(TuneCli, AnUncertaintyBoxIsNamedAsNotUsed) {
+  Json scenario = read(example("certify_transition.json"));
+  scenario["model"] = example("model.json");
+  scenario["uncertainty"] = {{"constants", {{"mu", {0.09, 0.11}}}}};
+  const fs::path boxed = output("tune_boxed.json"), out = output("tune_boxed_out.json");
+  std::ofstream(boxed) << scenario.dump();
+  ASSERT_EQ(run("tune " + boxed.string() + " --max-evaluations 5 --quiet --output " + out.string(),
+                "> /dev/null"),
+            0);
+  const Json warnings = read(out).at("tuning").at("warnings");
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].get<std::string>().find("mu ∈ [0.09, 0.11]) is not used by tuning"),
+            std::string::npos)
+      << warnings;
+  const fs::path plain = output("tune_plain_out.json");
+  ASSERT_EQ(run("tune " + example("certify_transition.json") +
+                    " --max-evaluations 5 --quiet --output " + plain.string(),
+                "> /dev/null"),
+            0);
+  EXPECT_TRUE(read(plain).at("tuning").at("warnings").empty());
+}
+
 TEST(TuneCli, BadRangesAndObjectiveExitTwo) {
   EXPECT_EQ(run("tune " + example("transition.json") + " --l1-range 5,1"), 2);
   EXPECT_EQ(run("tune " + example("transition.json") + " --gamma-range x"), 2);

@@ -21,6 +21,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <yieldtrack/model/age_function.h>
 #include <yieldtrack/model/equilibrium.h>
@@ -65,6 +66,9 @@ struct TuningResult {
   // The tuned gains with the scenario's other controller settings (z0, sample
   // period; defaults for tune_gains): the block to paste into a scenario.
   ControllerOptions tuned_controller;
+  // Remarks on what the tuning covers (tune_scenario: a scenario's
+  // uncertainty box is not used; the gains are tuned for the nominal plant).
+  std::vector<std::string> warnings;
 };
 
 // The options of an objective named "guaranteed" or "simulated" (InputError
@@ -97,9 +101,14 @@ TuningResult tune_scenario(const Scenario& scenario, const TuningOptions& option
 struct PolePlacementResult {
   double requested_rate = 0;
   ControllerGains gains;
-  AsymptoticRate asymptotic_rate;  // of the placed gains (with the scenario's sample period)
-  Certificate certificate;         // Theorem 1 for the placed gains
+  AsymptoticRate asymptotic_rate;     // of the placed gains (with the scenario's sample period)
+  Certificate certificate;            // Theorem 1 for the placed gains
+  std::vector<std::string> warnings;  // as TuningResult::warnings
 };
+
+// The warning of a scenario with an uncertainty box, which tuning does not
+// use (empty without a box).
+std::vector<std::string> tuning_box_warnings(const Scenario& scenario);
 
 // InputError (field `field`) unless 0 < rate < |Re s1| of the simulated model.
 PolePlacementResult tune_by_pole_placement(const Scenario& scenario, double rate,
