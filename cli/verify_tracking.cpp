@@ -138,8 +138,8 @@ int run(const VerifyTrackingArguments& o) {
   }
   std::cout << "  wrote " << o.output << (o.csv.empty() ? "" : " and " + o.csv) << "\n";
   if (!o.plots.empty()) {
-    for (const auto& file :
-         report::write_verification_figures(result, scenario, &certificate, o.plots)) {
+    for (const auto& file : report::write_verification_figures(
+             result, scenario, &certificate, o.plots, robust ? &*robust : nullptr)) {
       std::cout << "  wrote " << file.string() << "\n";
     }
   }
@@ -164,7 +164,8 @@ void add_verify_tracking_command(CLI::App& app, Action& action) {
   command->add_flag("--compare", options->compare,
                     "run the characteristics and galerkin plants and report the difference in y");
   command->add_option("--plots", options->plots,
-                      "write tracking.svg, reference.svg (and residual.svg for galerkin) into DIR");
+                      "write tracking.svg, reference.svg (and residual.svg for galerkin) into DIR; "
+                      "with an uncertainty box, tracking.svg shows the band of y over its plants");
   command->add_option("--plant", options->plant,
                       "override simulation.plant: characteristics, galerkin or upwind");
   command->add_option("--samples", options->box.samples,

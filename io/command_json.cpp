@@ -55,6 +55,7 @@ Json robust_verification_json(const RobustVerification& robust) {
           {"never_settled", robust.never_settled},
           {"worst_time_outside_capacity", robust.worst_time_outside_capacity},
           {"harvest", {robust.harvest_lo, robust.harvest_hi}},
+          {"band", {{"t", robust.t}, {"y_min", robust.y_min}, {"y_max", robust.y_max}}},
           {"message", robust.message},
           {"each", each}};
 }

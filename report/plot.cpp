@@ -286,12 +286,15 @@ std::size_t longest_label(const Panel& panel) {
   return longest;
 }
 
-// Columns by the panel's longest label (about 9 px per character plus the
-// line sample); the plot's bottom is the same in every panel (the most rows).
+// Columns by the panel's longest label (PLplot's own estimate of a legend
+// column, which centres the legend, is up to 12 px per character at the
+// legend's text scale plus the line sample: a narrower estimate makes the
+// legend wider than the page and cuts off its first column); the plot's
+// bottom is the same in every panel (the most rows).
 LegendLayout legend_layout(const Panel& panel, const std::vector<PreparedPanel>& panels,
                            const Figure& figure) {
   auto columns_of = [&figure](const Panel& p) {
-    const double column_px = 9.0 * static_cast<double>(longest_label(p)) + 70.0;
+    const double column_px = 12.0 * static_cast<double>(longest_label(p)) + 70.0;
     return std::clamp(static_cast<int>(figure.width * 0.95 / column_px), 1, 3);
   };
   auto rows_of = [&](const Panel& p) {

@@ -14,6 +14,7 @@ namespace {
 constexpr double kErrorFloor = 1e-12;  // below this, |ln(y/y_ref)| is rounding noise
 const Color kReferenceColor{0, 0, 0};
 const Color kBoundColor{214, 39, 40};
+const Color kBandColor{148, 103, 189};
 
 std::string fixed(double value, int digits) {
   char buffer[64];
@@ -38,6 +39,13 @@ void check_run(const TrackingRun& run) {
   require_same_length(run.t, run.dilution, base + ".dilution");
   require_same_length(run.t, run.log_error, base + ".log_error");
   if (!run.feedforward.empty()) require_same_length(run.t, run.feedforward, base + ".feedforward");
+}
+
+void check_band(const OutputBand& band) {
+  if (band.t.size() < 2)
+    throw InputError("tracking.band.t", std::to_string(band.t.size()), "needs >= 2 times");
+  require_same_length(band.t, band.y_min, "tracking.band.y_min");
+  require_same_length(band.t, band.y_max, "tracking.band.y_max");
 }
 
 Panel make_panel(std::string title, std::string x_label, std::string y_label, bool log_y) {
@@ -93,6 +101,13 @@ std::vector<HLine> dilution_lines(const DilutionLimits& limits) {
 Panel output_panel(const std::vector<TrackingRun>& runs, const TrackingFigureOptions& o) {
   Panel panel =
       make_panel("(a) Output tracking", time_label(o.units), biomass_label("y", o.units), false);
+  if (o.y_band) {  // first, so that the runs are drawn over it
+    const OutputBand& band = *o.y_band;
+    panel.series.push_back(
+        make_series("y over the box (" + std::to_string(band.plants) + " plants)", band.t,
+                    band.y_min, kBandColor, LineStyle::kSolid, 1.0));
+    panel.series.push_back(make_series("", band.t, band.y_max, kBandColor, LineStyle::kSolid, 1.0));
+  }
   for (std::size_t i = 0; i < runs.size(); ++i) {
     panel.series.push_back(
         make_series("y, " + runs[i].plant, runs[i].t, runs[i].y, plant_color(i), plant_style(i)));
@@ -248,6 +263,7 @@ void add_production_panels(std::vector<Panel>& panels, const std::vector<Trackin
 Figure tracking_figure(const std::vector<TrackingRun>& runs, const TrackingFigureOptions& options) {
   if (runs.empty()) throw InputError("tracking", "[]", "needs at least one closed-loop run");
   for (const TrackingRun& run : runs) check_run(run);
+  if (options.y_band) check_band(*options.y_band);
   Figure figure;
   figure.panels = {output_panel(runs, options), dilution_panel(runs, options),
                    error_panel(runs, options)};

@@ -11,7 +11,8 @@ namespace {
 namespace fs = std::filesystem;
 
 TrackingFigureOptions figure_options(const VerificationResult& result, const Scenario& scenario,
-                                     const Certificate* certificate) {
+                                     const Certificate* certificate,
+                                     const RobustVerification* robust) {
   TrackingFigureOptions o;
   o.limits = {scenario.model.dilution_min, scenario.model.dilution_max};
   o.equilibrium_dilution = result.planning_dilution;
@@ -19,6 +20,7 @@ TrackingFigureOptions figure_options(const VerificationResult& result, const Sce
   o.sharp_rate = sharp_rate_line(result);
   o.production = scenario.simulation.production;
   o.units = scenario.model.units;
+  if (robust != nullptr) o.y_band = output_band(*robust);
   return o;
 }
 
@@ -32,6 +34,10 @@ std::vector<TrackingRun> drawn_runs(const VerificationResult& result) {
 
 }  // namespace
 
+OutputBand output_band(const RobustVerification& robust) {
+  return OutputBand{robust.t, robust.y_min, robust.y_max, robust.plants};
+}
+
 std::optional<SharpRateLine> sharp_rate_line(const VerificationResult& result) {
   if (!result.metrics.decay_rate || !std::isfinite(result.asymptotic_rate.value))
     return std::nullopt;
@@ -42,12 +48,14 @@ std::optional<SharpRateLine> sharp_rate_line(const VerificationResult& result) {
 std::vector<fs::path> write_verification_figures(const VerificationResult& result,
                                                  const Scenario& scenario,
                                                  const Certificate* certificate,
-                                                 const fs::path& dir) {
+                                                 const fs::path& dir,
+                                                 const RobustVerification* robust) {
   fs::create_directories(dir);
   std::vector<fs::path> files;
   files.push_back(dir / "tracking.svg");
-  write_svg(tracking_figure(drawn_runs(result), figure_options(result, scenario, certificate)),
-            files.back());
+  write_svg(
+      tracking_figure(drawn_runs(result), figure_options(result, scenario, certificate, robust)),
+      files.back());
 
   ReferencePlot plot;
   const int n = 800;

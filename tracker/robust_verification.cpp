@@ -1,7 +1,8 @@
 // The closed loop on the plants of an uncertainty box, one run per plant on
-// a few threads, and the worst figures over them.
+// a few threads, the worst figures over them and the band of y.
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include "tracker/parallel_for.h"
 #include <yieldtrack/model/errors.h>
@@ -18,12 +19,19 @@ double total_duration(const std::optional<std::vector<std::pair<double, double>>
   return total;
 }
 
-BoxPlantRun run_box_plant(const Scenario& scenario, const Uncertainty& u, const Constants& at) {
+// One plant's figures and its output trajectory (folded into the band, then dropped).
+struct BoxPlantTrajectory {
+  BoxPlantRun run;
+  std::vector<double> t, y;
+};
+
+BoxPlantTrajectory run_box_plant(const Scenario& scenario, const Uncertainty& u,
+                                 const Constants& at) {
   Scenario plant = scenario;
   plant.uncertainty.reset();
   plant.plant_model = model_at(scenario.simulated_model(), at);
   try {
-    const VerificationResult r = verify_tracking(plant);
+    VerificationResult r = verify_tracking(plant);
     BoxPlantRun run;
     run.at = at;
     run.final_error = r.run.log_error.empty() ? 0.0 : std::abs(r.run.log_error.back());
@@ -31,10 +39,31 @@ BoxPlantRun run_box_plant(const Scenario& scenario, const Uncertainty& u, const 
     run.time_outside_capacity = total_duration(r.production.capacity_violations);
     run.harvest = r.production.harvest;
     run.in_class = r.validity.in_class;
-    return run;
+    return {run, std::move(r.run.t), std::move(r.run.y)};
   } catch (const InputError& e) {
     throw InputError(u.path, box_text(u),
                      "the plant at " + plant_text(u, at) + " cannot be run: " + e.what());
+  }
+}
+
+// y_min = min(y_min, y), y_max = max(y_max, y) on the shared output times
+// (the first plant folded in sets them).
+void fold_into_band(RobustVerification& out, const BoxPlantTrajectory& plant,
+                    const Uncertainty& u) {
+  if (out.t.empty()) {
+    out.t = plant.t, out.y_min = plant.y, out.y_max = plant.y;
+    return;
+  }
+  if (plant.t != out.t) {
+    throw NumericalError("the run on the plant at " + plant_text(u, plant.run.at) + " has " +
+                         std::to_string(plant.t.size()) + " output times, not the " +
+                         std::to_string(out.t.size()) +
+                         " of the other plants: no common band of y; check the plant's "
+                         "simulation settings");
+  }
+  for (std::size_t k = 0; k < out.t.size(); ++k) {
+    out.y_min[k] = std::min(out.y_min[k], plant.y[k]);
+    out.y_max[k] = std::max(out.y_max[k], plant.y[k]);
   }
 }
 
@@ -62,8 +91,13 @@ RobustVerification verify_over_box(const Scenario& scenario, const Uncertainty& 
   RobustVerification out;
   out.plants = static_cast<int>(plants.size());
   out.each.resize(plants.size());
-  for_each_index(out.plants, thread_count(sample.threads, out.plants),
-                 [&](int i) { out.each[i] = run_box_plant(scenario, u, plants[i]); });
+  std::mutex band;  // min and max do not depend on the order the plants finish in
+  for_each_index(out.plants, thread_count(sample.threads, out.plants), [&](int i) {
+    const BoxPlantTrajectory plant = run_box_plant(scenario, u, plants[i]);
+    out.each[i] = plant.run;
+    const std::lock_guard<std::mutex> guard(band);
+    fold_into_band(out, plant, u);
+  });
   out.harvest_lo = out.harvest_hi = out.each.front().harvest;
   out.worst_final_at = out.each.front().at;
   for (const BoxPlantRun& p : out.each) {

@@ -188,6 +188,45 @@ TEST(TrackingFigure, RejectsMismatchedRuns) {
   EXPECT_THROW(tracking_figure({}, paper_options()), InputError);
 }
 
+// The band of y over a box's plants: panel (a) draws y_min(t) and y_max(t)
+// as two thin lines under the runs, with one legend entry; it is drawn in
+// the SVG (its colour's pixels appear only with it), and a band of another
+// length is refused.
+TEST(TrackingFigure, DrawsTheBandOfYOverTheBoxsPlants) {
+  const TrackingRun low = synthetic_run("characteristics", 0.3);
+  const TrackingRun high = synthetic_run("characteristics", 0.6);
+  OutputBand band{low.t, {}, {}, 2};
+  for (std::size_t k = 0; k < low.t.size(); ++k) {
+    band.y_min.push_back(std::min(low.y[k], high.y[k]));
+    band.y_max.push_back(std::max(low.y[k], high.y[k]));
+  }
+  TrackingFigureOptions o = paper_options();
+  o.y_band = band;
+  const Figure figure = tracking_figure({synthetic_run("characteristics", 0.45)}, o);
+  const Panel& output = figure.panels[0];
+  ASSERT_EQ(output.series.size(), 4u);  // the band's two lines, y and y_ref
+  const Series& lower = series_labelled(output, "y over the box (2 plants)");
+  EXPECT_EQ(lower.y, band.y_min);
+  EXPECT_TRUE(output.series[1].label.empty());  // one legend entry for the band
+  EXPECT_EQ(output.series[1].y, band.y_max);
+  EXPECT_LT(lower.width, series_labelled(output, "y, characteristics").width);
+  testing::TempDir dir;
+  write_svg(figure, dir.path / "band.svg");
+  const auto texts = testing::svg_texts(testing::read_text_file(dir.path / "band.svg"));
+  EXPECT_TRUE(contains_text(texts, "y over the box (2 plants)"));
+  TrackingFigureOptions plain = paper_options();
+  write_svg(tracking_figure({synthetic_run("characteristics", 0.45)}, plain),
+            dir.path / "plain.svg");
+  const auto band_pixels = [&](const char* name) {
+    return testing::count_near(testing::render_png(dir.path / (std::string(name) + ".svg"),
+                                                   dir.path / (std::string(name) + ".png")),
+                               148, 103, 189, 30);
+  };
+  EXPECT_GT(band_pixels("band"), 100 + band_pixels("plain"));
+  o.y_band->y_max.pop_back();
+  EXPECT_THROW(tracking_figure({low}, o), InputError);
+}
+
 TEST(ReferenceFigure, DilutionIsDStarMinusLogDerivativeInsideTheMarginBand) {
   ReferencePlot plot;
   for (int i = 0; i <= 100; ++i) {

@@ -1,11 +1,12 @@
 // The closed loop over an uncertainty box against the runs of its plants
 // made one at a time in the test: the worst final error, the latest settling
-// time and the harvest range are the extremes of those runs.
+// time, the harvest range and the band of y are the extremes of those runs.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "paper_example.h"
 #include <yieldtrack/model/references.h>
@@ -48,6 +49,71 @@ TEST(RobustVerification, WorstFiguresAreTheExtremesOfThePlantsRuns) {
   Scenario boxed = scenario;
   boxed.uncertainty = u;
   EXPECT_THROW(verify_tracking(boxed), InputError);
+}
+
+Scenario band_scenario() {
+  Scenario scenario;
+  scenario.model = testing::paper_model(0.1, false);
+  scenario.reference = std::make_shared<PolynomialTransitionReference>(1.0, 3.0, 5.0);
+  scenario.plant.plant = "characteristics";
+  scenario.simulation.horizon = 8;
+  scenario.simulation.output_step = 0.05;
+  return scenario;
+}
+
+// The band holds every sampled plant's y, computed one plant at a time here,
+// at every output time, and touches it: y_min and y_max are the least and
+// the largest of those runs. The nominal plant (mu = 0.1, k0 = 2.0004) is a
+// vertex of this box, so the nominal y lies in the band too.
+TEST(RobustVerification, BandHoldsEveryPlantsOutputAtEveryTime) {
+  const Scenario scenario = band_scenario();
+  Uncertainty u;
+  u.constants = {{"k0", {2.0004, 2.1}}, {"mu", {0.1, 0.14}}};
+  BoxSampleOptions sample;
+  sample.samples = 3, sample.threads = 2;
+  const RobustVerification robust = verify_over_box(scenario, u, sample);
+  const VerificationResult nominal = verify_tracking(scenario);
+  ASSERT_EQ(robust.t, nominal.run.t);
+  ASSERT_EQ(robust.y_min.size(), robust.t.size());
+  ASSERT_EQ(robust.y_max.size(), robust.t.size());
+  std::vector<double> lo(robust.t.size(), 1e300), hi(robust.t.size(), -1e300);
+  for (const Constants& at : box_plants(u, sample.samples, sample.seed)) {
+    Scenario one = scenario;
+    one.plant_model = model_at(scenario.model, at);
+    const VerificationResult r = verify_tracking(one);
+    ASSERT_EQ(r.run.t, robust.t);
+    for (std::size_t k = 0; k < robust.t.size(); ++k) {
+      EXPECT_LE(robust.y_min[k], r.run.y[k]) << "t = " << robust.t[k];
+      EXPECT_GE(robust.y_max[k], r.run.y[k]) << "t = " << robust.t[k];
+      lo[k] = std::min(lo[k], r.run.y[k]), hi[k] = std::max(hi[k], r.run.y[k]);
+    }
+  }
+  EXPECT_EQ(robust.y_min, lo);  // no wider than the runs
+  EXPECT_EQ(robust.y_max, hi);
+  double widest = 0;
+  for (std::size_t k = 0; k < robust.t.size(); ++k) {
+    EXPECT_LE(robust.y_min[k], nominal.run.y[k] + 1e-12) << "t = " << robust.t[k];
+    EXPECT_GE(robust.y_max[k], nominal.run.y[k] - 1e-12) << "t = " << robust.t[k];
+    widest = std::max(widest, robust.y_max[k] - robust.y_min[k]);
+  }
+  EXPECT_GT(widest, 1e-3);  // the plants' outputs differ while the loop settles
+}
+
+// A box of zero width (lo = hi = the model's value) holds only the nominal
+// plant: the band is the nominal y.
+TEST(RobustVerification, BandOfAZeroWidthBoxIsTheNominalOutput) {
+  const Scenario scenario = band_scenario();
+  Uncertainty u;
+  u.constants = {{"mu", {0.1, 0.1}}};
+  BoxSampleOptions sample;
+  sample.samples = 2;
+  const RobustVerification robust = verify_over_box(scenario, u, sample);
+  const VerificationResult nominal = verify_tracking(scenario);
+  ASSERT_EQ(robust.t, nominal.run.t);
+  for (std::size_t k = 0; k < robust.t.size(); ++k) {
+    EXPECT_NEAR(robust.y_min[k], nominal.run.y[k], 1e-12) << "t = " << robust.t[k];
+    EXPECT_NEAR(robust.y_max[k], nominal.run.y[k], 1e-12) << "t = " << robust.t[k];
+  }
 }
 
 }  // namespace

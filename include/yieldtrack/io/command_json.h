@@ -38,7 +38,8 @@ Json certify_output_json(const ScenarioCertificate& result, const std::string& s
 Json robust_certificate_json(const RobustCertificate& robust);
 // {"plants", "in_class", "worst_final_error", "worst_final_at", "worst_settling_time"
 //  (null: no plant settles), "never_settled", "worst_time_outside_capacity",
-//  "harvest": [lo, hi], "message", "each": [{"at", "final_error", "settling_time",
+//  "harvest": [lo, hi], "band": {"t", "y_min", "y_max"} (y over the plants at each
+//  output time), "message", "each": [{"at", "final_error", "settling_time",
 //  "time_outside_capacity", "harvest", "in_class"}]}
 Json robust_verification_json(const RobustVerification& robust);
 Json tuning_output_json(const TuningResult& result, const std::string& source);

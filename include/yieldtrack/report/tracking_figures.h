@@ -13,7 +13,10 @@
 //                    docs/certificate.md); (d) with a price or a demand, the
 //                    harvest rate D y achieved and planned (D_ref y_ref) with the
 //                    demand d(t); (e) with a price, w(t).
-//                    Every run given is drawn (--compare: both plants).
+//                    Every run given is drawn (--compare: both plants). With
+//                    a band of y over an uncertainty box's plants, (a) draws
+//                    its y_min(t) and y_max(t) as two thin lines under y
+//                    ("y over the box (N plants)").
 //  reference_figure: y_ref with the capacity band [y_min, y_max], and
 //                    D_ref = D* - y_ref'/y_ref inside [D_min + margin, D_max - margin]
 //                    (the validity class (ValidYref) shrunk by the planning margin).
@@ -69,12 +72,20 @@ struct SharpRateLine {
   std::string limited_by;  // "population" | "controller"
 };
 
+// min and max of y(t) over the N plants of an uncertainty box that were run
+// (tracker/robust_verification.h), at the times t.
+struct OutputBand {
+  std::vector<double> t, y_min, y_max;
+  int plants = 0;
+};
+
 struct TrackingFigureOptions {
   DilutionLimits limits;
   std::optional<double> equilibrium_dilution;  // D* of the planning model: D_ref = D* + D_FF
   std::optional<DecayBound> bound;             // the certificate's, when it is valid
   std::optional<SharpRateLine> sharp_rate;     // when an observed decay was fitted
   ProductionOptions production;                // price w, demand d, capacity [y_min, y_max]
+  std::optional<OutputBand> y_band;            // y over the plants of a box
   ModelUnits units;
 };
 

@@ -5,8 +5,12 @@
 // controller's model unchanged. Reported over the plants: the largest final
 // |ln(y/y_ref)|, the latest settling time (or how many never settle), the
 // longest time outside the capacity bounds, the range of the harvest
-// int D y dt, and how many plants have the reference in class Y for their D*.
-// A sample: it says what was run, it proves nothing between the plants.
+// int D y dt, how many plants have the reference in class Y for their D*,
+// and the band of the output over the plants on the run's output times,
+//   y_min(t_k) = min_theta y(t_k; theta),   y_max(t_k) = max_theta y(t_k; theta)
+// (the per-plant trajectories are folded into it as they finish and not kept).
+// A sample: it says what was run, it proves nothing between the plants (a
+// plant of the box that was not run may leave the band).
 //
 // Thread safety: verify_over_box keeps no state and may be called from any
 // thread; it runs the plants on its own threads.
@@ -41,11 +45,15 @@ struct RobustVerification {
   double worst_time_outside_capacity = 0;
   double harvest_lo = 0, harvest_hi = 0;
   std::vector<BoxPlantRun> each;  // in the order of box_plants()
+  // The band of y over the plants run: y_min[k] <= y(t[k]; theta) <= y_max[k]
+  // for every plant of `each`, t the output times every plant's run shares.
+  std::vector<double> t, y_min, y_max;
   std::string message;
 };
 
 // The runs (verify_tracking on each plant, in parallel); InputError naming
-// the plant for a plant that cannot be run (A1, B1, ...).
+// the plant for a plant that cannot be run (A1, B1, ...); NumericalError if
+// two plants' runs end on different output times (no common band).
 RobustVerification verify_over_box(const Scenario& scenario, const Uncertainty& uncertainty,
                                    const BoxSampleOptions& sample = {});
 
