@@ -3,6 +3,7 @@
 #include <yieldtrack/io/model_json.h>
 #include <yieldtrack/io/pipeline_json.h>
 #include <yieldtrack/io/scenario_blocks.h>
+#include <yieldtrack/io/uncertainty_json.h>
 
 namespace yieldtrack::io {
 namespace {
@@ -107,6 +108,20 @@ void parse_plants_and_simulation(ObjectReader& r, PipelineSpec& spec) {
   }
 }
 
+// "uncertainty": the box of the whole pipeline, in place of the plan's: the
+// plan is planned over it, and its plants are certified and run.
+void parse_box(const Json& json, const fs::path& base_dir, PipelineSpec& spec) {
+  if (spec.plan.request.equilibrium_interval) {
+    throw InputError("uncertainty", brief(json),
+                     "the plan gives equilibrium_interval, which the box determines (the proven "
+                     "D* range over it); give one of them");
+  }
+  Uncertainty box = parse_uncertainty(json, base_dir, "uncertainty");
+  validate(box, spec.plan.model);
+  if (spec.plant_model) validate(box, *spec.plant_model);
+  spec.plan.uncertainty = std::move(box);
+}
+
 }  // namespace
 
 PipelineSpec parse_pipeline(const Json& json, const fs::path& base_dir, const std::string& source,
@@ -118,6 +133,7 @@ PipelineSpec parse_pipeline(const Json& json, const fs::path& base_dir, const st
   if (const Json* p = r.optional("plant_model")) {
     spec.plant_model = load_model(*p, base_dir, "plant_model");
   }
+  if (const Json* u = r.optional("uncertainty")) parse_box(*u, base_dir, spec);
   parse_profile(r, spec);
   if (const Json* c = r.optional("controller")) {
     spec.controller = parse_controller(*c, "controller");

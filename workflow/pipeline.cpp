@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include <yieldtrack/io/certificate_json.h>
+#include <yieldtrack/io/command_json.h>
 #include <yieldtrack/io/json_util.h>
 #include <yieldtrack/io/plan_json.h>
 #include <yieldtrack/io/reference_json.h>
@@ -168,6 +169,13 @@ PlantOutcome plant_outcome(const ClosedLoopResult& run, const TrackingMetrics& m
   return p;
 }
 
+// The run the pipeline reports first and certifies: the exact plant's, else the first.
+std::size_t main_plant(const std::vector<VerificationResult>& verifications) {
+  for (std::size_t i = 0; i < verifications.size(); ++i)
+    if (verifications[i].run.plant == "characteristics") return i;
+  return 0;
+}
+
 void write_figures(const PipelineSpec& spec, PipelineResult& result, const fs::path& out_dir) {
   std::vector<TrackingRun> runs;
   for (const VerificationResult& v : result.verifications) runs.push_back(tracking_run(v.run));
@@ -178,6 +186,8 @@ void write_figures(const PipelineSpec& spec, PipelineResult& result, const fs::p
   options.production = plan_production(spec, result);
   options.units = spec.plan.model.units;
   if (!result.verifications.empty()) options.sharp_rate = sharp_rate_line(result.verifications[0]);
+  if (result.box)  // the band of the certified plant's runs over the box
+    options.y_band = output_band(result.box->runs[main_plant(result.verifications)]);
   write_svg(tracking_figure(runs, options), out_dir / "tracking.svg");
   result.summary.figures.push_back({"Closed-loop tracking on each plant", "tracking.svg"});
   write_svg(reference_figure(reference_plot(spec, result)), out_dir / "reference.svg");
@@ -194,13 +204,6 @@ void write_figures(const PipelineSpec& spec, PipelineResult& result, const fs::p
     result.summary.figures.push_back({"Galerkin residual r(t)", "residual.svg"});
   }
   for (const FigureLink& f : result.summary.figures) result.files.push_back(f.file);
-}
-
-// The run the pipeline reports first and certifies: the exact plant's, else the first.
-std::size_t main_plant(const std::vector<VerificationResult>& verifications) {
-  for (std::size_t i = 0; i < verifications.size(); ++i)
-    if (verifications[i].run.plant == "characteristics") return i;
-  return 0;
 }
 
 // A1, A2, B1 and A3 of the pipeline (the plan's model with its bounds, the
@@ -220,12 +223,14 @@ void require_pipeline_assumptions(const PipelineSpec& spec, const Equilibrium& p
 
 // result.json: the exact plant's run (verify-tracking's format, with the
 // certificate) or the first plant's; result_<plant>.json for the others.
+// With a box, each gains "robust": its plant's runs over the box (verify-tracking's block).
 void write_results(const std::vector<Scenario>& scenarios, PipelineResult& result,
                    const Json& certificate, const fs::path& out_dir) {
   const std::size_t main = main_plant(result.verifications);
   for (std::size_t i = 0; i < result.verifications.size(); ++i) {
     Json json = io::verification_to_json(result.verifications[i], scenarios[i]);
     io::add_certificate(json, certificate);
+    if (result.box) json["robust"] = io::robust_verification_json(result.box->runs[i]);
     const std::string& plant = result.verifications[i].run.plant;
     const std::string file = i == main ? "result.json" : "result_" + plant + ".json";
     io::write_json_atomically(out_dir / file, json);
@@ -260,6 +265,32 @@ void write_csv_files(const PipelineSpec& spec, PipelineResult& result, const fs:
   result.files.push_back("reference.csv");
 }
 
+// The certified plant's scenario certified, and every plant's scenario run,
+// on the same sample of the box's plants.
+PipelineBox run_on_box(const std::vector<Scenario>& scenarios, std::size_t main,
+                       const ScenarioCertificateOptions& certify, const PipelineResult& result,
+                       const Uncertainty& box, const BoxSampleOptions& sample) {
+  PipelineBox out;
+  out.uncertainty = box;
+  out.certificate = certify_over_box(scenarios[main], box, certify, sample);
+  for (const Scenario& scenario : scenarios)
+    out.runs.push_back(verify_over_box(scenario, box, sample));
+  out.line = robust_plan_line(result.plan) + "; " + out.certificate.message;
+  return out;
+}
+
+// summary.md's notes: what the certificate and the runs over the box found (each says
+// that it is a sample).
+void add_box_notes(PipelineResult& result) {
+  const PipelineBox& box = *result.box;
+  result.summary.notes.push_back("certificate over the box " + box_text(box.uncertainty) + ": " +
+                                 box.certificate.message);
+  for (std::size_t i = 0; i < box.runs.size(); ++i)
+    result.summary.notes.push_back("closed loop over the box, " +
+                                   result.verifications[i].run.plant +
+                                   " plant: " + box.runs[i].message);
+}
+
 }  // namespace
 
 Scenario pipeline_scenario(const PipelineSpec& spec, ReferencePtr reference,
@@ -283,6 +314,7 @@ PipelineResult run_pipeline(const PipelineSpec& spec, const PipelineOptions& opt
   }
   validate_closed_loop(spec.simulation);
   validate_controller(spec.controller);
+  validate(options.box);
   Progress progress(options);
   PipelineResult result;
 
@@ -315,12 +347,18 @@ PipelineResult run_pipeline(const PipelineSpec& spec, const PipelineOptions& opt
   certify.known_asymptotic_rate = result.verifications[main].asymptotic_rate;
   result.certificate =
       certify_scenario(scenarios[main], certify, &result.verifications[main].validity).certificate;
+  if (spec.plan.uncertainty) {
+    progress.step("certificate and closed loop on the plants of the box");
+    result.box = run_on_box(scenarios, main, certify, result, *spec.plan.uncertainty, options.box);
+  }
 
   // Everything is computed: the outputs are written now (nothing on failure).
   io::write_reference_file(options.out_dir / "reference.json", result.plan);
   result.files.push_back("reference.json");
   const Json certificate_json = io::certificate_to_json(result.certificate);
-  io::write_json_atomically(options.out_dir / "certificate.json", certificate_json);
+  Json certificate_file = certificate_json;  // with a box, certify's "robust" block too
+  if (result.box) certificate_file["robust"] = io::robust_certificate_json(result.box->certificate);
+  io::write_json_atomically(options.out_dir / "certificate.json", certificate_file);
   result.files.push_back("certificate.json");
   write_results(scenarios, result, certificate_json, options.out_dir);
 
@@ -339,6 +377,7 @@ PipelineResult run_pipeline(const PipelineSpec& spec, const PipelineOptions& opt
     result.summary.plants.push_back(p);
     result.summary.production.push_back(production_outcome(scenarios[i], result, i));
   }
+  if (result.box) add_box_notes(result);
   if (spec.initial_profile.make_compatible && spec.initial_profile.function) {
     result.summary.notes.push_back("x0 = " + spec.initial_profile.function->description() +
                                    " was projected onto the A3-compatible set (same <p, x0>)");

@@ -6,7 +6,10 @@
 //   "controller": {...},       the scenario's block: gamma, l1, l2, observer_initial, ...
 //   "simulation": {...},       the scenario's block; "horizon" defaults to 20
 //   "plants": ["galerkin", "characteristics"],   any of characteristics, galerkin, upwind
-//   "certificate": {"target_fraction": 0.9}
+//   "certificate": {"target_fraction": 0.9},
+//   "uncertainty": {...}       optional, the box (io/uncertainty_json.h) in place of the
+//                              plan's: the plan is planned over it and its plants are
+//                              certified and run (workflow/pipeline.h)
 // }
 // Aliases kept for existing files:
 //   "project_initial_profile": true  is  "initial_profile": {..., "make_compatible": true}
@@ -38,7 +41,7 @@ namespace yieldtrack::io {
 
 struct PipelineSpec {
   std::string source;  // where the spec came from (for the summary)
-  PlanSpec plan;       // the plan's model and request
+  PlanSpec plan;       // the plan's model and request; plan.uncertainty: the pipeline's box
   PlanOptions plan_options;
   std::optional<AgeModel> plant_model;  // the simulated model; the plan's model if empty
   InitialProfileSpec initial_profile;   // x0 (default 1), make_compatible: project onto A3

@@ -5,7 +5,13 @@
 //      lambda_dot) and on the exact plant (characteristics / delay model, IDE_psi);
 //   4. certify it: L(y_ref) of Theorem 1 (def_L(yref)) and which term binds,
 //      through certify_scenario on the exact plant's scenario (the first plant's without it);
-//   5. write figures (report/tracking_figures.h) and summary.md / summary.json
+//   5. with an uncertainty box (the plan's, or the pipeline's own block in its
+//      place): the plan is planned over the box (planner/robust_plan.h), the
+//      certified plant's scenario is certified on the box's plants
+//      (certify_over_box) and each plant's scenario is run on them
+//      (verify_over_box), the same sample of plants for both; a sample, not
+//      a proof for the box, and the results say so;
+//   6. write figures (report/tracking_figures.h) and summary.md / summary.json
 //      (report/summary.h).
 // A workflow: it calls the planner, the tracker, io and report, and is called by
 // the commands and by the sweep (study/), which runs a pipeline per case.
@@ -31,6 +37,8 @@
 #include <yieldtrack/tracker/certificate.h>
 #include <yieldtrack/tracker/closed_loop.h>
 #include <yieldtrack/tracker/metrics.h>
+#include <yieldtrack/tracker/robust_certificate.h>
+#include <yieldtrack/tracker/robust_verification.h>
 #include <yieldtrack/tracker/verification.h>
 
 namespace yieldtrack::workflow {
@@ -44,6 +52,18 @@ struct PipelineOptions {
   bool csv = false;  // also write tracking_<plant>.csv and reference.csv
   // Called with one line per step (the CLI prints them on stderr unless --quiet).
   std::function<void(const std::string&)> progress;
+  BoxSampleOptions box;  // the plants of an uncertainty box: samples, seed, threads
+};
+
+// The pipeline on the plants of its uncertainty box.
+struct PipelineBox {
+  Uncertainty uncertainty;
+  RobustCertificate certificate;         // certify_over_box on the certified plant's scenario
+  std::vector<RobustVerification> runs;  // verify_over_box, one per plant, in spec order
+  // robust_plan_line of the plan, then the certificate's message: "robust class Y proven
+  // for the box ... (D* ∈ [...] proven); certified for n of N plants; worst L = ... at ...;
+  // certified on N sampled plants, not proven for the box".
+  std::string line;
 };
 
 struct PipelineResult {
@@ -54,6 +74,7 @@ struct PipelineResult {
   std::vector<std::string> plant_warnings;        // e.g. the Galerkin spurious eigenvalue
   std::optional<std::vector<double>> galerkin_residual;  // r(t) on the Galerkin run's grid
   Certificate certificate;
+  std::optional<PipelineBox> box;  // with an uncertainty box
   SummaryInput summary;            // what summary.md/json were written from
   std::vector<std::string> files;  // written by run_pipeline (figures, summary)
 };
