@@ -8,6 +8,7 @@
 // pipeline that fails its checks writes nothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -72,6 +73,41 @@ TEST(Pipeline, ANegativeInitialProfileIsRefusedAndNothingIsWritten) {
     EXPECT_NE(std::string(e.what()).find("initial_profile"), std::string::npos) << e.what();
   }
   EXPECT_TRUE(fs::is_empty(options.out_dir));
+}
+
+// Over a box, the pipeline runs each of its plants on the box's plants. With
+// x0 = x* of each plant (the trial span), the 2-pair Galerkin model's output
+// is the exact plant's (docs/galerkin.md): the two bands, computed on the
+// Galerkin and on the exact plants of the box, agree to 1e-8 relative
+// (3e-10 measured), a check of each against a second method.
+TEST(Pipeline, BoxBandsOfTheGalerkinAndTheExactPlantsAgree) {
+  const fs::path plan = fs::path(YIELDTRACK_SOURCE_DIR) / "examples/planner/startup_robust.json";
+  const io::Json spec = {{"plan", plan.string()},
+                         {"initial_profile", {{"equilibrium", 1.0}}},
+                         {"controller", {{"gamma", 2}, {"l1", 4}, {"l2", 8}}},
+                         {"simulation", {{"horizon", 10}, {"output_step", 0.05}}},
+                         {"plants", {"galerkin", "characteristics"}}};
+  workflow::PipelineOptions options;
+  options.out_dir = scratch("box");
+  options.box.samples = 2;
+  const workflow::PipelineResult r =
+      workflow::run_pipeline(io::parse_pipeline(spec, plan.parent_path(), "box"), options);
+  ASSERT_TRUE(r.box);
+  ASSERT_EQ(r.box->runs.size(), 2u);
+  EXPECT_EQ(r.box->certificate.plants, 6);  // 4 vertices and 2 samples
+  const RobustVerification& galerkin = r.box->runs[0];
+  const RobustVerification& exact = r.box->runs[1];
+  ASSERT_EQ(galerkin.t, r.verifications[0].run.t);
+  ASSERT_EQ(exact.t, r.verifications[1].run.t);
+  double widest = 0;
+  for (std::size_t k = 0; k < exact.t.size(); ++k) {
+    EXPECT_NEAR(galerkin.y_min[k], exact.y_min[k], 1e-8 * exact.y_min[k]) << exact.t[k];
+    EXPECT_NEAR(galerkin.y_max[k], exact.y_max[k], 1e-8 * exact.y_max[k]) << exact.t[k];
+    widest = std::max(widest, exact.y_max[k] - exact.y_min[k]);
+  }
+  EXPECT_GT(widest, 1e-3);  // the box's plants differ
+  EXPECT_NE(r.box->line.find("not proven for the box"), std::string::npos) << r.box->line;
+  fs::remove_all(options.out_dir);
 }
 
 }  // namespace
