@@ -42,7 +42,8 @@ Json robust_certificate_json(const RobustCertificate& robust);
 Json box_rate_proof_json(const BoxRateProof& proof);
 // {"plants", "in_class", "worst_final_error", "worst_final_at", "worst_settling_time"
 //  (null: no plant settles), "never_settled", "worst_time_outside_capacity",
-//  "harvest": [lo, hi], "message", "each": [{"at", "final_error", "settling_time",
+//  "harvest": [lo, hi], "band": {"t", "y_min", "y_max"} (y over the plants at each
+//  output time), "message", "each": [{"at", "final_error", "settling_time",
 //  "time_outside_capacity", "harvest", "in_class"}]}
 Json robust_verification_json(const RobustVerification& robust);
 Json tuning_output_json(const TuningResult& result, const std::string& source);
