@@ -14,7 +14,7 @@ namespace {
 constexpr double kErrorFloor = 1e-12;  // below this, |ln(y/y_ref)| is rounding noise
 const Color kReferenceColor{0, 0, 0};
 const Color kBoundColor{214, 39, 40};
-const Color kBandColor{148, 103, 189};
+const Color kBoxBandColor{148, 103, 189};
 
 std::string fixed(double value, int digits) {
   char buffer[64];
@@ -105,8 +105,9 @@ Panel output_panel(const std::vector<TrackingRun>& runs, const TrackingFigureOpt
     const OutputBand& band = *o.y_band;
     panel.series.push_back(
         make_series("y over the box (" + std::to_string(band.plants) + " plants)", band.t,
-                    band.y_min, kBandColor, LineStyle::kSolid, 1.0));
-    panel.series.push_back(make_series("", band.t, band.y_max, kBandColor, LineStyle::kSolid, 1.0));
+                    band.y_min, kBoxBandColor, LineStyle::kSolid, 1.0));
+    panel.series.push_back(
+        make_series("", band.t, band.y_max, kBoxBandColor, LineStyle::kSolid, 1.0));
   }
   for (std::size_t i = 0; i < runs.size(); ++i) {
     panel.series.push_back(

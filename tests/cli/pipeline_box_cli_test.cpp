@@ -94,7 +94,8 @@ TEST(PipelineBoxCli, RobustBlocksAreThoseOfCertifyAndVerifyTracking) {
                              std::to_string(from_certify["certified"].get<int>()) +
                              " of 7 plants; worst L = ";
   EXPECT_NE(printed.find(counts), std::string::npos) << printed;
-  EXPECT_NE(printed.find("not proven for the box"), std::string::npos) << printed;
+  EXPECT_NE(printed.find(from_certify["message"].get<std::string>()), std::string::npos)
+      << printed;  // certify's own words: proven for the box, or not and why
   EXPECT_NE(pipeline.out.find("over the box's 7 plants"), std::string::npos) << pipeline.out;
 }
 

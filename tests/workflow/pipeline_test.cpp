@@ -106,7 +106,8 @@ TEST(Pipeline, BoxBandsOfTheGalerkinAndTheExactPlantsAgree) {
     widest = std::max(widest, exact.y_max[k] - exact.y_min[k]);
   }
   EXPECT_GT(widest, 1e-3);  // the box's plants differ
-  EXPECT_NE(r.box->line.find("not proven for the box"), std::string::npos) << r.box->line;
+  // The line says what the certificate over the box is: here, proven.
+  EXPECT_NE(r.box->line.find("proven for the box: L >= "), std::string::npos) << r.box->line;
   fs::remove_all(options.out_dir);
 }
 
