@@ -75,6 +75,9 @@ int run(const SweepArguments& args) {
             << summary.plants_built << " plant(s) built\n";
   for (const auto& [status, count] : summary.by_status)
     std::cout << "  " << status << ": " << count << "\n";
+  if (summary.certified_over_box)
+    std::cout << "  certified over the box in " << *summary.certified_over_box << " of "
+              << summary.cases << " cases\n";
   std::cout << "summary: " << (fs::path(args.out_dir) / "summary.md").string() << "\n";
   return 0;
 }

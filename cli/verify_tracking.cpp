@@ -90,10 +90,10 @@ void print_summary(const VerificationResult& r, const Scenario& s) {
 int run(const VerifyTrackingArguments& o) {
   check_outputs(o);
   validate_as_options([&] { validate(o.box); });
-  const Scenario boxed = io::load_scenario_file(o.scenario);
+  Scenario boxed = io::load_scenario_file(o.scenario);  // the box's plants on --plant too
+  if (!o.plant.empty()) boxed.plant.plant = io::require_plant_name(o.plant, "--plant");
   Scenario scenario = boxed;  // the model as given; the box's plants after it
   scenario.uncertainty.reset();
-  if (!o.plant.empty()) scenario.plant.plant = io::require_plant_name(o.plant, "--plant");
   io::ResourceEstimate estimate = io::estimate_scenario(scenario);
   if (o.compare) {  // the exact and the Galerkin plant both run
     Scenario other = scenario;

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include <yieldtrack/identify/fit.h>
 #include <yieldtrack/io/fit_json.h>
@@ -10,6 +11,7 @@
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/study/case_runner.h>
 #include <yieldtrack/study/json_path.h>
+#include <yieldtrack/tracker/robust_certificate.h>
 #include <yieldtrack/tracker/scenario_analysis.h>
 #include <yieldtrack/workflow/pipeline.h>
 
@@ -45,6 +47,16 @@ void add_certificate_metrics(const Scenario& scenario, const VerificationResult&
   metrics["certificate.valid"] = c.certificate.valid;
   metrics["certificate.rate"] = number_or_null(c.certificate.rate);
   metrics["certificate.binding"] = c.certificate.binding;
+}
+
+// The certificates on the plants of the case's box (certify_over_box, as
+// `yieldtrack certify` computes them): how many of how many plants are VALID
+// and the least rate L over them.
+void add_box_metrics(const Scenario& boxed, const BoxSampleOptions& sample, Json& metrics) {
+  const RobustCertificate r = certify_over_box(boxed, *boxed.uncertainty, {}, sample);
+  metrics["robust_certified"] = r.certified;
+  metrics["robust_plants"] = r.plants;
+  metrics["robust_worst_rate"] = number_or_null(r.worst_rate);
 }
 
 std::string joined(const std::vector<std::string>& lines) {
@@ -133,7 +145,12 @@ Scenario case_scenario(const SweepSpec& spec, const Json& json, PlantCache& shar
 }
 
 void run_scenario(const SweepSpec& spec, const Json& json, PlantCache& plants, CaseResult& result) {
-  const Scenario scenario = case_scenario(spec, json, plants);
+  Scenario scenario = case_scenario(spec, json, plants);
+  std::optional<Scenario> boxed;  // with a box: the model as given, then the box's plants
+  if (scenario.uncertainty) {
+    boxed = scenario;
+    scenario.uncertainty.reset();
+  }
   const auto plant = [&] { return plant_key(json, scenario.plant.plant); };
   const auto validity = [&] { return validity_key(json); };
   // A key no parameter changes is made once.
@@ -149,6 +166,7 @@ void run_scenario(const SweepSpec& spec, const Json& json, PlantCache& plants, C
       verify_into(spec, scenario, plant_text, plants, result, validity_text);
   if (spec.certify)
     add_certificate_metrics(scenario, verified.result, *verified.analysis, result.metrics);
+  if (boxed) add_box_metrics(*boxed, spec.box_sample, result.metrics);
 }
 
 void run_pipeline_case(const SweepSpec& spec, const Json& json, PlantCache& plants,
@@ -207,6 +225,9 @@ std::vector<std::string> metric_names(const SweepSpec& spec) {
     names.emplace_back(name);
   if (spec.certify)
     for (const char* name : {"certificate.valid", "certificate.rate", "certificate.binding"})
+      names.emplace_back(name);
+  if (spec.box)
+    for (const char* name : {"robust_certified", "robust_plants", "robust_worst_rate"})
       names.emplace_back(name);
   return names;
 }

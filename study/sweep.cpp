@@ -101,14 +101,16 @@ std::vector<long> pending_cases(long total, const std::map<long, CaseResult>& fi
 std::string sweep_identity(const SweepSpec& spec) {
   Json vary = Json::array();
   for (const Parameter& p : spec.vary) vary.push_back(parameter_identity(p));
-  return Json{{"base", spec.base},
-              {"pipeline", spec.pipeline},
-              {"vary", vary},
-              {"design", design_name(spec.design)},
-              {"samples", spec.samples},
-              {"seed", spec.seed},
-              {"certify", spec.certify}}
-      .dump();
+  Json identity{{"base", spec.base},
+                {"pipeline", spec.pipeline},
+                {"vary", vary},
+                {"design", design_name(spec.design)},
+                {"samples", spec.samples},
+                {"seed", spec.seed},
+                {"certify", spec.certify}};
+  if (spec.box)  // a sweep without a box keeps the identity it had before boxes
+    identity["box_sample"] = {{"samples", spec.box_sample.samples}, {"seed", spec.box_sample.seed}};
+  return identity.dump();
 }
 
 SweepSummary run_sweep(const SweepSpec& spec, const SweepOptions& options) {
@@ -150,6 +152,7 @@ SweepSummary run_sweep(const SweepSpec& spec, const SweepOptions& options) {
     ++summary.by_status[r.status];
     ordered.push_back(std::move(r));
   }
+  if (spec.box) summary.certified_over_box = certified_over_box(ordered);
   summary.files = write_sweep_outputs(spec, ordered, options.out_dir, options.figures);
   summary.plants_built = plants.size();
   summary.seconds = std::chrono::duration<double>(Clock::now() - start).count();

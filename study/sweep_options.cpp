@@ -10,9 +10,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// An empty path is the current folder (a file name without a folder lives there).
 bool same_folder(const fs::path& a, const fs::path& b) {
   std::error_code ec;
-  return fs::weakly_canonical(fs::absolute(a), ec) == fs::weakly_canonical(fs::absolute(b), ec);
+  const auto folder = [&ec](const fs::path& p) {
+    return fs::weakly_canonical(fs::absolute(p.empty() ? fs::path(".") : p, ec), ec);
+  };
+  return folder(a) == folder(b);
 }
 
 }  // namespace

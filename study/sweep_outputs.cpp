@@ -49,7 +49,7 @@ double quantile(const std::vector<double>& sorted, double q) {
 bool smaller_is_worse(const std::string& metric) {
   return metric == "decay_rate" || metric == "certificate.rate" || metric == "plan.margin" ||
          metric == "converged" || metric == "certificate.valid" || metric == "plan.ok" ||
-         metric == "fit.converged";
+         metric == "fit.converged" || metric == "robust_certified" || metric == "robust_worst_rate";
 }
 
 Json parameters_of(const SweepSpec& spec, const CaseResult& c) {
@@ -108,6 +108,17 @@ long certified_cases(const std::vector<CaseResult>& cases) {
 
 }  // namespace
 
+long certified_over_box(const std::vector<CaseResult>& cases) {
+  long n = 0;
+  for (const CaseResult& c : cases) {
+    const auto certified = c.metrics.find("robust_certified");
+    const auto plants = c.metrics.find("robust_plants");
+    n += certified != c.metrics.end() && plants != c.metrics.end() && certified->is_number() &&
+         *certified == *plants;
+  }
+  return n;
+}
+
 std::string cases_csv(const SweepSpec& spec, const std::vector<CaseResult>& cases) {
   const std::vector<std::string> metrics = metric_names(spec);
   std::string csv = "case";
@@ -145,6 +156,7 @@ Json sweep_summary_json(const SweepSpec& spec, const std::vector<CaseResult>& ca
                   {"by_status", by_status},
                   {"metrics", metrics}};
   if (spec.certify && !spec.fit) summary["certified"] = certified_cases(cases);
+  if (spec.box) summary["certified_over_box"] = certified_over_box(cases);
   return summary;
 }
 
@@ -159,6 +171,10 @@ std::string sweep_summary_markdown(const SweepSpec& spec, const std::vector<Case
   if (summary.contains("certified"))
     md << " Certified (certificate VALID) in " << summary["certified"].get<long>() << " of "
        << cases.size() << " cases.";
+  if (summary.contains("certified_over_box"))
+    md << " Certified over the box in " << summary["certified_over_box"].get<long>() << " of "
+       << cases.size()
+       << " cases (a case: a VALID certificate on every plant of the box's sample).";
   md << "\n\n| status | cases |\n|---|---|\n";
   for (const auto& [status, count] : summary["by_status"].items())
     md << "| " << status << " | " << count.get<long>() << " |\n";

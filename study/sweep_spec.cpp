@@ -236,6 +236,50 @@ void check_varies_something(const SweepSpec& spec, const Parameter& p, const std
                          "it changes nothing; check the name");
 }
 
+// The sample of the box's plants ("box_sample"), for a scenario base with a box only.
+BoxSampleOptions read_box_sample(const Json& json, bool box) {
+  if (!box)
+    throw InputError("box_sample", quoted(json),
+                     "the base is not a scenario with an \"uncertainty\" box: leave it out");
+  io::ObjectReader r(json, "box_sample");
+  BoxSampleOptions o;
+  const double samples = r.optional_number("samples", o.samples);
+  if (samples != std::floor(samples) || !(samples >= 0) || samples > 100000)
+    throw InputError("box_sample.samples", quoted(json["samples"]),
+                     "must be an integer in [0, 100000]");
+  const double seed = r.optional_number("seed", o.seed);
+  if (seed != std::floor(seed) || !(seed >= 0) || seed > 4294967295.0)
+    throw InputError("box_sample.seed", quoted(json["seed"]),
+                     "must be an integer in [0, 4294967295]");
+  r.finish();
+  o.samples = static_cast<int>(samples), o.seed = static_cast<unsigned>(seed);
+  return o;
+}
+
+// A constant of the box in the model the box's plants come from cannot be
+// varied: each plant of the box sets it, so the case's value would reach the
+// nominal run only (and a value outside the box breaks the box).
+void check_not_in_box(const SweepSpec& spec, const Uncertainty& box, const Parameter& p,
+                      const std::string& field) {
+  const std::vector<PathStep> steps = parse_json_path(p.path, field + ".path");
+  if (steps.size() != 3) return;
+  const auto* block = std::get_if<std::string>(&steps[0]);
+  const auto* constants = std::get_if<std::string>(&steps[1]);
+  const auto* name = std::get_if<std::string>(&steps[2]);
+  const std::string simulated = spec.base.contains("plant_model") ? "plant_model" : "model";
+  if (!block || !constants || !name || *block != simulated || *constants != "constants") return;
+  const auto it = box.constants.find(*name);
+  if (it == box.constants.end()) return;
+  const std::string from = box.path + (box.source == "fit" ? ".fit" : ".constants." + *name);
+  throw InputError(
+      field + ".path", p.path,
+      "is the constant " + *name + " of the base's uncertainty box (" + *name + " in [" +
+          format_number(it->second.lo) + ", " + format_number(it->second.hi) + "] from " + from +
+          "): every plant of the box sets it, so a case cannot; vary the box's "
+          "interval instead (" +
+          box.path + ".constants." + *name + "), or leave " + *name + " out of the box");
+}
+
 // The base alone must be readable; its errors name "base.<field>".
 void check_base(const SweepSpec& spec) {
   try {
@@ -312,12 +356,20 @@ SweepSpec parse_sweep_spec(const Json& json, const fs::path& base_dir, long case
   spec.certify = r.optional_bool("certify", false);
   if (spec.certify && spec.fit)
     throw InputError("certify", "true", "a fit has no certificate: leave \"certify\" out");
+  spec.box = !spec.fit && !spec.pipeline && spec.base.contains("uncertainty");
+  if (const Json* sample = r.optional("box_sample"))
+    spec.box_sample = read_box_sample(*sample, spec.box);
+  spec.box_sample.threads = 1;
   r.finish();
   check_case_count(spec, case_limit);
   check_base(spec);
+  const std::optional<Uncertainty> box =
+      spec.box ? io::parse_scenario(spec.base, spec.base_dir).uncertainty : std::nullopt;
   for (std::size_t i = 0; i < spec.vary.size(); ++i) {
-    check_value_types(spec, spec.vary[i], "vary[" + std::to_string(i) + "]");
-    check_varies_something(spec, spec.vary[i], "vary[" + std::to_string(i) + "]");
+    const std::string field = "vary[" + std::to_string(i) + "]";
+    if (box) check_not_in_box(spec, *box, spec.vary[i], field);
+    check_value_types(spec, spec.vary[i], field);
+    check_varies_something(spec, spec.vary[i], field);
   }
   return spec;
 }

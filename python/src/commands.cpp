@@ -15,6 +15,7 @@
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/model_analysis.h>
 #include <yieldtrack/report/summary.h>
+#include <yieldtrack/tracker/robust_verification.h>
 #include <yieldtrack/workflow/pipeline.h>
 
 namespace yieldtrack::python {
@@ -77,17 +78,39 @@ double steady_seconds() {
 }
 
 struct Simulation {
-  Scenario scenario;
+  Scenario scenario;  // the model as given (without the box)
   VerificationResult result;
   Certificate certificate;
 };
 
+// The sample of an uncertainty box from the keywords samples= and seed=.
+BoxSampleOptions box_sample(int samples, unsigned seed) {
+  BoxSampleOptions o;
+  o.samples = samples, o.seed = seed;
+  validate(o);  // the library's rules, the fields named as the keywords
+  return o;
+}
+
+// A scenario with an uncertainty box: the closed loop on its plants (the
+// result file's "robust", as verify-tracking writes it) and their
+// certificates (certify's "robust").
+void simulate_box(const Scenario& boxed, const BoxSampleOptions& sample, io::Json& out,
+                  io::Json& certificates) {
+  out["robust"] = io::robust_verification_json(verify_over_box(boxed, *boxed.uncertainty, sample));
+  certificates = io::robust_certificate_json(
+      certify_over_box(boxed, *boxed.uncertainty, ScenarioCertificateOptions{}, sample));
+}
+
 py::tuple simulate(const ScenarioDocument& doc, const std::optional<std::string>& plant,
-                   bool compare) {
+                   bool compare, int samples, unsigned seed) {
+  const BoxSampleOptions sample = box_sample(samples, seed);
+  Scenario boxed = doc.value;  // the box's plants run on the plant chosen too
+  if (plant) boxed.plant.plant = io::require_plant_name(*plant, "plant");
   auto s = std::make_shared<Simulation>();
-  s->scenario = doc.value;
-  if (plant) s->scenario.plant.plant = io::require_plant_name(*plant, "plant");
+  s->scenario = boxed;
+  s->scenario.uncertainty.reset();
   double started = 0, finished = 0;  // inside the computation, without the GIL
+  io::Json certificates;             // null without a box
   const io::Json json = compute([&] {
     started = steady_seconds();
     validate_controller(s->scenario.controller);  // the input's errors before the analysis's
@@ -96,11 +119,16 @@ py::tuple simulate(const ScenarioDocument& doc, const std::optional<std::string>
     s->result = verify_analysed(s->scenario, *analysis, compare);
     s->certificate = certify_verified(s->scenario, s->result, *analysis).certificate;
     io::Json out = io::verification_output_json(s->result, s->scenario, s->certificate);
+    if (boxed.uncertainty) simulate_box(boxed, sample, out, certificates);
     finished = steady_seconds();
     return out;
   });
   py::capsule keep = owner(s);
   py::dict series = run_series(s->result.run, keep);
+  if (json.contains("robust")) {
+    series["robust"] = from_json(json["robust"]);
+    series["robust_certificate"] = from_json(certificates);
+  }
   series["compute_seconds"] = finished - started;
   series["compute_interval"] = py::make_tuple(started, finished);
   if (s->result.galerkin) {
@@ -140,9 +168,7 @@ py::tuple certify(const ScenarioDocument& doc, bool check_simulation, bool serie
   ScenarioCertificateOptions options;
   options.certificate = certificate_options(kw);
   options.check_simulation = check_simulation;
-  BoxSampleOptions robust_options;
-  robust_options.samples = samples, robust_options.seed = seed;
-  validate(robust_options);  // named as the keywords
+  const BoxSampleOptions robust_options = box_sample(samples, seed);
   const io::Json json = compute([&] {
     const ScenarioCertificate result = certify_scenario(doc.value, options);
     for (const RejectedParameter& p : result.certificate.rejected_parameters)
@@ -246,7 +272,8 @@ void register_commands(py::module_& m) {
   using namespace pybind11::literals;
   m.def("_analyze", &analyze, "model"_a, "initial_profile"_a = py::none(),
         "make_compatible"_a = false, "spectrum_box"_a = py::none());
-  m.def("_simulate", &simulate, "scenario"_a, "plant"_a = py::none(), "compare"_a = false);
+  m.def("_simulate", &simulate, "scenario"_a, "plant"_a = py::none(), "compare"_a = false,
+        "samples"_a = 16, "seed"_a = 1u);
   m.def("_certify", &certify, "scenario"_a, "check_simulation"_a = false, "series"_a = false,
         "samples"_a = 16, "seed"_a = 1u);
   m.def("_tune", &tune, "scenario"_a, "objective"_a = "guaranteed", "gamma_range"_a = py::none(),

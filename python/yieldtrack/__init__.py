@@ -110,7 +110,10 @@ class AnalysisResult(Result):
 
 class SimulationResult(Result):
     """simulate(): series t, y, y_ref, dilution, z1, z2, log_error, theta, feedforward
-    (numpy), and metrics, validity, certificate, warnings as in the result JSON."""
+    (numpy), and metrics, validity, certificate, warnings as in the result JSON; with an
+    uncertainty box ``robust`` (a dict, the result JSON's ``robust``: the closed loop on the
+    box's plants) and ``robust_certificate`` (a dict, certify's ``robust``: their
+    certificates of Theorem 1; not in ``to_dict()``)."""
 
 
 class CertificateResult(Result):
@@ -132,7 +135,9 @@ class PipelineResult(Result):
 class SweepResult(Result):
     """sweep(): summary.json (to_dict: cases, design, parameters, by_status, metrics), and
     ``run``, ``resumed`` (case counts), ``seconds``, ``plants_built``, ``files`` (the paths
-    written: cases.csv, summary.json, summary.md, figures), ``out_dir``."""
+    written: cases.csv, summary.json, summary.md, figures), ``out_dir``. A base scenario
+    with an uncertainty box certifies every case over it: the metrics robust_certified,
+    robust_plants, robust_worst_rate and ``certified_over_box`` in to_dict()."""
 
 
 class FitResult(Result):
@@ -180,16 +185,23 @@ def analyze(model, initial_profile=None, *, make_compatible=False, spectrum_box=
     return AnalysisResult(*_c._analyze(m, initial_profile, make_compatible, spectrum_box))
 
 
-def simulate(scenario, *, plant=None, compare=False):
+def simulate(scenario, *, plant=None, compare=False, samples=16, seed=1):
     """Run the paper's controller (D_FF)-(D_CL) on the scenario's plant
     (``yieldtrack verify-tracking``): A3 and the validity class Y (ValidYref) are checked
     first; ``plant`` overrides simulation.plant ('characteristics', 'galerkin', 'upwind');
     ``compare`` also runs the characteristics and galerkin plants and reports the difference.
     The result carries the certificate of Theorem 1 like the CLI's result JSON;
     ``compute_seconds`` and ``compute_interval`` (start, end on the steady clock) time the
-    C++ computation, which runs without the GIL (threads simulate in parallel)."""
+    C++ computation, which runs without the GIL (threads simulate in parallel).
+
+    A scenario with ``uncertainty`` runs on the model as given, then on the box's vertices
+    and ``samples`` interior plants drawn with ``seed`` (the controller unchanged, on
+    ``plant``): ``result.robust`` is the result JSON's ``robust`` block (worst final error,
+    latest settling time, harvest range, ... as ``verify-tracking --samples --seed`` writes
+    it) and ``result.robust_certificate`` the certificates of those plants (``robust`` of
+    ``certify``). A sample of the box, not a proof for it."""
     s = _document(Scenario, scenario, "scenario")
-    return SimulationResult(*_c._simulate(s, plant, compare))
+    return SimulationResult(*_c._simulate(s, plant, compare, samples, seed))
 
 
 def certify(scenario, *, check_simulation=False, series=False, samples=16, seed=1, **options):
@@ -243,7 +255,11 @@ def sweep(sweep, out_dir, *, threads=1, on_case=None, progress=None, resume=Fals
 
     ``sweep``: a Sweep, a dict in the sweep JSON format or a file name. Each case is the
     base with the case's values at the parameters' JSON paths; a gain or reference study
-    shares one plant h(t) among its cases (the input factors out).
+    shares one plant h(t) among its cases (the input factors out). A base scenario with an
+    ``uncertainty`` box: each case is also certified on the box's plants (the sweep's
+    ``box_sample``: samples, seed), as ``certify`` does on the case (metrics
+    robust_certified, robust_plants, robust_worst_rate); a varied constant of the box is an
+    InputError naming it.
 
     ``on_case(case)`` is called once per finished case, in the order cases finish, on the
     calling thread with the GIL held, with a dict ``{"case": index, "values": {path:

@@ -123,6 +123,10 @@ class SimulationResult(Result):
     metrics: Record
     validity: Record
     certificate: Record
+    # with an uncertainty box: verify-tracking's "robust" block (also in to_dict()) and
+    # certify's "robust" block (not in to_dict())
+    robust: dict[str, Any]
+    robust_certificate: dict[str, Any]
 
 class CertificateResult(Result):
     certificate: Record
@@ -165,7 +169,8 @@ ScenarioLike = Union[Scenario, Mapping[str, Any], Path]
 
 def analyze(model: ModelLike, initial_profile: Union[None, str, AgeCallable] = ..., *,
             make_compatible: bool = ..., spectrum_box: Optional[Sequence[float]] = ...) -> AnalysisResult: ...
-def simulate(scenario: ScenarioLike, *, plant: Optional[str] = ..., compare: bool = ...) -> SimulationResult: ...
+def simulate(scenario: ScenarioLike, *, plant: Optional[str] = ..., compare: bool = ...,
+             samples: int = ..., seed: int = ...) -> SimulationResult: ...
 def certify(scenario: ScenarioLike, *, check_simulation: bool = ..., series: bool = ...,
             samples: int = ..., seed: int = ...,
             target_fraction: float = ..., overshoot_cap: Optional[float] = ...,

@@ -61,5 +61,16 @@ TEST(SweepOptions, AnOutputFolderOverTheInputsIsRefused) {
   EXPECT_EQ(field_of(o, spec, dir.path), "");
 }
 
+// A base named by a bare file name lives in the current folder: its folder is
+// the empty path, which is the current folder, not an error.
+TEST(SweepOptions, ABaseInTheCurrentFolderIsTheCurrentFolder) {
+  const SweepSpec spec = gamma_sweep("");
+  SweepOptions o;
+  o.out_dir = "sweep_options_out";
+  EXPECT_EQ(field_of(o, spec), "");
+  o.out_dir = fs::current_path();
+  EXPECT_EQ(field_of(o, spec), "out_dir");
+}
+
 }  // namespace
 }  // namespace yieldtrack::study

@@ -68,3 +68,59 @@ TEST(SweepSpec, APathIntoAModelFileInlinesTheModel) {
 
 }  // namespace
 }  // namespace yieldtrack::study
+
+namespace yieldtrack::study {
+namespace {
+
+// The small scenario with an uncertainty box over mu (its model's value 0.1).
+Json boxed_sweep(const std::string& vary, const std::string& extra = "") {
+  Json json = sweep(vary, extra);
+  json["base"]["uncertainty"] = {{"constants", {{"mu", {0.09, 0.11}}}}};
+  return json;
+}
+
+TEST(SweepSpec, AConstantOfTheBoxCannotBeVaried) {
+  const Json json = boxed_sweep(R"([{"path": "controller.gamma", "values": [2]},
+                                    {"path": "model.constants.mu", "values": [0.1, 0.105]}])");
+  try {
+    parse_sweep_spec(json, ".");
+    FAIL() << "accepted a varied constant of the box";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "vary[1].path");
+    EXPECT_EQ(e.value(), "model.constants.mu");
+    EXPECT_NE(e.rule().find("the constant mu of the base's uncertainty box"), std::string::npos)
+        << e.rule();
+    EXPECT_NE(e.rule().find("uncertainty.constants.mu"), std::string::npos) << e.rule();
+  }
+  // With a plant model the box is the plant's: the planning model's mu may vary.
+  Json planning = boxed_sweep(R"([{"path": "model.constants.mu", "values": [0.1, 0.105]}])");
+  planning["base"]["plant_model"] = planning["base"]["model"];
+  const SweepSpec spec = parse_sweep_spec(planning, ".");
+  EXPECT_TRUE(spec.box);
+  planning["vary"][0]["path"] = "plant_model.constants.mu";
+  EXPECT_EQ(field_of(planning), "vary[0].path");
+  // The box itself may vary (an interval per case).
+  EXPECT_EQ(field_of(boxed_sweep(
+                R"([{"path": "uncertainty.constants.mu", "values": [[0.09, 0.11], [0.1, 0.1]]}])")),
+            "(accepted)");
+}
+
+TEST(SweepSpec, TheBoxSampleIsReadForABoxOnly) {
+  const std::string gamma = R"([{"path": "controller.gamma", "values": [2]}])";
+  const SweepSpec spec =
+      parse_sweep_spec(boxed_sweep(gamma, R"(, "box_sample": {"samples": 3, "seed": 9})"), ".");
+  EXPECT_TRUE(spec.box);
+  EXPECT_EQ(spec.box_sample.samples, 3);
+  EXPECT_EQ(spec.box_sample.seed, 9u);
+  EXPECT_EQ(spec.box_sample.threads, 1);
+  EXPECT_EQ(parse_sweep_spec(boxed_sweep(gamma), ".").box_sample.samples, 16);
+  EXPECT_FALSE(parse_sweep_spec(sweep(gamma), ".").box);
+  EXPECT_EQ(field_of(sweep(gamma, R"(, "box_sample": {"samples": 3})")), "box_sample");
+  EXPECT_EQ(field_of(boxed_sweep(gamma, R"(, "box_sample": {"samples": 2.5})")),
+            "box_sample.samples");
+  EXPECT_EQ(field_of(boxed_sweep(gamma, R"(, "box_sample": {"seed": -1})")), "box_sample.seed");
+  EXPECT_NE(field_of(boxed_sweep(gamma, R"(, "box_sample": {"sample": 3})")), "(accepted)");
+}
+
+}  // namespace
+}  // namespace yieldtrack::study

@@ -14,6 +14,8 @@
 //   saturation_fraction         fraction of the horizon with D at a bound
 //   decay_rate                  fitted r in |e| ~ C e^{-r t}
 //   certificate.valid, certificate.rate (L), certificate.binding    with "certify"
+//   robust_certified, robust_plants, robust_worst_rate     a base with an "uncertainty" box:
+//                               certify_over_box on the case (VALID plants of all, least L)
 //   plan.ok, plan.objective, plan.margin, plan.duration              pipelines
 //   fit.converged, fit.residual_sd, fit.equilibrium_dilution(_se),
 //   estimate.<name>.value, estimate.<name>.standard_error            fits (no tracking metrics)

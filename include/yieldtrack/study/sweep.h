@@ -22,6 +22,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,7 +51,8 @@ struct SweepSummary {
   std::map<std::string, long> by_status;
   double seconds = 0;
   int ranks = 1;
-  std::size_t plants_built = 0;  // distinct precomputed plants (this process)
+  std::size_t plants_built = 0;            // distinct precomputed plants (this process)
+  std::optional<long> certified_over_box;  // a base with a box: cases certified on all its plants
   std::vector<std::string> files;
   bool writer = true;  // false on MPI ranks other than 0 (they write nothing)
 };

@@ -4,7 +4,9 @@
 //                 message and the metrics (study/case_runner.h);
 //   summary.json  counts by status; per metric its count, min, quantiles
 //                 (5, 25, 50, 75, 95 %), max, mean and the worst cases with
-//                 their parameters;
+//                 their parameters; "certified" (certify: cases with a VALID
+//                 certificate) and "certified_over_box" (a base with a box:
+//                 cases certified on every plant of its sample);
 //   summary.md    the same for people, with the figures: a histogram per
 //                 metric, each metric against each varied parameter, and for
 //                 a two-parameter grid a heat map per metric.
@@ -22,6 +24,10 @@
 #include <yieldtrack/study/case_runner.h>
 
 namespace yieldtrack::study {
+
+// The cases whose certificate is VALID on every plant of the box's sample
+// (robust_certified = robust_plants).
+long certified_over_box(const std::vector<CaseResult>& cases);
 
 std::string cases_csv(const SweepSpec& spec, const std::vector<CaseResult>& cases);
 Json sweep_summary_json(const SweepSpec& spec, const std::vector<CaseResult>& cases);

@@ -10,14 +10,20 @@
 //                                                  | {"lognormal": [mu, sigma]} ],
 //   "design": "grid" | "monte_carlo" | "latin_hypercube",
 //   "samples": 1000, "seed": 7,       monte_carlo and latin_hypercube
-//   "certify": false                  also certify each case (Theorem 1)
+//   "certify": false,                 also certify each case (Theorem 1)
+//   "box_sample": {"samples": 16, "seed": 1}
+//                                     a base scenario with an "uncertainty" box: the
+//                                     plants each case is certified on (box_plants)
 // }
 // A path is a JSON path into the base: keys joined by '.', array elements as
 // [i] ("controller.observer_gains[0]"). A path may go through a model given
 // as a file name: the file is read and the model inlined. Unknown keys, an
 // unknown path, a value of the wrong type, an empty range, bad distribution
 // parameters and more than `case_limit` cases are InputErrors naming the
-// field (vary[1].range, samples, ...).
+// field (vary[1].range, samples, ...). With a box in a base scenario, a
+// parameter that is a constant of the box in the simulated model
+// (plant_model.constants.k0, or model.constants.k0 without a plant model) is
+// an InputError on vary[i].path: the box's plants set that constant.
 //
 // Thread safety: SweepSpec is a plain value, safe to share read-only; the
 // readers keep no state.
@@ -29,6 +35,7 @@
 #include <vector>
 
 #include <yieldtrack/io/json_util.h>
+#include <yieldtrack/tracker/robust_certificate.h>
 
 namespace yieldtrack::study {
 
@@ -55,7 +62,9 @@ struct SweepSpec {
   long samples = 0;  // monte_carlo, latin_hypercube
   std::uint64_t seed = 0;
   bool certify = false;
-  long case_count() const;  // grid: the product of the value counts
+  bool box = false;             // a scenario base with "uncertainty": each case certified over it
+  BoxSampleOptions box_sample;  // its plants (threads: 1, the cases run in parallel)
+  long case_count() const;      // grid: the product of the value counts
 };
 
 inline constexpr long kDefaultCaseLimit = 100000;
