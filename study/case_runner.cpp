@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 
+#include "study/case_box.h"
 #include <yieldtrack/identify/fit.h>
 #include <yieldtrack/io/fit_json.h>
 #include <yieldtrack/io/pipeline_json.h>
@@ -11,7 +12,6 @@
 #include <yieldtrack/model/errors.h>
 #include <yieldtrack/study/case_runner.h>
 #include <yieldtrack/study/json_path.h>
-#include <yieldtrack/tracker/robust_certificate.h>
 #include <yieldtrack/tracker/scenario_analysis.h>
 #include <yieldtrack/workflow/pipeline.h>
 
@@ -49,11 +49,13 @@ void add_certificate_metrics(const Scenario& scenario, const VerificationResult&
   metrics["certificate.binding"] = c.certificate.binding;
 }
 
-// The certificates on the plants of the case's box (certify_over_box, as
-// `yieldtrack certify` computes them): how many of how many plants are VALID
-// and the least rate L over them.
-void add_box_metrics(const Scenario& boxed, const BoxSampleOptions& sample, Json& metrics) {
-  const RobustCertificate r = certify_over_box(boxed, *boxed.uncertainty, {}, sample);
+// The certificates on the plants of the case's box, as `yieldtrack certify`
+// computes them (certify_over_box): how many of how many plants are VALID
+// and the least rate L over them; the plants' analyses shared across cases.
+void add_box_metrics(const Scenario& boxed, const SweepSpec& spec, const std::string& plant_key,
+                     const std::string& validity_key, PlantCache& plants, Json& metrics) {
+  const BoxCertificates r =
+      box_certificates(boxed, spec.box_sample, plant_key, validity_key, plants);
   metrics["robust_certified"] = r.certified;
   metrics["robust_plants"] = r.plants;
   metrics["robust_worst_rate"] = number_or_null(r.worst_rate);
@@ -166,7 +168,7 @@ void run_scenario(const SweepSpec& spec, const Json& json, PlantCache& plants, C
       verify_into(spec, scenario, plant_text, plants, result, validity_text);
   if (spec.certify)
     add_certificate_metrics(scenario, verified.result, *verified.analysis, result.metrics);
-  if (boxed) add_box_metrics(*boxed, spec.box_sample, result.metrics);
+  if (boxed) add_box_metrics(*boxed, spec, plant_text, validity_text, plants, result.metrics);
 }
 
 void run_pipeline_case(const SweepSpec& spec, const Json& json, PlantCache& plants,

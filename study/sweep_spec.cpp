@@ -359,7 +359,6 @@ SweepSpec parse_sweep_spec(const Json& json, const fs::path& base_dir, long case
   spec.box = !spec.fit && !spec.pipeline && spec.base.contains("uncertainty");
   if (const Json* sample = r.optional("box_sample"))
     spec.box_sample = read_box_sample(*sample, spec.box);
-  spec.box_sample.threads = 1;
   r.finish();
   check_case_count(spec, case_limit);
   check_base(spec);

@@ -91,8 +91,12 @@ def rows(path):
 
 def test_a_swept_case_is_certified_over_the_box_as_certify_does(workdir):
     base = boxed_transition("examples/paper/boxed.json")
+    # The plants' analyses are shared by the cases of one reference, their validity is not
+    # shared across references: every case must still be what certify gives.
+    grid = [(gamma, duration) for gamma in (0.5, 4) for duration in (5, 8)]
     spec = {"base": "../paper/boxed.json",
-            "vary": [{"path": "controller.gamma", "values": [0.5, 4]}],
+            "vary": [{"path": "controller.gamma", "values": [0.5, 4]},
+                     {"path": "reference.duration", "values": [5, 8]}],
             "box_sample": {"samples": 1}}
     pathlib.Path("examples/sweep/boxed.json").write_text(json.dumps(spec))
     code, out, err = run_cli("sweep", "examples/sweep/boxed.json", "--out-dir", "cli",
@@ -103,10 +107,12 @@ def test_a_swept_case_is_certified_over_the_box_as_certify_does(workdir):
                       on_case=lambda c: seen.setdefault(c["case"], c["metrics"]))
     assert pathlib.Path("py/cases.csv").read_bytes() == pathlib.Path("cli/cases.csv").read_bytes()
     table = rows("cli/cases.csv")
+    assert [table[case]["status"] for case in range(4)] == ["ok"] * 4
     certified = 0
-    for case, gamma in enumerate((0.5, 4)):
+    for case, (gamma, duration) in enumerate(grid):
         scenario = json.load(open(base))
         scenario["controller"]["gamma"] = gamma
+        scenario["reference"]["duration"] = duration
         pathlib.Path(f"examples/paper/case{case}.json").write_text(json.dumps(scenario))
         robust = cli_json("certify", f"examples/paper/case{case}.json", "--samples", "1",
                           "--output", f"c{case}.json", output=f"c{case}.json")["robust"]
@@ -116,12 +122,12 @@ def test_a_swept_case_is_certified_over_the_box_as_certify_does(workdir):
         assert metrics["robust_worst_rate"] == robust["worst_rate"]
         assert float(table[case]["robust_worst_rate"]) == robust["worst_rate"]
         certified += robust["certified"] == robust["plants"]
-    # The case's gain reached the certificates: the two cases' rates differ.
-    assert seen[0]["robust_worst_rate"] != seen[1]["robust_worst_rate"]
+    # The case's values reached the certificates: the cases' rates differ.
+    assert len({seen[case]["robust_worst_rate"] for case in range(4)}) > 2
     assert result.to_dict()["certified_over_box"] == certified
-    assert f"certified over the box in {certified} of 2 cases" in out
+    assert f"certified over the box in {certified} of 4 cases" in out
     summary = pathlib.Path("cli/summary.md").read_text()
-    assert f"Certified over the box in {certified} of 2 cases" in summary
+    assert f"Certified over the box in {certified} of 4 cases" in summary
 
 
 def test_a_sweep_varying_a_constant_of_the_box_is_refused(workdir):

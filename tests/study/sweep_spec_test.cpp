@@ -112,7 +112,6 @@ TEST(SweepSpec, TheBoxSampleIsReadForABoxOnly) {
   EXPECT_TRUE(spec.box);
   EXPECT_EQ(spec.box_sample.samples, 3);
   EXPECT_EQ(spec.box_sample.seed, 9u);
-  EXPECT_EQ(spec.box_sample.threads, 1);
   EXPECT_EQ(parse_sweep_spec(boxed_sweep(gamma), ".").box_sample.samples, 16);
   EXPECT_FALSE(parse_sweep_spec(sweep(gamma), ".").box);
   EXPECT_EQ(field_of(sweep(gamma, R"(, "box_sample": {"samples": 3})")), "box_sample");

@@ -8,7 +8,9 @@
 // planning model and the validity options only: a gain sweep checks its reference once. And the
 // base scenario itself, parsed once: a case takes from it the blocks that no parameter changes (its
 // models, their calibration and formulas, x0, the reference), and the keys of its plant and its
-// reference's validity when no parameter changes what they depend on.
+// reference's validity when no parameter changes what they depend on. A base with an
+// uncertainty box adds the analysis of each plant of the box (and the reference's validity for
+// its D*), shared by the cases' certificates over the box (study/case_box.h).
 //
 // Thread safety: get(), validity(), base() and key() may be called from many
 // threads at once; an entry is built by one of them while the others wait

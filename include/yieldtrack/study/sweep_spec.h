@@ -63,7 +63,7 @@ struct SweepSpec {
   std::uint64_t seed = 0;
   bool certify = false;
   bool box = false;             // a scenario base with "uncertainty": each case certified over it
-  BoxSampleOptions box_sample;  // its plants (threads: 1, the cases run in parallel)
+  BoxSampleOptions box_sample;  // its plants (samples, seed; the cases run in parallel)
   long case_count() const;      // grid: the product of the value counts
 };
 
