@@ -142,10 +142,11 @@ BoxRateProof prove_rate_over_box(const Scenario& s, const Uncertainty& u,
     if (why.empty()) {
       p.proven = true;
       p.rate = c.rate;
-      p.message =
-          "proven for the box: L >= " + format_number(p.rate) + " for every plant (D* in " +
-          range_text(p.equilibrium_dilution) + " proven; sigma = " + format_number(p.sigma) +
-          ", the weighted B3 inequality proven on " + std::to_string(p.sub_boxes) + " sub-boxes)";
+      p.message = "proven for the box: L >= " + format_number(p.rate) + " for every plant (D* in " +
+                  range_text(p.equilibrium_dilution) +
+                  " proven; sigma = " + format_number(p.sigma) +
+                  ", the weighted B3 inequality proven on " + std::to_string(p.sub_boxes) +
+                  (p.sub_boxes == 1 ? " sub-box)" : " sub-boxes)");
       return p;
     }
     if (options.sigma || p.sub_boxes >= proof.max_boxes) break;

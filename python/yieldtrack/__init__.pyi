@@ -123,6 +123,10 @@ class SimulationResult(Result):
     metrics: Record
     validity: Record
     certificate: Record
+    # with an uncertainty box: verify-tracking's "robust" block (also in to_dict()) and
+    # certify's "robust" block (not in to_dict())
+    robust: dict[str, Any]
+    robust_certificate: dict[str, Any]
 
 class CertificateResult(Result):
     certificate: Record
@@ -165,9 +169,10 @@ ScenarioLike = Union[Scenario, Mapping[str, Any], Path]
 
 def analyze(model: ModelLike, initial_profile: Union[None, str, AgeCallable] = ..., *,
             make_compatible: bool = ..., spectrum_box: Optional[Sequence[float]] = ...) -> AnalysisResult: ...
-def simulate(scenario: ScenarioLike, *, plant: Optional[str] = ..., compare: bool = ...) -> SimulationResult: ...
+def simulate(scenario: ScenarioLike, *, plant: Optional[str] = ..., compare: bool = ...,
+             samples: int = ..., seed: int = ..., proof_boxes: int = ...) -> SimulationResult: ...
 def certify(scenario: ScenarioLike, *, check_simulation: bool = ..., series: bool = ...,
-            samples: int = ..., seed: int = ...,
+            samples: int = ..., seed: int = ..., proof_boxes: int = ...,
             target_fraction: float = ..., overshoot_cap: Optional[float] = ...,
             overshoot_deviation: float = ..., sigma: Optional[float] = ..., M: Optional[float] = ...,
             alpha1: Optional[float] = ..., alpha2: float = ...) -> CertificateResult: ...

@@ -78,6 +78,13 @@ def test_certify_over_a_box_equals_cli(workdir):
     robust = cli["robust"]
     assert robust["plants"] == 5 and robust["proven"]  # the rate proven for the whole box
     assert 0 < robust["proof"]["rate"] <= robust["worst_rate"]
+    # Without the proof, as --proof-boxes 0: the same sample, nothing proven.
+    cli = cli_json("certify", "examples/paper/certify_box.json", "--samples", "3",
+                   "--proof-boxes", "0", "--output", "c0.json", output="c0.json")
+    sampled = yt.certify("examples/paper/certify_box.json", samples=3, proof_boxes=0)
+    assert sampled.to_dict() == cli
+    assert not cli["robust"]["proven"] and "proof" not in cli["robust"]
+    assert cli["robust"]["each"] == robust["each"]
     assert robust["worst_rate"] == min(p["rate"] for p in robust["each"])
 
 
