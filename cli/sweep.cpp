@@ -76,8 +76,8 @@ int run(const SweepArguments& args) {
   for (const auto& [status, count] : summary.by_status)
     std::cout << "  " << status << ": " << count << "\n";
   if (summary.certified_over_box)
-    std::cout << "  certified over the box in " << *summary.certified_over_box << " of "
-              << summary.cases << " cases\n";
+    std::cout << "  certified on every sampled plant of the box in " << *summary.certified_over_box
+              << " of " << summary.cases << " cases (a sample, not proven for the box)\n";
   std::cout << "summary: " << (fs::path(args.out_dir) / "summary.md").string() << "\n";
   return 0;
 }

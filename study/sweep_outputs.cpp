@@ -172,9 +172,10 @@ std::string sweep_summary_markdown(const SweepSpec& spec, const std::vector<Case
     md << " Certified (certificate VALID) in " << summary["certified"].get<long>() << " of "
        << cases.size() << " cases.";
   if (summary.contains("certified_over_box"))
-    md << " Certified over the box in " << summary["certified_over_box"].get<long>() << " of "
-       << cases.size()
-       << " cases (a case: a VALID certificate on every plant of the box's sample).";
+    md << " Certified on every sampled plant of the box in "
+       << summary["certified_over_box"].get<long>() << " of " << cases.size()
+       << " cases (a case: a VALID certificate on every plant of the box's sample; a sample, "
+          "not proven for the box).";
   md << "\n\n| status | cases |\n|---|---|\n";
   for (const auto& [status, count] : summary["by_status"].items())
     md << "| " << status << " | " << count.get<long>() << " |\n";

@@ -125,9 +125,9 @@ def test_a_swept_case_is_certified_over_the_box_as_certify_does(workdir):
     # The case's values reached the certificates: the cases' rates differ.
     assert len({seen[case]["robust_worst_rate"] for case in range(4)}) > 2
     assert result.to_dict()["certified_over_box"] == certified
-    assert f"certified over the box in {certified} of 4 cases" in out
+    assert f"certified on every sampled plant of the box in {certified} of 4 cases" in out
     summary = pathlib.Path("cli/summary.md").read_text()
-    assert f"Certified over the box in {certified} of 4 cases" in summary
+    assert f"Certified on every sampled plant of the box in {certified} of 4 cases" in summary
 
 
 def test_a_sweep_varying_a_constant_of_the_box_is_refused(workdir):
