@@ -107,7 +107,7 @@ TEST(OpenLoop, UnresolvedReferenceScheduleIsAnInputError) {
   CharacteristicsPlant plant(eq, scaled_equilibrium(eq, 1.0), 2);
   ConstantReference ref(1.0);
   ControllerOptions c;
-  c.open_loop = OpenLoopOptions{std::nullopt, true};
+  c.open_loop.emplace().from_reference = true;  // no schedule yet: unresolved
   EXPECT_THROW(simulate_closed_loop(plant, ref, c, kBounds, {2, 0.01, 1e-10}), InputError);
 }
 
