@@ -513,9 +513,7 @@ std::optional<Interval> enclose_equilibrium_on(const AgeModel& model, const Unce
   options.age_cells = age_cells;
   validate_options(options);
   const Setup s = make_setup(model, box, options);
-  Constants centre_values;
-  for (const auto& [name, range] : box.constants) centre_values[name] = 0.5 * (range.lo + range.hi);
-  const double centre_dilution = plant_dilution(s, centre_values);
+  const double centre_dilution = plant_dilution(s, box_centre(box));
   const BoxCells cells = box_cells(s, s.whole);
   const std::optional<double> hi = box_bound(s, cells, centre_dilution, true);
   const std::optional<double> lo = box_bound(s, cells, centre_dilution, false);

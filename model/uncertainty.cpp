@@ -87,6 +87,12 @@ AgeModel model_at(const AgeModel& model, const Constants& values) {
   return plant;
 }
 
+Constants box_centre(const Uncertainty& u) {
+  Constants centre;
+  for (const auto& [name, range] : u.constants) centre[name] = 0.5 * (range.lo + range.hi);
+  return centre;
+}
+
 std::vector<Constants> box_vertices(const Uncertainty& u) {
   std::vector<Constants> vertices(1);
   for (const auto& [name, range] : u.constants) {

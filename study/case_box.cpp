@@ -12,14 +12,6 @@ namespace yieldtrack::study {
 
 namespace {
 
-// The case on the plant theta: the simulated model's constants at theta.
-Scenario scenario_at(const Scenario& boxed, const Constants& theta) {
-  Scenario plant = boxed;
-  plant.uncertainty.reset();
-  plant.plant_model = model_at(boxed.simulated_model(), theta);
-  return plant;
-}
-
 // The certificate of Theorem 1 of `plant` (certify_scenario) with what does
 // not depend on the controller taken from the shared analysis.
 bool certify_at(const Scenario& plant, const std::string& key, const std::string& validity_key,
@@ -63,9 +55,7 @@ BoxCertificates box_certificates(const Scenario& boxed, const BoxSampleOptions& 
                            ? 1
                            : 0;
     } catch (const InputError& e) {
-      throw InputError(
-          u.path, box_text(u),
-          "the plant at " + plant_text(u, theta) + " cannot be certified: " + e.what());
+      refuse_box_plant(u, theta, "certified", e);
     }
     out.worst_rate = first ? rate : std::min(out.worst_rate, rate);
     first = false;

@@ -46,12 +46,6 @@ double worst_end(const Scenario& s, const CertificateReference& r, const Interva
   return mu1(d.lo) <= mu1(d.hi) ? d.lo : d.hi;
 }
 
-Constants centre_of(const Uncertainty& box) {
-  Constants c;
-  for (const auto& [name, range] : box.constants) c[name] = 0.5 * (range.lo + range.hi);
-  return c;
-}
-
 // Splits `box` along the constant widest relative to the whole box.
 std::pair<Uncertainty, Uncertainty> split(const Uncertainty& box, const Uncertainty& whole) {
   std::string widest;
@@ -84,12 +78,12 @@ std::string prove_b3(const AgeModel& plant, const Equilibrium& nominal, const Un
     ++boxes;
     const std::optional<Interval> dilution = enclose_equilibrium_on(plant, box, age_cells);
     if (dilution) {
-      const Equilibrium centre = Equilibrium::compute(model_at(plant, centre_of(box)));
+      const Equilibrium centre = Equilibrium::compute(model_at(plant, box_centre(box)));
       const B3Minimum best = minimise_b3(centre, sigma);
       if (!(best.value < 1))
         return "the weighted B3 integral at sigma = " + format_number(sigma) + " is " +
                format_number(best.value) + " >= 1 at the plant " +
-               plant_text(whole, centre_of(box));
+               plant_text(whole, box_centre(box));
       cells.width = 0.5 * (1 - best.value);
       const B3Enclosure e =
           enclose_b3_integral(nominal, box_intervals(box), *dilution, sigma, best.lambda, cells);

@@ -31,24 +31,34 @@ std::vector<Constants> box_plants(const Uncertainty& u, int samples, unsigned se
   return plants;
 }
 
+Scenario scenario_at(const Scenario& boxed, const Constants& theta) {
+  Scenario plant = boxed;
+  plant.uncertainty.reset();
+  plant.plant_model = model_at(boxed.simulated_model(), theta);
+  return plant;
+}
+
+void refuse_box_plant(const Uncertainty& u, const Constants& theta, const std::string& done,
+                      const InputError& e) {
+  throw InputError(u.path, box_text(u),
+                   "the plant at " + plant_text(u, theta) + " cannot be " + done + ": " + e.what());
+}
+
 namespace {
 
 PlantCertificate certify_plant(const Scenario& scenario, const Uncertainty& u, const Constants& at,
                                const ScenarioCertificateOptions& options) {
-  Scenario plant = scenario;
-  plant.uncertainty.reset();
-  plant.plant_model = model_at(scenario.simulated_model(), at);
+  const Scenario plant = scenario_at(scenario, at);
   ScenarioCertificateOptions one = options;
   one.check_simulation = false;
   one.known_plant_equilibrium.reset(), one.known_assumptions.reset();
-  one.known_asymptotic_rate.reset();
+  one.known_asymptotic_rate.reset(), one.known_b3_margins.reset();
   try {
     const ScenarioCertificate c = certify_scenario(plant, one);
     return {at, c.certificate.valid, c.certificate.valid ? c.certificate.rate : 0.0,
             c.certificate.terms.internal};
   } catch (const InputError& e) {
-    throw InputError(u.path, box_text(u),
-                     "the plant at " + plant_text(u, at) + " cannot be certified: " + e.what());
+    refuse_box_plant(u, at, "certified", e);
   }
 }
 

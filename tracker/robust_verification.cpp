@@ -27,11 +27,8 @@ struct BoxPlantTrajectory {
 
 BoxPlantTrajectory run_box_plant(const Scenario& scenario, const Uncertainty& u,
                                  const Constants& at) {
-  Scenario plant = scenario;
-  plant.uncertainty.reset();
-  plant.plant_model = model_at(scenario.simulated_model(), at);
   try {
-    VerificationResult r = verify_tracking(plant);
+    VerificationResult r = verify_tracking(scenario_at(scenario, at));
     BoxPlantRun run;
     run.at = at;
     run.final_error = r.run.log_error.empty() ? 0.0 : std::abs(r.run.log_error.back());
@@ -41,8 +38,7 @@ BoxPlantTrajectory run_box_plant(const Scenario& scenario, const Uncertainty& u,
     run.in_class = r.validity.in_class;
     return {run, std::move(r.run.t), std::move(r.run.y)};
   } catch (const InputError& e) {
-    throw InputError(u.path, box_text(u),
-                     "the plant at " + plant_text(u, at) + " cannot be run: " + e.what());
+    refuse_box_plant(u, at, "run", e);
   }
 }
 

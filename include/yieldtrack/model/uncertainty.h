@@ -50,6 +50,9 @@ ConstantIntervals box_intervals(const Uncertainty& uncertainty);
 // formula's tree recompiled with the new values; tables unchanged).
 AgeModel model_at(const AgeModel& model, const Constants& values);
 
+// The plant at the box's centre: each constant at the middle of its interval.
+Constants box_centre(const Uncertainty& uncertainty);
+
 // The 2^n vertices of the box, the first constant varying slowest.
 std::vector<Constants> box_vertices(const Uncertainty& uncertainty);
 

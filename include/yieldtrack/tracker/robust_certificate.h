@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include <yieldtrack/model/errors.h>
 #include <yieldtrack/model/uncertainty.h>
 #include <yieldtrack/tracker/box_certificate.h>
 #include <yieldtrack/tracker/certificate_scenario.h>
@@ -62,6 +63,16 @@ struct RobustCertificate {
 // The vertices, then `samples` plants drawn uniformly in the box (std::mt19937 seeded
 // with `seed`, one uniform per constant in name order).
 std::vector<Constants> box_plants(const Uncertainty& uncertainty, int samples, unsigned seed);
+
+// The scenario on the plant theta of its box: the simulated model with
+// theta's constants (model_at), the controller's model and everything else
+// as in `boxed`, no box.
+Scenario scenario_at(const Scenario& boxed, const Constants& theta);
+
+// The InputError on the box (its path and text) for its plant theta that
+// cannot be `done` ("certified", "run"), with the plant's own error.
+[[noreturn]] void refuse_box_plant(const Uncertainty& u, const Constants& theta,
+                                   const std::string& done, const InputError& e);
 
 // The certificate on every plant of box_plants (options.check_simulation is
 // not used here). A plant breaking A1, A2 or B1 is an InputError naming it.
